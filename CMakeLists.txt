@@ -1,0 +1,65 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
+# mathc-verify: the Math-c quaternion algebra, numeric (Eigen) and symbolic (GiNaC), checked against itself.
+cmake_minimum_required(VERSION 3.16)
+project(mathc-verify VERSION 0.1.0 LANGUAGES CXX)
+
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_BINARY_DIR)
+  message(FATAL_ERROR "in-source builds are not supported: use cmake -S . -B build")
+endif()
+
+if(CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
+  set(MATHC_MASTER_PROJECT ON)
+else()
+  set(MATHC_MASTER_PROJECT OFF)
+endif()
+
+option(MATHC_BUILD_TESTS "Build the Catch2 tests and register them with CTest." ${MATHC_MASTER_PROJECT})
+option(MATHC_WERROR "Treat compiler warnings as errors." OFF)
+option(MATHC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer." OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type." FORCE)
+endif()
+
+# Dependencies come from Debian's packages; each failure names the package that provides it.
+find_package(Eigen3 3.3 NO_MODULE QUIET)
+if(NOT Eigen3_FOUND)
+  message(FATAL_ERROR "Eigen3 not found: install the Debian package libeigen3-dev")
+endif()
+find_package(PkgConfig QUIET)
+if(NOT PKG_CONFIG_FOUND)
+  message(FATAL_ERROR "pkg-config not found: install the Debian package pkg-config")
+endif()
+pkg_check_modules(CLN QUIET IMPORTED_TARGET cln)
+if(NOT CLN_FOUND)
+  message(FATAL_ERROR "CLN not found: install the Debian package libcln-dev")
+endif()
+pkg_check_modules(GINAC QUIET IMPORTED_TARGET ginac)
+if(NOT GINAC_FOUND)
+  message(FATAL_ERROR "GiNaC not found: install the Debian package libginac-dev")
+endif()
+if(MATHC_BUILD_TESTS)
+  find_package(Catch2 2.13 QUIET)
+  if(NOT Catch2_FOUND)
+    message(FATAL_ERROR "Catch2 2.13 not found: install the Debian package catch2")
+  endif()
+endif()
+
+# Warnings and sanitizers for every target of this project.
+function(mathc_setup_target target)
+  target_compile_features(${target} PUBLIC cxx_std_17)
+  target_compile_options(${target} PRIVATE -Wall -Wextra $<$<BOOL:${MATHC_WERROR}>:-Werror>)
+  if(MATHC_SANITIZE)
+    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer)
+    target_link_options(${target} PUBLIC -fsanitize=address,undefined)
+  endif()
+endfunction()
+
+add_subdirectory(core)
+add_subdirectory(symbolic)
+add_subdirectory(cli)
+
+if(MATHC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

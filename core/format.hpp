@@ -1,0 +1,22 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// core/format.hpp: numbers and quaternions printed as Math-c prints them: 6 significant digits (%g),
+// complex as `-1.11575+3.11575i`, `3i`, quaternions as `[0.866025 -0.19625 0.28035 0.3645]`.
+#pragma once
+
+#include "core/quat.hpp"
+
+#include <string>
+
+namespace mathc::num {
+
+/// `%g`: 6 significant digits, no trailing zeros; -0 prints as 0.
+std::string format_number(double x);
+
+/// `a+bi`, `a-bi`, `bi` when the real part is 0, `a` when the imaginary part is 0.
+std::string format_number(complex z);
+
+/// `[a b c d]`, elements separated by one space.
+std::string format_quat(const quat& q);
+std::string format_quat(const cquat& q);
+
+}  // namespace mathc::num

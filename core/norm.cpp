@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include "core/norm.hpp"
+
+#include "core/error.hpp"
+#include "core/format.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace mathc::num {
+
+double sumsq(const quat& u) { return u.squaredNorm(); }
+double sumsq(const cquat& a) { return a.squaredNorm(); }
+
+double dot(const quat& u, const quat& v) { return u.dot(v); }
+complex dot(const cquat& a, const cquat& b) { return a.dot(b); }  // Eigen's dot conjugates its left side, too
+
+namespace {
+
+[[noreturn]] void throw_zero(const std::string& value) {
+  throw domain_error("unitV: " + value + " has magnitude 0, so it has no direction");
+}
+
+}  // namespace
+
+double unit_v(double x) {
+  if (x == 0) throw_zero(format_number(x));
+  return x > 0 ? 1.0 : -1.0;
+}
+
+complex unit_v(complex z) {
+  if (z == 0.0) throw_zero(format_number(z));
+  return z / std::abs(z);
+}
+
+quat unit_v(const quat& u) {
+  double const n = u.norm();
+  if (n == 0) throw_zero(format_quat(u));
+  return u / n;
+}
+
+cquat unit_v(const cquat& a) {
+  double const n = a.norm();
+  if (n == 0) throw_zero(format_quat(a));
+  return a / n;
+}
+
+double heronf(double a, double b, double c) {
+  double const p = (a + b + c) / 2;
+  double const radicand = p * (p - a) * (p - b) * (p - c);
+  if (std::isnan(radicand))
+    throw domain_error("heronf: sides " + format_number(a) + ", " + format_number(b) + ", " + format_number(c) +
+                       " are not numbers");
+  if (radicand >= 0) return std::sqrt(radicand);
+  // A degenerate triangle (a + b = c) can round to a radicand just below zero: its area is 0.
+  double const scale = p * p * p * p;
+  if (radicand >= -64 * std::numeric_limits<double>::epsilon() * scale) return 0;
+  throw domain_error("heronf: sides " + format_number(a) + ", " + format_number(b) + ", " + format_number(c) +
+                     " form no triangle");
+}
+
+}  // namespace mathc::num

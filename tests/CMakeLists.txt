@@ -1,0 +1,17 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
+# One Catch2 executable per tested folder, each case registered with CTest under the folder's prefix.
+include(Catch)
+
+# mathc_add_test(NAME PREFIX LIBRARIES... SOURCES...): an executable NAME from SOURCES, linked with LIBRARIES.
+function(mathc_add_test name prefix)
+  cmake_parse_arguments(ARG "" "" "LIBRARIES;SOURCES" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE Catch2::Catch2WithMain ${ARG_LIBRARIES})
+  mathc_setup_target(${name})
+  catch_discover_tests(${name} TEST_PREFIX "${prefix}: ")
+endfunction()
+
+mathc_add_test(mathc_core_tests core
+  LIBRARIES mathc::core
+  SOURCES core/algebra_test.cpp core/examples_test.cpp core/errors_test.cpp)
