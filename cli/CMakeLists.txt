@@ -1,1 +1,15 @@
 # SPDX-License-Identifier: GPL-2.0-or-later
+# mathc::cli, every command of mathc-verify as a library the tests link, and the mathc-verify executable.
+find_package(CLI11 QUIET CONFIG)
+if(NOT CLI11_FOUND)
+  message(FATAL_ERROR "CLI11 not found: install the Debian package libcli11-dev")
+endif()
+
+add_library(mathc_cli cli.cpp cmd_eval.cpp cmd_doctest.cpp doctest.cpp)
+add_library(mathc::cli ALIAS mathc_cli)
+target_link_libraries(mathc_cli PUBLIC mathc::core PRIVATE CLI11::CLI11)
+mathc_setup_target(mathc_cli)
+
+add_executable(mathc-verify main.cpp)
+target_link_libraries(mathc-verify PRIVATE mathc::cli)
+mathc_setup_target(mathc-verify)

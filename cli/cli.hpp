@@ -1,0 +1,25 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// cli/cli.hpp: the `mathc-verify` command. main.cpp only calls mathc::cli::main, so tests can link every command.
+#pragma once
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace mathc::cli {
+
+/// Exit statuses, as INTERFACE.md states them.
+inline constexpr int exit_ok = 0;
+inline constexpr int exit_unexpected_verdict = 1;  ///< a verdict, or a doctest output, is not the expected one
+inline constexpr int exit_bad_input = 2;           ///< bad usage, a file that does not parse, an evaluation error
+
+int main(int argc, char** argv);
+
+/// `mathc-verify eval`: runs Math-c statements (from `text`, or standard input when empty), printing as Math-c
+/// prints. Errors go to `err` rendered with their place.
+int eval(const std::string& text, const std::string& source_name, std::ostream& out, std::ostream& err);
+
+/// `mathc-verify doctest FILE...`.
+int doctest(const std::vector<std::string>& files, std::ostream& out, std::ostream& err);
+
+}  // namespace mathc::cli

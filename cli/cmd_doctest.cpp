@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// cli/cmd_doctest.cpp: `mathc-verify doctest FILE...`.
+#include "cli/cli.hpp"
+
+#include "cli/doctest.hpp"
+
+#include <fstream>
+#include <iterator>
+#include <ostream>
+#include <sstream>
+
+namespace mathc::cli {
+namespace {
+
+/// Each line of `text` after the first indented to line up under a label.
+std::string indent(const std::string& text, const std::string& pad) {
+  std::string out;
+  for (char c : text) {
+    out += c;
+    if (c == '\n') out += pad;
+  }
+  while (!out.empty() && (out.back() == ' ' || out.back() == '\n')) out.pop_back();
+  return out;
+}
+
+}  // namespace
+
+int doctest(const std::vector<std::string>& files, std::ostream& out, std::ostream& err) {
+  std::size_t passed = 0, failed = 0;
+  for (const auto& path : files) {
+    std::ifstream in(path);
+    if (!in) {
+      err << path << ": error: cannot read the file\n";
+      return exit_bad_input;
+    }
+    std::string const text(std::istreambuf_iterator<char>(in), {});
+    doctest_report const report = run_doctest(text);
+    for (const auto& f : report.failures) {
+      out << path << ":" << f.line << ": mismatch in >>> " << f.statement << "\n"
+          << "  expected: " << indent(f.expected.empty() ? "(nothing)\n" : f.expected, "            ") << "\n"
+          << "  got:      " << indent(f.got.empty() ? "(nothing)\n" : f.got, "            ") << "\n";
+    }
+    out << path << ": " << report.examples << " examples, " << report.failures.size() << " failed\n";
+    passed += report.examples - report.failures.size();
+    failed += report.failures.size();
+  }
+  out << "doctest: " << passed << " passed, " << failed << " failed\n";
+  return failed ? exit_unexpected_verdict : exit_ok;
+}
+
+}  // namespace mathc::cli

@@ -1,0 +1,503 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// core/lang/evaluate.hpp: the Math-c evaluator, written once over a Backend that supplies the elements and the
+// algebra (core/lang/numeric_backend.hpp, symbolic/symbolic_backend.hpp). Here live the rules that depend only
+// on shapes and kinds: `*` is the CB product between two 4-vectors of the same orientation, a scaling with a
+// scalar and a matrix product otherwise; `^` is the Hamilton product between 4-vectors and a power between
+// scalars; indices are 0-based and slices inclusive.
+//
+// A Backend provides:
+//   using element;                                  one number per trial (numeric) or one expression (symbolic)
+//   element constant(std::complex<double>)
+//   element add, subtract, multiply, divide (element, element); negate, cconj, real, imag, abs, cos, sin
+//           (element); power(element, element, bool complex), sqrt(element, bool complex): a real-kind power
+//           or root with no real value is an error, as a complex-kind one is not
+//   std::optional<std::complex<double>> as_constant(element)   the same value in every trial, if it is
+//   quat4 hamilton, cb (quat4, quat4, bool complex, quat_mode); conj, qinv, cinv, det, unit_v (quat4, ...)
+//   element sumsq(elements, bool complex), dot(elements, elements, bool complex), unit_v(element, bool complex),
+//           heronf(element, element, element)
+//   elements inverse(value), element determinant(value)     square matrices
+// where quat4 is std::array<element, 4>, scalar first. Each may throw mathc::error; the evaluator adds the
+// place.
+#pragma once
+
+#include "core/error.hpp"
+#include "core/lang/ast.hpp"
+#include "core/lang/builtins.hpp"
+#include "core/lang/diagnostic.hpp"
+#include "core/lang/value.hpp"
+#include "core/mode.hpp"
+
+#include <array>
+#include <cmath>
+#include <complex>
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace mathc::lang {
+
+/// The variables and the QuaternionMode of one environment scope.
+template <class Value>
+struct scope {
+  std::map<std::string, Value> variables;
+  quat_mode mode = quat_mode::standard;
+};
+
+/// What a statement asks to print: `name = value`, in order (a destructuring prints one per name).
+template <class Value>
+using printout = std::vector<std::pair<std::string, Value>>;
+
+/// Deeper expression trees than this are an error rather than a risk to the stack.
+inline constexpr int max_evaluation_depth = 2000;
+
+template <class Backend>
+class evaluator {
+ public:
+  using element = typename Backend::element;
+  using value = basic_value<element>;
+  using quat4 = std::array<element, 4>;
+
+  evaluator(Backend& backend, scope<value>& env) : backend_(backend), env_(env) {}
+
+  /// Runs one statement and returns what it prints (nothing when silent).
+  printout<value> execute(const statement& s) {
+    printout<value> out = std::visit([&](const auto& node) { return run(node); }, s.node);
+    if (s.silent) out.clear();
+    return out;
+  }
+
+  value evaluate(const expr& e) {
+    if (++depth_ > max_evaluation_depth) {
+      depth_ = 0;
+      throw eval_error("expression nested too deeply (more than " + std::to_string(max_evaluation_depth) +
+                           " levels)",
+                       e.span);
+    }
+    try {
+      value v = std::visit([&](const auto& node) { return eval(node, e.span); }, e.node);
+      --depth_;
+      return v;
+    } catch (const located_error&) {
+      depth_ = 0;
+      throw;
+    } catch (const error& err) {
+      depth_ = 0;
+      throw eval_error(err.what(), e.span);  // the innermost node names the place
+    }
+  }
+
+ private:
+  // ---- statements
+
+  printout<value> run(const expression_statement& s) {
+    if (const auto* c = std::get_if<call>(&s.value->node); c && is_mode_call(*c)) {
+      set_mode(*c);
+      return {};
+    }
+    value v = evaluate(*s.value);
+    env_.variables["ans"] = v;
+    return {{"ans", std::move(v)}};
+  }
+
+  printout<value> run(const assignment& s) {
+    value v = evaluate(*s.value);
+    if (s.indices.empty()) {
+      env_.variables[s.target] = v;
+      return {{s.target, std::move(v)}};
+    }
+    auto it = env_.variables.find(s.target);
+    if (it == env_.variables.end())
+      throw eval_error("undefined name '" + s.target + "' (an indexed assignment needs an existing variable)",
+                       s.target_span);
+    value& target = it->second;
+    std::vector<std::size_t> const where = indices_of(target, s.target, s.indices);
+    if (v.size() != where.size())
+      throw eval_error("= assigns " + shape_of(v) + " to " + std::to_string(where.size()) + " element" +
+                           (where.size() == 1 ? "" : "s") + " of " + s.target,
+                       s.value->span);
+    for (std::size_t k = 0; k < where.size(); ++k) target.elements[where[k]] = v.elements[k];
+    target.complex = target.complex || v.complex;
+    return {{s.target, target}};
+  }
+
+  printout<value> run(const multi_assignment& s) {
+    std::vector<value> items = top_level_items(*s.value);
+    if (items.size() != s.targets.size())
+      throw eval_error("[" + std::to_string(s.targets.size()) + " names] = a value of " +
+                           std::to_string(items.size()) + " item" + (items.size() == 1 ? "" : "s"),
+                       s.value->span);
+    printout<value> out;
+    for (std::size_t k = 0; k < items.size(); ++k) {
+      env_.variables[s.targets[k]] = items[k];
+      out.emplace_back(s.targets[k], std::move(items[k]));
+    }
+    return out;
+  }
+
+  /// `[a b [c d]]` gives its elements as written, a, b and [c d]; any other vector its scalars.
+  std::vector<value> top_level_items(const expr& e) {
+    if (const auto* m = std::get_if<matrix>(&e.node); m && m->rows.size() == 1) {
+      std::vector<value> items;
+      for (const auto& item : m->rows[0]) items.push_back(evaluate(*item));
+      return items;
+    }
+    value v = evaluate(e);
+    std::vector<value> items;
+    for (const auto& x : v.elements) items.push_back(scalar(x, v.complex));
+    return items;
+  }
+
+  bool is_mode_call(const call& c) const {
+    return c.callee == "QuaternionMode" && !env_.variables.count(c.callee);
+  }
+
+  void set_mode(const call& c) {
+    if (c.args.size() != 1)
+      throw eval_error("QuaternionMode takes 1 argument, got " + std::to_string(c.args.size()), c.callee_span);
+    value const a = evaluate(*c.args[0]);
+    auto const k = a.is_scalar() ? backend_.as_constant(a.elements[0]) : std::nullopt;
+    if (!k || k->imag() != 0)
+      throw eval_error("QuaternionMode: expected 0 (default) or 1 (dual), got a " + shape_of(a) +
+                           (a.is_scalar() ? " value that is not a constant" : " value"),
+                       c.args[0]->span);
+    try {
+      env_.mode = quaternion_mode(k->real());
+    } catch (const error& err) {
+      throw eval_error(err.what(), c.args[0]->span);
+    }
+  }
+
+  // ---- expressions
+
+  value eval(const number& n, source_span) {
+    return scalar(backend_.constant(n.imaginary ? std::complex<double>(0, n.value) : n.value), n.imaginary);
+  }
+
+  value eval(const name& n, source_span span) {
+    if (auto it = env_.variables.find(n.id); it != env_.variables.end()) return it->second;
+    if (auto c = find_constant(n.id)) {
+      switch (*c) {
+        case constant::pi: return scalar(backend_.constant(std::acos(-1.0)), false);
+        case constant::imaginary_unit: return scalar(backend_.constant({0, 1}), true);
+        case constant::x0: {
+          value v = shaped(1, 4, false);
+          v.elements = {backend_.constant(1), backend_.constant(0), backend_.constant(0), backend_.constant(0)};
+          return v;
+        }
+      }
+    }
+    if (find_builtin(n.id)) throw eval_error("'" + n.id + "' is a function: call it with arguments", span);
+    throw eval_error("undefined name '" + n.id + "'", span);
+  }
+
+  value eval(const unary& u, source_span) {
+    value v = evaluate(*u.operand);
+    if (u.op == unary_op::negate)
+      for (auto& x : v.elements) x = backend_.negate(x);
+    return v;
+  }
+
+  value eval(const conjugate& c, source_span) {
+    value v = evaluate(*c.operand);
+    if (!v.is_quat()) throw error("° needs a quaternion (1x4 or 4x1), got " + shape_of(v));
+    return with_quat(v, backend_.conj(quat_of(v), v.complex));
+  }
+
+  value eval(const range&, source_span) { throw error("a range a:b is only allowed as an index, as in q(1:3)"); }
+
+  value eval(const binary& b, source_span) {
+    if (b.op == binary_op::equal) throw error("'==' states an identity: decide it with mathc-verify prove");
+    value const lhs = evaluate(*b.lhs);
+    value const rhs = evaluate(*b.rhs);
+    switch (b.op) {
+      case binary_op::add: return elementwise(lhs, rhs, "+", [&](auto& x, auto& y) { return backend_.add(x, y); });
+      case binary_op::subtract:
+        return elementwise(lhs, rhs, "-", [&](auto& x, auto& y) { return backend_.subtract(x, y); });
+      case binary_op::multiply: return multiply(lhs, rhs);
+      case binary_op::divide:
+        if (!rhs.is_scalar())
+          throw error("/ between " + shape_of(lhs) + " and " + shape_of(rhs) + " (only division by a scalar)");
+        return elementwise(lhs, rhs, "/", [&](auto& x, auto& y) { return backend_.divide(x, y); });
+      case binary_op::power: return power(lhs, rhs);
+      case binary_op::concat: return concat(lhs, rhs);
+      case binary_op::equal: break;
+    }
+    throw error("unknown operator");
+  }
+
+  value multiply(const value& lhs, const value& rhs) {
+    if (lhs.is_scalar() || rhs.is_scalar())
+      return elementwise(lhs, rhs, "*", [&](auto& x, auto& y) { return backend_.multiply(x, y); });
+    if (lhs.is_quat() && rhs.is_quat() && lhs.rows == rhs.rows)
+      return with_quat(lhs, backend_.cb(quat_of(lhs), quat_of(rhs), lhs.complex || rhs.complex, env_.mode),
+                       lhs.complex || rhs.complex);
+    if (lhs.cols != rhs.rows)
+      throw error("* between " + shape_of(lhs) + " and " + shape_of(rhs) +
+                  " (the CB product takes two 4-vectors of the same orientation; a matrix product needs the "
+                  "inner sizes to agree)");
+    value out = shaped(lhs.rows, rhs.cols, lhs.complex || rhs.complex);
+    for (std::size_t r = 0; r < lhs.rows; ++r)
+      for (std::size_t c = 0; c < rhs.cols; ++c) {
+        element sum = backend_.multiply(lhs(r, 0), rhs(0, c));
+        for (std::size_t k = 1; k < lhs.cols; ++k) sum = backend_.add(sum, backend_.multiply(lhs(r, k), rhs(k, c)));
+        out.elements.push_back(std::move(sum));
+      }
+    return transpose_fill(out);
+  }
+
+  value power(const value& lhs, const value& rhs) {
+    bool const complex = lhs.complex || rhs.complex;
+    if (lhs.is_scalar() && rhs.is_scalar())
+      return scalar(backend_.power(lhs.elements[0], rhs.elements[0], complex), complex);
+    if (lhs.is_quat() && rhs.is_quat())
+      return with_quat(lhs, backend_.hamilton(quat_of(lhs), quat_of(rhs), complex, env_.mode), complex);
+    throw error("^ between " + shape_of(lhs) + " and " + shape_of(rhs) +
+                " (the Hamilton product takes two 4-vectors, a power two scalars)");
+  }
+
+  /// `a <-> v`: a's elements, then v's; a column when both are columns, a row otherwise.
+  value concat(const value& lhs, const value& rhs) {
+    if (!lhs.is_vector() && !lhs.is_empty())
+      throw error("<-> between " + shape_of(lhs) + " and " + shape_of(rhs) + " (it joins scalars and vectors)");
+    if (!rhs.is_vector() && !rhs.is_empty())
+      throw error("<-> between " + shape_of(lhs) + " and " + shape_of(rhs) + " (it joins scalars and vectors)");
+    bool const column = lhs.cols == 1 && rhs.cols == 1 && (lhs.rows > 1 || rhs.rows > 1);
+    value out;
+    out.complex = lhs.complex || rhs.complex;
+    out.elements = lhs.elements;
+    out.elements.insert(out.elements.end(), rhs.elements.begin(), rhs.elements.end());
+    out.rows = column ? out.elements.size() : 1;
+    out.cols = column ? 1 : out.elements.size();
+    return out;
+  }
+
+  value eval(const matrix& m, source_span) {
+    std::vector<value> rows;
+    for (const auto& row : m.rows) {
+      std::vector<value> items;
+      for (const auto& item : row) {
+        value v = evaluate(*item);
+        if (!v.is_empty()) items.push_back(std::move(v));
+      }
+      if (!items.empty()) rows.push_back(join_horizontally(items));
+    }
+    if (rows.empty()) return shaped(0, 0, false);
+    return join_vertically(rows);
+  }
+
+  value join_horizontally(const std::vector<value>& items) {
+    value out = shaped(items[0].rows, 0, false);
+    for (const auto& v : items) {
+      if (v.rows != out.rows)
+        throw error("horizontal dimensions mismatch (" + shape_of(out) + " vs " + shape_of(v) + ")");
+      out.elements.insert(out.elements.end(), v.elements.begin(), v.elements.end());
+      out.cols += v.cols;
+      out.complex = out.complex || v.complex;
+    }
+    return out;
+  }
+
+  value join_vertically(const std::vector<value>& rows) {
+    value out = shaped(0, rows[0].cols, false);
+    for (const auto& v : rows) {
+      if (v.cols != out.cols)
+        throw error("vertical dimensions mismatch (" + shape_of(out) + " vs " + shape_of(v) + ")");
+      out.rows += v.rows;
+      out.complex = out.complex || v.complex;
+    }
+    out.elements.resize(out.rows * out.cols, backend_.constant(0));
+    std::size_t r0 = 0;
+    for (const auto& v : rows) {
+      for (std::size_t r = 0; r < v.rows; ++r)
+        for (std::size_t c = 0; c < v.cols; ++c) out(r0 + r, c) = v(r, c);
+      r0 += v.rows;
+    }
+    return out;
+  }
+
+  value eval(const call& c, source_span) {
+    if (auto it = env_.variables.find(c.callee); it != env_.variables.end()) {
+      const value& v = it->second;
+      std::vector<std::size_t> const where = indices_of(v, c.callee, c.args);
+      value out;
+      out.complex = v.complex;
+      for (auto k : where) out.elements.push_back(v.elements[k]);
+      bool const column = v.cols == 1 && v.rows > 1;
+      out.rows = column ? where.size() : 1;
+      out.cols = column ? 1 : where.size();
+      return out;
+    }
+    auto const info = find_builtin(c.callee);
+    if (!info) {
+      if (find_constant(c.callee)) throw eval_error("'" + c.callee + "' is a constant, not a function", c.callee_span);
+      throw eval_error("undefined function '" + c.callee + "'", c.callee_span);
+    }
+    if (info->id == builtin::quaternion_mode)
+      throw eval_error("QuaternionMode(...) is a statement: it has no value", c.callee_span);
+    if (static_cast<int>(c.args.size()) != info->arity)
+      throw eval_error(std::string(info->name) + " takes " + std::to_string(info->arity) + " argument" +
+                           (info->arity == 1 ? "" : "s") + ", got " + std::to_string(c.args.size()),
+                       c.callee_span);
+    std::vector<value> args;
+    for (const auto& a : c.args) args.push_back(evaluate(*a));
+    return apply(*info, args);
+  }
+
+  value apply(const builtin_info& f, const std::vector<value>& args) {
+    std::string const name(f.name);
+    const value& x = args[0];
+    switch (f.id) {
+      case builtin::qinv: return with_quat(x, backend_.qinv(require_quat(x, name), x.complex, env_.mode));
+      case builtin::cinv:
+        if (x.complex) throw error("cinv: defined for real quaternions, got a complex " + shape_of(x));
+        return with_quat(x, backend_.cinv(require_quat(x, name)));
+      case builtin::det:
+        if (x.is_quat()) return with_quat(x, backend_.det(quat_of(x), x.complex), false);
+        if (x.rows == x.cols && !x.is_empty()) return scalar(backend_.determinant(x), x.complex);
+        throw error("det: expected a complex quaternion (1x4 or 4x1) or a square matrix, got " + shape_of(x));
+      case builtin::unit_v:
+        if (x.is_scalar()) return scalar(backend_.unit_v(x.elements[0], x.complex), x.complex);
+        return with_quat(x, backend_.unit_v(require_quat(x, "unitV"), x.complex));
+      case builtin::sumsq: return scalar(backend_.sumsq(x.elements, x.complex), false);
+      case builtin::dot: {
+        const value& y = args[1];
+        if (!x.is_vector() || !y.is_vector() || x.size() != y.size())
+          throw error("dot between " + shape_of(x) + " and " + shape_of(y) + " (it takes two vectors of one length)");
+        return scalar(backend_.dot(x.elements, y.elements, x.complex || y.complex), x.complex || y.complex);
+      }
+      case builtin::heronf:
+        for (const auto& a : args)
+          if (!a.is_scalar() || a.complex)
+            throw error("heronf: expected three real scalars, got a " + std::string(a.complex ? "complex " : "") +
+                        shape_of(a));
+        return scalar(backend_.heronf(args[0].elements[0], args[1].elements[0], args[2].elements[0]), false);
+      case builtin::cconj: return map(x, x.complex, [&](const element& e) { return backend_.cconj(e); });
+      case builtin::inv: {
+        if (x.rows != x.cols || x.is_empty()) throw error("inv: expected a square matrix, got " + shape_of(x));
+        value out = shaped(x.rows, x.cols, x.complex);
+        out.elements = backend_.inverse(x);
+        return out;
+      }
+      case builtin::sqrt: return map(x, x.complex, [&](const element& e) { return backend_.sqrt(e, x.complex); });
+      case builtin::cos: return map(x, x.complex, [&](const element& e) { return backend_.cos(e); });
+      case builtin::sin: return map(x, x.complex, [&](const element& e) { return backend_.sin(e); });
+      case builtin::abs: return map(x, false, [&](const element& e) { return backend_.abs(e); });
+      case builtin::real: return map(x, false, [&](const element& e) { return backend_.real(e); });
+      case builtin::imag: return map(x, false, [&](const element& e) { return backend_.imag(e); });
+      case builtin::quaternion_mode: break;
+    }
+    throw error("unknown function " + name);
+  }
+
+  // ---- helpers
+
+  /// The 0-based element offsets that `name(args)` selects in `v`: one index (linear) or two (row, column),
+  /// each a constant integer or an inclusive range.
+  std::vector<std::size_t> indices_of(const value& v, const std::string& var, const std::vector<expr_ptr>& args) {
+    if (args.empty() || args.size() > 2)
+      throw error(var + "(...) takes 1 or 2 indices, got " + std::to_string(args.size()));
+    std::vector<std::vector<std::size_t>> axes;
+    for (std::size_t a = 0; a < args.size(); ++a) {
+      std::size_t const extent = args.size() == 1 ? v.size() : (a == 0 ? v.rows : v.cols);
+      axes.push_back(index_list(*args[a], v, var, extent, args.size() == 1));
+    }
+    if (axes.size() == 1) return axes[0];
+    std::vector<std::size_t> out;
+    for (auto c : axes[1])
+      for (auto r : axes[0]) out.push_back(c * v.rows + r);
+    return out;
+  }
+
+  std::vector<std::size_t> index_list(const expr& e, const value& v, const std::string& var, std::size_t extent,
+                                      bool linear) {
+    auto check = [&](long k, const expr& at) {
+      if (k < 0 || static_cast<std::size_t>(k) >= extent) {
+        std::string const what = linear ? std::to_string(v.size()) + " element" + (v.size() == 1 ? "" : "s")
+                                        : shape_of(v) + " shape";
+        throw eval_error(var + "(" + std::to_string(k) + ") but " + var + " has " + what + ", indexed from 0", at.span);
+      }
+      return static_cast<std::size_t>(k);
+    };
+    if (const auto* r = std::get_if<range>(&e.node)) {
+      long const first = integer_of(*r->first), last = integer_of(*r->last);
+      std::vector<std::size_t> out;
+      for (long k = first; k <= last; ++k) out.push_back(check(k, k == first ? *r->first : *r->last));
+      return out;
+    }
+    return {check(integer_of(e), e)};
+  }
+
+  long integer_of(const expr& e) {
+    value const v = evaluate(e);
+    auto const k = v.is_scalar() ? backend_.as_constant(v.elements[0]) : std::nullopt;
+    if (!k || k->imag() != 0 || std::floor(k->real()) != k->real())
+      throw eval_error("an index must be an integer constant, got a " + shape_of(v) + " value", e.span);
+    return static_cast<long>(k->real());
+  }
+
+  value shaped(std::size_t rows, std::size_t cols, bool complex) const {
+    value v;
+    v.rows = rows;
+    v.cols = cols;
+    v.complex = complex;
+    return v;
+  }
+
+  value scalar(element x, bool complex) const {
+    value v = shaped(1, 1, complex);
+    v.elements.push_back(std::move(x));
+    return v;
+  }
+
+  /// The row-major products of multiply() in column-major order.
+  value transpose_fill(value v) const {
+    std::vector<element> column_major;
+    column_major.reserve(v.size());
+    for (std::size_t c = 0; c < v.cols; ++c)
+      for (std::size_t r = 0; r < v.rows; ++r) column_major.push_back(v.elements[r * v.cols + c]);
+    v.elements = std::move(column_major);
+    return v;
+  }
+
+  template <class F>
+  value elementwise(const value& a, const value& b, const char* op, F f) const {
+    bool const complex = a.complex || b.complex;
+    if (a.is_scalar() && !b.is_scalar()) return map(b, complex, [&](const element& y) { return f(a.elements[0], y); });
+    if (b.is_scalar() && !a.is_scalar()) return map(a, complex, [&](const element& x) { return f(x, b.elements[0]); });
+    if (a.rows != b.rows || a.cols != b.cols)
+      throw error(std::string(op) + " between " + shape_of(a) + " and " + shape_of(b));
+    value out = shaped(a.rows, a.cols, complex);
+    for (std::size_t k = 0; k < a.size(); ++k) out.elements.push_back(f(a.elements[k], b.elements[k]));
+    return out;
+  }
+
+  template <class F>
+  value map(const value& a, bool complex, F f) const {
+    value out = shaped(a.rows, a.cols, complex);
+    for (const auto& x : a.elements) out.elements.push_back(f(x));
+    return out;
+  }
+
+  static quat4 quat_of(const value& v) { return {v.elements[0], v.elements[1], v.elements[2], v.elements[3]}; }
+
+  static quat4 require_quat(const value& v, const std::string& op) {
+    if (!v.is_quat()) throw shape_error(op + ": expected a quaternion (1x4 or 4x1), got " + shape_of(v));
+    return quat_of(v);
+  }
+
+  /// A quaternion result in the orientation of `like`.
+  value with_quat(const value& like, quat4 q) const { return with_quat(like, std::move(q), like.complex); }
+  value with_quat(const value& like, quat4 q, bool complex) const {
+    value v = shaped(like.rows, like.cols, complex);
+    v.elements.assign(q.begin(), q.end());
+    return v;
+  }
+
+  Backend& backend_;
+  scope<value>& env_;
+  int depth_ = 0;
+};
+
+}  // namespace mathc::lang

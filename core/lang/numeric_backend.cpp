@@ -1,0 +1,184 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include "core/lang/numeric_backend.hpp"
+
+#include "core/cb.hpp"
+#include "core/det.hpp"
+#include "core/error.hpp"
+#include "core/format.hpp"
+#include "core/hamilton.hpp"
+#include "core/inverse.hpp"
+#include "core/norm.hpp"
+
+#include <Eigen/LU>
+
+#include <cmath>
+
+namespace mathc::lang {
+namespace {
+
+using num::complex;
+
+num::cquat lane_of(const numeric_backend::quat4& q, Eigen::Index t) { return num::cquat(q[0](t), q[1](t), q[2](t), q[3](t)); }
+num::quat real_lane_of(const numeric_backend::quat4& q, Eigen::Index t) { return lane_of(q, t).real(); }
+
+/// Applies `f(t) -> cquat` to every lane.
+template <class F>
+numeric_backend::quat4 per_lane(Eigen::Index lanes, F f) {
+  numeric_backend::quat4 out;
+  for (auto& e : out) e.resize(lanes);
+  for (Eigen::Index t = 0; t < lanes; ++t) {
+    num::cquat const r = f(t);
+    for (int k = 0; k < 4; ++k) out[k](t) = r[k];
+  }
+  return out;
+}
+
+/// Applies `f(t) -> complex` to every lane.
+template <class F>
+numeric_backend::element per_lane_scalar(Eigen::Index lanes, F f) {
+  numeric_backend::element out(lanes);
+  for (Eigen::Index t = 0; t < lanes; ++t) out(t) = f(t);
+  return out;
+}
+
+num::cquat complexified(const num::quat& q) { return q.cast<complex>(); }
+
+}  // namespace
+
+std::optional<complex> numeric_backend::as_constant(const element& e) const {
+  if (e.size() == 0 || !(e == e(0)).all()) return std::nullopt;
+  return e(0);
+}
+
+numeric_backend::element numeric_backend::divide(const element& a, const element& b) const {
+  if ((b == complex(0)).any()) throw domain_error("division by zero");
+  return a / b;
+}
+
+numeric_backend::element numeric_backend::power(const element& a, const element& b, bool complex_kind) const {
+  return per_lane_scalar(lanes_, [&](Eigen::Index t) -> complex {
+    complex const x = a(t), y = b(t);
+    if (complex_kind) return std::pow(x, y);
+    double const base = x.real(), exponent = y.real();
+    if (base < 0 && std::floor(exponent) != exponent)
+      throw domain_error("^: " + num::format_number(base) + "^" + num::format_number(exponent) +
+                         " has no real value (a complex operand gives the complex one)");
+    if (base == 0 && exponent < 0) throw domain_error("division by zero");
+    return std::pow(base, exponent);
+  });
+}
+
+numeric_backend::element numeric_backend::sqrt(const element& a, bool complex_kind) const {
+  if (complex_kind) return a.sqrt();
+  return per_lane_scalar(lanes_, [&](Eigen::Index t) -> complex {
+    double const x = a(t).real();
+    if (x < 0)
+      throw domain_error("sqrt: " + num::format_number(x) + " is negative (a complex argument gives the complex root)");
+    return std::sqrt(x);
+  });
+}
+
+numeric_backend::quat4 numeric_backend::hamilton(const quat4& a, const quat4& b, bool complex_kind,
+                                                 quat_mode mode) const {
+  return per_lane(lanes_, [&](Eigen::Index t) {
+    if (complex_kind) return num::hamilton(lane_of(a, t), lane_of(b, t), mode);
+    return complexified(num::hamilton(real_lane_of(a, t), real_lane_of(b, t)));
+  });
+}
+
+numeric_backend::quat4 numeric_backend::cb(const quat4& a, const quat4& b, bool complex_kind, quat_mode mode) const {
+  return per_lane(lanes_, [&](Eigen::Index t) {
+    if (complex_kind) return num::cb(lane_of(a, t), lane_of(b, t), mode);
+    return complexified(num::cb(real_lane_of(a, t), real_lane_of(b, t)));
+  });
+}
+
+numeric_backend::quat4 numeric_backend::conj(const quat4& a, bool complex_kind) const {
+  return per_lane(lanes_, [&](Eigen::Index t) {
+    if (complex_kind) return num::conj(lane_of(a, t));
+    return complexified(num::conj(real_lane_of(a, t)));
+  });
+}
+
+numeric_backend::quat4 numeric_backend::qinv(const quat4& a, bool complex_kind, quat_mode mode) const {
+  return per_lane(lanes_, [&](Eigen::Index t) {
+    if (complex_kind) return num::qinv(lane_of(a, t), mode);
+    return complexified(num::qinv(real_lane_of(a, t)));
+  });
+}
+
+numeric_backend::quat4 numeric_backend::cinv(const quat4& a) const {
+  return per_lane(lanes_, [&](Eigen::Index t) { return complexified(num::cinv(real_lane_of(a, t))); });
+}
+
+numeric_backend::quat4 numeric_backend::det(const quat4& a, bool complex_kind) const {
+  return per_lane(lanes_, [&](Eigen::Index t) {
+    num::cquat q = lane_of(a, t);
+    if (!complex_kind) q = q.real().cast<complex>();
+    return complexified(num::det(q));
+  });
+}
+
+numeric_backend::quat4 numeric_backend::unit_v(const quat4& a, bool complex_kind) const {
+  return per_lane(lanes_, [&](Eigen::Index t) {
+    if (complex_kind) return num::unit_v(lane_of(a, t));
+    return complexified(num::unit_v(real_lane_of(a, t)));
+  });
+}
+
+numeric_backend::element numeric_backend::sumsq(const std::vector<element>& v, bool) const {
+  Eigen::ArrayXd sum = Eigen::ArrayXd::Zero(lanes_);
+  for (const auto& e : v) sum += e.abs2();
+  return sum.cast<complex>();
+}
+
+numeric_backend::element numeric_backend::dot(const std::vector<element>& a, const std::vector<element>& b,
+                                              bool) const {
+  element sum = constant(0);
+  for (std::size_t k = 0; k < a.size(); ++k) sum += a[k].conjugate() * b[k];  // Octave conjugates the left side
+  return sum;
+}
+
+numeric_backend::element numeric_backend::unit_v(const element& x, bool complex_kind) const {
+  return per_lane_scalar(lanes_, [&](Eigen::Index t) -> complex {
+    return complex_kind ? num::unit_v(x(t)) : complex(num::unit_v(x(t).real()));
+  });
+}
+
+numeric_backend::element numeric_backend::heronf(const element& a, const element& b, const element& c) const {
+  return per_lane_scalar(lanes_, [&](Eigen::Index t) -> complex {
+    return num::heronf(a(t).real(), b(t).real(), c(t).real());
+  });
+}
+
+std::vector<numeric_backend::element> numeric_backend::inverse(const value& square) const {
+  std::vector<element> out(square.size(), element(lanes_));
+  for (Eigen::Index t = 0; t < lanes_; ++t) {
+    Eigen::FullPivLU<Eigen::MatrixXcd> const lu(lane(square, t));
+    if (!lu.isInvertible()) throw domain_error("inv: the " + shape_of(square) + " matrix is singular");
+    Eigen::MatrixXcd const m = lu.inverse();
+    for (Eigen::Index k = 0; k < m.size(); ++k) out[k](t) = m.data()[k];
+  }
+  return out;
+}
+
+numeric_backend::element numeric_backend::determinant(const value& square) const {
+  return per_lane_scalar(lanes_, [&](Eigen::Index t) { return lane(square, t).determinant(); });
+}
+
+Eigen::MatrixXcd numeric_backend::lane(const value& v, Eigen::Index t) const {
+  Eigen::MatrixXcd m(v.rows, v.cols);
+  for (std::size_t k = 0; k < v.size(); ++k) m.data()[k] = v.elements[k](t);
+  return m;
+}
+
+numeric_backend::value numeric_backend::broadcast(const Eigen::MatrixXcd& m, bool complex_kind) const {
+  value v;
+  v.rows = m.rows();
+  v.cols = m.cols();
+  v.complex = complex_kind;
+  for (Eigen::Index k = 0; k < m.size(); ++k) v.elements.push_back(constant(m.data()[k]));
+  return v;
+}
+
+}  // namespace mathc::lang

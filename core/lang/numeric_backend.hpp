@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// core/lang/numeric_backend.hpp: the evaluator's numeric backend. An element holds one complex number per trial
+// (lane) of a batch, so one walk of the tree evaluates a whole batch; the algebra is core/'s, lane by lane.
+// Twin: symbolic/symbolic_backend.hpp.
+#pragma once
+
+#include "core/lang/value.hpp"
+#include "core/mode.hpp"
+#include "core/quat.hpp"
+
+#include <Eigen/Core>
+
+#include <array>
+#include <complex>
+#include <optional>
+#include <vector>
+
+namespace mathc::lang {
+
+class numeric_backend {
+ public:
+  using element = Eigen::ArrayXcd;  ///< one entry per lane
+  using value = basic_value<element>;
+  using quat4 = std::array<element, 4>;
+
+  explicit numeric_backend(Eigen::Index lanes = 1) : lanes_(lanes) {}
+  Eigen::Index lanes() const { return lanes_; }
+
+  element constant(std::complex<double> c) const { return element::Constant(lanes_, c); }
+  std::optional<std::complex<double>> as_constant(const element& e) const;
+
+  element add(const element& a, const element& b) const { return a + b; }
+  element subtract(const element& a, const element& b) const { return a - b; }
+  element multiply(const element& a, const element& b) const { return a * b; }
+  element divide(const element& a, const element& b) const;
+  element power(const element& a, const element& b, bool complex) const;
+  element negate(const element& a) const { return -a; }
+  element cconj(const element& a) const { return a.conjugate(); }
+  element real(const element& a) const { return a.real().cast<std::complex<double>>(); }
+  element imag(const element& a) const { return a.imag().cast<std::complex<double>>(); }
+  element abs(const element& a) const { return a.abs().cast<std::complex<double>>(); }
+  element sqrt(const element& a, bool complex) const;
+  element cos(const element& a) const { return a.cos(); }
+  element sin(const element& a) const { return a.sin(); }
+
+  quat4 hamilton(const quat4& a, const quat4& b, bool complex, quat_mode mode) const;
+  quat4 cb(const quat4& a, const quat4& b, bool complex, quat_mode mode) const;
+  quat4 conj(const quat4& a, bool complex) const;
+  quat4 qinv(const quat4& a, bool complex, quat_mode mode) const;
+  quat4 cinv(const quat4& a) const;
+  quat4 det(const quat4& a, bool complex) const;
+  quat4 unit_v(const quat4& a, bool complex) const;
+
+  element sumsq(const std::vector<element>& v, bool complex) const;
+  element dot(const std::vector<element>& a, const std::vector<element>& b, bool complex) const;
+  element unit_v(const element& x, bool complex) const;
+  element heronf(const element& a, const element& b, const element& c) const;
+
+  std::vector<element> inverse(const value& square) const;
+  element determinant(const value& square) const;
+
+  /// Lane `t` of a value as a matrix, for printing and for the verdict engine.
+  Eigen::MatrixXcd lane(const value& v, Eigen::Index t) const;
+  /// A value whose every lane is `m`.
+  value broadcast(const Eigen::MatrixXcd& m, bool complex) const;
+
+ private:
+  Eigen::Index lanes_;
+};
+
+}  // namespace mathc::lang

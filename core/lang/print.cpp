@@ -1,0 +1,22 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include "core/lang/print.hpp"
+
+#include "core/format.hpp"
+
+namespace mathc::lang {
+
+std::string format_assignment(const std::string& name, const Eigen::MatrixXcd& value) {
+  std::string out = name + " = ";
+  if (value.size() == 1) return out + num::format_number(value(0, 0));
+  out += "[";
+  for (Eigen::Index r = 0; r < value.rows(); ++r) {
+    if (r) out += " ;\n";
+    for (Eigen::Index c = 0; c < value.cols(); ++c) {
+      if (c) out += ' ';
+      out += num::format_number(value(r, c));
+    }
+  }
+  return out + "]";
+}
+
+}  // namespace mathc::lang

@@ -1,0 +1,15 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// core/lang/print.hpp: values printed as Math-c prints them: `θ = [0.866025 -0.19625 0.28035 0.3645]`, a column
+// on several lines (`cB = [3i ;` then `4+3i]`), numbers by core/format.hpp.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <string>
+
+namespace mathc::lang {
+
+/// `name = ...`, without a final newline; rows after the first start a new line.
+std::string format_assignment(const std::string& name, const Eigen::MatrixXcd& value);
+
+}  // namespace mathc::lang

@@ -1,0 +1,15 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include "core/lang/session.hpp"
+
+#include "core/lang/print.hpp"
+
+namespace mathc::lang {
+
+std::string session::execute(const statement& s) {
+  evaluator<numeric_backend> eval(backend_, scope_);
+  std::string out;
+  for (const auto& [name, v] : eval.execute(s)) out += format_assignment(name, backend_.lane(v, 0)) + "\n";
+  return out;
+}
+
+}  // namespace mathc::lang

@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// core/lang/session.hpp: a numeric Math-c session, as at Math-c's prompt: one scope kept across statements,
+// each statement printed as Math-c prints it.
+#pragma once
+
+#include "core/lang/ast.hpp"
+#include "core/lang/evaluate.hpp"
+#include "core/lang/numeric_backend.hpp"
+#include "core/lang/source.hpp"
+
+#include <string>
+
+namespace mathc::lang {
+
+class session {
+ public:
+  /// Runs one statement and returns what it prints, each `name = value` followed by a newline.
+  std::string execute(const statement& s);
+
+  /// Parses all of `file` first (a parse error runs nothing), then runs it statement by statement, passing
+  /// each statement's printout to `emit` as soon as it is made. Throws parse_error or eval_error.
+  template <class Emit>
+  void run(const source_file& file, Emit emit);
+
+  const scope<numeric_backend::value>& variables() const { return scope_; }
+
+ private:
+  numeric_backend backend_{1};
+  scope<numeric_backend::value> scope_;
+};
+
+}  // namespace mathc::lang
+
+#include "core/lang/parser.hpp"
+
+template <class Emit>
+void mathc::lang::session::run(const source_file& file, Emit emit) {
+  program const p = parse_program(file);
+  for (const auto& s : p.statements) emit(execute(s));
+}
