@@ -66,6 +66,12 @@ struct matrix {
 struct expr {
   std::variant<number, name, unary, binary, conjugate, call, range, matrix> node;
   source_span span;
+
+  expr() = default;
+  expr(expr&&) = default;
+  expr& operator=(expr&&) = default;
+  /// Destroys the subtree with a worklist, not recursion: a 100,000-term chain `1+1+...` is 100,000 deep.
+  ~expr();
 };
 
 /// `EXPR`: evaluated and printed as `ans = ...`.

@@ -412,21 +412,22 @@ class evaluator {
 
   std::vector<std::size_t> index_list(const expr& e, const value& v, const std::string& var, std::size_t extent,
                                       bool linear) {
-    auto check = [&](long k, const expr& at) {
-      if (k < 0 || static_cast<std::size_t>(k) >= extent) {
-        std::string const what = linear ? std::to_string(v.size()) + " element" + (v.size() == 1 ? "" : "s")
-                                        : shape_of(v) + " shape";
-        throw eval_error(var + "(" + std::to_string(k) + ") but " + var + " has " + what + ", indexed from 0", at.span);
-      }
-      return static_cast<std::size_t>(k);
-    };
+    std::string const elements = std::to_string(v.size()) + " element" + (v.size() == 1 ? "" : "s");
+    std::string const has = linear ? elements : shape_of(v) + " shape";
     if (const auto* r = std::get_if<range>(&e.node)) {
       long const first = integer_of(*r->first), last = integer_of(*r->last);
+      if (first <= last && (first < 0 || static_cast<std::size_t>(last) >= extent))
+        throw eval_error(var + "(" + std::to_string(first) + ":" + std::to_string(last) + ") but " + var + " has " +
+                             has + ", indexed from 0",
+                         e.span);
       std::vector<std::size_t> out;
-      for (long k = first; k <= last; ++k) out.push_back(check(k, k == first ? *r->first : *r->last));
+      for (long k = first; k <= last; ++k) out.push_back(static_cast<std::size_t>(k));
       return out;
     }
-    return {check(integer_of(e), e)};
+    long const k = integer_of(e);
+    if (k < 0 || static_cast<std::size_t>(k) >= extent)
+      throw eval_error(var + "(" + std::to_string(k) + ") but " + var + " has " + has + ", indexed from 0", e.span);
+    return {static_cast<std::size_t>(k)};
   }
 
   long integer_of(const expr& e) {

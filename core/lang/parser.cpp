@@ -1,0 +1,424 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// core/lang/parser.cpp: a recursive descent parser with one token of lookahead, one function per rule of
+// docs/language.md. Left-associative operators are loops, so a long chain `1+1+...+1` uses no stack; the
+// rules that do recurse (brackets, parentheses, prefix signs) count their depth and stop at max_nesting.
+#include "core/lang/parser.hpp"
+
+#include "core/lang/diagnostic.hpp"
+#include "core/lang/lexer.hpp"
+#include "core/lang/token.hpp"
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace mathc::lang {
+
+namespace {
+
+/// What the innermost open bracket is; it decides what a newline and a space mean.
+enum class context {
+  top,      ///< a newline ends the statement
+  paren,    ///< `( )` of a group or a call: a newline is a space
+  bracket,  ///< `[ ]`: a newline ends a row, and spaces separate elements
+};
+
+template <class Node>
+expr_ptr make(Node node, source_span span) {
+  auto e = std::make_unique<expr>();
+  e->node = std::move(node);
+  e->span = span;
+  return e;
+}
+
+class parser {
+ public:
+  parser(const source_file& file, std::size_t offset) : text_(file.text), lexer_(file.text, offset) {
+    current_ = lexer_.next();
+  }
+
+  program parse_program();
+  expr_ptr parse_whole_expression();
+  expr_ptr parse_expression();
+
+ private:
+  /// Counts one level of nesting for as long as it lives.
+  class nesting {
+   public:
+    nesting(parser& p, const token& at) : p_(p) {
+      if (p_.depth_ >= max_nesting)
+        throw parse_error("expression nested too deeply (more than " + std::to_string(max_nesting) + " levels)",
+                          at.span);
+      ++p_.depth_;
+    }
+    ~nesting() { --p_.depth_; }
+    nesting(const nesting&) = delete;
+    nesting& operator=(const nesting&) = delete;
+
+   private:
+    parser& p_;
+  };
+
+  /// Enters a bracket for as long as it lives.
+  class inside {
+   public:
+    inside(parser& p, context c) : p_(p) { p_.contexts_.push_back(c); }
+    ~inside() { p_.contexts_.pop_back(); }
+    inside(const inside&) = delete;
+    inside& operator=(const inside&) = delete;
+
+   private:
+    parser& p_;
+  };
+
+  context innermost() const { return contexts_.back(); }
+
+  /// The lookahead token; inside parentheses a newline is skipped as a space.
+  const token& peek() {
+    while (current_.kind == token_kind::newline && innermost() == context::paren) current_ = lexer_.next();
+    return current_;
+  }
+  bool at(token_kind kind) { return peek().kind == kind; }
+  token take() {
+    token const t = peek();
+    current_ = lexer_.next();
+    return t;
+  }
+
+  /// "expected X, got Y" at `got`; an invalid token is reported as what is wrong with it instead.
+  [[noreturn]] void fail(const std::string& expected, const token& got) const {
+    if (got.kind == token_kind::invalid)
+      throw parse_error(std::string(got.problem) + " " + describe(got, text_), got.span);
+    throw parse_error("expected " + expected + ", got " + describe(got, text_), got.span);
+  }
+
+  /// True if `t` can begin an expression (so, inside brackets, a new element).
+  static bool starts_expression(const token& t) {
+    switch (t.kind) {
+      case token_kind::number:
+      case token_kind::imaginary:
+      case token_kind::identifier:
+      case token_kind::lparen:
+      case token_kind::lbracket:
+      case token_kind::plus:
+      case token_kind::minus:
+        return true;
+      default:
+        return false;
+    }
+  }
+
+  statement parse_statement();
+  statement make_assignment(expr_ptr target, expr_ptr value);
+  expr_ptr parse_concat();
+  expr_ptr parse_additive();
+  expr_ptr parse_multiplicative();
+  expr_ptr parse_unary();
+  expr_ptr parse_power();
+  expr_ptr parse_power_operand();
+  expr_ptr parse_postfix();
+  expr_ptr parse_primary();
+  expr_ptr parse_group();
+  expr_ptr parse_call(const token& callee);
+  expr_ptr parse_argument();
+  expr_ptr parse_matrix();
+
+  std::string_view text_;
+  lexer lexer_;
+  token current_;
+  std::vector<context> contexts_{context::top};
+  int depth_ = 0;
+};
+
+/// program: { separator | statement }
+/// separator: newline | ';' | ','
+program parser::parse_program() {
+  program p;
+  while (!at(token_kind::end)) {
+    if (at(token_kind::newline) || at(token_kind::semicolon) || at(token_kind::comma)) {
+      take();
+      continue;
+    }
+    p.statements.push_back(parse_statement());
+  }
+  return p;
+}
+
+/// statement: expression [ '=' expression ] [ ';' | ',' ]   -- then a newline or the end
+// The left side is parsed as an expression and then turned into a target: NAME, NAME '(' args ')', or
+// '[' NAME { [','] NAME } ']'.
+statement parser::parse_statement() {
+  expr_ptr first = parse_expression();
+  statement s;
+  if (at(token_kind::assign)) {
+    take();
+    expr_ptr value = parse_expression();
+    s = make_assignment(std::move(first), std::move(value));
+  } else {
+    s.span = first->span;
+    s.node = expression_statement{std::move(first)};
+  }
+  if (at(token_kind::semicolon)) {
+    take();
+    s.silent = true;
+  } else if (at(token_kind::comma)) {
+    take();
+  } else if (!at(token_kind::newline) && !at(token_kind::end)) {
+    fail("';', ',' or end of line", peek());
+  }
+  return s;
+}
+
+statement parser::make_assignment(expr_ptr target, expr_ptr value) {
+  statement s;
+  s.span = merge(target->span, value->span);
+  // `(a) = 1` is rejected as Octave does; the span of a parenthesized expression starts at its '('.
+  auto const bare = [&](const expr& e) { return text_[e.span.offset] != '('; };
+  if (auto* n = std::get_if<name>(&target->node); n && bare(*target)) {
+    s.node = assignment{n->id, target->span, {}, std::move(value)};
+    return s;
+  }
+  if (auto* c = std::get_if<call>(&target->node); c && bare(*target) && !c->args.empty()) {
+    s.node = assignment{c->callee, c->callee_span, std::move(c->args), std::move(value)};
+    return s;
+  }
+  if (auto* m = std::get_if<matrix>(&target->node); m && bare(*target) && m->rows.size() == 1) {
+    multi_assignment multi;
+    for (const auto& element : m->rows[0]) {
+      auto* n = std::get_if<name>(&element->node);
+      if (!n || !bare(*element)) throw parse_error("invalid assignment target", element->span);
+      multi.targets.push_back(n->id);
+      multi.target_spans.push_back(element->span);
+    }
+    multi.value = std::move(value);
+    s.node = std::move(multi);
+    return s;
+  }
+  throw parse_error("invalid assignment target", target->span);
+}
+
+/// expression: concat [ '==' concat ]
+// `==` is not associative, and appears only at the top of an expression: not inside ( ), [ ] or arguments.
+expr_ptr parser::parse_expression() {
+  expr_ptr lhs = parse_concat();
+  if (!at(token_kind::equal_equal)) return lhs;
+  take();
+  expr_ptr rhs = parse_concat();
+  if (at(token_kind::equal_equal)) throw parse_error("'==' cannot be chained", peek().span);
+  source_span const span = merge(lhs->span, rhs->span);
+  return make(binary{binary_op::equal, std::move(lhs), std::move(rhs)}, span);
+}
+
+/// concat: additive { '<->' additive }
+expr_ptr parser::parse_concat() {
+  expr_ptr lhs = parse_additive();
+  while (at(token_kind::concat)) {
+    take();
+    expr_ptr rhs = parse_additive();
+    source_span const span = merge(lhs->span, rhs->span);
+    lhs = make(binary{binary_op::concat, std::move(lhs), std::move(rhs)}, span);
+  }
+  return lhs;
+}
+
+/// additive: multiplicative { ('+' | '-') multiplicative }
+// Directly inside [ ], a sign with a space before it and none after it starts a new element: `[4 -6i]`.
+expr_ptr parser::parse_additive() {
+  expr_ptr lhs = parse_multiplicative();
+  while (at(token_kind::plus) || at(token_kind::minus)) {
+    token const op = peek();
+    if (innermost() == context::bracket && op.space_before && !op.space_after) break;
+    take();
+    expr_ptr rhs = parse_multiplicative();
+    source_span const span = merge(lhs->span, rhs->span);
+    binary_op const kind = op.kind == token_kind::plus ? binary_op::add : binary_op::subtract;
+    lhs = make(binary{kind, std::move(lhs), std::move(rhs)}, span);
+  }
+  return lhs;
+}
+
+/// multiplicative: unary { ('*' | '/') unary }
+expr_ptr parser::parse_multiplicative() {
+  expr_ptr lhs = parse_unary();
+  while (at(token_kind::star) || at(token_kind::slash)) {
+    binary_op const kind = take().kind == token_kind::star ? binary_op::multiply : binary_op::divide;
+    expr_ptr rhs = parse_unary();
+    source_span const span = merge(lhs->span, rhs->span);
+    lhs = make(binary{kind, std::move(lhs), std::move(rhs)}, span);
+  }
+  return lhs;
+}
+
+/// unary: ('-' | '+') unary | power
+// So `-2^2` is `-(2^2)`.
+expr_ptr parser::parse_unary() {
+  if (!at(token_kind::minus) && !at(token_kind::plus)) return parse_power();
+  token const op = peek();
+  nesting const level(*this, op);
+  take();
+  expr_ptr operand = parse_unary();
+  source_span const span = merge(op.span, operand->span);
+  unary_op const kind = op.kind == token_kind::minus ? unary_op::negate : unary_op::plus;
+  return make(unary{kind, std::move(operand)}, span);
+}
+
+/// power: postfix { '^' power_operand }
+// Left-associative, as in Octave: `q^V^q°` is `(q^V)^(q°)`.
+expr_ptr parser::parse_power() {
+  expr_ptr lhs = parse_postfix();
+  while (at(token_kind::caret)) {
+    take();
+    expr_ptr rhs = parse_power_operand();
+    source_span const span = merge(lhs->span, rhs->span);
+    lhs = make(binary{binary_op::power, std::move(lhs), std::move(rhs)}, span);
+  }
+  return lhs;
+}
+
+/// power_operand: ('-' | '+') power_operand | postfix
+// The sign binds only the operand: `2^-1^2` is `(2^(-1))^2`, as in Octave.
+expr_ptr parser::parse_power_operand() {
+  if (!at(token_kind::minus) && !at(token_kind::plus)) return parse_postfix();
+  token const op = peek();
+  nesting const level(*this, op);
+  take();
+  expr_ptr operand = parse_power_operand();
+  source_span const span = merge(op.span, operand->span);
+  unary_op const kind = op.kind == token_kind::minus ? unary_op::negate : unary_op::plus;
+  return make(unary{kind, std::move(operand)}, span);
+}
+
+/// postfix: primary { '°' | ''' }
+expr_ptr parser::parse_postfix() {
+  expr_ptr operand = parse_primary();
+  while (at(token_kind::degree) || at(token_kind::apostrophe)) {
+    source_span const span = merge(operand->span, take().span);
+    operand = make(conjugate{std::move(operand)}, span);
+  }
+  return operand;
+}
+
+/// primary: number | imaginary | NAME | call | group | matrix
+expr_ptr parser::parse_primary() {
+  token const t = peek();
+  switch (t.kind) {
+    case token_kind::number:
+    case token_kind::imaginary:
+      take();
+      return make(number{t.value, t.kind == token_kind::imaginary}, t.span);
+    case token_kind::identifier: {
+      take();
+      // Inside [ ], `a (1)` is two elements and `a(1)` one call.
+      if (at(token_kind::lparen) && !(innermost() == context::bracket && peek().space_before)) return parse_call(t);
+      return make(name{std::string(text_.substr(t.span.offset, t.span.length))}, t.span);
+    }
+    case token_kind::lparen:
+      return parse_group();
+    case token_kind::lbracket:
+      return parse_matrix();
+    default:
+      fail("an expression", t);
+  }
+}
+
+/// group: '(' concat ')'
+// The group's span includes its parentheses.
+expr_ptr parser::parse_group() {
+  token const open = peek();
+  nesting const level(*this, open);
+  inside const in(*this, context::paren);
+  take();
+  expr_ptr e = parse_concat();
+  if (!at(token_kind::rparen)) fail("')' to close '('", peek());
+  e->span = merge(open.span, take().span);
+  return e;
+}
+
+/// call: NAME '(' [ argument { ',' argument } ] ')'
+expr_ptr parser::parse_call(const token& callee) {
+  token const open = peek();
+  nesting const level(*this, open);
+  inside const in(*this, context::paren);
+  take();
+  call c{std::string(text_.substr(callee.span.offset, callee.span.length)), callee.span, {}};
+  if (!at(token_kind::rparen)) {
+    c.args.push_back(parse_argument());
+    while (at(token_kind::comma)) {
+      take();
+      c.args.push_back(parse_argument());
+    }
+    if (!at(token_kind::rparen)) fail("')' to close '('", peek());
+  }
+  source_span const span = merge(callee.span, take().span);
+  return make(std::move(c), span);
+}
+
+/// argument: concat [ ':' concat ]
+expr_ptr parser::parse_argument() {
+  expr_ptr first = parse_concat();
+  if (!at(token_kind::colon)) return first;
+  take();
+  expr_ptr last = parse_concat();
+  source_span const span = merge(first->span, last->span);
+  return make(range{std::move(first), std::move(last)}, span);
+}
+
+/// matrix: '[' { row | row_separator } ']'
+/// row: concat { [','] concat }
+/// row_separator: ';' | newline
+// Elements need no ',' between them: after a complete element, a token that can start an expression starts
+// the next one. Empty rows (`[1 2;;3 4]`, a newline after '[') are dropped.
+expr_ptr parser::parse_matrix() {
+  token const open = peek();
+  nesting const level(*this, open);
+  inside const in(*this, context::bracket);
+  take();
+  matrix m;
+  std::vector<expr_ptr> row;
+  auto end_row = [&] {
+    if (!row.empty()) m.rows.push_back(std::move(row));
+    row.clear();
+  };
+  while (!at(token_kind::rbracket)) {
+    token const t = peek();
+    if (t.kind == token_kind::semicolon || t.kind == token_kind::newline) {
+      take();
+      end_row();
+    } else if (t.kind == token_kind::comma && !row.empty()) {
+      take();
+      if (!starts_expression(peek())) fail("an expression", peek());
+      row.push_back(parse_concat());
+    } else if (starts_expression(t)) {
+      row.push_back(parse_concat());
+    } else if (t.kind == token_kind::comma) {
+      fail("an expression", t);
+    } else {
+      fail("']' to close '['", t);
+    }
+  }
+  end_row();
+  source_span const span = merge(open.span, take().span);
+  return make(std::move(m), span);
+}
+
+expr_ptr parser::parse_whole_expression() {
+  while (at(token_kind::newline)) take();
+  expr_ptr e = parse_expression();
+  while (at(token_kind::newline)) take();
+  if (!at(token_kind::end)) fail("end of input", peek());
+  return e;
+}
+
+}  // namespace
+
+program parse_program(const source_file& file) { return parser(file, 0).parse_program(); }
+
+expr_ptr parse_expression(const source_file& file) { return parser(file, 0).parse_whole_expression(); }
+
+expr_ptr parse_expression_at(const source_file& file, std::size_t& offset) {
+  expr_ptr e = parser(file, offset).parse_expression();
+  offset = e->span.end();
+  return e;
+}
+
+}  // namespace mathc::lang

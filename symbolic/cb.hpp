@@ -1,0 +1,20 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// symbolic/cb.hpp: the CB ("complex base") product U*V over GiNaC expressions. Not associative.
+// Twin: core/cb.hpp. Definition: docs/algebra.md, "The CB product".
+#pragma once
+
+#include "core/mode.hpp"
+#include "symbolic/quat.hpp"
+
+namespace mathc::sym {
+
+/// `U * V`, written out component by component:
+///   [u0 v0 + u1 v1 + u2 v2 + u3 v3,   u1 v0 - u0 v1 + u3 v2 - u2 v3,
+///    u2 v0 - u0 v2 + u1 v3 - u3 v1,   u0 v3 - u3 v0 - u2 v1 + u1 v2]
+/// The page defines it by the transform `U*V = (x0*V)^(U*x0)`; the tests hold this form to it.
+quat cb(const quat& u, const quat& v);
+
+/// `A * B` of complex quaternions, by the mode's rule (symbolic/complexify.hpp).
+cquat cb(const cquat& a, const cquat& b, quat_mode mode);
+
+}  // namespace mathc::sym

@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// symbolic/norm.cpp: the norms as sums of squares, the unit vector as a quotient by a GiNaC sqrt.
+// Twin: core/norm.cpp.
+#include "symbolic/norm.hpp"
+
+#include "core/error.hpp"
+#include "symbolic/format.hpp"
+
+namespace mathc::sym {
+
+namespace {
+
+[[noreturn]] void throw_no_direction(const std::string& value) {
+  throw domain_error("unitV: " + value + " has magnitude 0, so it has no direction");
+}
+
+}  // namespace
+
+GiNaC::ex sumsq(const quat& u) { return u[0] * u[0] + u[1] * u[1] + u[2] * u[2] + u[3] * u[3]; }
+
+GiNaC::ex sumsq(const cquat& a) { return sumsq(a.re) + sumsq(a.im); }
+
+GiNaC::ex dot(const quat& u, const quat& v) { return u[0] * v[0] + u[1] * v[1] + u[2] * v[2] + u[3] * v[3]; }
+
+complex dot(const cquat& a, const cquat& b) {
+  // conj(ar + i ai) (br + i bi) = (ar br + ai bi) + i (ar bi - ai br)
+  return {dot(a.re, b.re) + dot(a.im, b.im), dot(a.re, b.im) - dot(a.im, b.re)};
+}
+
+GiNaC::ex unit_v(const GiNaC::ex& x) {
+  if (GiNaC::normal(x).is_zero()) throw_no_direction(format_number(x));
+  return x / GiNaC::abs(x);
+}
+
+complex unit_v(const complex& z) {
+  GiNaC::ex const magnitude2 = z.re * z.re + z.im * z.im;
+  if (GiNaC::normal(magnitude2).is_zero()) throw_no_direction(format_number(z));
+  GiNaC::ex const magnitude = GiNaC::sqrt(magnitude2);
+  return {z.re / magnitude, z.im / magnitude};
+}
+
+quat unit_v(const quat& u) {
+  GiNaC::ex const s = sumsq(u);
+  if (GiNaC::normal(s).is_zero()) throw_no_direction(format_quat(u));
+  return scale(1 / GiNaC::sqrt(s), u);
+}
+
+cquat unit_v(const cquat& a) {
+  GiNaC::ex const s = sumsq(a);
+  if (GiNaC::normal(s).is_zero()) throw_no_direction(format_quat(a));
+  return scale(1 / GiNaC::sqrt(s), a);
+}
+
+GiNaC::ex heronf(const GiNaC::ex& a, const GiNaC::ex& b, const GiNaC::ex& c) {
+  GiNaC::ex const p = (a + b + c) / 2;
+  GiNaC::ex const radicand = p * (p - a) * (p - b) * (p - c);
+  // Only an exact number can be decided without a tolerance; evalf() of a radicand with roots in it could be
+  // -1e-17 for a degenerate triangle, which is an area of 0, not an error.
+  if (GiNaC::is_a<GiNaC::numeric>(radicand) && GiNaC::ex_to<GiNaC::numeric>(radicand).is_real() &&
+      GiNaC::ex_to<GiNaC::numeric>(radicand).is_negative())
+    throw domain_error("heronf: sides " + format_number(a) + ", " + format_number(b) + ", " + format_number(c) +
+                       " form no triangle");
+  return GiNaC::sqrt(radicand);
+}
+
+}  // namespace mathc::sym

@@ -1,0 +1,24 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// symbolic/residual.hpp: the residual LHS - RHS of an identity, each component in GiNaC's normal form, and the
+// test for an identity that holds everywhere (every component of the residual is 0).
+// Definition: docs/interface.md, "Verdicts" (`proved`).
+#pragma once
+
+#include "symbolic/quat.hpp"
+
+namespace mathc::sym {
+
+/// normal(lhs_k - rhs_k) for each component k: a rational function with coprime numerator and denominator,
+/// 0 exactly where the component identity holds for every value of the symbols.
+GiNaC::ex residual(const GiNaC::ex& lhs, const GiNaC::ex& rhs);
+complex residual(const complex& lhs, const complex& rhs);
+quat residual(const quat& lhs, const quat& rhs);
+cquat residual(const cquat& lhs, const cquat& rhs);
+
+/// True when every component normal()s to 0: the value is identically zero.
+bool is_zero(const GiNaC::ex& x);
+bool is_zero(const complex& z);
+bool is_zero(const quat& u);
+bool is_zero(const cquat& a);
+
+}  // namespace mathc::sym

@@ -1,0 +1,42 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
+# The mathc-verify executable tested as a user runs it: exit status and output, through tests/cli/expect.sh.
+
+# mathc_cli_test(NAME STATUS PATTERN [STDIN file in inputs/] ARGS...). Math-c statements with `;` go in files:
+# CMake would split an argument at each `;`.
+function(mathc_cli_test name status pattern)
+  cmake_parse_arguments(ARG "" "STDIN" "" ${ARGN})
+  set(input)
+  if(DEFINED ARG_STDIN)
+    set(input ${CMAKE_CURRENT_SOURCE_DIR}/inputs/${ARG_STDIN})
+  endif()
+  add_test(NAME "mathc-verify: ${name}"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expect.sh ${status} "${pattern}" ${input} -- $<TARGET_FILE:mathc-verify>
+                   ${ARG_UNPARSED_ARGUMENTS})
+endfunction()
+
+mathc_cli_test("docs run as doctests" 0 "doctest: [0-9]+ passed, 0 failed"
+  doctest ${PROJECT_SOURCE_DIR}/docs/algebra.md ${PROJECT_SOURCE_DIR}/docs/readings.md
+  ${PROJECT_SOURCE_DIR}/docs/language.md)
+mathc_cli_test("eval prints as Math-c" 0 "^θ = \\[0.866025 -0.19625 0.28035 0.3645\\]$"
+  eval "θ = cos(30*pi/180) <-> sin(30*pi/180)*[-0.3925 0.5607 0.7290]")
+mathc_cli_test("eval reads standard input" 0 "^ans = \\[3.09838 0.698263 4.53328 5.55112e-17\\]$"
+  STDIN cb_rotation.m eval)
+mathc_cli_test("eval prints a column on several lines" 0 "^4\\+3i\\]$"
+  STDIN complex_2d.m eval -)
+mathc_cli_test("a parse error names line and column" 2 "^<stdin>:2:11: error: expected '\\]' to close '\\[', got end of input$"
+  STDIN unclosed.m eval)
+mathc_cli_test("a shape mismatch names the operator and shapes" 2 "error: \\* between 1x3 and 1x4"
+  eval "[1 2 3]*[1 2 3 4]")
+mathc_cli_test("an index out of range" 2 "error: V\\(4\\) but V has 4 elements, indexed from 0"
+  STDIN out_of_range.m eval)
+mathc_cli_test("an undefined name" 2 "<eval>:1:5: error: undefined name 'W'"
+  eval "1 + W")
+mathc_cli_test("not invertible" 2 "error: qinv: \\[0 0 0 0\\] is not invertible"
+  eval "qinv([0 0 0 0])")
+mathc_cli_test("a doctest mismatch exits 1" 1 "^  got:      ans = 4$"
+  doctest ${CMAKE_CURRENT_SOURCE_DIR}/mismatch.md)
+mathc_cli_test("usage errors exit 2" 2 "A subcommand is required" frobnicate)
+
+mathc_add_test(mathc_cli_tests cli
+  LIBRARIES mathc::cli
+  SOURCES eval_test.cpp doctest_test.cpp)
