@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // core/cb.hpp: the CB ("complex base") product U*V, numeric (double, Eigen). Not associative.
-// Twin: symbolic/cb.hpp. Definition: docs/algebra.md, "The CB product".
+// Twin: symbolic/cb.hpp. Definition: docs/algebra.md, "U * V: the CB product".
 #pragma once
 
 #include "core/mode.hpp"

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // core/complexify.hpp: the mode rule that extends a real bilinear product of quaternions to complex ones.
-// Twin: symbolic/complexify.hpp. Definition: docs/algebra.md, "Complex quaternions and the two modes".
+// Twin: symbolic/complexify.hpp. Definition: docs/algebra.md, "Complex quaternions and QuaternionMode".
 #pragma once
 
 #include "core/mode.hpp"

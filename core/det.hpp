@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // core/det.hpp: the complex-quaternion "determinant" det(A) = Ai°^Ar + Ar°^Ai, numeric.
-// Twin: symbolic/det.hpp. Definition: docs/algebra.md, "det".
+// Twin: symbolic/det.hpp. Definition: docs/algebra.md, "det(A): the complex-quaternion determinant".
 #pragma once
 
 #include "core/quat.hpp"

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // core/hamilton.hpp: the quaternion (Hamilton) product U^V and the two conjugates, numeric (double, Eigen).
-// Twin: symbolic/hamilton.hpp. Definition: docs/algebra.md, "U ^ V".
+// Twin: symbolic/hamilton.hpp. Definition: docs/algebra.md, "U ^ V: the quaternion (Hamilton) product".
 #pragma once
 
 #include "core/mode.hpp"

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // core/inverse.hpp: the quaternion inverse qinv (real, default mode, dual mode) and the CB inverse cinv.
-// Twin: symbolic/inverse.hpp. Definition: docs/algebra.md, "Inverses"; readings 2, 3 and 5 of docs/readings.md.
+// Twin: symbolic/inverse.hpp. Definition: docs/algebra.md, "qinv" and "cinv"; readings 2, 3 and 5 of docs/readings.md.
 #pragma once
 
 #include "core/mode.hpp"

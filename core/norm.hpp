@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // core/norm.hpp: sumsq, dot, unitV and heronf, numeric (double, Eigen), with Octave's semantics.
-// Twin: symbolic/norm.hpp. Definition: docs/algebra.md, "Norms".
+// Twin: symbolic/norm.hpp. Definition: docs/algebra.md, "unitV, sumsq, dot, heronf".
 #pragma once
 
 #include "core/quat.hpp"

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // symbolic/cb.hpp: the CB ("complex base") product U*V over GiNaC expressions. Not associative.
-// Twin: core/cb.hpp. Definition: docs/algebra.md, "The CB product".
+// Twin: core/cb.hpp. Definition: docs/algebra.md, "U * V: the CB product".
 #pragma once
 
 #include "core/mode.hpp"

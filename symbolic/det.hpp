@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // symbolic/det.hpp: the complex-quaternion "determinant" det(A) = Ai°^Ar + Ar°^Ai over GiNaC expressions.
-// Twin: core/det.hpp. Definition: docs/algebra.md, "det".
+// Twin: core/det.hpp. Definition: docs/algebra.md, "det(A): the complex-quaternion determinant".
 #pragma once
 
 #include "symbolic/quat.hpp"

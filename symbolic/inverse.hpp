@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // symbolic/inverse.hpp: the quaternion inverse qinv (real, default mode, dual mode) and the CB inverse cinv, over
 // GiNaC expressions.
-// Twin: core/inverse.hpp. Definition: docs/algebra.md, "Inverses"; readings 2, 3 and 5.
+// Twin: core/inverse.hpp. Definition: docs/algebra.md, "qinv" and "cinv"; readings 2, 3 and 5 of docs/readings.md.
 #pragma once
 
 #include "core/mode.hpp"

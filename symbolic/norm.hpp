@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // symbolic/norm.hpp: sumsq, dot, unitV and heronf over GiNaC expressions, with Octave's semantics.
-// Twin: core/norm.hpp. Definition: docs/algebra.md, "Norms".
+// Twin: core/norm.hpp. Definition: docs/algebra.md, "unitV, sumsq, dot, heronf".
 #pragma once
 
 #include "symbolic/quat.hpp"
