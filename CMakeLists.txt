@@ -57,6 +57,7 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(symbolic)
+add_subdirectory(proofs)
 add_subdirectory(cli)
 
 if(MATHC_BUILD_TESTS)

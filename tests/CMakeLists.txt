@@ -19,10 +19,12 @@ mathc_add_test(mathc_core_tests core
 mathc_add_test(mathc_symbolic_tests symbolic
   LIBRARIES mathc::symbolic
   SOURCES symbolic/quat_test.cpp symbolic/hamilton_test.cpp symbolic/cb_test.cpp symbolic/inverse_test.cpp
-          symbolic/det_test.cpp symbolic/norm_test.cpp symbolic/errors_test.cpp symbolic/differential_test.cpp)
+          symbolic/det_test.cpp symbolic/norm_test.cpp symbolic/errors_test.cpp symbolic/differential_test.cpp
+          symbolic/evaluate_test.cpp)
 
 mathc_add_test(mathc_lang_tests lang
   LIBRARIES mathc::core
   SOURCES core/lang/lexer_test.cpp core/lang/parser_test.cpp core/lang/diagnostic_test.cpp)
 
 add_subdirectory(cli)
+add_subdirectory(proofs)

@@ -28,10 +28,17 @@ class parse_error : public located_error {
   using located_error::located_error;
 };
 
-/// Evaluation failed at a node: a shape mismatch, an undefined name, an index out of range.
+/// Evaluation failed at a node: a shape mismatch, an undefined name, an index out of range, or a value outside
+/// an operation's domain (`domain()`: a mathc::domain_error such as a non-invertible element, which depends on
+/// the inputs, where the others do not).
 class eval_error : public located_error {
  public:
-  using located_error::located_error;
+  eval_error(const std::string& message, source_span span, bool domain = false)
+      : located_error(message, span), domain_(domain) {}
+  bool domain() const { return domain_; }
+
+ private:
+  bool domain_;
 };
 
 /// `file:line:col: error: message`, then the source line and a caret under the span's first byte with `~` under

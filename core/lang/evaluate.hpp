@@ -82,6 +82,9 @@ class evaluator {
     } catch (const located_error&) {
       depth_ = 0;
       throw;
+    } catch (const domain_error& err) {
+      depth_ = 0;
+      throw eval_error(err.what(), e.span, true);
     } catch (const error& err) {
       depth_ = 0;
       throw eval_error(err.what(), e.span);  // the innermost node names the place

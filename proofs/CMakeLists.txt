@@ -1,0 +1,16 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
+# mathc::proofs: the verdict engine (suites, trials, shrinking, symbolic proof, the runner) and its reports.
+find_package(nlohmann_json 3 QUIET)
+if(NOT nlohmann_json_FOUND)
+  message(FATAL_ERROR "nlohmann_json not found: install the Debian package nlohmann-json3-dev")
+endif()
+# cli/ and tests/ link it by name too; an imported target is otherwise seen only in this directory.
+set_target_properties(nlohmann_json::nlohmann_json PROPERTIES IMPORTED_GLOBAL TRUE)
+
+add_library(mathc_proofs
+  suite.cpp sides.cpp trial.cpp exact.cpp shrink.cpp prove.cpp runner.cpp
+  verdict.cpp report.cpp baseline.cpp select.cpp)
+add_library(mathc::proofs ALIAS mathc_proofs)
+target_include_directories(mathc_proofs PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_link_libraries(mathc_proofs PUBLIC mathc::symbolic nlohmann_json::nlohmann_json)
+mathc_setup_target(mathc_proofs)

@@ -1,0 +1,89 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// proofs/baseline.hpp: a run's verdicts recorded to a file (`--write-baseline FILE`) and a later run compared with
+// them (`--baseline FILE`), so CI can tell a regression from a known failure.
+//
+// The file is JSON, one entry per identity keyed by `suite.name`:
+//   {"format": "mathc-verify baseline", "version": 1, "seed": 20261213,
+//    "identities": {"cb.transform": {"expected": "holds", "verdict": "proved", "ok": true, "condition": null}}}
+#pragma once
+
+#include "core/error.hpp"
+#include "proofs/verdict.hpp"
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace mathc::proofs {
+
+/// A baseline file that is missing, unreadable, not JSON, or not a baseline. The CLI exits 2 on it.
+class baseline_error : public error {
+ public:
+  using error::error;
+};
+
+/// What a baseline records about one identity.
+struct baseline_entry {
+  expectation expected = expectation::holds;
+  verdict got = verdict::error;
+  bool ok = false;  ///< the verdict met the expectation when the baseline was written
+  std::optional<std::string> condition;
+
+  friend bool operator==(const baseline_entry& a, const baseline_entry& b) {
+    return a.expected == b.expected && a.got == b.got && a.ok == b.ok && a.condition == b.condition;
+  }
+};
+
+/// `suite.name` -> its entry.
+using baseline = std::map<std::string, baseline_entry>;
+
+struct baseline_change {
+  enum class kind {
+    changed,  ///< in both, with a different verdict or condition
+    added,    ///< only in this run
+    removed,  ///< only in the baseline
+  };
+  kind what = kind::changed;
+  std::string identity;                 ///< `suite.name`
+  std::optional<baseline_entry> before;  ///< null when added
+  std::optional<baseline_entry> after;   ///< null when removed
+  /// It met its expectation in the baseline and no longer does, or it was proved and no longer is.
+  bool regression = false;
+
+  /// `cb.transform: proved -> numeric`, `cinv.formula: condition U3 -> U2`, `cb.new: new, proved`.
+  std::string describe() const;
+};
+
+/// The changes of a run against a baseline file.
+struct baseline_comparison {
+  std::string file;
+  std::vector<baseline_change> changes;
+  std::size_t regressions() const;
+};
+
+/// `suite.name`, the key of a result in a baseline and what `--filter` matches.
+std::string qualified_name(const result& r);
+
+/// The entry a result records.
+baseline_entry entry_of(const result& r);
+
+/// Writes every result's verdict and condition to `path`. The file is written as `path.tmp.<pid>` and renamed
+/// onto `path`, so a reader sees the old file or the whole new one, never a part. Throws baseline_error.
+void write_baseline(const std::string& path, const std::vector<result>& results, std::uint64_t seed = 0);
+
+/// Reads a baseline file. Throws baseline_error when it is missing or is not a baseline.
+baseline read_baseline(const std::string& path);
+
+/// The changes from `before` to `results`, in the order of `results`, then the removed identities by name.
+/// `report_removed` false leaves out identities absent from `results`, for a run that selected only some
+/// (`--filter`, `--shard`).
+std::vector<baseline_change> compare(const baseline& before, const std::vector<result>& results,
+                                     bool report_removed = true);
+
+/// read_baseline(path), then compare().
+std::vector<baseline_change> compare_baseline(const std::string& path, const std::vector<result>& results,
+                                              bool report_removed = true);
+
+}  // namespace mathc::proofs

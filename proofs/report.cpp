@@ -1,0 +1,374 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// proofs/report.cpp: the text, JSON and JUnit reports.
+#include "proofs/report.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <ostream>
+
+namespace mathc::proofs {
+
+summary summarize(const std::vector<result>& results) {
+  summary s;
+  s.total = results.size();
+  for (const auto& r : results) {
+    if (r.ok()) ++s.ok;
+    else if (r.got == verdict::error) ++s.errors;
+    else ++s.unexpected;
+    if (r.got == verdict::numeric) ++s.unproved;
+  }
+  return s;
+}
+
+std::optional<report_format> parse_report_format(std::string_view name) {
+  if (name == "text") return report_format::text;
+  if (name == "json") return report_format::json;
+  if (name == "junit") return report_format::junit;
+  return std::nullopt;
+}
+
+bool use_colour(bool is_terminal, bool no_color_set) { return is_terminal && !no_color_set; }
+
+bool stdout_wants_colour() { return use_colour(::isatty(STDOUT_FILENO) == 1, std::getenv("NO_COLOR") != nullptr); }
+
+std::string shell_quote(std::string_view word) {
+  bool const plain = !word.empty() && std::all_of(word.begin(), word.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || std::string_view("._-/=:,+@%").find(c) != std::string_view::npos;
+  });
+  if (plain) return std::string(word);
+  std::string out = "'";
+  for (char c : word) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+std::string default_replay_command(const result& r) {
+  if (!r.counter || r.counter->replay.empty()) return {};
+  return "mathc-verify run --filter " + shell_quote(qualified_name(r)) + " --replay " + shell_quote(r.counter->replay);
+}
+
+std::string xml_escape(std::string_view text, bool attribute) {
+  std::string out;
+  out.reserve(text.size());
+  for (char c : text) {
+    auto const u = static_cast<unsigned char>(c);
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&apos;"; break;
+      case '\t': out += attribute ? "&#9;" : "\t"; break;
+      case '\n': out += attribute ? "&#10;" : "\n"; break;
+      case '\r': out += attribute ? "&#13;" : "\r"; break;
+      default:
+        // XML 1.0 allows no other character below U+0020, not even as a reference.
+        out += (u < 0x20 || u == 0x7f) ? '?' : c;
+    }
+  }
+  return out;
+}
+
+namespace {
+
+// ---------------------------------------------------------------------------------------------------------------
+// Text
+
+namespace ansi {
+constexpr const char* green = "\033[32m";
+constexpr const char* yellow = "\033[33m";
+constexpr const char* red = "\033[31m";
+constexpr const char* bold_red = "\033[1;31m";
+constexpr const char* reset = "\033[0m";
+}  // namespace ansi
+
+std::string paint(const std::string& text, const char* code, bool colour) {
+  return colour ? code + text + ansi::reset : text;
+}
+
+std::string pad(std::string text, std::size_t width) {
+  if (text.size() < width) text.append(width - text.size(), ' ');
+  return text;
+}
+
+const char* verdict_colour(const result& r) {
+  if (!r.ok()) return ansi::red;
+  return r.got == verdict::numeric ? ansi::yellow : ansi::green;
+}
+
+std::string replay_of(const report& rep, const result& r) {
+  if (!r.counter || r.counter->replay.empty()) return {};
+  return rep.replay_command ? rep.replay_command(r) : default_replay_command(r);
+}
+
+void write_baseline_text(std::ostream& out, const baseline_comparison& b, bool colour) {
+  std::size_t const regressions = b.regressions();
+  out << "baseline " << b.file << ": " << b.changes.size() << " changed, " << regressions << " regressed\n";
+  for (const auto& c : b.changes) {
+    out << "  " << c.describe();
+    if (c.regression) out << "  " << paint("REGRESSION", ansi::bold_red, colour);
+    out << "\n";
+  }
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+// JSON
+
+using json = nlohmann::ordered_json;
+
+json number_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+
+json value_of(const input_value& v) {
+  auto complex_pair = [](std::complex<double> z) { return json::array({number_or_null(z.real()), number_or_null(z.imag())}); };
+  if (v.components.size() == 1)
+    return v.complex ? complex_pair(v.components[0]) : number_or_null(v.components[0].real());
+  json list = json::array();
+  for (auto const& z : v.components) list.push_back(v.complex ? complex_pair(z) : number_or_null(z.real()));
+  return list;
+}
+
+json inputs_of(const std::vector<input_value>& inputs) {
+  json object = json::object();
+  for (const auto& v : inputs) object[v.name] = value_of(v);
+  return object;
+}
+
+json optional_string(const std::optional<std::string>& s) { return s ? json(*s) : json(nullptr); }
+
+json entry_json(const std::optional<baseline_entry>& e) {
+  if (!e) return nullptr;
+  return json{{"expected", to_string(e->expected)}, {"verdict", to_string(e->got)}, {"ok", e->ok},
+              {"condition", optional_string(e->condition)}};
+}
+
+const char* kind_name(baseline_change::kind k) {
+  switch (k) {
+    case baseline_change::kind::changed: return "changed";
+    case baseline_change::kind::added: return "added";
+    case baseline_change::kind::removed: return "removed";
+  }
+  return "?";
+}
+
+json result_json(const report& rep, const result& r) {
+  json j;
+  // The documented fields, in the documented order.
+  j["suite"] = r.suite;
+  j["name"] = r.name;
+  j["expected"] = to_string(r.expected);
+  j["verdict"] = to_string(r.got);
+  j["ok"] = r.ok();
+  j["trials"] = r.trials;
+  j["max_error"] = number_or_null(r.max_error);
+  j["seconds"] = number_or_null(r.seconds);
+  j["counterexample"] = r.counter ? inputs_of(r.counter->inputs) : json(nullptr);
+  if (r.residual.empty()) {
+    j["residual"] = nullptr;
+  } else {
+    j["residual"] = r.residual;
+  }
+  j["condition"] = optional_string(r.condition);
+  j["message"] = optional_string(r.message);
+  // Additions.
+  j["statement"] = r.statement;
+  j["evidence"] = r.evidence();
+  j["skipped"] = r.skipped;
+  if (r.counter) {
+    j["first_found"] = inputs_of(r.counter->first_found);
+    j["difference"] = r.counter->difference;
+    j["exact"] = r.counter->exact;
+  }
+  std::string const replay = replay_of(rep, r);
+  j["replay"] = r.counter && !r.counter->replay.empty() ? json(r.counter->replay) : json(nullptr);
+  j["replay_command"] = replay.empty() ? json(nullptr) : json(replay);
+  return j;
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+// JUnit
+
+std::string seconds_attr(double s) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3f", std::isfinite(s) && s > 0 ? s : 0.0);
+  return buffer;
+}
+
+/// The text of a testcase: the evidence, then the first-found inputs and the replay command.
+std::string case_text(const report& rep, const result& r) {
+  std::string text = r.evidence();
+  if (r.counter && !r.counter->first_found.empty()) {
+    std::string const found = format_inputs(r.counter->first_found);
+    if (found != format_inputs(r.counter->inputs)) text += "\nfirst found: " + found;
+  }
+  std::string const replay = replay_of(rep, r);
+  if (!replay.empty()) text += "\nreplay: " + replay;
+  return text;
+}
+
+}  // namespace
+
+// -------------------------------------------------------------------------------------------------------------------
+
+void write_text(std::ostream& out, const report& rep, bool colour) {
+  std::size_t name_width = 0, verdict_width = 0;
+  for (const auto& r : rep.results) {
+    name_width = std::max(name_width, qualified_name(r).size());
+    verdict_width = std::max(verdict_width, std::string(to_string(r.got)).size());
+  }
+  for (const auto& r : rep.results) {
+    std::string const detail = evidence_detail(r);
+    std::string line = pad(qualified_name(r), name_width) + "  ";
+    std::string const name = to_string(r.got);
+    line += paint(name, verdict_colour(r), colour) + std::string(verdict_width - name.size(), ' ');
+    if (!detail.empty()) line += "  " + detail;
+    if (!r.ok()) line += "  " + paint(std::string("UNEXPECTED (expected ") + to_string(r.expected) + ")", ansi::bold_red, colour);
+    while (!line.empty() && line.back() == ' ') line.pop_back();
+    out << line << "\n";
+    if (r.counter && !r.counter->first_found.empty()) {
+      std::string const found = format_inputs(r.counter->first_found);
+      if (found != format_inputs(r.counter->inputs)) out << "    first found: " << found << "\n";
+    }
+    std::string const replay = replay_of(rep, r);
+    if (!replay.empty()) out << "    replay: " << replay << "\n";
+  }
+  if (rep.baseline) write_baseline_text(out, *rep.baseline, colour);
+
+  summary const s = summarize(rep.results);
+  std::string line = std::to_string(s.total) + " identities: ";
+  line += paint(std::to_string(s.ok) + " ok", ansi::green, colour && s.ok) + ", ";
+  line += paint(std::to_string(s.unexpected) + " unexpected", ansi::red, colour && s.unexpected) + ", ";
+  line += paint(std::to_string(s.errors) + " errors", ansi::red, colour && s.errors);
+  if (s.unproved) line += " (" + paint(std::to_string(s.unproved) + " unproved", ansi::yellow, colour) + ")";
+  if (!rep.file_errors.empty()) {
+    line += "; " + paint(std::to_string(rep.file_errors.size()) + " suite file" +
+                             (rep.file_errors.size() == 1 ? "" : "s") + " not run:",
+                         ansi::red, colour);
+    for (const auto& f : rep.file_errors) line += " " + f.file;
+  }
+  line += "; seed " + std::to_string(rep.seed);
+  out << line << "\n";
+}
+
+void write_json(std::ostream& out, const report& rep) {
+  json doc;
+  json results = json::array();
+  for (const auto& r : rep.results) results.push_back(result_json(rep, r));
+  doc["results"] = std::move(results);
+  summary const s = summarize(rep.results);
+  doc["summary"] = json{{"total", s.total}, {"ok", s.ok}, {"unexpected", s.unexpected}, {"errors", s.errors},
+                        {"unproved", s.unproved}};
+  doc["seed"] = rep.seed;
+  json files = json::array();
+  for (const auto& f : rep.file_errors)
+    files.push_back(json{{"file", f.file}, {"message", f.message}, {"diagnostic", f.rendered}});
+  doc["file_errors"] = std::move(files);
+  if (rep.baseline) {
+    json changes = json::array();
+    for (const auto& c : rep.baseline->changes)
+      changes.push_back(json{{"identity", c.identity}, {"change", kind_name(c.what)}, {"before", entry_json(c.before)},
+                             {"after", entry_json(c.after)}, {"regression", c.regression}});
+    doc["baseline"] =
+        json{{"file", rep.baseline->file}, {"changes", std::move(changes)}, {"regressions", rep.baseline->regressions()}};
+  }
+  // Invalid UTF-8 in a message is replaced rather than thrown on: a report is always written.
+  out << doc.dump(2, ' ', false, json::error_handler_t::replace) << "\n";
+}
+
+void write_junit(std::ostream& out, const report& rep) {
+  // Suites in the order they first appear, each with its results in run order.
+  std::vector<std::string> suites;
+  for (const auto& r : rep.results)
+    if (std::find(suites.begin(), suites.end(), r.suite) == suites.end()) suites.push_back(r.suite);
+
+  summary const all = summarize(rep.results);
+  std::size_t const regressions = rep.baseline ? rep.baseline->regressions() : 0;
+  std::size_t const baseline_cases = rep.baseline ? rep.baseline->changes.size() : 0;
+  double total_seconds = 0;
+  for (const auto& r : rep.results) total_seconds += std::isfinite(r.seconds) ? r.seconds : 0;
+
+  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  out << "<testsuites name=\"mathc-verify\" tests=\"" << all.total + rep.file_errors.size() + baseline_cases
+      << "\" failures=\"" << all.unexpected + regressions << "\" errors=\"" << all.errors + rep.file_errors.size()
+      << "\" time=\"" << seconds_attr(total_seconds) << "\">\n";
+  std::string const properties = "    <properties>\n      <property name=\"seed\" value=\"" +
+                                 std::to_string(rep.seed) + "\"/>\n    </properties>\n";
+
+  for (const auto& suite : suites) {
+    summary s;
+    double seconds = 0;
+    std::vector<const result*> cases;
+    for (const auto& r : rep.results) {
+      if (r.suite != suite) continue;
+      cases.push_back(&r);
+      seconds += std::isfinite(r.seconds) ? r.seconds : 0;
+    }
+    for (const auto* r : cases) {
+      ++s.total;
+      if (r->ok()) ++s.ok;
+      else if (r->got == verdict::error) ++s.errors;
+      else ++s.unexpected;
+    }
+    out << "  <testsuite name=\"" << xml_escape(suite, true) << "\" tests=\"" << s.total << "\" failures=\""
+        << s.unexpected << "\" errors=\"" << s.errors << "\" skipped=\"0\" time=\"" << seconds_attr(seconds) << "\">\n"
+        << properties;
+    for (const auto* r : cases) {
+      out << "    <testcase classname=\"" << xml_escape(r->suite, true) << "\" name=\"" << xml_escape(r->name, true)
+          << "\" time=\"" << seconds_attr(r->seconds) << "\">\n";
+      std::string const text = xml_escape(case_text(rep, *r));
+      if (r->got == verdict::error) {
+        std::string const message = r->message ? *r->message : std::string("error");
+        out << "      <error message=\"" << xml_escape(message, true) << "\" type=\"error\">" << text << "</error>\n";
+      } else if (!r->ok()) {
+        std::string const message = std::string("expected ") + to_string(r->expected) + ", got " + to_string(r->got);
+        out << "      <failure message=\"" << xml_escape(message, true) << "\" type=\"" << to_string(r->got) << "\">"
+            << text << "</failure>\n";
+      }
+      out << "      <system-out>" << text << "</system-out>\n";
+      out << "    </testcase>\n";
+    }
+    out << "  </testsuite>\n";
+  }
+
+  // A suite file that did not parse is an error, so CI shows it rather than a shorter green list.
+  for (const auto& f : rep.file_errors) {
+    out << "  <testsuite name=\"" << xml_escape(f.file, true)
+        << "\" tests=\"1\" failures=\"0\" errors=\"1\" skipped=\"0\" time=\"0.000\">\n"
+        << "    <testcase classname=\"" << xml_escape(f.file, true) << "\" name=\"parse\" time=\"0.000\">\n"
+        << "      <error message=\"" << xml_escape(f.message, true) << "\" type=\"parse\">" << xml_escape(f.rendered)
+        << "</error>\n"
+        << "    </testcase>\n"
+        << "  </testsuite>\n";
+  }
+
+  if (rep.baseline) {
+    out << "  <testsuite name=\"baseline\" tests=\"" << baseline_cases << "\" failures=\"" << regressions
+        << "\" errors=\"0\" skipped=\"0\" time=\"0.000\">\n";
+    for (const auto& c : rep.baseline->changes) {
+      out << "    <testcase classname=\"baseline\" name=\"" << xml_escape(c.identity, true) << "\" time=\"0.000\">\n";
+      std::string const text = xml_escape(c.describe());
+      if (c.regression)
+        out << "      <failure message=\"regressed from " << xml_escape(rep.baseline->file, true)
+            << "\" type=\"regression\">" << text << "</failure>\n";
+      out << "      <system-out>" << text << "</system-out>\n";
+      out << "    </testcase>\n";
+    }
+    out << "  </testsuite>\n";
+  }
+  out << "</testsuites>\n";
+}
+
+void write_report(std::ostream& out, const report& r, report_format format, bool colour) {
+  switch (format) {
+    case report_format::text: write_text(out, r, colour); break;
+    case report_format::json: write_json(out, r); break;
+    case report_format::junit: write_junit(out, r); break;
+  }
+}
+
+}  // namespace mathc::proofs

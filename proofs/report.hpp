@@ -1,0 +1,89 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// proofs/report.hpp: a run's results written for people (text, coloured on a terminal), for scripts (JSON, as
+// ../shared/spec/INTERFACE.md "JSON report" shows it) and for CI systems (JUnit XML).
+#pragma once
+
+#include "proofs/baseline.hpp"
+#include "proofs/verdict.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace mathc::proofs {
+
+/// A suite file that could not be read or parsed. None of its identities ran, so none is reported as passed.
+struct file_error {
+  std::string file;      ///< the path as given
+  std::string message;   ///< the bare message
+  std::string rendered;  ///< `file:line:col: error: message`, the source line and a caret; ends in a newline
+};
+
+/// Everything a report shows.
+struct report {
+  std::vector<result> results;
+  std::uint64_t seed = 0;  ///< printed in every format, so the run can be reproduced
+  std::vector<file_error> file_errors;
+  std::optional<baseline_comparison> baseline;  ///< set with `--baseline`
+  /// The command that replays a counterexample, given its result; default_replay_command when empty.
+  std::function<std::string(const result&)> replay_command;
+};
+
+/// Counts of a run. `ok + unexpected + errors == total`: `unexpected` leaves out the `error` verdicts, which are
+/// counted in `errors`. `unproved` counts the `numeric` verdicts, which meet `holds` without a proof.
+struct summary {
+  std::size_t total = 0, ok = 0, unexpected = 0, errors = 0, unproved = 0;
+};
+summary summarize(const std::vector<result>& results);
+
+enum class report_format { text, json, junit };
+
+/// "text", "json" or "junit"; nullopt for anything else.
+std::optional<report_format> parse_report_format(std::string_view name);
+
+/// Whether to colour: only on a terminal, and never when the NO_COLOR environment variable is set, whatever its
+/// value (https://no-color.org). Takes both facts as parameters so tests can check each case.
+bool use_colour(bool is_terminal, bool no_color_set);
+
+/// use_colour() for standard output in this process: isatty(1), getenv("NO_COLOR").
+bool stdout_wants_colour();
+
+/// One line per identity, `suite.name  verdict  evidence`, the unexpected ones marked `UNEXPECTED (expected
+/// holds)`, a counterexample's first-found inputs and replay command on indented lines after it, then the baseline
+/// changes and the summary line `N identities: N ok, N unexpected, N errors`, with the seed. ANSI colour (green
+/// ok, yellow unproved, red unexpected) when `colour`.
+void write_text(std::ostream& out, const report& r, bool colour);
+
+/// The JSON report: `{"results": [...], "summary": {...}}` with every field INTERFACE.md documents, in its order,
+/// then the additions `seed`, `file_errors` and (with a baseline) `baseline`.
+void write_json(std::ostream& out, const report& r);
+
+/// JUnit XML: `<testsuites>`, a `<testsuite>` per suite and a `<testcase>` per identity; an unexpected verdict is
+/// a `<failure>`, the `error` verdict an `<error>`, each with the evidence as its text.
+void write_junit(std::ostream& out, const report& r);
+
+void write_report(std::ostream& out, const report& r, report_format format, bool colour);
+
+/// `U=[0 0 0 1]`: an input as Math-c prints it (core/format.hpp). A real is `2`, a complex `1+2i`.
+std::string format_input(const input_value& v);
+/// `U=[0 0 0 1] V=[0 1 0 0]`.
+std::string format_inputs(const std::vector<input_value>& inputs);
+
+/// result::evidence() without the leading verdict: `U=[0 0 0 1] gives [0 2 0 0]`, `holds when U3 = 0`.
+std::string evidence_detail(const result& r);
+
+/// `mathc-verify run --filter 'cb.associative' --replay TOKEN`.
+std::string default_replay_command(const result& r);
+
+/// Quotes a word for a POSIX shell when it needs it: `'cb.x'`, `'it'\''s'`.
+std::string shell_quote(std::string_view word);
+
+/// `&`, `<`, `>`, `"` and `'` as XML entities; in attributes also tab, newline and carriage return as character
+/// references. Control characters XML 1.0 does not allow become `?`.
+std::string xml_escape(std::string_view text, bool attribute = false);
+
+}  // namespace mathc::proofs

@@ -1,0 +1,299 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// proofs/runner.cpp: trials and the counterexample search in this process; each symbolic proof in a child
+// process, so a runaway expansion is stopped after the time limit without stopping the run.
+#include "proofs/runner.hpp"
+
+#include "core/error.hpp"
+#include "proofs/exact.hpp"
+#include "proofs/prove.hpp"
+#include "proofs/shrink.hpp"
+#include "proofs/sides.hpp"
+#include "proofs/trial.hpp"
+
+#include <poll.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <random>
+#include <set>
+
+namespace mathc::proofs {
+namespace {
+
+using clock_type = std::chrono::steady_clock;
+
+double seconds_since(clock_type::time_point start) {
+  return std::chrono::duration<double>(clock_type::now() - start).count();
+}
+
+/// The inputs of `p` that the identity uses, for reports.
+std::vector<input_value> shown_inputs(const identity& id, const point& p) {
+  std::vector<std::string> const used = used_inputs(id);
+  std::vector<input_value> out;
+  for (const auto& v : p)
+    if (std::find(used.begin(), used.end(), v.name) != used.end()) out.push_back(v);
+  return out;
+}
+
+/// The evidence gathered in this process: the trials and, where one failed, a checked counterexample.
+struct numeric_evidence {
+  trial_outcome trials;
+  std::optional<counterexample> counter;
+  std::size_t false_alarms = 0;  ///< trial failures that the exact check showed to be rounding
+};
+
+std::optional<counterexample> checked(const identity& id, const point& found, bool shrinkable) {
+  // Shrinking would move a point off a `given` condition.
+  point const small = shrinkable && !id.given_lhs ? shrink(id, found) : found;
+  for (const point* p : {&small, &found}) {
+    if (id.given_lhs) {
+      // A point on the condition is only approximately on it once rounded, so it is not checked exactly.
+      return counterexample{shown_inputs(id, *p), shown_inputs(id, found), {}, false, replay_token(id, *p)};
+    }
+    exact_result const e = exact_at(id, *p);
+    if (e.defined && !e.zero) {
+      return counterexample{shown_inputs(id, *p), shown_inputs(id, found), e.difference, true, replay_token(id, *p)};
+    }
+  }
+  return std::nullopt;
+}
+
+numeric_evidence gather(const identity& id, const run_options& options) {
+  numeric_evidence out;
+  if (options.replay) {
+    point const p = parse_replay(id, *options.replay);
+    point_check const c = check_at(id, p);
+    out.trials.trials = c.outcome == check::undefined ? 0 : 1;
+    out.trials.skipped = c.outcome == check::undefined ? 1 : 0;
+    out.trials.skip_reason = c.reason;
+    if (c.outcome != check::undefined) {
+      if (auto ce = checked(id, p, false)) out.counter = ce;
+      else out.trials.max_error = c.error;
+    }
+    return out;
+  }
+  out.trials = run_trials(id, options.trials, identity_seed(options.seed, id));
+  for (const point& p : out.trials.failures) {
+    if ((out.counter = checked(id, p, true))) break;
+    ++out.false_alarms;
+  }
+  return out;
+}
+
+/// Small integer points, checked exactly: a counterexample for an identity the prover refuted where the
+/// trials found none (each point is nonzero with probability >= 1 - d/7 per the Schwartz-Zippel lemma).
+std::optional<counterexample> search_exactly(const identity& id, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_int_distribution<int> small(-3, 3);
+  for (int attempt = 0; attempt < 40; ++attempt) {
+    point p;
+    for (const auto& b : id.scope) {
+      if (b->from != binding::source::input) continue;
+      input_value v{b->name, lang::is_complex(b->kind), {}};
+      for (std::size_t c = 0; c < lang::components(b->kind); ++c)
+        v.components.emplace_back(small(rng), v.complex ? small(rng) : 0);
+      p.push_back(std::move(v));
+    }
+    exact_result const e = exact_at(id, p);
+    if (e.defined && !e.zero) return counterexample{shown_inputs(id, p), shown_inputs(id, p), e.difference, true, replay_token(id, p)};
+  }
+  return std::nullopt;
+}
+
+std::string plural(std::size_t n, const char* word) { return std::to_string(n) + " " + word + (n == 1 ? "" : "s"); }
+
+/// The verdict from the two kinds of evidence; `pr` is empty when the proof timed out.
+result combine(const identity& id, const run_options& options, numeric_evidence ev, const std::optional<proof>& pr,
+               double seconds) {
+  result r;
+  r.suite = id.suite;
+  r.name = id.name;
+  r.statement = id.statement();
+  r.expected = id.expected;
+  r.trials = ev.trials.trials;
+  r.skipped = ev.trials.skipped;
+  r.max_error = ev.trials.max_error;
+  r.seconds = seconds;
+  std::vector<std::string> notes;
+  if (r.skipped) notes.push_back("skipped " + plural(r.skipped, "input") + " where it is undefined: " + ev.trials.skip_reason);
+  if (!ev.trials.note.empty()) notes.push_back(ev.trials.note);
+
+  bool const refuted_numerically = ev.counter.has_value();
+  if (!pr) {
+    notes.insert(notes.begin(), "timed out after " + std::to_string(static_cast<int>(options.timeout)) + " s");
+    r.got = refuted_numerically ? verdict::refuted : r.trials ? verdict::numeric : verdict::error;
+  } else if (pr->outcome == proof::status::error) {
+    notes.insert(notes.begin(), pr->message);
+    r.got = refuted_numerically ? verdict::refuted : verdict::error;
+  } else if (pr->outcome == proof::status::zero) {
+    if (refuted_numerically && ev.counter->exact) {
+      r.got = verdict::error;
+      notes.insert(notes.begin(), "the symbolic proof and the exact counterexample disagree: a bug in a backend");
+    } else {
+      r.got = verdict::proved;
+      if (refuted_numerically) notes.push_back("a trial failure on the condition, not checked exactly, is rounding: the proof is symbolic");
+      ev.counter.reset();
+    }
+  } else {
+    r.residual = pr->residual;
+    r.condition = pr->condition;
+    if (id.given_lhs) {
+      r.got = refuted_numerically ? verdict::refuted : verdict::numeric;
+      if (!refuted_numerically) notes.insert(notes.begin(), "the residual was not shown to vanish where the condition holds");
+    } else {
+      r.got = pr->condition ? verdict::conditional : verdict::refuted;
+      if (!ev.counter && !options.replay) ev.counter = search_exactly(id, identity_seed(options.seed, id) + 1);
+    }
+  }
+  if (r.trials == 0 && r.skipped > 0 && r.got != verdict::proved && !ev.counter) {
+    r.got = verdict::error;
+    notes.insert(notes.begin(), "undefined at every input tried");
+  }
+  r.counter = ev.counter;
+  if (!notes.empty()) {
+    std::string m;
+    for (const auto& n : notes) m += (m.empty() ? "" : "; ") + n;
+    r.message = m;
+  }
+  return r;
+}
+
+result failed(const identity& id, const std::string& why, double seconds) {
+  result r;
+  r.suite = id.suite;
+  r.name = id.name;
+  r.statement = id.statement();
+  r.expected = id.expected;
+  r.got = verdict::error;
+  r.message = why;
+  r.seconds = seconds;
+  return r;
+}
+
+/// A proof running in a child process.
+struct child {
+  std::size_t index;
+  pid_t pid;
+  int fd;
+  std::string output;
+  clock_type::time_point start;
+  numeric_evidence evidence;
+  double numeric_seconds;
+};
+
+child start_proof(const identity& id, std::size_t index, numeric_evidence ev, double numeric_seconds) {
+  int fds[2];
+  if (pipe(fds) != 0) throw error("cannot create a pipe for the proof's process");
+  pid_t const pid = fork();
+  if (pid < 0) throw error("cannot start a process for the proof");
+  if (pid == 0) {
+    close(fds[0]);
+    std::string text;
+    try {
+      text = serialize(prove(id));
+    } catch (const std::exception& e) {
+      proof p;
+      p.message = e.what();
+      text = serialize(p);
+    }
+    for (std::size_t done = 0; done < text.size();) {
+      ssize_t const n = write(fds[1], text.data() + done, text.size() - done);
+      if (n <= 0) break;
+      done += static_cast<std::size_t>(n);
+    }
+    _exit(0);
+  }
+  close(fds[1]);
+  return {index, pid, fds[0], {}, clock_type::now(), std::move(ev), numeric_seconds};
+}
+
+}  // namespace
+
+result decide(const identity& id, const run_options& options) {
+  auto const start = clock_type::now();
+  try {
+    numeric_evidence ev = gather(id, options);
+    std::optional<proof> pr;
+    if (!options.replay) pr = prove(id);
+    else pr = proof{proof::status::nonzero, {}, std::nullopt, ""};
+    return combine(id, options, std::move(ev), pr, seconds_since(start));
+  } catch (const std::exception& e) {
+    return failed(id, e.what(), seconds_since(start));
+  }
+}
+
+std::vector<result> run(const std::vector<const identity*>& ids, const run_options& options,
+                        const std::function<void(std::size_t, std::size_t)>& progress) {
+  std::vector<std::optional<result>> results(ids.size());
+  std::vector<child> running;
+  std::size_t next = 0, done = 0;
+  int const jobs = std::max(1, options.jobs);
+  auto finish = [&](std::size_t index, result r) {
+    results[index] = std::move(r);
+    ++done;
+    if (progress) progress(done, ids.size());
+  };
+
+  while (done < ids.size()) {
+    while (next < ids.size() && static_cast<int>(running.size()) < jobs) {
+      std::size_t const index = next++;
+      const identity& id = *ids[index];
+      auto const start = clock_type::now();
+      try {
+        numeric_evidence ev = gather(id, options);
+        if (options.replay) {
+          finish(index, combine(id, options, std::move(ev), proof{proof::status::nonzero, {}, std::nullopt, ""},
+                                seconds_since(start)));
+          continue;
+        }
+        running.push_back(start_proof(id, index, std::move(ev), seconds_since(start)));
+      } catch (const std::exception& e) {
+        finish(index, failed(id, e.what(), seconds_since(start)));
+      }
+    }
+    if (running.empty()) continue;
+
+    std::vector<pollfd> fds;
+    for (const auto& c : running) fds.push_back({c.fd, POLLIN, 0});
+    poll(fds.data(), fds.size(), 20);
+    for (std::size_t k = 0; k < running.size();) {
+      child& c = running[k];
+      bool closed = false;
+      if (fds[k].revents & (POLLIN | POLLHUP | POLLERR)) {
+        char buffer[4096];
+        ssize_t const n = read(c.fd, buffer, sizeof buffer);
+        if (n > 0) c.output.append(buffer, static_cast<std::size_t>(n));
+        else closed = true;
+      }
+      double const elapsed = seconds_since(c.start);
+      bool const timed_out = !closed && elapsed > options.timeout;
+      if (!closed && !timed_out) {
+        ++k;
+        continue;
+      }
+      if (timed_out) kill(c.pid, SIGKILL);
+      close(c.fd);
+      waitpid(c.pid, nullptr, 0);
+      const identity& id = *ids[c.index];
+      std::optional<proof> pr;
+      if (!timed_out) {
+        try {
+          pr = deserialize(c.output);
+        } catch (const std::exception& e) {
+          pr = proof{proof::status::error, {}, std::nullopt, std::string("the proof's process failed: ") + e.what()};
+        }
+      }
+      finish(c.index, combine(id, options, std::move(c.evidence), pr, c.numeric_seconds + elapsed));
+      fds.erase(fds.begin() + static_cast<std::ptrdiff_t>(k));
+      running.erase(running.begin() + static_cast<std::ptrdiff_t>(k));
+    }
+  }
+  std::vector<result> out;
+  for (auto& r : results) out.push_back(std::move(*r));
+  return out;
+}
+
+}  // namespace mathc::proofs

@@ -1,0 +1,85 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// proofs/select.cpp: `--filter`, `--shard` and `--seed`.
+#include "proofs/select.hpp"
+
+#include <fnmatch.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <limits>
+#include <random>
+
+namespace mathc::proofs {
+namespace {
+
+/// A non-negative integer of at most 64 bits in `base`, or false.
+bool parse_unsigned(std::string_view text, int base, std::uint64_t& value) {
+  if (text.empty()) return false;
+  value = 0;
+  for (char c : text) {
+    int digit;
+    if (c >= '0' && c <= '9') digit = c - '0';
+    else if (base == 16 && c >= 'a' && c <= 'f') digit = c - 'a' + 10;
+    else if (base == 16 && c >= 'A' && c <= 'F') digit = c - 'A' + 10;
+    else return false;
+    if (digit >= base) return false;
+    if (value > (std::numeric_limits<std::uint64_t>::max() - static_cast<std::uint64_t>(digit)) / base) return false;
+    value = value * base + static_cast<std::uint64_t>(digit);
+  }
+  return true;
+}
+
+}  // namespace
+
+shard parse_shard(std::string_view text) {
+  auto const slash = text.find('/');
+  std::uint64_t index = 0, count = 0;
+  if (slash == std::string_view::npos || !parse_unsigned(text.substr(0, slash), 10, index) ||
+      !parse_unsigned(text.substr(slash + 1), 10, count))
+    throw selection_error("--shard " + std::string(text) + ": expected I/N, e.g. 2/4");
+  if (count == 0) throw selection_error("--shard " + std::string(text) + ": N must be at least 1");
+  if (index < 1 || index > count)
+    throw selection_error("--shard " + std::string(text) + ": I must be between 1 and " + std::to_string(count));
+  return shard{static_cast<std::size_t>(index), static_cast<std::size_t>(count)};
+}
+
+std::uint64_t random_seed() {
+  auto const now = static_cast<std::uint64_t>(std::chrono::system_clock::now().time_since_epoch().count());
+  std::random_device device;
+  std::uint64_t const entropy = (static_cast<std::uint64_t>(device()) << 32) ^ device();
+  // splitmix64's finaliser, so seeds of runs started close together still differ in every bit.
+  std::uint64_t z = now ^ entropy ^ (static_cast<std::uint64_t>(::getpid()) << 17);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+std::uint64_t parse_seed(std::string_view text) {
+  if (text == "random") return random_seed();
+  std::uint64_t value = 0;
+  bool const hex = text.size() > 2 && text[0] == '0' && (text[1] == 'x' || text[1] == 'X');
+  if (!(hex ? parse_unsigned(text.substr(2), 16, value) : parse_unsigned(text, 10, value)))
+    throw selection_error("--seed " + std::string(text) + ": expected a non-negative 64-bit integer or 'random'");
+  return value;
+}
+
+bool matches_glob(const std::string& glob, const std::string& qualified) {
+  return ::fnmatch(glob.c_str(), qualified.c_str(), 0) == 0;
+}
+
+std::vector<std::size_t> select(const std::vector<std::string>& qualified, const std::vector<std::string>& filters,
+                                shard part) {
+  std::vector<std::size_t> chosen;
+  if (part.count == 0) part = shard{};
+  std::size_t matched = 0;
+  for (std::size_t k = 0; k < qualified.size(); ++k) {
+    bool match = filters.empty();
+    for (const auto& glob : filters) match = match || matches_glob(glob, qualified[k]);
+    if (!match) continue;
+    if (matched % part.count == part.index - 1) chosen.push_back(k);
+    ++matched;
+  }
+  return chosen;
+}
+
+}  // namespace mathc::proofs

@@ -1,0 +1,47 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// proofs/select.hpp: what a run decides and with which seed: `--filter GLOB`, `--shard I/N`, `--seed S`.
+#pragma once
+
+#include "core/error.hpp"
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace mathc::proofs {
+
+/// A bad `--shard`, `--seed` or `--filter` argument; the CLI exits 2 on it.
+class selection_error : public error {
+ public:
+  using error::error;
+};
+
+/// The seed when none is given, so two runs of the same suites decide the same inputs.
+inline constexpr std::uint64_t default_seed = 20261213;
+
+/// Shard `index` of `count`, 1-based as `--shard 2/4` writes it.
+struct shard {
+  std::size_t index = 1, count = 1;
+};
+
+/// `I/N` with 1 <= I <= N; anything else is a selection_error saying what is wrong.
+shard parse_shard(std::string_view text);
+
+/// A decimal (or 0x hexadecimal) 64-bit seed, or `random` for one taken from the clock.
+std::uint64_t parse_seed(std::string_view text);
+
+/// A seed from the clock and the process, for `--seed random`.
+std::uint64_t random_seed();
+
+/// Whether `qualified` (`suite.name`) matches a shell glob (fnmatch: `*`, `?`, `[...]`); `*` crosses the `.`.
+bool matches_glob(const std::string& glob, const std::string& qualified);
+
+/// The positions in `qualified` (every identity's `suite.name`, in run order) that a run decides: those matching
+/// any of `filters` (all when `filters` is empty), then, numbering the matches k = 0, 1, ..., those with
+/// k mod count == index - 1. The shards of one list are disjoint and together hold every match, and adding an
+/// identity at the end moves no other.
+std::vector<std::size_t> select(const std::vector<std::string>& qualified, const std::vector<std::string>& filters,
+                                shard part = {});
+
+}  // namespace mathc::proofs

@@ -1,0 +1,60 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// proofs/sides.hpp: an identity's two sides (and its condition's) evaluated by either backend, its bindings
+// first, in declaration order, in the identity's mode.
+#pragma once
+
+#include "core/error.hpp"
+#include "core/lang/evaluate.hpp"
+#include "proofs/suite.hpp"
+
+#include <optional>
+#include <string>
+
+namespace mathc::proofs {
+
+template <class Backend>
+struct sides {
+  typename Backend::value lhs, rhs;
+  std::optional<typename Backend::value> given_lhs, given_rhs;
+};
+
+/// Evaluates `id` with `backend`; `input(b, k)` gives the value of the k-th input binding `b`.
+template <class Backend, class Input>
+sides<Backend> evaluate_sides(Backend& backend, const identity& id, Input input) {
+  lang::scope<typename Backend::value> env;
+  env.mode = id.mode;
+  lang::evaluator<Backend> eval(backend, env);
+  std::size_t k = 0;
+  for (const auto& b : id.scope) {
+    if (b->from == binding::source::input) env.variables[b->name] = input(*b, k++);
+    else env.variables[b->name] = eval.evaluate(*b->value);
+  }
+  sides<Backend> out{eval.evaluate(*id.lhs), eval.evaluate(*id.rhs), std::nullopt, std::nullopt};
+  if (id.given_lhs) {
+    out.given_lhs = eval.evaluate(*id.given_lhs);
+    out.given_rhs = eval.evaluate(*id.given_rhs);
+  }
+  auto same_shape = [](const auto& a, const auto& b, const char* what) {
+    if (a.rows != b.rows || a.cols != b.cols)
+      throw error(std::string(what) + " have different shapes: " + lang::shape_of(a) + " and " + lang::shape_of(b));
+  };
+  same_shape(out.lhs, out.rhs, "the identity's sides");
+  if (out.given_lhs) same_shape(*out.given_lhs, *out.given_rhs, "the condition's sides");
+  return out;
+}
+
+/// The number of input bindings of `id`.
+inline std::size_t input_count(const identity& id) {
+  std::size_t n = 0;
+  for (const auto& b : id.scope) n += b->from == binding::source::input;
+  return n;
+}
+
+}  // namespace mathc::proofs
+
+namespace mathc::proofs {
+
+/// The names of the inputs that `id` uses, through its sides, its condition and the bindings they use.
+std::vector<std::string> used_inputs(const identity& id);
+
+}  // namespace mathc::proofs

@@ -1,0 +1,294 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// proofs/suite.cpp: the suite parser. Directives are read a line at a time; the expressions in them by the
+// Math-c parser, so their errors carry the same spans and rendering.
+#include "proofs/suite.hpp"
+
+#include "core/lang/builtins.hpp"
+#include "core/lang/diagnostic.hpp"
+#include "core/lang/parser.hpp"
+
+#include <cctype>
+#include <set>
+
+namespace mathc::proofs {
+namespace {
+
+bool is_name_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || (c & 0x80); }
+
+/// A cursor over one line of a suite.
+class line_reader {
+ public:
+  line_reader(const lang::source_file& file, std::size_t begin, std::size_t end)
+      : file_(file), pos_(begin), end_(end) {}
+
+  std::size_t pos() const { return pos_; }
+  void seek(std::size_t p) { pos_ = p; }
+
+  void skip_space() {
+    while (pos_ < end_ && (file_.text[pos_] == ' ' || file_.text[pos_] == '\t' || file_.text[pos_] == '\r')) ++pos_;
+  }
+
+  /// True at the end of the line or at a `//` comment.
+  bool at_end() {
+    skip_space();
+    return pos_ >= end_ || file_.text.compare(pos_, 2, "//") == 0 || file_.text[pos_] == '%' ||
+           file_.text[pos_] == '#';
+  }
+
+  /// A name at the cursor, or "" (the cursor does not move then).
+  std::string word() {
+    skip_space();
+    std::size_t const b = pos_;
+    while (pos_ < end_ && is_name_char(file_.text[pos_])) ++pos_;
+    return file_.text.substr(b, pos_ - b);
+  }
+
+  bool consume(char c) {
+    skip_space();
+    if (pos_ < end_ && file_.text[pos_] == c) {
+      ++pos_;
+      return true;
+    }
+    return false;
+  }
+
+  /// The span of the token at the cursor (at least one byte, for a caret), for messages.
+  lang::source_span here() {
+    skip_space();
+    std::size_t e = pos_;
+    while (e < end_ && is_name_char(file_.text[e])) ++e;
+    return {pos_, std::max<std::size_t>(e - pos_, 1)};
+  }
+
+  /// What is at the cursor, quoted for "expected X, got Y".
+  std::string got() {
+    if (at_end()) return "end of line";
+    lang::source_span const s = here();
+    return "'" + file_.text.substr(s.offset, s.length) + "'";
+  }
+
+  [[noreturn]] void fail(const std::string& expected) { throw lang::parse_error("expected " + expected + ", got " + got(), here()); }
+
+  void expect_end() {
+    if (!at_end()) fail("end of line");
+  }
+
+ private:
+  const lang::source_file& file_;
+  std::size_t pos_, end_;
+};
+
+/// The names a variable's symbols take (INTERFACE.md, "Symbols").
+std::vector<std::string> symbol_names(const std::string& name, lang::input_kind kind) {
+  switch (kind) {
+    case lang::input_kind::real: return {name};
+    case lang::input_kind::complex: return {name + "r", name + "i"};
+    case lang::input_kind::quat: return {name + "0", name + "1", name + "2", name + "3"};
+    case lang::input_kind::cquat:
+      return {name + "r0", name + "r1", name + "r2", name + "r3", name + "i0", name + "i1", name + "i2", name + "i3"};
+  }
+  return {};
+}
+
+class suite_parser {
+ public:
+  explicit suite_parser(std::shared_ptr<const lang::source_file> file) : file_(std::move(file)) {}
+
+  suite parse() {
+    suite out;
+    out.file = file_;
+    const std::string& text = file_->text;
+    for (std::size_t begin = 0; begin <= text.size();) {
+      std::size_t end = text.find('\n', begin);
+      if (end == std::string::npos) end = text.size();
+      line(out, begin, end);
+      begin = end + 1;
+    }
+    if (out.name.empty()) throw lang::parse_error("expected a 'suite NAME' line, got end of input", {text.size(), 0});
+    return out;
+  }
+
+ private:
+  void line(suite& out, std::size_t begin, std::size_t end) {
+    line_reader in(*file_, begin, end);
+    if (in.at_end()) return;
+    lang::source_span const at = in.here();
+    std::string const directive = in.word();
+    if (directive == "suite") {
+      if (!out.name.empty()) throw lang::parse_error("a second 'suite' line (this file is suite '" + out.name + "')", at);
+      out.name = in.word();
+      if (out.name.empty()) in.fail("the suite's name");
+      in.expect_end();
+      return;
+    }
+    if (out.name.empty()) throw lang::parse_error("expected 'suite NAME' first, got '" + directive + "'", at);
+    if (directive == "vars") return vars(in);
+    if (directive == "let") return let(in);
+    if (directive == "mode") return mode(in);
+    if (directive == "holds" || directive == "fails") return identity_line(out, in, directive, at, end);
+    throw lang::parse_error("expected 'suite', 'vars', 'let', 'mode', 'holds' or 'fails', got " +
+                                (directive.empty() ? in.got() : "'" + directive + "'"),
+                            directive.empty() ? in.here() : at);
+  }
+
+  /// vars: NAME... ':' KIND  |  NAME '=' EXPR
+  void vars(line_reader& in) {
+    std::vector<std::pair<std::string, lang::source_span>> names;
+    for (;;) {
+      lang::source_span const s = in.here();
+      std::string const n = in.word();
+      if (n.empty()) break;
+      names.emplace_back(n, s);
+    }
+    if (names.empty()) in.fail("a variable name");
+    if (names.size() == 1 && in.consume('=')) {
+      auto b = std::make_shared<binding>();
+      b->from = binding::source::fixed;
+      b->name = names[0].first;
+      b->span = names[0].second;
+      b->value = expression(in);
+      in.expect_end();
+      declare(std::move(b));
+      return;
+    }
+    if (!in.consume(':')) in.fail("':' and a kind, or '=' and a value");
+    lang::source_span const kind_at = in.here();
+    std::string const kind_word = in.word();
+    auto const kind = lang::parse_input_kind(kind_word);
+    if (!kind)
+      throw lang::parse_error("unknown variable kind " + (kind_word.empty() ? in.got() : "'" + kind_word + "'") +
+                                  " (expected real, complex, quat or cquat)",
+                              kind_at);
+    in.expect_end();
+    for (auto& [n, s] : names) {
+      auto b = std::make_shared<binding>();
+      b->name = n;
+      b->span = s;
+      b->kind = *kind;
+      declare(std::move(b));
+    }
+  }
+
+  /// let: NAME '=' EXPR
+  void let(line_reader& in) {
+    auto b = std::make_shared<binding>();
+    b->from = binding::source::derived;
+    b->span = in.here();
+    b->name = in.word();
+    if (b->name.empty()) in.fail("a name");
+    if (!in.consume('=')) in.fail("'='");
+    b->value = expression(in);
+    in.expect_end();
+    declare(std::move(b));
+  }
+
+  /// mode: 'default' | 'dual'
+  void mode(line_reader& in) {
+    lang::source_span const at = in.here();
+    std::string const m = in.word();
+    if (m == "default") mode_ = quat_mode::standard;
+    else if (m == "dual") mode_ = quat_mode::dual;
+    else throw lang::parse_error("expected 'default' or 'dual', got " + (m.empty() ? in.got() : "'" + m + "'"), at);
+    in.expect_end();
+  }
+
+  /// identity: ('holds' | 'fails') NAME ':' EXPR '==' EXPR ['given' EXPR '==' EXPR]
+  void identity_line(suite& out, line_reader& in, const std::string& directive, lang::source_span at,
+                     std::size_t end) {
+    identity id;
+    id.suite = out.name;
+    id.expected = directive == "holds" ? expectation::holds : expectation::fails;
+    lang::source_span const name_at = in.here();
+    id.name = in.word();
+    if (id.name.empty()) in.fail("the identity's name");
+    for (const auto& other : out.identities)
+      if (other.name == id.name) throw lang::parse_error("a second identity named '" + id.name + "'", name_at);
+    if (!in.consume(':')) in.fail("':' after the identity's name");
+    std::tie(id.lhs, id.rhs) = equation(in, "an identity 'LHS == RHS'");
+    lang::source_span const given_at = in.here();
+    if (in.word() == "given") {
+      std::tie(id.given_lhs, id.given_rhs) = equation(in, "a condition 'P == Q' after 'given'");
+    } else {
+      in.seek(given_at.offset);
+    }
+    if (!in.at_end()) in.fail("'given' or end of line");
+    id.mode = mode_;
+    id.scope = scope_;
+    id.file = file_;
+    id.span = {at.offset, end - at.offset};
+    out.identities.push_back(std::move(id));
+  }
+
+  std::pair<lang::expr_ptr, lang::expr_ptr> equation(line_reader& in, const std::string& what) {
+    in.skip_space();
+    std::size_t const at = in.pos();
+    lang::expr_ptr e = expression(in);
+    auto* eq = std::get_if<lang::binary>(&e->node);
+    if (!eq || eq->op != lang::binary_op::equal) throw lang::parse_error("expected " + what + ", got no '=='", {at, in.pos() - at});
+    return {std::move(eq->lhs), std::move(eq->rhs)};
+  }
+
+  lang::expr_ptr expression(line_reader& in) {
+    in.skip_space();
+    std::size_t offset = in.pos();
+    lang::expr_ptr e = lang::parse_expression_at(*file_, offset);
+    in.seek(offset);
+    return e;
+  }
+
+  void declare(std::shared_ptr<binding> b) {
+    auto refuse = [&](const std::string& why) { throw lang::parse_error(why, b->span); };
+    if (lang::find_constant(b->name) || lang::find_builtin(b->name))
+      refuse("'" + b->name + "' is a built-in name and cannot be a variable");
+    if (taken_.count(b->name)) refuse("'" + b->name + "' is declared twice, or clashes with a variable's component");
+    std::vector<std::string> const symbols =
+        b->from == binding::source::input ? symbol_names(b->name, b->kind) : std::vector<std::string>{};
+    for (const auto& s : symbols) {
+      if (lang::find_constant(s) || lang::find_builtin(s))
+        refuse("a " + std::string(lang::to_string(b->kind)) + " named '" + b->name + "' would have a component " + s +
+               ", which is a built-in name" + (s == "x0" ? " (the constant [1 0 0 0])" : ""));
+      if (s != b->name && taken_.count(s)) refuse("the component " + s + " of '" + b->name + "' clashes with a variable");
+    }
+    taken_.insert(b->name);
+    for (const auto& s : symbols) taken_.insert(s);
+    scope_.push_back(std::move(b));
+  }
+
+  std::shared_ptr<const lang::source_file> file_;
+  bindings scope_;
+  std::set<std::string> taken_;
+  quat_mode mode_ = quat_mode::standard;
+};
+
+}  // namespace
+
+std::string identity::statement() const {
+  auto slice = [&](const lang::expr& a, const lang::expr& b) {
+    return file->text.substr(a.span.offset, b.span.end() - a.span.offset);
+  };
+  std::string out = slice(*lhs, *rhs);
+  if (given_lhs) out += " given " + slice(*given_lhs, *given_rhs);
+  return out;
+}
+
+suite parse_suite(std::shared_ptr<const lang::source_file> file) { return suite_parser(std::move(file)).parse(); }
+
+suite single_identity(const std::string& statement, const std::string& vars, quat_mode mode) {
+  // The same parser reads a suite made of the command line's pieces: one `vars` line per `;`-separated group.
+  std::string text = "suite prove\n";
+  std::size_t begin = 0;
+  while (begin <= vars.size()) {
+    std::size_t end = vars.find(';', begin);
+    if (end == std::string::npos) end = vars.size();
+    std::string group = vars.substr(begin, end - begin);
+    group.erase(0, group.find_first_not_of(" \t"));
+    bool const directive = group.rfind("let ", 0) == 0 || group.rfind("vars ", 0) == 0;
+    if (!group.empty()) text += (directive ? "" : "vars ") + group + "\n";
+    begin = end + 1;
+  }
+  text += std::string("mode ") + to_string(mode) + "\n";
+  text += "holds identity: " + statement + "\n";
+  return parse_suite(std::make_shared<lang::source_file>(lang::source_file{"<prove>", text}));
+}
+
+}  // namespace mathc::proofs

@@ -1,0 +1,60 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// proofs/suite.hpp: identity suites (`proofs/*.mcv`), parsed. Syntax: ../shared/spec/INTERFACE.md, "Suite files".
+//
+//   suite cb                                  the suite's name, first
+//   vars U V S : quat                         inputs; kinds real, complex, quat, cquat
+//   vars r = [2 4 3 0]                        an input fixed to a constant
+//   let q = unitV(W)                          a derived input
+//   mode dual                                 QuaternionMode for what follows
+//   holds NAME: LHS == RHS [given P == Q]     an identity and its expected verdict
+#pragma once
+
+#include "core/lang/ast.hpp"
+#include "core/lang/input.hpp"
+#include "core/lang/source.hpp"
+#include "core/mode.hpp"
+#include "proofs/verdict.hpp"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace mathc::proofs {
+
+/// A name an identity can use: a random/symbolic input, a fixed constant, or a `let`.
+struct binding {
+  enum class source { input, fixed, derived };
+  source from = source::input;
+  std::string name;
+  lang::input_kind kind = lang::input_kind::real;  ///< for inputs
+  lang::expr_ptr value;                             ///< for fixed and derived
+  lang::source_span span;
+};
+
+using bindings = std::vector<std::shared_ptr<const binding>>;
+
+struct identity {
+  std::string suite, name;
+  expectation expected = expectation::holds;
+  lang::expr_ptr lhs, rhs;
+  lang::expr_ptr given_lhs, given_rhs;  ///< both null without `given`
+  quat_mode mode = quat_mode::standard;
+  bindings scope;  ///< in declaration order, as visible at the identity's line
+  std::shared_ptr<const lang::source_file> file;
+  lang::source_span span;  ///< the whole line
+  std::string statement() const;  ///< `LHS == RHS [given P == Q]` as written
+};
+
+struct suite {
+  std::string name;
+  std::shared_ptr<const lang::source_file> file;
+  std::vector<identity> identities;
+};
+
+/// Parses a suite; a syntax error is a lang::parse_error with its span in `file`.
+suite parse_suite(std::shared_ptr<const lang::source_file> file);
+
+/// A one-identity suite for `mathc-verify prove 'LHS == RHS' --vars 'U V : quat; k : real'`.
+suite single_identity(const std::string& statement, const std::string& vars, quat_mode mode);
+
+}  // namespace mathc::proofs

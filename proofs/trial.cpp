@@ -1,0 +1,297 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// proofs/trial.cpp: drawing inputs, evaluating a batch of them in one walk, and meeting a `given` condition.
+#include "proofs/trial.hpp"
+
+#include "core/error.hpp"
+#include "core/lang/diagnostic.hpp"
+#include "core/lang/numeric_backend.hpp"
+#include "core/lang/numeric_input.hpp"
+#include "proofs/sides.hpp"
+#include "symbolic/symbolic_backend.hpp"
+
+#include <ginac/ginac.h>
+
+#include <cmath>
+#include <random>
+
+namespace mathc::proofs {
+namespace {
+
+using lang::numeric_backend;
+using complex = std::complex<double>;
+
+constexpr Eigen::Index batch_lanes = 250;
+
+std::vector<const binding*> input_bindings(const identity& id) {
+  std::vector<const binding*> out;
+  for (const auto& b : id.scope)
+    if (b->from == binding::source::input) out.push_back(b.get());
+  return out;
+}
+
+/// Draws input components the way property-testing tools mix them.
+class input_generator {
+ public:
+  explicit input_generator(std::uint64_t seed) : rng_(seed) {}
+
+  input_value draw(const binding& b) {
+    input_value v{b.name, lang::is_complex(b.kind), {}};
+    std::size_t const n = lang::components(b.kind);
+    std::vector<double> re = draw_reals(n), im = v.complex ? draw_reals(n) : std::vector<double>(n, 0.0);
+    if (b.kind == lang::input_kind::cquat) null_element(re, im);
+    for (std::size_t k = 0; k < n; ++k) v.components.emplace_back(re[k], im[k]);
+    return v;
+  }
+
+ private:
+  double uniform() { return std::uniform_real_distribution<double>(0, 1)(rng_); }
+  double normal() { return std::normal_distribution<double>(0, 1)(rng_); }
+  int small_integer() { return std::uniform_int_distribution<int>(-3, 3)(rng_); }
+  std::size_t index(std::size_t n) { return std::uniform_int_distribution<std::size_t>(0, n - 1)(rng_); }
+
+  std::vector<double> draw_reals(std::size_t n) {
+    std::vector<double> x(n);
+    double const shape = uniform();
+    for (auto& c : x) c = shape < 0.25 ? small_integer() : normal();
+    if (shape >= 0.45 && shape < 0.65 && n > 1) {
+      x[index(n)] = 0;  // many claims change exactly when one component is 0
+    } else if (shape >= 0.65 && shape < 0.75 && n > 1) {
+      std::size_t const keep = index(n);
+      for (std::size_t k = 0; k < n; ++k)
+        if (k != keep) x[k] = 0;
+    } else if (shape >= 0.75 && shape < 0.77) {
+      for (auto& c : x) c = 0;
+    } else if (shape >= 0.77) {
+      double const scale = std::pow(10.0, std::uniform_int_distribution<int>(-6, 6)(rng_));
+      for (auto& c : x) c *= scale;
+    }
+    return x;
+  }
+
+  /// Now and then a complex quaternion without a default-mode inverse (Ai orthogonal to Ar, so det(A) = 0) or
+  /// without a dual-mode one (Ar = 0).
+  void null_element(std::vector<double>& re, std::vector<double>& im) {
+    double const u = uniform();
+    if (u < 0.05) {
+      double rr = 0, ri = 0;
+      for (std::size_t k = 0; k < 4; ++k) rr += re[k] * re[k], ri += re[k] * im[k];
+      if (rr > 0)
+        for (std::size_t k = 0; k < 4; ++k) im[k] -= ri / rr * re[k];
+    } else if (u < 0.08) {
+      for (auto& c : re) c = 0;
+    }
+  }
+
+  std::mt19937_64 rng_;
+};
+
+/// One component of one input: where a `given` condition's solution goes.
+struct component_ref {
+  std::size_t input, component;
+  bool imaginary;
+  GiNaC::ex symbol;
+};
+
+std::vector<component_ref> component_symbols(const identity& id) {
+  std::vector<component_ref> out;
+  std::size_t k = 0;
+  for (const binding* b : input_bindings(id)) {
+    lang::symbolic_backend::value const v = lang::symbolic_input(b->name, b->kind);
+    for (std::size_t c = 0; c < v.size(); ++c) {
+      if (GiNaC::is_a<GiNaC::symbol>(v.elements[c].re)) out.push_back({k, c, false, v.elements[c].re});
+      if (GiNaC::is_a<GiNaC::symbol>(v.elements[c].im)) out.push_back({k, c, true, v.elements[c].im});
+    }
+    ++k;
+  }
+  return out;
+}
+
+/// Meets a scalar real condition g = 0 by solving it, at each point, for one component in which it is linear
+/// or quadratic, with the others as drawn.
+class condition_solver {
+ public:
+  explicit condition_solver(const identity& id) : symbols_(component_symbols(id)) {
+    lang::symbolic_backend backend;
+    auto const s = evaluate_sides(backend, id, [](const binding& b, std::size_t) {
+      return lang::symbolic_input(b.name, b.kind);
+    });
+    if (!s.given_lhs->is_scalar() || !GiNaC::is_zero(GiNaC::normal(s.given_lhs->elements[0].im - s.given_rhs->elements[0].im))) {
+      note_ = "the condition is not a real scalar equation, so the trials could not be drawn on it";
+      return;
+    }
+    GiNaC::ex const g = GiNaC::numer(GiNaC::normal(s.given_lhs->elements[0].re - s.given_rhs->elements[0].re)).expand();
+    for (std::size_t k = symbols_.size(); k-- > 0;) {
+      int const degree = g.degree(symbols_[k].symbol);
+      if (degree < 1 || degree > 2 || !g.is_polynomial(symbols_[k].symbol)) continue;
+      solvable_.push_back({k, {g.coeff(symbols_[k].symbol, 0), g.coeff(symbols_[k].symbol, 1),
+                               degree == 2 ? g.coeff(symbols_[k].symbol, 2) : GiNaC::ex(0)}});
+    }
+    if (solvable_.empty()) note_ = "the condition could not be solved for any input component, so the trials could not be drawn on it";
+  }
+
+  const std::string& note() const { return note_; }
+  bool usable() const { return note_.empty(); }
+
+  /// Moves `p` onto the condition; false when no component gives a real solution there.
+  bool satisfy(point& p) const {
+    for (const auto& s : solvable_) {
+      GiNaC::exmap values;
+      for (std::size_t k = 0; k < symbols_.size(); ++k) {
+        if (k == s.symbol) continue;
+        const auto& r = symbols_[k];
+        complex const z = p[r.input].components[r.component];
+        values[r.symbol] = GiNaC::numeric(r.imaginary ? z.imag() : z.real());
+      }
+      auto value_of = [&](const GiNaC::ex& e) {
+        GiNaC::ex const x = GiNaC::evalf(e.subs(values));
+        return GiNaC::is_a<GiNaC::numeric>(x) ? GiNaC::ex_to<GiNaC::numeric>(x).to_double() : std::nan("");
+      };
+      double const c0 = value_of(s.coefficients[0]), c1 = value_of(s.coefficients[1]),
+                   c2 = value_of(s.coefficients[2]);
+      double x;
+      if (c2 != 0) {
+        double const disc = c1 * c1 - 4 * c2 * c0;
+        if (!(disc >= 0)) continue;
+        x = (-c1 + std::sqrt(disc)) / (2 * c2);
+      } else if (c1 != 0) {
+        x = -c0 / c1;
+      } else {
+        continue;
+      }
+      if (!std::isfinite(x)) continue;
+      const auto& r = symbols_[s.symbol];
+      complex& z = p[r.input].components[r.component];
+      z = r.imaginary ? complex(z.real(), x) : complex(x, z.imag());
+      return true;
+    }
+    return false;
+  }
+
+ private:
+  struct solvable {
+    std::size_t symbol;
+    std::array<GiNaC::ex, 3> coefficients;  ///< of x^0, x^1, x^2
+  };
+  std::vector<component_ref> symbols_;
+  std::vector<solvable> solvable_;
+  std::string note_;
+};
+
+/// `|d|` over every element of lane t.
+double lane_norm(const numeric_backend::value& v, Eigen::Index t) {
+  double s = 0;
+  for (const auto& e : v.elements) s += std::norm(e(t));
+  return std::sqrt(s);
+}
+
+double lane_difference(const numeric_backend::value& a, const numeric_backend::value& b, Eigen::Index t) {
+  double s = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) s += std::norm(a.elements[k](t) - b.elements[k](t));
+  return std::sqrt(s);
+}
+
+/// The sides at every point of `points`, in one walk; a domain error in one lane is thrown for the batch.
+sides<numeric_backend> evaluate_batch(const identity& id, const std::vector<point>& points) {
+  numeric_backend backend(static_cast<Eigen::Index>(points.size()));
+  return evaluate_sides(backend, id, [&](const binding& b, std::size_t k) {
+    Eigen::MatrixXcd lanes(lang::components(b.kind), points.size());
+    for (std::size_t t = 0; t < points.size(); ++t)
+      for (std::size_t c = 0; c < lang::components(b.kind); ++c) lanes(c, t) = points[t][k].components[c];
+    return lang::numeric_input(backend, b.kind, lanes);
+  });
+}
+
+point_check classify(const sides<numeric_backend>& s, Eigen::Index t, double tolerance) {
+  double const a = lane_norm(s.lhs, t), b = lane_norm(s.rhs, t), d = lane_difference(s.lhs, s.rhs, t);
+  if (!std::isfinite(a) || !std::isfinite(b)) return {check::undefined, 0, "a side is not finite (overflow)"};
+  double const scale = std::max(a, b);
+  double const error = scale > 0 ? d / scale : 0;
+  return {error > tolerance ? check::fails : check::holds, error, ""};
+}
+
+/// Each point checked, a batch at a time; a batch with a domain error is split into single points.
+std::vector<point_check> check_points(const identity& id, const std::vector<point>& points) {
+  double const tolerance = id.given_lhs ? given_tolerance : trial_tolerance;
+  try {
+    auto const s = evaluate_batch(id, points);
+    std::vector<point_check> out;
+    for (std::size_t t = 0; t < points.size(); ++t) out.push_back(classify(s, static_cast<Eigen::Index>(t), tolerance));
+    return out;
+  } catch (const lang::eval_error& e) {
+    if (!e.domain()) throw;
+  } catch (const domain_error&) {
+  }
+  std::vector<point_check> out;
+  for (const auto& p : points) {
+    try {
+      out.push_back(classify(evaluate_batch(id, {p}), 0, tolerance));
+    } catch (const lang::eval_error& e) {
+      if (!e.domain()) throw;
+      out.push_back({check::undefined, 0, e.what()});
+    } catch (const domain_error& e) {
+      out.push_back({check::undefined, 0, e.what()});
+    }
+  }
+  return out;
+}
+
+std::uint64_t fnv1a(const std::string& s) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
+  return h;
+}
+
+}  // namespace
+
+std::uint64_t identity_seed(std::uint64_t run_seed, const identity& id) {
+  return fnv1a(id.suite + "." + id.name) ^ (run_seed * 0x9E3779B97F4A7C15ull);
+}
+
+point_check check_at(const identity& id, const point& p) { return check_points(id, {p})[0]; }
+
+trial_outcome run_trials(const identity& id, std::size_t count, std::uint64_t seed) {
+  trial_outcome out;
+  input_generator gen(seed);
+  std::optional<condition_solver> condition;
+  if (id.given_lhs) {
+    condition.emplace(id);
+    if (!condition->usable()) {
+      out.note = condition->note();
+      return out;
+    }
+  }
+  std::vector<const binding*> const inputs = input_bindings(id);
+  std::size_t unsatisfiable = 0;
+  for (std::size_t done = 0; done < count;) {
+    std::size_t const n = std::min<std::size_t>(batch_lanes, count - done);
+    std::vector<point> points;
+    for (std::size_t t = 0; t < n; ++t) {
+      point p;
+      for (const binding* b : inputs) p.push_back(gen.draw(*b));
+      if (condition && !condition->satisfy(p)) {
+        ++unsatisfiable;
+        continue;
+      }
+      points.push_back(std::move(p));
+    }
+    done += n;
+    if (points.empty()) continue;
+    std::vector<point_check> const checks = check_points(id, points);
+    for (std::size_t t = 0; t < points.size(); ++t) {
+      const point_check& c = checks[t];
+      if (c.outcome == check::undefined) {
+        ++out.skipped;
+        if (out.skip_reason.empty()) out.skip_reason = c.reason;
+        continue;
+      }
+      ++out.trials;
+      if (c.outcome == check::holds) out.max_error = std::max(out.max_error, c.error);
+      else if (out.failures.size() < 8) out.failures.push_back(points[t]);
+    }
+  }
+  if (unsatisfiable)
+    out.note = std::to_string(unsatisfiable) + " drawn inputs had no real solution of the condition and were not used";
+  return out;
+}
+
+}  // namespace mathc::proofs

@@ -1,0 +1,132 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// proofs/verdict.cpp: verdict names, which verdicts meet which expectation, and a result's line of evidence.
+#include "proofs/verdict.hpp"
+
+#include "core/format.hpp"
+#include "proofs/report.hpp"
+
+#include <string_view>
+
+namespace mathc::proofs {
+
+const char* to_string(expectation e) {
+  switch (e) {
+    case expectation::holds: return "holds";
+    case expectation::fails: return "fails";
+  }
+  return "?";
+}
+
+const char* to_string(verdict v) {
+  switch (v) {
+    case verdict::proved: return "proved";
+    case verdict::refuted: return "refuted";
+    case verdict::conditional: return "conditional";
+    case verdict::numeric: return "numeric";
+    case verdict::error: return "error";
+  }
+  return "?";
+}
+
+bool meets(verdict v, expectation e) {
+  switch (e) {
+    case expectation::holds: return v == verdict::proved || v == verdict::numeric;
+    case expectation::fails: return v == verdict::refuted || v == verdict::conditional;
+  }
+  return false;
+}
+
+std::string format_input(const input_value& v) {
+  auto const& c = v.components;
+  if (c.size() == 1) return v.complex ? num::format_number(c[0]) : num::format_number(c[0].real());
+  if (c.size() == 4) {
+    if (v.complex) return num::format_quat(num::cquat(c[0], c[1], c[2], c[3]));
+    return num::format_quat(num::quat(c[0].real(), c[1].real(), c[2].real(), c[3].real()));
+  }
+  // Neither a scalar nor a quaternion: the engine does not make these, but print it rather than lose it.
+  std::string out = "[";
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    if (k) out += ' ';
+    out += v.complex ? num::format_number(c[k]) : num::format_number(c[k].real());
+  }
+  return out + "]";
+}
+
+std::string format_inputs(const std::vector<input_value>& inputs) {
+  std::string out;
+  for (const auto& v : inputs) {
+    if (!out.empty()) out += ' ';
+    out += v.name + "=" + format_input(v);
+  }
+  return out;
+}
+
+namespace {
+
+/// The `given` clause of a statement `LHS == RHS given P == Q`, or empty.
+std::string given_clause(const std::string& statement) {
+  std::string_view constexpr keyword = " given ";
+  auto const at = statement.rfind(keyword);
+  return at == std::string::npos ? std::string() : statement.substr(at + keyword.size());
+}
+
+std::string plural(std::size_t n, const char* word) {
+  return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
+}
+
+}  // namespace
+
+std::string evidence_detail(const result& r) {
+  std::string out;
+  std::vector<std::string> notes;
+  if (r.message && r.got != verdict::error) notes.push_back(*r.message);
+  switch (r.got) {
+    case verdict::proved: {
+      std::string const given = given_clause(r.statement);
+      if (!given.empty()) out = "where " + given;
+      break;
+    }
+    case verdict::refuted:
+      if (r.counter) {
+        out = format_inputs(r.counter->inputs);
+        std::string diff = "[";
+        for (std::size_t k = 0; k < r.counter->difference.size(); ++k)
+          diff += (k ? " " : "") + r.counter->difference[k];
+        diff += "]";
+        out += (out.empty() ? "" : " ") + ("gives " + diff);
+        if (!r.counter->exact) notes.insert(notes.begin(), "not checked exactly");
+      } else if (!r.residual.empty()) {
+        out = "residual " + r.residual.front() + (r.residual.size() > 1 ? ", ..." : "");
+      }
+      break;
+    case verdict::conditional: {
+      std::string const c = r.condition ? *r.condition : std::string("?");
+      out = "holds when " + c + (c.find('=') == std::string::npos ? " = 0" : "");
+      break;
+    }
+    case verdict::numeric:
+      out = "no counterexample in " + plural(r.trials, "trial") + ", not proved";
+      break;
+    case verdict::error:
+      out = r.message ? *r.message : std::string("unknown reason");
+      break;
+  }
+  // An error states its own reason, division by zero everywhere among them.
+  if (r.skipped && r.got != verdict::error) notes.push_back(plural(r.skipped, "trial") + " skipped where undefined");
+  if (!notes.empty()) {
+    out += out.empty() ? "(" : " (";
+    for (std::size_t k = 0; k < notes.size(); ++k) out += (k ? "; " : "") + notes[k];
+    out += ")";
+  }
+  return out;
+}
+
+std::string result::evidence() const {
+  std::string const detail = evidence_detail(*this);
+  std::string const name = to_string(got);
+  if (detail.empty()) return name;
+  // `proved where P == Q` and `proved (note)` read as one phrase; the others are `verdict: evidence`.
+  return name + (got == verdict::proved ? " " : ": ") + detail;
+}
+
+}  // namespace mathc::proofs

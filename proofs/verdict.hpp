@@ -1,0 +1,65 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// proofs/verdict.hpp: what the engine decides about an identity, and the evidence it shows.
+// Definitions: ../shared/spec/INTERFACE.md, "Verdicts".
+#pragma once
+
+#include <complex>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace mathc::proofs {
+
+/// What the suite's author expects, `holds` or `fails`. The engine never reads it to decide.
+enum class expectation { holds, fails };
+
+enum class verdict {
+  proved,       ///< the symbolic difference normalises to 0 (where the `given` condition holds)
+  refuted,      ///< a counterexample, shrunk and checked exactly
+  conditional,  ///< refuted in general; a factor of the residual is the condition under which it holds
+  numeric,      ///< no counterexample in the trials, and no symbolic proof within the time limit
+  error,        ///< could not be evaluated: shape mismatch, division by zero everywhere, timeout
+};
+
+const char* to_string(expectation e);
+const char* to_string(verdict v);
+
+/// `holds` is met by proved (and, weaker, numeric); `fails` by refuted or conditional.
+bool meets(verdict v, expectation e);
+
+/// One input's value: its components, 1 for a real or complex, 4 for a quat or cquat.
+struct input_value {
+  std::string name;
+  bool complex = false;
+  std::vector<std::complex<double>> components;
+};
+
+struct counterexample {
+  std::vector<input_value> inputs;      ///< shrunk
+  std::vector<input_value> first_found; ///< as the random search found it, before shrinking
+  std::vector<std::string> difference;  ///< LHS - RHS at the shrunk inputs, exact, per non-zero component
+  bool exact = false;                   ///< the difference was computed in exact rational arithmetic
+  std::string replay;                   ///< a token for `--replay` that goes straight to the shrunk inputs
+};
+
+struct result {
+  std::string suite, name;
+  std::string statement;  ///< the identity as written, `U*V == (x0*V)^(U*x0)`
+  expectation expected = expectation::holds;
+  verdict got = verdict::error;
+  std::size_t trials = 0;   ///< numeric trials evaluated
+  std::size_t skipped = 0;  ///< trials skipped because the identity was undefined there (division by zero)
+  double max_error = 0;     ///< largest relative difference seen in the trials that held
+  double seconds = 0;
+  std::optional<counterexample> counter;
+  std::vector<std::string> residual;  ///< non-zero components of the symbolic LHS - RHS
+  std::optional<std::string> condition;
+  std::optional<std::string> message;  ///< an error's reason, or a note (unproved, could not satisfy `given`)
+
+  bool ok() const { return meets(got, expected); }
+  /// One line of evidence: `proved`, `refuted: U=[0 0 0 1] gives [...]`, `conditional: holds when U3 = 0`.
+  std::string evidence() const;
+};
+
+}  // namespace mathc::proofs

@@ -1,0 +1,334 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// symbolic/symbolic_backend.cpp: complex scalars as pairs of real expressions, quaternion operations by
+// symbolic/'s functions. Nothing is expanded here: results stay as GiNaC builds them, and normal() is called
+// only to decide a zero (a divisor, a singular matrix) and on matrix entries, which GiNaC's elimination needs.
+// Twin: core/lang/numeric_backend.cpp.
+#include "symbolic/symbolic_backend.hpp"
+
+#include "core/error.hpp"
+#include "core/format.hpp"
+#include "symbolic/cb.hpp"
+#include "symbolic/det.hpp"
+#include "symbolic/format.hpp"
+#include "symbolic/hamilton.hpp"
+#include "symbolic/inverse.hpp"
+#include "symbolic/norm.hpp"
+#include "symbolic/residual.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+namespace mathc::lang {
+namespace {
+
+using GiNaC::ex;
+using element = symbolic_backend::element;
+using quat4 = symbolic_backend::quat4;
+
+/// Above this, `z^n` of a complex z is refused: its exact rational coefficients would grow without bound.
+long const max_complex_exponent = 4096;
+
+/// The shortest decimal that reads back as `x` (%.{p}e for the least p that round-trips), as an exact rational.
+ex shortest_decimal(double x) {
+  if (!std::isfinite(x)) return sym::from_numeric(x);  // throws: no exact value
+  if (x == 0) return 0;
+  char text[40];
+  int digits = 1;
+  for (; digits < 17; ++digits) {
+    std::snprintf(text, sizeof text, "%.*e", digits - 1, x);
+    if (std::strtod(text, nullptr) == x) break;
+  }
+  std::snprintf(text, sizeof text, "%.*e", digits - 1, x);
+  // text is [-]d.ddd...e[+-]xx: the mantissa's digits form an integer m, and x = m * 10^(xx - (digits - 1)).
+  long long mantissa = 0;
+  const char* p = text;
+  bool const negative = *p == '-';
+  if (negative) ++p;
+  for (; *p != 'e'; ++p)
+    if (*p != '.') mantissa = mantissa * 10 + (*p - '0');
+  long const exponent = std::strtol(p + 1, nullptr, 10) - (digits - 1);
+  GiNaC::numeric value(static_cast<long>(mantissa));
+  value = value * GiNaC::numeric(10).power(GiNaC::numeric(exponent));
+  return negative ? ex(-value) : ex(value);
+}
+
+ex exact_constant(double x) {
+  if (x == std::acos(-1.0)) return GiNaC::Pi;
+  return shortest_decimal(x);
+}
+
+bool has_symbol(const ex& e) {
+  if (GiNaC::is_a<GiNaC::symbol>(e)) return true;
+  for (std::size_t k = 0; k < e.nops(); ++k)
+    if (has_symbol(e.op(k))) return true;
+  return false;
+}
+
+/// The value of an expression free of symbols, if it evaluates to a real number.
+std::optional<double> real_constant(const ex& e) {
+  if (has_symbol(e)) return std::nullopt;
+  ex const v = e.evalf();
+  if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real()) return std::nullopt;
+  return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+}
+
+bool is_integer(const ex& e) { return GiNaC::is_a<GiNaC::numeric>(e) && GiNaC::ex_to<GiNaC::numeric>(e).is_integer(); }
+
+element real_element(ex re) { return {std::move(re), 0}; }
+
+sym::quat real_quat(const quat4& q) { return {q[0].re, q[1].re, q[2].re, q[3].re}; }
+sym::cquat complex_quat(const quat4& q) {
+  return {{q[0].re, q[1].re, q[2].re, q[3].re}, {q[0].im, q[1].im, q[2].im, q[3].im}};
+}
+
+quat4 from(const sym::quat& q) { return {real_element(q[0]), real_element(q[1]), real_element(q[2]), real_element(q[3])}; }
+quat4 from(const sym::cquat& a) {
+  return {element{a.re[0], a.im[0]}, element{a.re[1], a.im[1]}, element{a.re[2], a.im[2]}, element{a.re[3], a.im[3]}};
+}
+
+/// An entry of a complex matrix result, n/d after normal(), split as n*conj(d) / (d*conj(d)): with real symbols
+/// the denominator is real and the numerator a polynomial whose real and imaginary parts GiNaC separates.
+element split(const ex& entry, bool real) {
+  if (real) return real_element(GiNaC::normal(entry));
+  ex const fraction = GiNaC::normal(entry).numer_denom();
+  ex const d = fraction.op(1), d_conj = d.conjugate();
+  ex const n = GiNaC::expand(fraction.op(0) * d_conj);
+  ex const den = GiNaC::expand(d * d_conj).real_part();
+  return {GiNaC::normal(n.real_part() / den), GiNaC::normal(n.imag_part() / den)};
+}
+
+bool is_real_matrix(const symbolic_backend::value& m) {
+  for (const auto& e : m.elements)
+    if (!sym::is_zero(e.im)) return false;
+  return true;
+}
+
+GiNaC::matrix ginac_matrix(const symbolic_backend::value& m, bool real) {
+  GiNaC::matrix out(m.rows, m.cols);
+  for (std::size_t r = 0; r < m.rows; ++r)
+    for (std::size_t c = 0; c < m.cols; ++c) out(r, c) = real ? m(r, c).re : m(r, c).re + GiNaC::I * m(r, c).im;
+  return out;
+}
+
+}  // namespace
+
+element symbolic_backend::constant(std::complex<double> c) const {
+  return {exact_constant(c.real()), exact_constant(c.imag())};
+}
+
+std::optional<std::complex<double>> symbolic_backend::as_constant(const element& e) const {
+  auto const re = real_constant(e.re), im = real_constant(e.im);
+  if (!re || !im) return std::nullopt;
+  return std::complex<double>(*re, *im);
+}
+
+element symbolic_backend::add(const element& a, const element& b) const { return {a.re + b.re, a.im + b.im}; }
+
+element symbolic_backend::subtract(const element& a, const element& b) const { return {a.re - b.re, a.im - b.im}; }
+
+element symbolic_backend::multiply(const element& a, const element& b) const {
+  if (a.im.is_zero() && b.im.is_zero()) return real_element(a.re * b.re);
+  return {a.re * b.re - a.im * b.im, a.re * b.im + a.im * b.re};
+}
+
+element symbolic_backend::divide(const element& a, const element& b) const {
+  bool const im_zero = sym::is_zero(b.im);
+  if (im_zero && sym::is_zero(b.re)) throw domain_error("division by zero");
+  if (im_zero) return {a.re / b.re, a.im / b.re};
+  // (ar + i ai) / (br + i bi) = ((ar br + ai bi) + i (ai br - ar bi)) / (br^2 + bi^2)
+  ex const magnitude2 = b.re * b.re + b.im * b.im;
+  return {(a.re * b.re + a.im * b.im) / magnitude2, (a.im * b.re - a.re * b.im) / magnitude2};
+}
+
+element symbolic_backend::power(const element& a, const element& b, bool complex_kind) const {
+  if (b.re.is_zero() && b.im.is_zero()) return real_element(1);  // x^0 = 1, 0^0 included, as std::pow
+  if (!complex_kind || (a.im.is_zero() && b.im.is_zero())) {
+    ex const& base = a.re;
+    ex const& exponent = b.re;
+    auto const base_value = real_constant(base), exponent_value = real_constant(exponent);
+    if (base_value && *base_value == 0 && exponent_value && *exponent_value < 0) throw domain_error("division by zero");
+    if (base_value && *base_value < 0 && !is_integer(exponent)) {
+      if (!complex_kind)
+        throw domain_error("^: " + num::format_number(*base_value) + "^" +
+                           (exponent_value ? num::format_number(*exponent_value) : sym::format_number(exponent)) +
+                           " has no real value (a complex operand gives the complex one)");
+      // The principal value: (-r)^y = r^y (cos(pi y) + i sin(pi y)).
+      ex const magnitude = GiNaC::pow(-base, exponent);
+      return {magnitude * GiNaC::cos(GiNaC::Pi * exponent), magnitude * GiNaC::sin(GiNaC::Pi * exponent)};
+    }
+    if (!complex_kind || base_value || is_integer(exponent)) return real_element(GiNaC::pow(base, exponent));
+  }
+  if (!b.im.is_zero() || !is_integer(b.re))
+    throw error("^: non-integer power of a complex value is not supported symbolically");
+  GiNaC::numeric const n = GiNaC::ex_to<GiNaC::numeric>(b.re);
+  if (GiNaC::abs(n) > max_complex_exponent)
+    throw error("^: an integer power above " + std::to_string(max_complex_exponent) +
+                " of a complex value is not supported symbolically");
+  long k = std::labs(n.to_long());
+  element result = real_element(1), square = a;
+  for (; k > 0; k >>= 1) {
+    if (k & 1) result = multiply(result, square);
+    if (k > 1) square = multiply(square, square);
+  }
+  return n.is_negative() ? divide(real_element(1), result) : result;
+}
+
+element symbolic_backend::negate(const element& a) const { return {-a.re, -a.im}; }
+
+element symbolic_backend::cconj(const element& a) const { return {a.re, -a.im}; }
+
+element symbolic_backend::real(const element& a) const { return real_element(a.re); }
+
+element symbolic_backend::imag(const element& a) const { return real_element(a.im); }
+
+element symbolic_backend::abs(const element& a) const {
+  if (a.im.is_zero()) return real_element(GiNaC::abs(a.re));
+  return real_element(GiNaC::sqrt(a.re * a.re + a.im * a.im));
+}
+
+element symbolic_backend::sqrt(const element& a, bool complex_kind) const {
+  auto const re = real_constant(a.re);
+  if (!complex_kind) {
+    if (re && *re < 0)
+      throw domain_error("sqrt: " + num::format_number(*re) +
+                         " is negative (a complex argument gives the complex root)");
+    return real_element(GiNaC::sqrt(a.re));
+  }
+  auto const im = real_constant(a.im);
+  if (!re || !im) throw error("sqrt: the complex root of a symbolic value is not supported symbolically");
+  if (a.im.is_zero()) {
+    if (*re >= 0) return real_element(GiNaC::sqrt(a.re));
+    return {0, GiNaC::sqrt(-a.re)};
+  }
+  // The principal root of re + i im: sqrt((|z| + re)/2) + i sign(im) sqrt((|z| - re)/2).
+  ex const magnitude = GiNaC::sqrt(a.re * a.re + a.im * a.im);
+  ex const root_im = GiNaC::sqrt((magnitude - a.re) / 2);
+  return {GiNaC::sqrt((magnitude + a.re) / 2), *im < 0 ? ex(-root_im) : root_im};
+}
+
+element symbolic_backend::cos(const element& a) const {
+  if (a.im.is_zero()) return real_element(GiNaC::cos(a.re));
+  return {GiNaC::cos(a.re) * GiNaC::cosh(a.im), -GiNaC::sin(a.re) * GiNaC::sinh(a.im)};
+}
+
+element symbolic_backend::sin(const element& a) const {
+  if (a.im.is_zero()) return real_element(GiNaC::sin(a.re));
+  return {GiNaC::sin(a.re) * GiNaC::cosh(a.im), GiNaC::cos(a.re) * GiNaC::sinh(a.im)};
+}
+
+quat4 symbolic_backend::hamilton(const quat4& a, const quat4& b, bool complex_kind, quat_mode mode) const {
+  if (complex_kind) return from(sym::hamilton(complex_quat(a), complex_quat(b), mode));
+  return from(sym::hamilton(real_quat(a), real_quat(b)));
+}
+
+quat4 symbolic_backend::cb(const quat4& a, const quat4& b, bool complex_kind, quat_mode mode) const {
+  if (complex_kind) return from(sym::cb(complex_quat(a), complex_quat(b), mode));
+  return from(sym::cb(real_quat(a), real_quat(b)));
+}
+
+quat4 symbolic_backend::conj(const quat4& a, bool complex_kind) const {
+  if (complex_kind) return from(sym::conj(complex_quat(a)));
+  return from(sym::conj(real_quat(a)));
+}
+
+quat4 symbolic_backend::qinv(const quat4& a, bool complex_kind, quat_mode mode) const {
+  if (complex_kind) return from(sym::qinv(complex_quat(a), mode));
+  return from(sym::qinv(real_quat(a)));
+}
+
+quat4 symbolic_backend::cinv(const quat4& a) const { return from(sym::cinv(real_quat(a))); }
+
+quat4 symbolic_backend::det(const quat4& a, bool complex_kind) const {
+  if (complex_kind) return from(sym::det(complex_quat(a)));
+  return from(sym::det(sym::make_cquat(real_quat(a))));
+}
+
+quat4 symbolic_backend::unit_v(const quat4& a, bool complex_kind) const {
+  if (complex_kind) return from(sym::unit_v(complex_quat(a)));
+  return from(sym::unit_v(real_quat(a)));
+}
+
+element symbolic_backend::sumsq(const std::vector<element>& v, bool) const {
+  if (v.size() == 4) {
+    quat4 const q{v[0], v[1], v[2], v[3]};
+    return real_element(sym::sumsq(complex_quat(q)));
+  }
+  ex sum = 0;
+  for (const auto& e : v) sum += e.re * e.re + e.im * e.im;
+  return real_element(sum);
+}
+
+element symbolic_backend::dot(const std::vector<element>& a, const std::vector<element>& b, bool) const {
+  if (a.size() == 4 && b.size() == 4) {
+    sym::complex const d =
+        sym::dot(complex_quat(quat4{a[0], a[1], a[2], a[3]}), complex_quat(quat4{b[0], b[1], b[2], b[3]}));
+    return d;
+  }
+  element sum = real_element(0);
+  for (std::size_t k = 0; k < a.size(); ++k) sum = add(sum, multiply(cconj(a[k]), b[k]));  // Octave conjugates a
+  return sum;
+}
+
+element symbolic_backend::unit_v(const element& x, bool complex_kind) const {
+  if (complex_kind) return sym::unit_v(x);
+  return real_element(sym::unit_v(x.re));
+}
+
+element symbolic_backend::heronf(const element& a, const element& b, const element& c) const {
+  return real_element(sym::heronf(a.re, b.re, c.re));
+}
+
+std::vector<element> symbolic_backend::inverse(const value& square) const {
+  bool const real = is_real_matrix(square);
+  GiNaC::matrix const m = ginac_matrix(square, real);
+  if (GiNaC::normal(m.determinant()).is_zero())
+    throw domain_error("inv: the " + shape_of(square) + " matrix is singular");
+  GiNaC::matrix const inverse = m.inverse();
+  std::vector<element> out;
+  for (std::size_t c = 0; c < square.cols; ++c)
+    for (std::size_t r = 0; r < square.rows; ++r) out.push_back(split(inverse(r, c), real));
+  return out;
+}
+
+element symbolic_backend::determinant(const value& square) const {
+  bool const real = is_real_matrix(square);
+  return split(ginac_matrix(square, real).determinant(), real);
+}
+
+symbolic_backend::value symbolic_input(std::string_view name, input_kind kind) {
+  symbolic_backend::value v;
+  v.rows = 1;
+  v.cols = components(kind);
+  v.complex = is_complex(kind);
+  switch (kind) {
+    case input_kind::real: v.elements = {real_element(sym::symbol(std::string(name)))}; break;
+    case input_kind::complex: v.elements = {sym::complex_symbol(name)}; break;
+    case input_kind::quat: {
+      quat4 const q = from(sym::quat_symbols(name));
+      v.elements.assign(q.begin(), q.end());
+      break;
+    }
+    case input_kind::cquat: {
+      quat4 const q = from(sym::cquat_symbols(name));
+      v.elements.assign(q.begin(), q.end());
+      break;
+    }
+  }
+  return v;
+}
+
+symbolic_backend::value substitute(const symbolic_backend::value& v, const GiNaC::exmap& m) {
+  symbolic_backend::value out = v;
+  for (auto& e : out.elements) e = sym::subs(e, m);
+  return out;
+}
+
+Eigen::MatrixXcd to_numeric(const symbolic_backend::value& v) {
+  Eigen::MatrixXcd out(v.rows, v.cols);
+  for (std::size_t k = 0; k < v.size(); ++k) out.data()[k] = sym::to_numeric(v.elements[k]);
+  return out;
+}
+
+}  // namespace mathc::lang

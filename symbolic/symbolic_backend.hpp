@@ -1,0 +1,96 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// symbolic/symbolic_backend.hpp: the evaluator's symbolic backend. An element is one complex expression kept as
+// two real GiNaC expressions (sym::complex {re, im}; a real-kind value has im == 0), and the algebra is
+// symbolic/'s: a quaternion operation takes its four elements as a sym::quat (real kind) or a sym::cquat
+// (complex kind). Evaluating over symbols gives the expansion of an expression; over constants (from_numeric),
+// its exact value.
+// Twin: core/lang/numeric_backend.hpp. Interface: core/lang/evaluate.hpp.
+#pragma once
+
+#include "core/lang/input.hpp"
+#include "core/lang/value.hpp"
+#include "core/mode.hpp"
+#include "symbolic/quat.hpp"
+
+#include <Eigen/Core>
+#include <ginac/ginac.h>
+
+#include <array>
+#include <complex>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+namespace mathc::lang {
+
+class symbolic_backend {
+ public:
+  using element = sym::complex;  ///< re + i*im, both real expressions
+  using value = basic_value<element>;
+  using quat4 = std::array<element, 4>;
+
+  /// The exact value of a literal: the shortest decimal that reads back as the same double, as a rational
+  /// (0.1 is 1/10, not the double's dyadic 3602879701896397/36028797018963968), so that `0.1*10` is exactly 1.
+  /// The double nearest pi, which is how the evaluator passes `pi`, is GiNaC's Pi, so cos(pi/6) is sqrt(3)/2.
+  element constant(std::complex<double> c) const;
+  /// The value when the element has no symbol in it (evalf() of each part), nullopt otherwise.
+  std::optional<std::complex<double>> as_constant(const element& e) const;
+
+  element add(const element& a, const element& b) const;
+  element subtract(const element& a, const element& b) const;
+  element multiply(const element& a, const element& b) const;
+  /// !!! A denominator that normal()s to 0 is a mathc::domain_error ("division by zero").
+  element divide(const element& a, const element& b) const;
+  /// `a^b` of scalars. Real kind: GiNaC::pow; a negative constant base with a non-integer constant exponent is a
+  /// domain_error, as is 0 to a negative constant power. Complex kind: integer constant exponents only (by
+  /// repeated complex multiplication, negative through a division), or a real base that is a constant >= 0;
+  /// any other complex power is a mathc::error.
+  element power(const element& a, const element& b, bool complex) const;
+  element negate(const element& a) const;
+  element cconj(const element& a) const;
+  element real(const element& a) const;
+  element imag(const element& a) const;
+  /// |a|: GiNaC::abs(re) when im is 0, sqrt(re^2 + im^2) otherwise.
+  element abs(const element& a) const;
+  /// Real kind: GiNaC::sqrt, a negative constant being a domain_error. Complex kind: only of a constant (the
+  /// principal root); a complex root of a symbolic expression is a mathc::error.
+  element sqrt(const element& a, bool complex) const;
+  /// cos(a+bi) = cos a cosh b - i sin a sinh b,  sin(a+bi) = sin a cosh b + i cos a sinh b.
+  element cos(const element& a) const;
+  element sin(const element& a) const;
+
+  quat4 hamilton(const quat4& a, const quat4& b, bool complex, quat_mode mode) const;
+  quat4 cb(const quat4& a, const quat4& b, bool complex, quat_mode mode) const;
+  quat4 conj(const quat4& a, bool complex) const;
+  quat4 qinv(const quat4& a, bool complex, quat_mode mode) const;
+  quat4 cinv(const quat4& a) const;
+  quat4 det(const quat4& a, bool complex) const;
+  quat4 unit_v(const quat4& a, bool complex) const;
+
+  element sumsq(const std::vector<element>& v, bool complex) const;
+  element dot(const std::vector<element>& a, const std::vector<element>& b, bool complex) const;
+  element unit_v(const element& x, bool complex) const;
+  element heronf(const element& a, const element& b, const element& c) const;
+
+  /// The inverse and the determinant of a square matrix, through GiNaC::matrix on the entries re + I*im and
+  /// split back into real and imaginary parts, each normal()ised.
+  /// !!! inverse: a determinant that normal()s to 0 is a mathc::domain_error ("inv: the NxN matrix is singular").
+  std::vector<element> inverse(const value& square) const;
+  element determinant(const value& square) const;
+};
+
+/// The symbolic value of the declared variable `name` (../shared/spec/INTERFACE.md, "Symbols"): a real k is the
+/// 1x1 {k, 0}; a complex z the complex 1x1 {zr, zi}; a quat U the 1x4 [U0 U1 U2 U3]; a cquat A the complex 1x4
+/// [Ar0+i*Ai0 ... Ar3+i*Ai3]. The symbols come from sym::symbol, so they are those sym::bind substitutes.
+/// !!! Names are not checked for clashes: a real `U0` and a quat `U` share a symbol.
+symbolic_backend::value symbolic_input(std::string_view name, input_kind kind);
+
+/// Every element with the substitution `m` applied (sym::subs): with sym::bind's exact values for all the
+/// symbols, the exact value of the expression at that point.
+symbolic_backend::value substitute(const symbolic_backend::value& v, const GiNaC::exmap& m);
+
+/// The value as a matrix of doubles (sym::to_numeric of each part, column-major as the value).
+/// !!! A value with a symbol left in it is a mathc::error naming the expression.
+Eigen::MatrixXcd to_numeric(const symbolic_backend::value& v);
+
+}  // namespace mathc::lang

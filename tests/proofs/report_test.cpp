@@ -1,0 +1,438 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// tests/proofs/report_test.cpp: tests proofs/report.hpp and result::evidence() on hand-built results: the text
+// report with and without colour, the JSON report's documented fields and types, the JUnit report as XML.
+#include "proofs/report.hpp"
+
+#include "tests/proofs/fixtures.hpp"
+#include "tests/proofs/xml.hpp"
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+using namespace mathc;
+using proofs::expectation;
+using proofs::verdict;
+
+namespace {
+
+proofs::report sample_report() {
+  proofs::report r;
+  r.results = test::sample_results();
+  r.seed = 20261213;
+  return r;
+}
+
+const proofs::result& find(const std::vector<proofs::result>& results, const std::string& name) {
+  for (const auto& r : results)
+    if (r.name == name) return r;
+  throw std::logic_error("no result " + name);
+}
+
+std::string text_of(const proofs::report& r, bool colour) {
+  std::ostringstream out;
+  proofs::write_text(out, r, colour);
+  return out.str();
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+}  // namespace
+
+TEST_CASE("verdicts meet expectations as INTERFACE.md states", "[proofs][verdict]") {
+  CHECK(proofs::meets(verdict::proved, expectation::holds));
+  CHECK(proofs::meets(verdict::numeric, expectation::holds));
+  CHECK_FALSE(proofs::meets(verdict::refuted, expectation::holds));
+  CHECK_FALSE(proofs::meets(verdict::conditional, expectation::holds));
+  CHECK_FALSE(proofs::meets(verdict::error, expectation::holds));
+  CHECK(proofs::meets(verdict::refuted, expectation::fails));
+  CHECK(proofs::meets(verdict::conditional, expectation::fails));
+  CHECK_FALSE(proofs::meets(verdict::proved, expectation::fails));
+  CHECK_FALSE(proofs::meets(verdict::numeric, expectation::fails));
+  CHECK_FALSE(proofs::meets(verdict::error, expectation::fails));
+  CHECK(std::string(proofs::to_string(verdict::conditional)) == "conditional");
+  CHECK(std::string(proofs::to_string(expectation::fails)) == "fails");
+}
+
+TEST_CASE("evidence is one line per verdict", "[proofs][verdict][evidence]") {
+  auto const results = test::sample_results();
+  CHECK(find(results, "transform").evidence() == "proved");
+  CHECK(find(results, "equal_norms").evidence() == "proved where sumsq(A1) == sumsq(A2)");
+  CHECK(find(results, "associative").evidence() == "refuted: U=[1 0 0 0] V=[0 1 0 0] S=[0 1 0 0] gives [2 0 0 0]");
+  CHECK(find(results, "bogus").evidence() == "refuted: A=[1+2i 0 -1i 3] z=1i k=2 gives [-2+i 0 0 0]");
+  CHECK(find(results, "formula").evidence() == "conditional: holds when U3 = 0");
+  CHECK(find(results, "qinv").evidence() ==
+        "numeric: no counterexample in 1000 trials, not proved (timed out after 10 s)");
+  CHECK(find(results, "det").evidence() == "error: division by zero on all 1000 trials");
+
+  SECTION("skipped trials are counted") {
+    auto r = find(results, "qinv");
+    r.skipped = 12;
+    CHECK(r.evidence() == "numeric: no counterexample in 1000 trials, not proved (timed out after 10 s; 12 trials "
+                          "skipped where undefined)");
+    auto p = find(results, "transform");
+    p.skipped = 1;
+    CHECK(p.evidence() == "proved (1 trial skipped where undefined)");
+  }
+  SECTION("a counterexample not checked exactly says so") {
+    auto r = find(results, "associative");
+    r.counter->exact = false;
+    CHECK(r.evidence() == "refuted: U=[1 0 0 0] V=[0 1 0 0] S=[0 1 0 0] gives [2 0 0 0] (not checked exactly)");
+  }
+  SECTION("an error without a reason still reads as one") {
+    auto r = find(results, "det");
+    r.message.reset();
+    CHECK(r.evidence() == "error: unknown reason");
+  }
+  SECTION("a condition that is already an equation is not given '= 0'") {
+    auto r = find(results, "formula");
+    r.condition = "sumsq(A1) == sumsq(A2)";
+    CHECK(r.evidence() == "conditional: holds when sumsq(A1) == sumsq(A2)");
+  }
+}
+
+TEST_CASE("the summary counts ok, unexpected and errors apart", "[proofs][report]") {
+  auto const s = proofs::summarize(test::sample_results());
+  CHECK(s.total == 7);
+  CHECK(s.ok == 5);
+  CHECK(s.unexpected == 1);
+  CHECK(s.errors == 1);
+  CHECK(s.unproved == 1);
+  CHECK(s.ok + s.unexpected + s.errors == s.total);
+}
+
+TEST_CASE("colour only on a terminal, never with NO_COLOR", "[proofs][report][colour]") {
+  CHECK(proofs::use_colour(true, false));
+  CHECK_FALSE(proofs::use_colour(true, true));
+  CHECK_FALSE(proofs::use_colour(false, false));
+  CHECK_FALSE(proofs::use_colour(false, true));
+
+  SECTION("NO_COLOR set to any value, even empty, turns it off") {
+    char const* saved = std::getenv("NO_COLOR");
+    std::string const keep = saved ? saved : "";
+    ::setenv("NO_COLOR", "", 1);
+    CHECK_FALSE(proofs::stdout_wants_colour());
+    ::setenv("NO_COLOR", "1", 1);
+    CHECK_FALSE(proofs::stdout_wants_colour());
+    ::unsetenv("NO_COLOR");
+    CHECK(proofs::stdout_wants_colour() == (::isatty(STDOUT_FILENO) == 1));
+    if (saved) ::setenv("NO_COLOR", keep.c_str(), 1);
+  }
+}
+
+TEST_CASE("the text report has a line per identity and a summary with the seed", "[proofs][report][text]") {
+  auto const rep = sample_report();
+  std::string const plain = text_of(rep, false);
+  auto const lines = lines_of(plain);
+
+  SECTION("without colour there are no escape sequences") {
+    CHECK(plain.find('\033') == std::string::npos);
+  }
+  SECTION("each identity is suite.name, verdict, evidence, in run order") {
+    REQUIRE(lines.size() >= 8);
+    CHECK(lines[0].rfind("cb.transform ", 0) == 0);
+    CHECK(lines[0].find("proved") != std::string::npos);
+    CHECK(lines[0].back() != ' ');
+    CHECK(lines[1].rfind("cb.associative", 0) == 0);
+    CHECK(lines[1].find("refuted      U=[1 0 0 0] V=[0 1 0 0] S=[0 1 0 0] gives [2 0 0 0]") != std::string::npos);
+  }
+  SECTION("columns line up") {
+    auto const at = lines[0].find("proved");
+    CHECK(lines[1].find("refuted") == at);
+  }
+  SECTION("a counterexample shows the inputs first found and the replay command") {
+    CHECK(lines[2] == "    first found: U=[0.25 -1.5 3 7] V=[1e-09 2 0 1] S=[0 1 0 0]");
+    CHECK(lines[3] == "    replay: mathc-verify run --filter cb.associative --replay cb.associative:1:0:0:0:0:1:0:0:0:1:0:0");
+  }
+  SECTION("a verdict that misses its expectation is marked with what was expected") {
+    CHECK(plain.find("cb.bogus") != std::string::npos);
+    for (const auto& line : lines) {
+      if (line.rfind("cb.bogus", 0) == 0 || line.rfind("cquat.det", 0) == 0)
+        CHECK(line.find("UNEXPECTED (expected holds)") != std::string::npos);
+      if (line.rfind("cb.transform", 0) == 0 || line.rfind("cquat.qinv", 0) == 0)
+        CHECK(line.find("UNEXPECTED") == std::string::npos);
+    }
+  }
+  SECTION("numeric is marked as unproved") {
+    bool seen = false;
+    for (const auto& line : lines)
+      if (line.rfind("cquat.qinv", 0) == 0) {
+        seen = true;
+        CHECK(line.find("numeric") != std::string::npos);
+        CHECK(line.find("not proved (timed out after 10 s)") != std::string::npos);
+      }
+    CHECK(seen);
+  }
+  SECTION("the summary line counts and names the seed") {
+    CHECK(lines.back() == "7 identities: 5 ok, 1 unexpected, 1 errors (1 unproved); seed 20261213");
+  }
+  SECTION("with colour: green ok, yellow unproved, red unexpected, and the same text underneath") {
+    std::string const coloured = text_of(rep, true);
+    CHECK(coloured.find("\033[32mproved\033[0m") != std::string::npos);
+    CHECK(coloured.find("\033[33mnumeric\033[0m") != std::string::npos);
+    CHECK(coloured.find("\033[31mrefuted\033[0m") != std::string::npos);
+    CHECK(coloured.find("\033[1;31mUNEXPECTED (expected holds)\033[0m") != std::string::npos);
+    std::string stripped;
+    for (std::size_t k = 0; k < coloured.size(); ++k) {
+      if (coloured[k] == '\033') {
+        while (k < coloured.size() && coloured[k] != 'm') ++k;
+        continue;
+      }
+      stripped += coloured[k];
+    }
+    CHECK(stripped == plain);
+  }
+  SECTION("a suite file that did not parse is named in the summary") {
+    auto broken = rep;
+    broken.file_errors.push_back({"proofs/bad.mcv", "expected ':'", "proofs/bad.mcv:3:9: error: expected ':'\n"});
+    auto const last = lines_of(text_of(broken, false)).back();
+    CHECK(last == "7 identities: 5 ok, 1 unexpected, 1 errors (1 unproved); 1 suite file not run: proofs/bad.mcv; "
+                  "seed 20261213");
+  }
+  SECTION("the replay command can be supplied") {
+    auto custom = rep;
+    custom.replay_command = [](const proofs::result& r) { return "mathc-verify prove ... --replay " + r.counter->replay; };
+    CHECK(lines_of(text_of(custom, false))[3] == "    replay: mathc-verify prove ... --replay cb.associative:1:0:0:0:0:1:0:0:0:1:0:0");
+  }
+}
+
+TEST_CASE("the text report lists baseline changes", "[proofs][report][text][baseline]") {
+  auto rep = sample_report();
+  proofs::baseline_comparison b;
+  b.file = "base.json";
+  proofs::baseline_entry was{expectation::holds, verdict::proved, true, std::nullopt};
+  proofs::baseline_entry now{expectation::holds, verdict::numeric, true, std::nullopt};
+  b.changes.push_back({proofs::baseline_change::kind::changed, "cquat.qinv", was, now, true});
+  rep.baseline = b;
+  std::string const text = text_of(rep, false);
+  CHECK(text.find("baseline base.json: 1 changed, 1 regressed\n  cquat.qinv: proved -> numeric  REGRESSION\n") !=
+        std::string::npos);
+}
+
+TEST_CASE("the JSON report has every documented field with its type", "[proofs][report][json]") {
+  using json = nlohmann::json;
+  auto rep = sample_report();
+  std::ostringstream out;
+  proofs::write_json(out, rep);
+  json const doc = json::parse(out.str());
+
+  REQUIRE(doc.is_object());
+  REQUIRE(doc.contains("results"));
+  REQUIRE(doc["results"].is_array());
+  REQUIRE(doc["results"].size() == 7);
+
+  SECTION("every result has the documented fields, in the documented order") {
+    std::vector<std::string> const documented = {"suite",   "name",           "expected", "verdict",
+                                                 "ok",      "trials",         "max_error", "seconds",
+                                                 "counterexample", "residual", "condition", "message"};
+    auto const ordered = nlohmann::ordered_json::parse(out.str());
+    for (const auto& r : ordered["results"]) {
+      std::vector<std::string> keys;
+      for (auto it = r.begin(); it != r.end(); ++it) keys.push_back(it.key());
+      REQUIRE(keys.size() >= documented.size());
+      CHECK(std::vector<std::string>(keys.begin(), keys.begin() + documented.size()) == documented);
+    }
+    for (const auto& r : doc["results"]) {
+      CHECK(r["suite"].is_string());
+      CHECK(r["name"].is_string());
+      CHECK(r["expected"].is_string());
+      CHECK(r["verdict"].is_string());
+      CHECK(r["ok"].is_boolean());
+      CHECK(r["trials"].is_number_unsigned());
+      CHECK(r["max_error"].is_number());
+      CHECK(r["seconds"].is_number());
+      CHECK((r["counterexample"].is_null() || r["counterexample"].is_object()));
+      CHECK((r["residual"].is_null() || r["residual"].is_array()));
+      CHECK((r["condition"].is_null() || r["condition"].is_string()));
+      CHECK((r["message"].is_null() || r["message"].is_string()));
+    }
+  }
+  SECTION("a proved identity reads as the INTERFACE.md example") {
+    auto const& r = doc["results"][0];
+    CHECK(r["suite"] == "cb");
+    CHECK(r["name"] == "transform");
+    CHECK(r["expected"] == "holds");
+    CHECK(r["verdict"] == "proved");
+    CHECK(r["ok"] == true);
+    CHECK(r["trials"] == 1000);
+    CHECK(r["max_error"].get<double>() == Approx(4.4e-16));
+    CHECK(r["seconds"].get<double>() == Approx(0.01));
+    CHECK(r["counterexample"].is_null());
+    CHECK(r["residual"].is_null());
+    CHECK(r["condition"].is_null());
+    CHECK(r["message"].is_null());
+  }
+  SECTION("a counterexample maps each input to its value by kind") {
+    auto const& quats = doc["results"][1]["counterexample"];
+    CHECK(quats == json::parse(R"({"U": [1, 0, 0, 0], "V": [0, 1, 0, 0], "S": [0, 1, 0, 0]})"));
+    auto const& mixed = doc["results"][2]["counterexample"];
+    CHECK(mixed["A"] == json::parse("[[1, 2], [0, 0], [0, -1], [3, 0]]"));
+    CHECK(mixed["z"] == json::parse("[0, 1]"));
+    CHECK(mixed["k"] == 2);
+    CHECK(mixed["k"].is_number());
+  }
+  SECTION("residual, condition and message are filled where they apply") {
+    CHECK(doc["results"][3]["residual"] == json::parse(R"j(["2*U3*U1/sumsq(U)", "-2*U3*U2/sumsq(U)"])j"));
+    CHECK(doc["results"][3]["condition"] == "U3");
+    CHECK(doc["results"][5]["message"] == "timed out after 10 s");
+    CHECK(doc["results"][6]["verdict"] == "error");
+    CHECK(doc["results"][6]["ok"] == false);
+  }
+  SECTION("the summary counts, and the seed is recorded") {
+    CHECK(doc["summary"]["total"] == 7);
+    CHECK(doc["summary"]["ok"] == 5);
+    CHECK(doc["summary"]["unexpected"] == 1);
+    CHECK(doc["summary"]["errors"] == 1);
+    CHECK(doc["seed"] == 20261213);
+  }
+  SECTION("the replay token and command are added") {
+    CHECK(doc["results"][1]["replay"] == "cb.associative:1:0:0:0:0:1:0:0:0:1:0:0");
+    CHECK(doc["results"][0]["replay"].is_null());
+  }
+  SECTION("a non-finite error is null rather than invalid JSON") {
+    rep.results[0].max_error = std::numeric_limits<double>::infinity();
+    std::ostringstream again;
+    proofs::write_json(again, rep);
+    CHECK(json::parse(again.str())["results"][0]["max_error"].is_null());
+  }
+  SECTION("an empty run is still a report") {
+    std::ostringstream empty;
+    proofs::write_json(empty, proofs::report{});
+    auto const e = json::parse(empty.str());
+    CHECK(e["results"].empty());
+    CHECK(e["summary"]["total"] == 0);
+  }
+}
+
+TEST_CASE("the JUnit report is XML with a testcase per identity", "[proofs][report][junit]") {
+  auto rep = sample_report();
+  std::ostringstream out;
+  proofs::write_junit(out, rep);
+  std::string const xml = out.str();
+  auto const root = test::parse_xml(xml);
+
+  CHECK(root->name == "testsuites");
+  CHECK(root->attr("tests") == "7");
+  CHECK(root->attr("failures") == "1");
+  CHECK(root->attr("errors") == "1");
+  auto const suites = root->all("testsuite");
+  REQUIRE(suites.size() == 4);
+  CHECK(suites[0]->attr("name") == "cb");
+  CHECK(suites[0]->attr("tests") == "3");
+  CHECK(suites[0]->attr("failures") == "1");
+  CHECK(suites[0]->attr("errors") == "0");
+  CHECK(suites[0]->attr("time") == "0.030");
+  CHECK(suites[3]->attr("name") == "cquat");
+  CHECK(suites[3]->attr("errors") == "1");
+
+  SECTION("each testcase names its suite and identity") {
+    auto const cases = suites[0]->all("testcase");
+    REQUIRE(cases.size() == 3);
+    CHECK(cases[0]->attr("classname") == "cb");
+    CHECK(cases[0]->attr("name") == "transform");
+    CHECK(cases[0]->attr("time") == "0.010");
+    CHECK(cases[0]->first("failure") == nullptr);
+    CHECK(cases[0]->first("system-out")->text == "proved");
+  }
+  SECTION("an unexpected verdict is a failure whose text is the evidence") {
+    auto const* bogus = suites[0]->all("testcase")[2];
+    auto const* failure = bogus->first("failure");
+    REQUIRE(failure != nullptr);
+    CHECK(failure->attr("message") == "expected holds, got refuted");
+    CHECK(failure->text == "refuted: A=[1+2i 0 -1i 3] z=1i k=2 gives [-2+i 0 0 0]");
+  }
+  SECTION("the error verdict is an error") {
+    auto const* det = suites[3]->all("testcase")[1];
+    auto const* error = det->first("error");
+    REQUIRE(error != nullptr);
+    CHECK(error->attr("message") == "division by zero on all 1000 trials");
+    CHECK(det->first("failure") == nullptr);
+  }
+  SECTION("the seed is a property") {
+    auto const* properties = suites[0]->first("properties");
+    REQUIRE(properties != nullptr);
+    CHECK(properties->first("property")->attr("value") == "20261213");
+  }
+  SECTION("names and messages are escaped") {
+    auto nasty = rep;
+    nasty.results[6].name = "a<b>&\"c'";
+    nasty.results[6].message = std::string("line 1\nline 2 <&> \"q\" \x01 end");
+    std::ostringstream again;
+    proofs::write_junit(again, nasty);
+    auto const reread = test::parse_xml(again.str());
+    auto const* det = reread->all("testsuite")[3]->all("testcase")[1];
+    CHECK(det->attr("name") == "a<b>&\"c'");
+    CHECK(det->first("error")->attr("message") == "line 1\nline 2 <&> \"q\" ? end");
+  }
+  SECTION("a suite file that did not parse is an error testcase") {
+    auto broken = rep;
+    broken.file_errors.push_back({"proofs/bad.mcv", "expected ':'", "proofs/bad.mcv:3:9: error: expected ':'\n"});
+    std::ostringstream again;
+    proofs::write_junit(again, broken);
+    auto const reread = test::parse_xml(again.str());
+    CHECK(reread->attr("errors") == "2");
+    auto const* last = reread->all("testsuite").back();
+    CHECK(last->attr("name") == "proofs/bad.mcv");
+    CHECK(last->first("testcase")->first("error")->attr("message") == "expected ':'");
+  }
+  SECTION("a regression against a baseline is a failure") {
+    auto compared = rep;
+    proofs::baseline_comparison b{"base.json", {}};
+    b.changes.push_back({proofs::baseline_change::kind::changed, "cquat.qinv",
+                         proofs::baseline_entry{expectation::holds, verdict::proved, true, std::nullopt},
+                         proofs::baseline_entry{expectation::holds, verdict::numeric, true, std::nullopt}, true});
+    compared.baseline = b;
+    std::ostringstream again;
+    proofs::write_junit(again, compared);
+    auto const reread = test::parse_xml(again.str());
+    CHECK(reread->attr("failures") == "2");
+    auto const* last = reread->all("testsuite").back();
+    CHECK(last->attr("name") == "baseline");
+    CHECK(last->first("testcase")->first("failure")->text == "cquat.qinv: proved -> numeric");
+  }
+#ifdef MATHC_XMLLINT
+  SECTION("xmllint reads it as well-formed XML") {
+    char path[] = "/tmp/mathc-junit-XXXXXX";
+    int const fd = ::mkstemp(path);
+    REQUIRE(fd >= 0);
+    ::close(fd);
+    {
+      auto nasty = rep;
+      nasty.results[0].name = "x<&>\"'\x02";
+      std::ofstream file(path);
+      proofs::write_junit(file, nasty);
+    }
+    int const status = std::system((std::string(MATHC_XMLLINT) + " --noout " + path).c_str());
+    std::remove(path);
+    CHECK(status == 0);
+  }
+#endif
+}
+
+TEST_CASE("the tiny XML reader refuses what is not well-formed", "[proofs][report][junit]") {
+  CHECK_THROWS(test::parse_xml("<a><b></a></b>"));
+  CHECK_THROWS(test::parse_xml("<a x=1/>"));
+  CHECK_THROWS(test::parse_xml("<a>&nbsp;</a>"));
+  CHECK_THROWS(test::parse_xml("<a>1 < 2</a>"));
+  CHECK_THROWS(test::parse_xml("<a x=\"1\" x=\"2\"/>"));
+  CHECK_THROWS(test::parse_xml("<a/><b/>"));
+  CHECK_THROWS(test::parse_xml(std::string("<a>\x01</a>")));
+  CHECK_NOTHROW(test::parse_xml("<?xml version=\"1.0\"?>\n<a x='1'><b/>t &amp; &#10;</a>\n"));
+}
+
+TEST_CASE("shell quoting of replay commands", "[proofs][report]") {
+  CHECK(proofs::shell_quote("cb.associative") == "cb.associative");
+  CHECK(proofs::shell_quote("U*V == x0") == "'U*V == x0'");
+  CHECK(proofs::shell_quote("it's") == "'it'\\''s'");
+  CHECK(proofs::shell_quote("") == "''");
+}

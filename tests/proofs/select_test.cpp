@@ -1,0 +1,92 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// tests/proofs/select_test.cpp: tests proofs/select.hpp: `--shard I/N` partitions, `--filter` globs, `--seed`.
+#include "proofs/select.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+using namespace mathc;
+
+namespace {
+
+std::vector<std::string> names(std::size_t n) {
+  std::vector<std::string> out;
+  for (std::size_t k = 0; k < n; ++k) out.push_back("s" + std::to_string(k % 3) + ".id" + std::to_string(k));
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("--shard I/N is parsed and checked", "[proofs][select]") {
+  auto const s = proofs::parse_shard("2/4");
+  CHECK(s.index == 2);
+  CHECK(s.count == 4);
+  CHECK(proofs::parse_shard("1/1").count == 1);
+  CHECK_THROWS_WITH(proofs::parse_shard("0/4"), "--shard 0/4: I must be between 1 and 4");
+  CHECK_THROWS_WITH(proofs::parse_shard("5/4"), "--shard 5/4: I must be between 1 and 4");
+  CHECK_THROWS_WITH(proofs::parse_shard("1/0"), "--shard 1/0: N must be at least 1");
+  CHECK_THROWS_WITH(proofs::parse_shard("2"), "--shard 2: expected I/N, e.g. 2/4");
+  CHECK_THROWS_AS(proofs::parse_shard("a/b"), proofs::selection_error);
+  CHECK_THROWS_AS(proofs::parse_shard("-1/3"), proofs::selection_error);
+  CHECK_THROWS_AS(proofs::parse_shard("1/3/"), proofs::selection_error);
+  CHECK_THROWS_AS(proofs::parse_shard(""), proofs::selection_error);
+}
+
+TEST_CASE("the shards of a run hold every identity exactly once", "[proofs][select][shard]") {
+  auto const n = GENERATE(0, 1, 2, 5, 17, 40);
+  auto const count = GENERATE(1, 2, 3, 7, 50);
+  auto const all = names(static_cast<std::size_t>(n));
+  std::vector<int> seen(all.size(), 0);
+  std::size_t largest = 0, smallest = all.size();
+  for (std::size_t i = 1; i <= static_cast<std::size_t>(count); ++i) {
+    auto const part = proofs::select(all, {}, {i, static_cast<std::size_t>(count)});
+    for (std::size_t k : part) ++seen[k];
+    largest = std::max(largest, part.size());
+    smallest = std::min(smallest, part.size());
+    CHECK(std::is_sorted(part.begin(), part.end()));
+  }
+  for (int s : seen) CHECK(s == 1);
+  CHECK(largest - smallest <= 1);  // balanced
+}
+
+TEST_CASE("a shard is stable: adding identities at the end moves no other", "[proofs][select][shard]") {
+  auto const before = names(10), after = names(14);
+  for (std::size_t i = 1; i <= 3; ++i) {
+    auto const a = proofs::select(before, {}, {i, 3});
+    auto const b = proofs::select(after, {}, {i, 3});
+    REQUIRE(b.size() >= a.size());
+    CHECK(std::vector<std::size_t>(b.begin(), b.begin() + a.size()) == a);
+  }
+}
+
+TEST_CASE("--filter selects by suite.name glob, and shards split what it selects", "[proofs][select][filter]") {
+  std::vector<std::string> const all = {"cb.transform", "cb.associative", "inverse.inv_right", "cbx.other",
+                                        "cquat.qinv_dual"};
+  CHECK(proofs::select(all, {"cb.*"}) == std::vector<std::size_t>{0, 1});
+  CHECK(proofs::select(all, {"*.inv*"}) == std::vector<std::size_t>{2});
+  CHECK(proofs::select(all, {"*qinv*"}) == std::vector<std::size_t>{4});
+  CHECK(proofs::select(all, {"cb.transform", "cquat.*"}) == std::vector<std::size_t>{0, 4});
+  CHECK(proofs::select(all, {"c?.*"}) == std::vector<std::size_t>{0, 1});
+  CHECK(proofs::select(all, {"[ic]*.*_*"}) == std::vector<std::size_t>{2, 4});
+  CHECK(proofs::select(all, {"nothing"}).empty());
+  CHECK(proofs::select(all, {}).size() == all.size());
+  // Shard k of the filtered list, not of the whole one: cb.* holds 0 and 1, one in each shard.
+  CHECK(proofs::select(all, {"cb.*"}, {1, 2}) == std::vector<std::size_t>{0});
+  CHECK(proofs::select(all, {"cb.*"}, {2, 2}) == std::vector<std::size_t>{1});
+}
+
+TEST_CASE("--seed takes a number or 'random'", "[proofs][select][seed]") {
+  CHECK(proofs::parse_seed("20261213") == 20261213u);
+  CHECK(proofs::parse_seed("0") == 0u);
+  CHECK(proofs::parse_seed("18446744073709551615") == 18446744073709551615ull);
+  CHECK(proofs::parse_seed("0xff") == 255u);
+  CHECK_THROWS_AS(proofs::parse_seed("18446744073709551616"), proofs::selection_error);
+  CHECK_THROWS_AS(proofs::parse_seed("-1"), proofs::selection_error);
+  CHECK_THROWS_AS(proofs::parse_seed("12x"), proofs::selection_error);
+  CHECK_THROWS_AS(proofs::parse_seed(""), proofs::selection_error);
+  CHECK(proofs::parse_seed("random") != proofs::parse_seed("random"));
+  CHECK(proofs::default_seed == 20261213u);
+}
