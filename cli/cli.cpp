@@ -3,10 +3,17 @@
 
 #include <CLI/CLI.hpp>
 
+#include <functional>
 #include <iostream>
 #include <iterator>
 
 namespace mathc::cli {
+
+// The commands of issue 4 each register their own subcommand and options, and return what to run when it is
+// given (cli/cmd_run.cpp, cli/cmd_prove.cpp, cli/cmd_list.cpp).
+std::function<int()> add_run_command(CLI::App& app);
+std::function<int()> add_prove_command(CLI::App& app);
+std::function<int()> add_list_command(CLI::App& app);
 
 int main(int argc, char** argv) {
   CLI::App app{"mathc-verify: the Math-c quaternion algebra, executable and checkable"};
@@ -23,6 +30,10 @@ int main(int argc, char** argv) {
       app.add_subcommand("doctest", "Run the `>>>` transcripts of Markdown files and compare their output");
   doctest_cmd->add_option("files", files, "Markdown files")->required()->check(CLI::ExistingFile);
 
+  auto const run_action = add_run_command(app);
+  auto const prove_action = add_prove_command(app);
+  auto const list_action = add_list_command(app);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -38,6 +49,9 @@ int main(int argc, char** argv) {
     return eval(statements, "<eval>", std::cout, std::cerr);
   }
   if (*doctest_cmd) return doctest(files, std::cout, std::cerr);
+  if (app.got_subcommand("run")) return run_action();
+  if (app.got_subcommand("prove")) return prove_action();
+  if (app.got_subcommand("list")) return list_action();
   return exit_bad_input;
 }
 

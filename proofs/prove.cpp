@@ -36,7 +36,7 @@ class root_eliminator : public GiNaC::map_function {
     ex const exponent = e.op(1);
     if (GiNaC::is_a<GiNaC::numeric>(exponent)) {
       GiNaC::numeric const n = GiNaC::ex_to<GiNaC::numeric>(exponent);
-      if (n.is_rational() && n.denom() == 2) return GiNaC::pow(symbol_for(base), n.numer());
+      if (n.is_rational() && n.denom() == 2) return GiNaC::pow(root_of(base), n.numer());
     }
     return GiNaC::pow(base, exponent.map(*this));
   }
@@ -65,10 +65,15 @@ class root_eliminator : public GiNaC::map_function {
   }
 
  private:
-  GiNaC::symbol symbol_for(const ex& base) {
-    for (const auto& r : roots_)
-      if (r.radicand.is_equal(base)) return r.t;
-    roots_.push_back({GiNaC::symbol("t" + std::to_string(roots_.size())), base});
+  /// The root of `base` (free of other roots' powers): an existing t when `base` equals its radicand as a
+  /// rational function, 1/t when it equals the radicand's reciprocal (normal() writes both forms), else a new t.
+  ex root_of(const ex& base) {
+    ex const radicand = GiNaC::normal(base);
+    for (const auto& r : roots_) {
+      if (GiNaC::normal(r.radicand - radicand).is_zero()) return r.t;
+      if (GiNaC::normal(r.radicand * radicand - 1).is_zero()) return 1 / r.t;
+    }
+    roots_.push_back({GiNaC::symbol("t" + std::to_string(roots_.size())), radicand});
     return roots_.back().t;
   }
 
@@ -193,16 +198,17 @@ proof prove(const identity& id) {
   std::vector<std::pair<std::string, ex>> numerators;  // component label, reduced numerator
   std::vector<std::string> residual;
   for (std::size_t k = 0; k < s.lhs.size(); ++k) {
-    ex const re = GiNaC::normal(s.lhs.elements[k].re - s.rhs.elements[k].re);
-    ex const im = GiNaC::normal(s.lhs.elements[k].im - s.rhs.elements[k].im);
+    // Roots are replaced before anything is normal()ised: normal() rewrites the radicands inside roots.
+    ex const re = s.lhs.elements[k].re - s.rhs.elements[k].re;
+    ex const im = s.lhs.elements[k].im - s.rhs.elements[k].im;
     std::string const label = s.lhs.size() == 1 ? "" : "[" + std::to_string(k) + "] = ";
     ex const n_re = reduced_numerator(roots, re), n_im = reduced_numerator(roots, im);
     if (!n_re.is_zero()) numerators.emplace_back(label, n_re);
     if (!n_im.is_zero()) numerators.emplace_back(label + "i*", n_im);
     if (!n_re.is_zero() || !n_im.is_zero()) {
       std::string text = label;
-      if (!n_re.is_zero()) text += print(re);
-      if (!n_im.is_zero()) text += (n_re.is_zero() ? "" : " + ") + std::string("i*(") + print(im) + ")";
+      if (!n_re.is_zero()) text += print(GiNaC::normal(re));
+      if (!n_im.is_zero()) text += (n_re.is_zero() ? "" : " + ") + std::string("i*(") + print(GiNaC::normal(im)) + ")";
       residual.push_back(text);
     }
   }

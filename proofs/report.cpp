@@ -276,8 +276,15 @@ void write_json(std::ostream& out, const report& rep) {
     doc["baseline"] =
         json{{"file", rep.baseline->file}, {"changes", std::move(changes)}, {"regressions", rep.baseline->regressions()}};
   }
-  // Invalid UTF-8 in a message is replaced rather than thrown on: a report is always written.
-  out << doc.dump(2, ' ', false, json::error_handler_t::replace) << "\n";
+  // One result per line, so a report is readable and greppable and diffs line by line. Invalid UTF-8 in a
+  // message is replaced rather than thrown on: a report is always written.
+  auto dump = [](const json& j) { return j.dump(-1, ' ', false, json::error_handler_t::replace); };
+  out << "{\"results\": [";
+  for (std::size_t k = 0; k < doc["results"].size(); ++k) out << (k ? ",\n  " : "\n  ") << dump(doc["results"][k]);
+  out << (doc["results"].empty() ? "]" : "\n ]");
+  for (auto it = doc.begin(); it != doc.end(); ++it)
+    if (it.key() != "results") out << ",\n \"" << it.key() << "\": " << dump(it.value());
+  out << "}\n";
 }
 
 void write_junit(std::ostream& out, const report& rep) {
@@ -329,7 +336,9 @@ void write_junit(std::ostream& out, const report& rep) {
         out << "      <failure message=\"" << xml_escape(message, true) << "\" type=\"" << to_string(r->got) << "\">"
             << text << "</failure>\n";
       }
-      out << "      <system-out>" << text << "</system-out>\n";
+      else {
+        out << "      <system-out>" << text << "</system-out>\n";
+      }
       out << "    </testcase>\n";
     }
     out << "  </testsuite>\n";
@@ -361,6 +370,25 @@ void write_junit(std::ostream& out, const report& rep) {
     out << "  </testsuite>\n";
   }
   out << "</testsuites>\n";
+}
+
+progress_meter::progress_meter(std::ostream& out, std::vector<std::string> names, bool enabled, double delay)
+    : out_(out), names_(std::move(names)), enabled_(enabled), delay_(delay), start_(std::chrono::steady_clock::now()) {}
+
+void progress_meter::update(std::size_t done, std::size_t total) {
+  if (!enabled_) return;
+  std::chrono::duration<double> const elapsed = std::chrono::steady_clock::now() - start_;
+  if (elapsed.count() < delay_) return;
+  // \r and "erase to the end of the line" keep it to one line however long the previous name was.
+  out_ << "\r\033[K[" << done << "/" << total << "]";
+  if (done >= 1 && done <= names_.size()) out_ << " " << names_[done - 1];
+  out_ << std::flush;
+  shown_ = true;
+}
+
+void progress_meter::finish() {
+  if (shown_) out_ << "\r\033[K" << std::flush;
+  shown_ = false;
 }
 
 void write_report(std::ostream& out, const report& r, report_format format, bool colour) {

@@ -6,6 +6,7 @@
 #include "proofs/baseline.hpp"
 #include "proofs/verdict.hpp"
 
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <iosfwd>
@@ -67,6 +68,26 @@ void write_json(std::ostream& out, const report& r);
 void write_junit(std::ostream& out, const report& r);
 
 void write_report(std::ostream& out, const report& r, report_format format, bool colour);
+
+/// Progress of a run on one terminal line, `[12/40] cb.transform`, shown only once the run has taken more than
+/// `delay` seconds, and only when `enabled` (the CLI enables it when standard error is a terminal).
+class progress_meter {
+ public:
+  /// `names[k]` is the `suite.name` of the k-th identity decided.
+  progress_meter(std::ostream& out, std::vector<std::string> names, bool enabled, double delay = 1.0);
+  /// The run has decided `done` of `total`; a runner's progress callback.
+  void update(std::size_t done, std::size_t total);
+  /// Clears the line, if one was shown.
+  void finish();
+
+ private:
+  std::ostream& out_;
+  std::vector<std::string> names_;
+  bool enabled_;
+  double delay_;
+  bool shown_ = false;
+  std::chrono::steady_clock::time_point start_;
+};
 
 /// `U=[0 0 0 1]`: an input as Math-c prints it (core/format.hpp). A real is `2`, a complex `1+2i`.
 std::string format_input(const input_value& v);

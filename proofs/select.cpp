@@ -2,10 +2,16 @@
 // proofs/select.cpp: `--filter`, `--shard` and `--seed`.
 #include "proofs/select.hpp"
 
+#include "core/lang/diagnostic.hpp"
+
 #include <fnmatch.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <limits>
 #include <random>
 
@@ -80,6 +86,62 @@ std::vector<std::size_t> select(const std::vector<std::string>& qualified, const
     ++matched;
   }
   return chosen;
+}
+
+std::vector<std::string> suite_files(const std::vector<std::string>& named, const std::vector<std::string>& dirs) {
+  if (!named.empty()) return named;
+  namespace fs = std::filesystem;
+  for (const auto& dir : dirs) {
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) continue;
+    std::vector<std::string> found;
+    for (const auto& entry : fs::directory_iterator(dir, ec))
+      if (entry.path().extension() == ".mcv" && entry.is_regular_file(ec)) found.push_back(entry.path().string());
+    if (found.empty()) continue;
+    std::sort(found.begin(), found.end());
+    return found;
+  }
+  std::string tried;
+  for (const auto& dir : dirs) tried += (tried.empty() ? "" : ", ") + dir;
+  throw selection_error("no suite files (*.mcv) in " + (tried.empty() ? std::string("any proofs directory") : tried) +
+                        ": name them, or run from the project's directory");
+}
+
+loaded_suites load_suites(const std::vector<std::string>& paths) {
+  loaded_suites out;
+  for (const auto& path : paths) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in || std::filesystem::is_directory(path)) {
+      out.errors.push_back({path, "cannot read the file", path + ": error: cannot read the file\n"});
+      continue;
+    }
+    auto const file = std::make_shared<lang::source_file>(
+        lang::source_file{path, std::string(std::istreambuf_iterator<char>(in), {})});
+    try {
+      suite s = parse_suite(file);
+      auto const same = std::find_if(out.suites.begin(), out.suites.end(), [&](const suite& t) { return t.name == s.name; });
+      if (same != out.suites.end()) {
+        std::string const message = "suite '" + s.name + "' is also defined in " +
+                                    out.paths[static_cast<std::size_t>(same - out.suites.begin())];
+        out.errors.push_back({path, message, path + ": error: " + message + "\n"});
+        continue;
+      }
+      out.suites.push_back(std::move(s));
+      out.paths.push_back(path);
+    } catch (const lang::located_error& e) {
+      out.errors.push_back({path, e.what(), lang::render(*file, e)});
+    } catch (const error& e) {
+      out.errors.push_back({path, e.what(), path + ": error: " + e.what() + "\n"});
+    }
+  }
+  return out;
+}
+
+std::vector<const identity*> identities_of(const std::vector<suite>& suites) {
+  std::vector<const identity*> out;
+  for (const auto& s : suites)
+    for (const auto& id : s.identities) out.push_back(&id);
+  return out;
 }
 
 }  // namespace mathc::proofs

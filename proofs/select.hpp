@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// proofs/select.hpp: what a run decides and with which seed: `--filter GLOB`, `--shard I/N`, `--seed S`.
+// proofs/select.hpp: what a run decides and with which seed: the suite files it reads, `--filter GLOB`,
+// `--shard I/N`, `--seed S`.
 #pragma once
 
 #include "core/error.hpp"
+#include "proofs/report.hpp"
+#include "proofs/suite.hpp"
 
 #include <cstdint>
 #include <string>
@@ -43,5 +46,21 @@ bool matches_glob(const std::string& glob, const std::string& qualified);
 /// identity at the end moves no other.
 std::vector<std::size_t> select(const std::vector<std::string>& qualified, const std::vector<std::string>& filters,
                                 shard part = {});
+
+/// The suite files of a run: `named` when not empty, else every `*.mcv` directly in the first of `dirs` that
+/// holds one, sorted by name. Throws selection_error when none of `dirs` holds a suite.
+std::vector<std::string> suite_files(const std::vector<std::string>& named, const std::vector<std::string>& dirs);
+
+/// Suites read from files. A file that cannot be read, does not parse, or repeats another file's suite name is a
+/// file_error with its rendered diagnostic, and contributes no identity.
+struct loaded_suites {
+  std::vector<suite> suites;
+  std::vector<std::string> paths;  ///< paths[k] is the file of suites[k]
+  std::vector<file_error> errors;
+};
+loaded_suites load_suites(const std::vector<std::string>& paths);
+
+/// Every identity of `suites`, in file order, then line order.
+std::vector<const identity*> identities_of(const std::vector<suite>& suites);
 
 }  // namespace mathc::proofs

@@ -2,7 +2,7 @@
 # Tests of mathc::proofs: reports, baselines and selection on hand-built results; the engine's tests join them.
 mathc_add_test(mathc_proofs_tests proofs
   LIBRARIES mathc::proofs nlohmann_json::nlohmann_json
-  SOURCES report_test.cpp baseline_test.cpp select_test.cpp)
+  SOURCES report_test.cpp baseline_test.cpp select_test.cpp engine_test.cpp)
 
 # The JUnit report is also checked by a real XML parser when one is installed (Debian: libxml2-utils).
 find_program(MATHC_XMLLINT xmllint)

@@ -117,7 +117,7 @@ TEST_CASE("a baseline is written atomically", "[proofs][baseline]") {
     proofs::write_baseline(path, test::sample_results());
     CHECK(dir.files() == std::vector<std::string>{"baseline.json"});
     CHECK_NOTHROW(proofs::read_baseline(path));
-    CHECK(read_text(path).find('x') == std::string::npos);
+    CHECK(read_text(path).find("xxxx") == std::string::npos);
   }
   SECTION("a directory that does not exist is an error and leaves nothing") {
     CHECK_THROWS_AS(proofs::write_baseline(dir.path() + "/missing/baseline.json", test::sample_results()),

@@ -21,6 +21,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <iomanip>
 #include <random>
 #include <sstream>
 #include <string>
@@ -370,14 +371,15 @@ class expression_source {
 
  private:
   std::string scalar(int depth) {
-    int const n = complex_ ? 6 : 4;
-    switch (pick(depth > 0 ? n : n - 1)) {
+    int const n = complex_ ? 7 : 5;  // the last two need depth > 0
+    switch (pick(depth > 0 ? n : n - 2)) {
       case 0: return "k";
-      case 1: return std::to_string(1 + pick(3)) ;
+      case 1: return std::to_string(1 + pick(3));
       case 2: return "(-" + std::to_string(1 + pick(3)) + ")";
       case 3: return complex_ ? "1i" : "sumsq(" + quat(depth - 1) + ")";
-      case 4: return "(2-1i)";
-      default: return "sumsq(" + quat(depth - 1) + ")";
+      case 4: return complex_ ? "(2-1i)" : "(" + scalar(depth - 1) + ")^" + std::to_string(1 + pick(3));
+      case 5: return "sumsq(" + quat(depth - 1) + ")";
+      default: return "(" + scalar(depth - 1) + ")^" + "(" + std::to_string(pick(3) - 1) + ")";
     }
   }
 
@@ -388,9 +390,9 @@ class expression_source {
   bool complex_;
 };
 
-/// The random inputs of one batch: U V (quat), A B (cquat), k (real), one column per lane.
+/// The random inputs of one batch: U V (quat), A B (cquat), k (real), z (complex), one column per lane.
 struct batch {
-  Eigen::MatrixXcd u{4, lanes}, v{4, lanes}, a{4, lanes}, b{4, lanes}, k{1, lanes};
+  Eigen::MatrixXcd u{4, lanes}, v{4, lanes}, a{4, lanes}, b{4, lanes}, k{1, lanes}, z{1, lanes};
 
   explicit batch(random_source& rng) {
     for (int t = 0; t < lanes; ++t) {
@@ -399,6 +401,7 @@ struct batch {
       a.col(t) = rng.cquat();
       b.col(t) = rng.cquat();
       k(0, t) = rng.real();
+      z(0, t) = rng.complex();
     }
   }
 
@@ -410,6 +413,7 @@ struct batch {
     env.variables["A"] = mathc::lang::numeric_input(nb, input_kind::cquat, a);
     env.variables["B"] = mathc::lang::numeric_input(nb, input_kind::cquat, b);
     env.variables["k"] = mathc::lang::numeric_input(nb, input_kind::real, k);
+    env.variables["z"] = mathc::lang::numeric_input(nb, input_kind::complex, z);
     return env;
   }
 
@@ -420,6 +424,7 @@ struct batch {
     sym::bind(m, "A", num::cquat(a.col(t)));
     sym::bind(m, "B", num::cquat(b.col(t)));
     sym::bind(m, "k", k(0, t).real());
+    sym::bind(m, "z", z(0, t));
     return m;
   }
 };
@@ -436,61 +441,77 @@ struct tally {
   double worst = 0;  ///< the largest difference relative to the result's magnitude
 };
 
+/// Catch2 prints a double in fixed notation, so 1e-16 would read 0.0.
+std::string scientific(double x) {
+  std::ostringstream out;
+  out << std::scientific << std::setprecision(2) << x;
+  return out.str();
+}
+
 bool is_domain_message(const std::string& m) {
   for (const char* s : {"not invertible", "division by zero", "has magnitude 0", "singular"})
     if (m.find(s) != std::string::npos) return true;
   return false;
 }
 
-/// `count` random expressions, each through both backends over one batch of `lanes` random inputs.
-tally compare_backends(std::uint32_t salt, bool complex, quat_mode mode, int count) {
+/// `text` through both backends over one batch: the numeric evaluator walks the tree once for all lanes, the
+/// symbolic one once over symbols, and each lane's exact inputs substituted into the symbolic result must round
+/// to the numeric lane within a relative 1e-9 of the result's largest magnitude (plus 1e-12 for values that are
+/// 0). An expression that fails in some lane, or whose symbolic value divides by an identical zero, is skipped.
+void compare(const std::string& text, const batch& inputs, quat_mode mode, tally& out) {
+  double const rel = 1e-9, abs = 1e-12;
+  mathc::lang::source_file const file{"<random>", text};
+  auto const tree = mathc::lang::parse_expression(file);
+
+  numeric_backend nb(lanes);
+  scope<nvalue> nscope = inputs.numeric_scope(nb, mode);
+  nvalue nv;
+  try {
+    nv = evaluator<numeric_backend>(nb, nscope).evaluate(*tree);
+  } catch (const mathc::lang::eval_error& e) {
+    CHECK(is_domain_message(e.what()));  // the expressions make no shape errors
+    ++out.skipped;
+    return;
+  }
+  symbolic_backend sb;
+  scope<svalue> sscope = symbolic_scope(mode);
+  svalue sv;
+  try {
+    sv = evaluator<symbolic_backend>(sb, sscope).evaluate(*tree);
+  } catch (const mathc::lang::eval_error& e) {
+    // Zero after normal(), but not exactly 0.0 in every lane: say qinv(((U+V)-V)-U).
+    CHECK(is_domain_message(e.what()));
+    ++out.skipped;
+    return;
+  }
+  REQUIRE((sv.rows == nv.rows && sv.cols == nv.cols && sv.complex == nv.complex));
+  ++out.checked;
+  for (int t = 0; t < lanes; ++t) {
+    Eigen::MatrixXcd const want = nb.lane(nv, t);
+    Eigen::MatrixXcd const got = mathc::lang::to_numeric(mathc::lang::substitute(sv, inputs.substitution(t)));
+    double const scale = std::max(want.cwiseAbs().maxCoeff(), got.cwiseAbs().maxCoeff());
+    double const diff = (want - got).cwiseAbs().maxCoeff();
+    if (scale > 0) out.worst = std::max(out.worst, diff / scale);
+    if (diff > rel * scale + abs) {
+      ++out.mismatched;
+      FAIL_CHECK("lane " << t << ": numeric " << show(want) << ", symbolic " << show(got) << ", difference " << diff
+                         << " > " << rel << " * " << scale << " + " << abs);
+      return;
+    }
+  }
+}
+
+/// `count` random expressions, each compared over a fresh batch of random inputs.
+tally compare_random(std::uint32_t salt, bool complex, quat_mode mode, int count) {
   random_source rng(salt);
   expression_source expressions(rng.seed(), complex);
-  double const rel = 1e-9, abs = 1e-12;
   tally out;
   for (int n = 0; n < count; ++n) {
     std::string const text = expressions.quat(1 + n % 4);
     batch const inputs(rng);
-    INFO("seed " << rng.seed() << ", expression " << n << ", mode " << mathc::to_string(mode) << ": " << text);
-    mathc::lang::source_file const file{"<random>", text};
-    auto const tree = mathc::lang::parse_expression(file);
-
-    numeric_backend nb(lanes);
-    scope<nvalue> nscope = inputs.numeric_scope(nb, mode);
-    nvalue nv;
-    try {
-      nv = evaluator<numeric_backend>(nb, nscope).evaluate(*tree);
-    } catch (const mathc::lang::eval_error& e) {
-      CHECK(is_domain_message(e.what()));  // the generator makes no shape errors
-      ++out.skipped;
-      continue;
-    }
-    symbolic_backend sb;
-    scope<svalue> sscope = symbolic_scope(mode);
-    svalue sv;
-    try {
-      sv = evaluator<symbolic_backend>(sb, sscope).evaluate(*tree);
-    } catch (const mathc::lang::eval_error& e) {
-      // Zero after normal(), but not exactly 0.0 in every lane: say (U+V)-V-U.
-      CHECK(is_domain_message(e.what()));
-      ++out.skipped;
-      continue;
-    }
-    REQUIRE((sv.rows == nv.rows && sv.cols == nv.cols && sv.complex == nv.complex));
-    ++out.checked;
-    for (int t = 0; t < lanes; ++t) {
-      Eigen::MatrixXcd const want = nb.lane(nv, t);
-      Eigen::MatrixXcd const got = mathc::lang::to_numeric(mathc::lang::substitute(sv, inputs.substitution(t)));
-      double const scale = std::max(want.cwiseAbs().maxCoeff(), got.cwiseAbs().maxCoeff());
-      double const diff = (want - got).cwiseAbs().maxCoeff();
-      if (scale > 0) out.worst = std::max(out.worst, diff / scale);
-      if (diff > rel * scale + abs) {
-        ++out.mismatched;
-        FAIL_CHECK("lane " << t << ": numeric " << show(want) << ", symbolic " << show(got) << ", difference " << diff
-                           << " > " << rel << " * " << scale << " + " << abs);
-        break;
-      }
-    }
+    INFO("--rng-seed " << Catch::rngSeed() << " (seed " << rng.seed() << "), expression " << n << ", mode "
+                       << mathc::to_string(mode) << ": " << text);
+    compare(text, inputs, mode, out);
   }
   return out;
 }
@@ -500,21 +521,44 @@ tally compare_backends(std::uint32_t salt, bool complex, quat_mode mode, int cou
 TEST_CASE("random expressions over quats: the numeric and symbolic evaluators agree",
           "[symbolic][evaluate][differential]") {
   auto const start = std::chrono::steady_clock::now();
-  tally const t = compare_backends(101, false, quat_mode::standard, 120);
+  tally const t = compare_random(101, false, quat_mode::standard, 200);
   double const seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  CAPTURE(t.checked, t.skipped, t.worst, seconds);
+  CAPTURE(t.checked, t.skipped, scientific(t.worst), seconds);
   CHECK(t.mismatched == 0);
-  CHECK(t.checked >= 110);
+  CHECK(t.checked >= 180);
 }
 
 TEST_CASE("random expressions over cquats: the numeric and symbolic evaluators agree in both modes",
           "[symbolic][evaluate][differential][mode]") {
   auto const start = std::chrono::steady_clock::now();
-  tally const standard = compare_backends(202, true, quat_mode::standard, 50);
-  tally const dual = compare_backends(303, true, quat_mode::dual, 50);
+  tally const standard = compare_random(202, true, quat_mode::standard, 100);
+  tally const dual = compare_random(303, true, quat_mode::dual, 100);
   double const seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  CAPTURE(standard.checked, standard.skipped, standard.worst, dual.checked, dual.skipped, dual.worst, seconds);
+  CAPTURE(standard.checked, standard.skipped, scientific(standard.worst), dual.checked, dual.skipped,
+          scientific(dual.worst), seconds);
   CHECK(standard.mismatched + dual.mismatched == 0);
-  CHECK(standard.checked >= 40);
-  CHECK(dual.checked >= 40);
+  CHECK(standard.checked >= 90);
+  CHECK(dual.checked >= 90);
+}
+
+TEST_CASE("scalar, matrix and complex functions: the numeric and symbolic evaluators agree",
+          "[symbolic][evaluate][differential]") {
+  // What the random quaternion expressions do not reach: complex scalars, matrices, the Octave functions.
+  auto const text = GENERATE(as<std::string>{},
+                             "inv([z 1i; k z])", "det([z 1i; k z])", "inv([k 1 0; 0 k 2; 1 0 k])*[1; 2; 3]",
+                             "det([k 1 0; z k 2; 1 0 k])", "cos(z) + sin(z)*z", "cos(k)^2 + sin(k)", "z^3 - z^(-2)",
+                             "k^3 - k^(-2)", "(k^2)^0.5", "abs(z) + abs(k)", "unitV(z)", "unitV(k)", "z/(k + 1i)",
+                             "cj(z)*real(z) - imag(z)", "dot(A, B)", "dot(U, V)", "dot([z k 1i], [1 z k])",
+                             "sumsq(A)", "sumsq([U k z])", "sqrt(sumsq(U))", "heronf(2 + k^2, 2 + k^2, 3)",
+                             "unitV(A)", "unitV(U)*k", "qinv(A)^B", "[1 2 3]*[z; k; 1]", "[U; V]*[z; 1; k; 1i]",
+                             "(z*U) <-> k", "U' - U°", "2.5*U - U/0.4", "cos(pi/3)*U", "sqrt(-1+0i)*A");
+  auto const mode = GENERATE(quat_mode::standard, quat_mode::dual);
+  random_source rng(404);
+  batch const inputs(rng);
+  INFO("--rng-seed " << Catch::rngSeed() << " (seed " << rng.seed() << "), mode " << mathc::to_string(mode) << ": "
+                     << text);
+  tally t;
+  compare(text, inputs, mode, t);
+  CHECK(t.checked == 1);
+  CHECK(t.mismatched == 0);
 }

@@ -1,0 +1,107 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// cli/cmd_prove.cpp: `mathc-verify prove 'LHS == RHS [given P == Q]' --vars 'U V : quat'`: one identity, decided
+// by the engine `run` uses and reported the same way.
+#include "cli/cli.hpp"
+
+#include "core/lang/diagnostic.hpp"
+#include "proofs/report.hpp"
+#include "proofs/runner.hpp"
+#include "proofs/select.hpp"
+#include "proofs/suite.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <unistd.h>
+
+#include <functional>
+#include <iostream>
+#include <memory>
+
+namespace mathc::cli {
+namespace {
+
+struct prove_settings {
+  std::string statement;
+  std::string vars;
+  std::string mode = "default";
+  std::size_t trials = 1000;
+  std::string seed = std::to_string(proofs::default_seed);
+  double timeout = 10;
+  std::string format = "text";
+  std::string replay;
+};
+
+int prove_command(const prove_settings& s) {
+  std::ostream& out = std::cout;
+  std::ostream& err = std::cerr;
+  try {
+    proofs::run_options options;
+    options.trials = s.trials;
+    options.seed = proofs::parse_seed(s.seed);
+    options.timeout = s.timeout;
+    if (!s.replay.empty()) options.replay = s.replay;
+    quat_mode const mode = s.mode == "dual" ? quat_mode::dual : quat_mode::standard;
+    auto const format = *proofs::parse_report_format(s.format);
+
+    std::vector<proofs::suite> one;
+    try {
+      one.push_back(proofs::single_identity(s.statement, s.vars, mode));
+    } catch (const lang::located_error& e) {
+      // single_identity parses a suite it builds from the arguments, so the span is not into either argument.
+      err << "mathc-verify prove: error: " << e.what() << "\n";
+      return exit_bad_input;
+    }
+    std::vector<const proofs::identity*> const ids = proofs::identities_of(one);
+    std::vector<std::string> names;
+    for (const auto* id : ids) names.push_back(id->suite + "." + id->name);
+
+    proofs::progress_meter meter(err, names, ::isatty(STDERR_FILENO) == 1);
+    proofs::report rep;
+    rep.seed = options.seed;
+    rep.results = proofs::run(ids, options, [&](std::size_t done, std::size_t total) { meter.update(done, total); });
+    meter.finish();
+    rep.replay_command = [&](const proofs::result& r) {
+      std::string command = "mathc-verify prove " + proofs::shell_quote(s.statement);
+      if (!s.vars.empty()) command += " --vars " + proofs::shell_quote(s.vars);
+      if (mode == quat_mode::dual) command += " --mode dual";
+      return command + " --replay " + proofs::shell_quote(r.counter->replay);
+    };
+    proofs::write_report(out, rep, format, format == proofs::report_format::text && proofs::stdout_wants_colour());
+    out << std::flush;
+    return proofs::summarize(rep.results).ok == rep.results.size() ? exit_ok : exit_unexpected_verdict;
+  } catch (const error& e) {
+    err << "mathc-verify prove: error: " << e.what() << "\n";
+  }
+  return exit_bad_input;
+}
+
+}  // namespace
+
+std::function<int()> add_prove_command(CLI::App& app) {
+  auto s = std::make_shared<prove_settings>();
+  auto* cmd = app.add_subcommand("prove", "Decide one identity with the engine of `run`, and report it the same way");
+  cmd->add_option("identity", s->statement, "The identity, 'LHS == RHS' or 'LHS == RHS given P == Q'")->required();
+  cmd->add_option("--vars", s->vars, "Its inputs, as a suite declares them: 'U V : quat; k : real'")
+      ->type_name("DECLS");
+  cmd->add_option("--mode", s->mode, "QuaternionMode of complex quaternions")
+      ->check(CLI::IsMember({"default", "dual"}))
+      ->capture_default_str();
+  cmd->add_option("--trials", s->trials, "Random numeric trials")->capture_default_str();
+  cmd->add_option("--seed", s->seed, "Seed of the random inputs; 'random' takes one from the clock")
+      ->capture_default_str();
+  cmd->add_option("--timeout", s->timeout, "Seconds for the symbolic proof")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--format", s->format, "Report format")
+      ->check(CLI::IsMember({"text", "json", "junit"}))
+      ->capture_default_str();
+  cmd->add_option("--replay", s->replay, "Check a counterexample's inputs only, from a report's replay line")
+      ->type_name("TOKEN");
+  cmd->footer(
+      "The identity is expected to hold: exit status 0 when it is proved (or, unproved, survives the trials),\n"
+      "1 when it is refuted, conditional or an error, 2 on bad usage or an identity that does not parse.\n"
+      "Example: mathc-verify prove 'U*V == (x0*V)^(U*x0)' --vars 'U V : quat'");
+  return [s] { return prove_command(*s); };
+}
+
+}  // namespace mathc::cli

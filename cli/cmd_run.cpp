@@ -1,0 +1,176 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// cli/cmd_run.cpp: `mathc-verify run [SUITE.mcv ...]`: decides every identity of the suites and reports.
+#include "cli/cli.hpp"
+
+#include "proofs/baseline.hpp"
+#include "proofs/report.hpp"
+#include "proofs/runner.hpp"
+#include "proofs/select.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <unistd.h>
+
+#include <functional>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <thread>
+
+namespace mathc::cli {
+namespace {
+
+struct run_settings {
+  std::vector<std::string> files;
+  std::size_t trials = 1000;
+  std::string seed = std::to_string(proofs::default_seed);
+  std::vector<std::string> filters;
+  int jobs = 1;
+  std::string shard = "1/1";
+  double timeout = 10;
+  std::string format = "text";
+  std::string baseline, write_baseline;
+  std::string replay;
+};
+
+/// Where `run` and `list` look for suites when none is named: proofs/ under the current directory, then the
+/// source tree this program was built from.
+std::vector<std::string> proofs_dirs() {
+  std::vector<std::string> dirs{"proofs"};
+#ifdef MATHC_PROOFS_DIR
+  dirs.push_back(MATHC_PROOFS_DIR);
+#endif
+  return dirs;
+}
+
+int run_command(const run_settings& s) {
+  std::ostream& out = std::cout;
+  std::ostream& err = std::cerr;
+  try {
+    proofs::run_options options;
+    options.trials = s.trials;
+    options.seed = proofs::parse_seed(s.seed);
+    options.timeout = s.timeout;
+    options.jobs = s.jobs > 0 ? s.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    if (!s.replay.empty()) options.replay = s.replay;
+    proofs::shard const part = proofs::parse_shard(s.shard);
+    auto const format = *proofs::parse_report_format(s.format);  // CLI11 checked it
+
+    proofs::loaded_suites const loaded = proofs::load_suites(proofs::suite_files(s.files, proofs_dirs()));
+    for (const auto& e : loaded.errors) err << e.rendered;
+
+    std::vector<const proofs::identity*> const all = proofs::identities_of(loaded.suites);
+    std::vector<std::string> names;
+    for (const auto* id : all) names.push_back(id->suite + "." + id->name);
+    if (!s.filters.empty() && proofs::select(names, s.filters).empty()) {
+      std::string globs;
+      for (const auto& f : s.filters) globs += (globs.empty() ? "" : " ") + f;
+      err << "mathc-verify run: error: --filter " << globs << " matches no identity\n";
+      return exit_bad_input;
+    }
+    std::vector<const proofs::identity*> chosen;
+    std::vector<std::string> chosen_names;
+    for (std::size_t k : proofs::select(names, s.filters, part)) {
+      chosen.push_back(all[k]);
+      chosen_names.push_back(names[k]);
+    }
+    if (options.replay && chosen.size() != 1) {
+      err << "mathc-verify run: error: --replay checks one identity, and " << chosen.size()
+          << " are selected: add --filter SUITE.NAME\n";
+      return exit_bad_input;
+    }
+
+    // Read the baseline before the run, so a missing one fails at once rather than after it.
+    std::optional<proofs::baseline> before;
+    if (!s.baseline.empty()) before = proofs::read_baseline(s.baseline);
+
+    proofs::progress_meter meter(err, chosen_names, ::isatty(STDERR_FILENO) == 1);
+    proofs::report rep;
+    rep.seed = options.seed;
+    rep.results = proofs::run(chosen, options, [&](std::size_t done, std::size_t total) { meter.update(done, total); });
+    meter.finish();
+    rep.file_errors = loaded.errors;
+    if (before) {
+      bool const whole = s.filters.empty() && part.count == 1;
+      rep.baseline = proofs::baseline_comparison{s.baseline, proofs::compare(*before, rep.results, whole)};
+    }
+    // The replay line names the file when the suites were named, so it runs from anywhere.
+    std::map<std::string, std::string> file_of;
+    for (std::size_t k = 0; k < loaded.suites.size(); ++k) file_of[loaded.suites[k].name] = loaded.paths[k];
+    bool const named = !s.files.empty();
+    rep.replay_command = [&](const proofs::result& r) {
+      std::string command = "mathc-verify run";
+      if (named) command += " " + proofs::shell_quote(file_of[r.suite]);
+      command += " --filter " + proofs::shell_quote(r.suite + "." + r.name);
+      return command + " --replay " + proofs::shell_quote(r.counter->replay);
+    };
+    proofs::write_report(out, rep, format, format == proofs::report_format::text && proofs::stdout_wants_colour());
+    out << std::flush;
+
+    if (!s.write_baseline.empty()) {
+      if (!loaded.errors.empty()) {
+        err << "mathc-verify run: error: not writing baseline " << s.write_baseline << ": " << loaded.errors.size()
+            << " suite file" << (loaded.errors.size() == 1 ? "" : "s") << " did not parse\n";
+        return exit_bad_input;
+      }
+      proofs::write_baseline(s.write_baseline, rep.results, rep.seed);
+    }
+
+    if (!loaded.errors.empty()) return exit_bad_input;
+    bool const all_ok = proofs::summarize(rep.results).ok == rep.results.size();
+    bool const regressed = rep.baseline && rep.baseline->regressions() > 0;
+    return all_ok && !regressed ? exit_ok : exit_unexpected_verdict;
+  } catch (const proofs::baseline_error& e) {
+    err << "mathc-verify run: error: " << e.what() << "\n";
+  } catch (const proofs::selection_error& e) {
+    err << "mathc-verify run: error: " << e.what() << "\n";
+  } catch (const error& e) {
+    err << "mathc-verify run: error: " << e.what() << "\n";
+  }
+  return exit_bad_input;
+}
+
+}  // namespace
+
+std::function<int()> add_run_command(CLI::App& app) {
+  auto s = std::make_shared<run_settings>();
+  auto* cmd = app.add_subcommand("run", "Decide every identity of the suites and report the verdicts");
+  cmd->add_option("suites", s->files, "Suite files (.mcv); every proofs/*.mcv when none is named")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--trials", s->trials, "Random numeric trials per identity")->capture_default_str();
+  cmd->add_option("--seed", s->seed,
+                  "Seed of the random inputs, printed in every report; 'random' takes one from the clock")
+      ->capture_default_str();
+  cmd->add_option("--filter", s->filters, "Decide only the identities whose suite.name matches GLOB (repeatable)")
+      ->type_name("GLOB")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  cmd->add_option("--jobs,-j", s->jobs, "Identities decided at once (0: one per core); results do not depend on it")
+      ->check(CLI::Range(0, 4096))
+      ->capture_default_str();
+  cmd->add_option("--shard", s->shard, "Decide the I-th of N stable parts of the selected identities (1-based)")
+      ->type_name("I/N")
+      ->capture_default_str();
+  cmd->add_option("--timeout", s->timeout, "Seconds for each identity's symbolic proof")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--format", s->format, "Report format")
+      ->check(CLI::IsMember({"text", "json", "junit"}))
+      ->capture_default_str();
+  cmd->add_option("--baseline", s->baseline, "Compare with a baseline file; a regression exits 1")->type_name("FILE");
+  cmd->add_option("--write-baseline", s->write_baseline, "Record every verdict and condition in FILE (atomically)")
+      ->type_name("FILE");
+  cmd->add_option("--replay", s->replay, "Check a counterexample's inputs only, from a report's replay line")
+      ->type_name("TOKEN");
+  cmd->footer(
+      "Verdicts: proved, refuted, conditional, numeric (no counterexample, not proved), error.\n"
+      "Exit status: 0 when every verdict meets its expectation (and nothing regressed against --baseline),\n"
+      "1 when some does not, 2 on bad usage or a suite file that does not parse. Colour only on a terminal,\n"
+      "never with NO_COLOR set.\n"
+      "Examples: mathc-verify run\n"
+      "          mathc-verify run proofs/cb.mcv --filter 'cb.*' --format json\n"
+      "          mathc-verify run --shard 2/4 --format junit > shard2.xml");
+  return [s] { return run_command(*s); };
+}
+
+}  // namespace mathc::cli

@@ -1,0 +1,235 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// tests/proofs/engine_test.cpp: the verdict engine on small suites: verdicts, the shrinker, the exact re-check,
+// the tolerance, conditions, `given`, replay, --jobs determinism and the timeout.
+#include "core/lang/diagnostic.hpp"
+#include "proofs/exact.hpp"
+#include "proofs/prove.hpp"
+#include "proofs/runner.hpp"
+#include "proofs/shrink.hpp"
+#include "proofs/trial.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <memory>
+
+using namespace mathc;
+using namespace mathc::proofs;
+
+namespace {
+
+suite make_suite(const std::string& text) {
+  return parse_suite(std::make_shared<lang::source_file>(lang::source_file{"test.mcv", text}));
+}
+
+/// Decides the single identity of `text`, a suite body after `suite t`.
+result decide_one(const std::string& body, std::size_t trials = 300) {
+  suite const s = make_suite("suite t\n" + body);
+  REQUIRE(s.identities.size() == 1);
+  run_options options;
+  options.trials = trials;
+  return decide(s.identities[0], options);
+}
+
+std::vector<std::complex<double>> quat(double a, double b, double c, double d) { return {a, b, c, d}; }
+
+}  // namespace
+
+TEST_CASE("a true identity is proved, with its trials", "[proofs][engine]") {
+  result const r = decide_one("vars U V : quat\nholds transform: U*V == (x0*V)^(U*x0)\n");
+  CHECK(r.got == verdict::proved);
+  CHECK(r.trials == 300);
+  CHECK(r.max_error < 1e-14);
+  CHECK_FALSE(r.counter);
+}
+
+TEST_CASE("a false identity is refuted with a shrunk, exactly checked counterexample", "[proofs][engine][shrink]") {
+  result const r = decide_one("vars U V S : quat\nfails associative: U*(V*S) == (U*V)*S\n");
+  CHECK(r.got == verdict::refuted);
+  REQUIRE(r.counter);
+  CHECK(r.counter->exact);
+  // Shrunk to single unit components: U, V and S are each one of ±i, ±j, ±k or ±1.
+  for (const auto& input : r.counter->inputs) {
+    int nonzero = 0;
+    for (auto z : input.components) {
+      CHECK((z == 0.0 || std::abs(z) == 1.0));
+      nonzero += z != 0.0;
+    }
+    CHECK(nonzero <= 1);
+  }
+  CHECK(r.counter->difference.size() == 4);
+  CHECK_FALSE(r.residual.empty());
+  CHECK_FALSE(r.condition);
+}
+
+TEST_CASE("the shrinker keeps the failure and reaches small integers", "[proofs][shrink]") {
+  suite const s = make_suite("suite t\nvars U : quat\nfails one_sign: U*x0 == U\n");
+  const identity& id = s.identities[0];
+  point const found{{"U", false, quat(0.37, -2.5, 13.25, -0.015)}};
+  REQUIRE(check_at(id, found).outcome == check::fails);
+  point const small = shrink(id, found);
+  CHECK(small[0].components == quat(0, 0, 0, -1));
+  CHECK(check_at(id, small).outcome == check::fails);
+}
+
+TEST_CASE("a condition is the factor whose vanishing makes it hold", "[proofs][engine][condition]") {
+  result const r = decide_one("vars U : quat\nfails cinv_right: U*cinv(U) == x0\n");
+  CHECK(r.got == verdict::conditional);
+  REQUIRE(r.condition);
+  CHECK(*r.condition == "U3");
+  REQUIRE(r.counter);
+  CHECK(r.counter->exact);
+  SECTION("and a sum of squares is not a condition") {
+    // qinv(U)^U - 2*x0 is x0 - 2*x0 = -x0 wherever it is defined: no condition, only 1/sumsq(U) around.
+    result const s = decide_one("vars U : quat\nfails off_by_one: qinv(U)^U == 2*x0\n");
+    CHECK(s.got == verdict::refuted);
+    CHECK_FALSE(s.condition);
+  }
+  SECTION("recognised as a difference of norms") {
+    result const s = decide_one(
+        "vars A1 A2 B1 B2 : quat\nlet C1 = A1^B1 + A2^B2\nlet C2 = A2^B1 - A1^B2\nlet X = qinv(A1°^A2 + A2°^A1)\n"
+        "fails b1: X^(A2°^C1 + A1°^C2) == B1\n");
+    CHECK(s.got == verdict::conditional);
+    REQUIRE(s.condition);
+    CHECK(*s.condition == "sumsq(A1) - sumsq(A2)");
+  }
+}
+
+TEST_CASE("given: proved where the condition holds, trials drawn on it", "[proofs][engine][given]") {
+  result const r = decide_one("vars Bn : quat\nholds planar: Bn*x0 == Bn given Bn(3) == 0\n");
+  CHECK(r.got == verdict::proved);
+  CHECK(r.trials == 300);  // every trial was moved onto Bn(3) = 0, so none failed
+  CHECK_FALSE(r.counter);
+  result const q = decide_one("vars A : cquat\nholds left: qinv(A)^A == x0 given sumsq(real(A)) == sumsq(imag(A))\n");
+  CHECK(q.got == verdict::proved);
+  SECTION("a condition that does not help is refuted on it") {
+    result const s = decide_one("vars U : quat\nfails wrong: U*x0 == U given U(0) == 0\n");
+    CHECK(s.got == verdict::refuted);
+  }
+}
+
+TEST_CASE("rounding never refutes a true identity: failures are re-checked exactly", "[proofs][exact]") {
+  // (U + 1e17) - 1e17 loses U's scalar part in doubles; exactly it is U.
+  suite const s = make_suite("suite t\nvars U : quat\nholds cancel: (U + [1e17 0 0 0]) - [1e17 0 0 0] == U\n");
+  const identity& id = s.identities[0];
+  point const p{{"U", false, quat(0.3, 1, 2, 3)}};
+  CHECK(check_at(id, p).outcome == check::fails);
+  exact_result const e = exact_at(id, p);
+  CHECK(e.defined);
+  CHECK(e.zero);
+  run_options options;
+  options.trials = 200;
+  result const r = decide(id, options);
+  CHECK(r.got == verdict::proved);
+  CHECK_FALSE(r.counter);
+}
+
+TEST_CASE("the tolerance scales with the values compared", "[proofs][trial]") {
+  suite const s = make_suite(
+      "suite t\nvars U : quat\nholds inv: qinv(U)^U == x0\nfails tiny: U == U + [1e-6 0 0 0]\n");
+  point const big{{"U", false, quat(1e150, -3e149, 2e150, 1e149)}};
+  point const small{{"U", false, quat(1e-150, -3e-149, 2e-150, 1e-149)}};
+  CHECK(check_at(s.identities[0], big).outcome == check::holds);
+  CHECK(check_at(s.identities[0], small).outcome == check::holds);
+  // A difference of 1e-6 against values of size 1 is a failure, not rounding.
+  CHECK(check_at(s.identities[1], point{{"U", false, quat(1, 0, 0, 0)}}).outcome == check::fails);
+}
+
+TEST_CASE("undefined inputs are skipped and counted; undefined everywhere is an error", "[proofs][engine]") {
+  result const r = decide_one("vars U : quat\nholds inv: qinv(U)^U == x0\n", 1000);
+  CHECK(r.got == verdict::proved);
+  CHECK(r.skipped > 0);  // zero quaternions are drawn on purpose
+  REQUIRE(r.message);
+  CHECK_THAT(*r.message, Catch::Contains("is not invertible"));
+  result const e = decide_one("vars U : quat\nholds never: U/0 == U\n");
+  CHECK(e.got == verdict::error);
+}
+
+TEST_CASE("a replay token goes straight to its inputs", "[proofs][engine][replay]") {
+  result const r = decide_one("vars U V S : quat\nfails associative: U*(V*S) == (U*V)*S\n");
+  REQUIRE(r.counter);
+  suite const s = make_suite("suite t\nvars U V S : quat\nfails associative: U*(V*S) == (U*V)*S\n");
+  run_options options;
+  options.replay = r.counter->replay;
+  result const again = decide(s.identities[0], options);
+  CHECK(again.got == verdict::refuted);
+  CHECK(again.trials == 1);
+  REQUIRE(again.counter);
+  CHECK(again.counter->difference == r.counter->difference);
+  options.replay = "U=1,2";
+  CHECK(decide(s.identities[0], options).got == verdict::error);
+}
+
+TEST_CASE("errors that do not depend on the inputs", "[proofs][engine]") {
+  result const shape = decide_one("vars U : quat\nholds shapes: U == [1 2 3]\n");
+  CHECK(shape.got == verdict::error);
+  REQUIRE(shape.message);
+  CHECK_THAT(*shape.message, Catch::Contains("different shapes: 1x4 and 1x3"));
+  result const undefined = decide_one("vars U : quat\nholds name: U == W\n");
+  CHECK(undefined.got == verdict::error);
+  CHECK_THAT(*undefined.message, Catch::Contains("undefined name 'W'"));
+}
+
+TEST_CASE("--jobs does not change the results", "[proofs][runner]") {
+  suite const s = make_suite(
+      "suite t\nvars U V S : quat\nholds transform: U*V == (x0*V)^(U*x0)\nfails associative: U*(V*S) == (U*V)*S\n"
+      "fails cinv_right: U*cinv(U) == x0\nholds inv: qinv(U)^U == x0\nfails commutes: U^V == V^U\n");
+  std::vector<const identity*> ids;
+  for (const auto& id : s.identities) ids.push_back(&id);
+  run_options one;
+  one.trials = 200;
+  run_options two = one;
+  two.jobs = 3;
+  std::vector<result> const a = run(ids, one), b = run(ids, two);
+  REQUIRE(a.size() == b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    CAPTURE(a[k].name);
+    CHECK(a[k].got == b[k].got);
+    CHECK(a[k].trials == b[k].trials);
+    CHECK(a[k].max_error == b[k].max_error);
+    CHECK(a[k].condition == b[k].condition);
+    CHECK(a[k].counter.has_value() == b[k].counter.has_value());
+    if (a[k].counter && b[k].counter) CHECK(a[k].counter->replay == b[k].counter->replay);
+  }
+}
+
+TEST_CASE("a symbolic proof that runs too long is stopped, the numeric evidence kept", "[proofs][runner][timeout]") {
+  // Eight nested complex products: instant in doubles, a very large expansion symbolically.
+  suite const s = make_suite(
+      "suite t\nvars A B C : cquat\nmode dual\n"
+      "holds big: sumsq(qinv(A^B^C^A^B^C^A^B)^(A^B^C^A^B^C^A^B)) == 1\n");
+  run_options options;
+  options.trials = 50;
+  options.timeout = 0.2;
+  std::vector<result> const r = run({&s.identities[0]}, options);
+  CHECK(r[0].got == verdict::numeric);
+  CHECK(r[0].trials > 0);
+  REQUIRE(r[0].message);
+  CHECK_THAT(*r[0].message, Catch::Contains("timed out after"));
+}
+
+TEST_CASE("suite syntax errors carry their place", "[proofs][suite]") {
+  auto rendered = [](const std::string& text) {
+    lang::source_file const file{"bad.mcv", text};
+    try {
+      parse_suite(std::make_shared<lang::source_file>(file));
+    } catch (const lang::parse_error& e) {
+      return lang::render(file, e);
+    }
+    return std::string("no error");
+  };
+  CHECK(rendered("suite t\nvars U : quaternion\n") ==
+        "bad.mcv:2:10: error: unknown variable kind 'quaternion' (expected real, complex, quat or cquat)\n"
+        "vars U : quaternion\n         ^~~~~~~~~~\n");
+  CHECK(rendered("suite t\nvars x : quat\n") ==
+        "bad.mcv:2:6: error: a quat named 'x' would have a component x0, which is a built-in name (the constant "
+        "[1 0 0 0])\nvars x : quat\n     ^\n");
+  CHECK(rendered("suite t\nvars U : quat\nholds inv_right: U^qinv(U == x0\n") ==
+        "bad.mcv:3:27: error: expected ')' to close '(', got '=='\nholds inv_right: U^qinv(U == x0\n"
+        "                          ^~\n");
+  CHECK(rendered("suite t\nholds a: 1 == 1\nholds a: 2 == 2\n") ==
+        "bad.mcv:3:7: error: a second identity named 'a'\nholds a: 2 == 2\n      ^\n");
+  CHECK(rendered("vars U : quat\n") ==
+        "bad.mcv:1:1: error: expected 'suite NAME' first, got 'vars'\nvars U : quat\n^~~~\n");
+  CHECK(rendered("suite t\nholds a: 1 + 1\n") ==
+        "bad.mcv:2:10: error: expected an identity 'LHS == RHS', got no '=='\nholds a: 1 + 1\n         ^~~~~\n");
+}
