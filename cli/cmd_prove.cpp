@@ -46,9 +46,9 @@ int prove_command(const prove_settings& s) {
     std::vector<proofs::suite> one;
     try {
       one.push_back(proofs::single_identity(s.statement, s.vars, mode));
-    } catch (const lang::located_error& e) {
-      // single_identity parses a suite it builds from the arguments, so the span is not into either argument.
-      err << "mathc-verify prove: error: " << e.what() << "\n";
+    } catch (const proofs::suite_error& e) {
+      // The place is in the suite text built from the arguments, which the diagnostic shows.
+      err << lang::render(e.file(), e);
       return exit_bad_input;
     }
     std::vector<const proofs::identity*> const ids = proofs::identities_of(one);

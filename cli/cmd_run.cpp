@@ -62,7 +62,8 @@ int run_command(const run_settings& s) {
     std::vector<const proofs::identity*> const all = proofs::identities_of(loaded.suites);
     std::vector<std::string> names;
     for (const auto* id : all) names.push_back(id->suite + "." + id->name);
-    if (!s.filters.empty() && proofs::select(names, s.filters).empty()) {
+    // A filter that matches nothing is a typo, unless the suites it meant did not parse (reported above).
+    if (!s.filters.empty() && loaded.errors.empty() && proofs::select(names, s.filters).empty()) {
       std::string globs;
       for (const auto& f : s.filters) globs += (globs.empty() ? "" : " ") + f;
       err << "mathc-verify run: error: --filter " << globs << " matches no identity\n";

@@ -3,6 +3,7 @@
 
 #include "core/lang/diagnostic.hpp"
 #include "proofs/sides.hpp"
+#include "symbolic/format.hpp"
 #include "symbolic/symbolic_backend.hpp"
 
 #include <ginac/ginac.h>
@@ -24,11 +25,7 @@ symbolic_backend::value exact_input(const binding& b, const input_value& v) {
   return out;
 }
 
-std::string print(const GiNaC::ex& e) {
-  std::ostringstream out;
-  out << e;
-  return out.str();
-}
+std::string print(const GiNaC::ex& e) { return sym::format_stable(e); }
 
 /// `re`, `im*i`, or `re+im*i`.
 std::string print(const GiNaC::ex& re, const GiNaC::ex& im) {

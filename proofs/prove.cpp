@@ -4,10 +4,12 @@
 #include "core/error.hpp"
 #include "core/lang/diagnostic.hpp"
 #include "proofs/sides.hpp"
+#include "symbolic/format.hpp"
 #include "symbolic/symbolic_backend.hpp"
 
 #include <ginac/ginac.h>
 
+#include <algorithm>
 #include <sstream>
 
 namespace mathc::proofs {
@@ -16,11 +18,7 @@ namespace {
 using GiNaC::ex;
 using lang::symbolic_backend;
 
-std::string print(const ex& e) {
-  std::ostringstream out;
-  out << e;
-  return out.str();
-}
+std::string print(const ex& e) { return sym::format_stable(e); }
 
 /// Replaces each b^(k/2) by t^k for a new symbol t with t^2 = b, innermost roots first.
 class root_eliminator : public GiNaC::map_function {
@@ -245,13 +243,16 @@ proof prove(const identity& id) {
   for (std::size_t k = 1; k < numerators.size(); ++k) common = GiNaC::gcd(common, numerators[k].second);
   std::vector<ex> const factors = condition_factors(common);
   if (!factors.empty()) {
-    std::string text;
+    std::vector<std::string> pieces;
     for (const auto& f : factors) {
       ex const shown = roots.restore(f);
       std::string const piece = recognise(id, shown).value_or(print(shown));
       bool const sum = piece.find_first_of("+-", 1) != std::string::npos;
-      text += (text.empty() ? "" : " * ") + (factors.size() > 1 && sum ? "(" + piece + ")" : piece);
+      pieces.push_back(factors.size() > 1 && sum ? "(" + piece + ")" : piece);
     }
+    std::sort(pieces.begin(), pieces.end());  // GiNaC's factor order changes from one process to the next
+    std::string text;
+    for (const auto& p : pieces) text += (text.empty() ? "" : " * ") + p;
     out.condition = text;
   }
   return out;

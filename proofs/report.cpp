@@ -202,6 +202,7 @@ std::string seconds_attr(double s) {
 /// The text of a testcase: the evidence, then the first-found inputs and the replay command.
 std::string case_text(const report& rep, const result& r) {
   std::string text = r.evidence();
+  if (r.counter && r.got != verdict::refuted) text += "\ncounterexample: " + format_counterexample(*r.counter);
   if (r.counter && !r.counter->first_found.empty()) {
     std::string const found = format_inputs(r.counter->first_found);
     if (found != format_inputs(r.counter->inputs)) text += "\nfirst found: " + found;
@@ -230,6 +231,8 @@ void write_text(std::ostream& out, const report& rep, bool colour) {
     if (!r.ok()) line += "  " + paint(std::string("UNEXPECTED (expected ") + to_string(r.expected) + ")", ansi::bold_red, colour);
     while (!line.empty() && line.back() == ' ') line.pop_back();
     out << line << "\n";
+    // A conditional's evidence is its condition; its counterexample, where the condition fails, goes below.
+    if (r.counter && r.got != verdict::refuted) out << "    counterexample: " << format_counterexample(*r.counter) << "\n";
     if (r.counter && !r.counter->first_found.empty()) {
       std::string const found = format_inputs(r.counter->first_found);
       if (found != format_inputs(r.counter->inputs)) out << "    first found: " << found << "\n";

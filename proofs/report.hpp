@@ -94,6 +94,10 @@ std::string format_input(const input_value& v);
 /// `U=[0 0 0 1] V=[0 1 0 0]`.
 std::string format_inputs(const std::vector<input_value>& inputs);
 
+/// `U=[1 0 0 0] V=[0 1 0 0] gives [2 0 0 0]`: the shrunk inputs and LHS - RHS there; `(not checked exactly)`
+/// after it when the difference was not computed in exact arithmetic.
+std::string format_counterexample(const counterexample& c);
+
 /// result::evidence() without the leading verdict: `U=[0 0 0 1] gives [0 2 0 0]`, `holds when U3 = 0`.
 std::string evidence_detail(const result& r);
 

@@ -4,6 +4,7 @@
 #include "proofs/runner.hpp"
 
 #include "core/error.hpp"
+#include "core/format.hpp"
 #include "proofs/exact.hpp"
 #include "proofs/prove.hpp"
 #include "proofs/shrink.hpp"
@@ -105,7 +106,8 @@ std::optional<counterexample> search_exactly(const identity& id, std::uint64_t s
 
 std::string plural(std::size_t n, const char* word) { return std::to_string(n) + " " + word + (n == 1 ? "" : "s"); }
 
-/// The verdict from the two kinds of evidence; `pr` is empty when the proof timed out.
+/// The verdict from the two kinds of evidence; `pr` is empty when the proof timed out (or, replaying, was not
+/// run).
 result combine(const identity& id, const run_options& options, numeric_evidence ev, const std::optional<proof>& pr,
                double seconds) {
   result r;
@@ -122,8 +124,12 @@ result combine(const identity& id, const run_options& options, numeric_evidence 
   if (!ev.trials.note.empty()) notes.push_back(ev.trials.note);
 
   bool const refuted_numerically = ev.counter.has_value();
-  if (!pr) {
-    notes.insert(notes.begin(), "timed out after " + std::to_string(static_cast<int>(options.timeout)) + " s");
+  if (options.replay) {
+    // No search and no proof: the replayed inputs alone.
+    r.got = refuted_numerically ? verdict::refuted : r.trials ? verdict::numeric : verdict::error;
+    if (!refuted_numerically && r.trials) notes.insert(notes.begin(), "holds at the replayed inputs");
+  } else if (!pr) {
+    notes.insert(notes.begin(), "timed out after " + num::format_number(options.timeout) + " s");
     r.got = refuted_numerically ? verdict::refuted : r.trials ? verdict::numeric : verdict::error;
   } else if (pr->outcome == proof::status::error) {
     notes.insert(notes.begin(), pr->message);
@@ -218,7 +224,6 @@ result decide(const identity& id, const run_options& options) {
     numeric_evidence ev = gather(id, options);
     std::optional<proof> pr;
     if (!options.replay) pr = prove(id);
-    else pr = proof{proof::status::nonzero, {}, std::nullopt, ""};
     return combine(id, options, std::move(ev), pr, seconds_since(start));
   } catch (const std::exception& e) {
     return failed(id, e.what(), seconds_since(start));
@@ -245,8 +250,7 @@ std::vector<result> run(const std::vector<const identity*>& ids, const run_optio
       try {
         numeric_evidence ev = gather(id, options);
         if (options.replay) {
-          finish(index, combine(id, options, std::move(ev), proof{proof::status::nonzero, {}, std::nullopt, ""},
-                                seconds_since(start)));
+          finish(index, combine(id, options, std::move(ev), std::nullopt, seconds_since(start)));
           continue;
         }
         running.push_back(start_proof(id, index, std::move(ev), seconds_since(start)));

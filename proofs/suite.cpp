@@ -43,6 +43,17 @@ class line_reader {
     return file_.text.substr(b, pos_ - b);
   }
 
+  /// A name with `.`-separated parts, `cb.associative`, or "" (an identity's name: proofs/classify.mcv groups
+  /// identities as `product.property`).
+  std::string dotted_word() {
+    std::string out = word();
+    while (!out.empty() && pos_ + 1 < end_ && file_.text[pos_] == '.' && is_name_char(file_.text[pos_ + 1])) {
+      ++pos_;
+      out += "." + word();
+    }
+    return out;
+  }
+
   bool consume(char c) {
     skip_space();
     if (pos_ < end_ && file_.text[pos_] == c) {
@@ -199,7 +210,7 @@ class suite_parser {
     id.suite = out.name;
     id.expected = directive == "holds" ? expectation::holds : expectation::fails;
     lang::source_span const name_at = in.here();
-    id.name = in.word();
+    id.name = in.dotted_word();
     if (id.name.empty()) in.fail("the identity's name");
     for (const auto& other : out.identities)
       if (other.name == id.name) throw lang::parse_error("a second identity named '" + id.name + "'", name_at);
@@ -288,7 +299,12 @@ suite single_identity(const std::string& statement, const std::string& vars, qua
   }
   text += std::string("mode ") + to_string(mode) + "\n";
   text += "holds identity: " + statement + "\n";
-  return parse_suite(std::make_shared<lang::source_file>(lang::source_file{"<prove>", text}));
+  auto const file = std::make_shared<lang::source_file>(lang::source_file{"<prove>", text});
+  try {
+    return parse_suite(file);
+  } catch (const lang::parse_error& e) {
+    throw suite_error(e, file);
+  }
 }
 
 }  // namespace mathc::proofs

@@ -10,6 +10,7 @@
 #pragma once
 
 #include "core/lang/ast.hpp"
+#include "core/lang/diagnostic.hpp"
 #include "core/lang/input.hpp"
 #include "core/lang/source.hpp"
 #include "core/mode.hpp"
@@ -51,10 +52,23 @@ struct suite {
   std::vector<identity> identities;
 };
 
+/// A syntax error in a suite text that the caller did not write out itself (single_identity builds one from
+/// the command line): the text comes with it, for lang::render.
+class suite_error : public lang::parse_error {
+ public:
+  suite_error(const lang::parse_error& e, std::shared_ptr<const lang::source_file> file)
+      : lang::parse_error(e), file_(std::move(file)) {}
+  const lang::source_file& file() const { return *file_; }
+
+ private:
+  std::shared_ptr<const lang::source_file> file_;
+};
+
 /// Parses a suite; a syntax error is a lang::parse_error with its span in `file`.
 suite parse_suite(std::shared_ptr<const lang::source_file> file);
 
-/// A one-identity suite for `mathc-verify prove 'LHS == RHS' --vars 'U V : quat; k : real'`.
+/// A one-identity suite for `mathc-verify prove 'LHS == RHS' --vars 'U V : quat; k : real'`; its syntax errors
+/// are suite_error, in the suite text built from the arguments (`<prove>`).
 suite single_identity(const std::string& statement, const std::string& vars, quat_mode mode);
 
 }  // namespace mathc::proofs

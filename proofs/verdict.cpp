@@ -61,6 +61,17 @@ std::string format_inputs(const std::vector<input_value>& inputs) {
   return out;
 }
 
+std::string format_counterexample(const counterexample& c) {
+  std::string out = format_inputs(c.inputs);
+  if (!c.difference.empty()) {
+    std::string diff = "[";
+    for (std::size_t k = 0; k < c.difference.size(); ++k) diff += (k ? " " : "") + c.difference[k];
+    out += (out.empty() ? "gives " : " gives ") + diff + "]";
+  }
+  if (!c.exact) out += out.empty() ? "(not checked exactly)" : " (not checked exactly)";
+  return out;
+}
+
 namespace {
 
 /// The `given` clause of a statement `LHS == RHS given P == Q`, or empty.
@@ -88,13 +99,7 @@ std::string evidence_detail(const result& r) {
     }
     case verdict::refuted:
       if (r.counter) {
-        out = format_inputs(r.counter->inputs);
-        std::string diff = "[";
-        for (std::size_t k = 0; k < r.counter->difference.size(); ++k)
-          diff += (k ? " " : "") + r.counter->difference[k];
-        diff += "]";
-        out += (out.empty() ? "" : " ") + ("gives " + diff);
-        if (!r.counter->exact) notes.insert(notes.begin(), "not checked exactly");
+        out = format_counterexample(*r.counter);
       } else if (!r.residual.empty()) {
         out = "residual " + r.residual.front() + (r.residual.size() > 1 ? ", ..." : "");
       }
@@ -111,8 +116,8 @@ std::string evidence_detail(const result& r) {
       out = r.message ? *r.message : std::string("unknown reason");
       break;
   }
-  // An error states its own reason, division by zero everywhere among them.
-  if (r.skipped && r.got != verdict::error) notes.push_back(plural(r.skipped, "trial") + " skipped where undefined");
+  // The runner's message says how many trials were skipped and why (proofs/runner.cpp); `skipped` is not
+  // repeated here.
   if (!notes.empty()) {
     out += out.empty() ? "(" : " (";
     for (std::size_t k = 0; k < notes.size(); ++k) out += (k ? "; " : "") + notes[k];

@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: GPL-2.0-or-later
 # mathc::symbolic: the algebra over GiNaC expressions, the twin of mathc::core written from docs/algebra.md.
 add_library(mathc_symbolic
-  quat.cpp format.cpp hamilton.cpp cb.cpp norm.cpp inverse.cpp det.cpp residual.cpp symbolic_backend.cpp)
+  quat.cpp format.cpp hamilton.cpp cb.cpp norm.cpp inverse.cpp det.cpp residual.cpp symbolic_backend.cpp
+  print.cpp matrix.cpp)
 add_library(mathc::symbolic ALIAS mathc_symbolic)
 target_include_directories(mathc_symbolic PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(mathc_symbolic PUBLIC mathc::core PkgConfig::GINAC PkgConfig::CLN)

@@ -9,3 +9,45 @@ find_program(MATHC_XMLLINT xmllint)
 if(MATHC_XMLLINT)
   target_compile_definitions(mathc_proofs_tests PRIVATE MATHC_XMLLINT="${MATHC_XMLLINT}")
 endif()
+
+# `run`, `prove` and `list` on the real executable: exit status and output (tests/cli/expect.sh).
+set(expect ${PROJECT_SOURCE_DIR}/tests/cli/expect.sh)
+set(inputs ${CMAKE_CURRENT_SOURCE_DIR}/inputs)
+function(mathc_run_test name status pattern)
+  add_test(NAME "mathc-verify: ${name}" COMMAND ${expect} ${status} "${pattern}" -- $<TARGET_FILE:mathc-verify>
+           ${ARGN})
+endfunction()
+mathc_run_test("run reports each identity and the seed" 0 "^2 identities: 2 ok, 0 unexpected, 0 errors; seed 20261213$"
+  run ${inputs}/small.mcv)
+mathc_run_test("run marks an unexpected verdict and exits 1" 1 "UNEXPECTED \\(expected holds\\)"
+  run ${inputs}/wrong.mcv)
+mathc_run_test("a suite that does not parse names file, line and column" 2
+  "unclosed.mcv:6:18: error: expected '\\)' to close '\\(', got '=='" run ${inputs}/unclosed.mcv ${inputs}/small.mcv)
+mathc_run_test("no identity of a suite that does not parse is reported" 2 "^2 identities: .* 1 suite file not run"
+  run ${inputs}/unclosed.mcv ${inputs}/small.mcv)
+mathc_run_test("run --format json has the documented summary" 0
+  "\"summary\": \\{\"total\":2,\"ok\":2,\"unexpected\":0,\"errors\":0" run ${inputs}/small.mcv --format json)
+mathc_run_test("run --shard checks its argument" 2 "--shard 3/2: I must be between 1 and 2"
+  run ${inputs}/small.mcv --shard 3/2)
+mathc_run_test("run --filter that matches nothing is an error" 2 "--filter nothing\\* matches no identity"
+  run ${inputs}/small.mcv --filter "nothing*")
+mathc_run_test("run --baseline of a missing file is an error" 2 "cannot read baseline"
+  run ${inputs}/small.mcv --baseline ${CMAKE_CURRENT_BINARY_DIR}/no-such-baseline.json)
+mathc_run_test("list shows suite.name, expectation and statement" 0 "^small.associative  fails  U\\*\\(V\\*S\\) == \\(U\\*V\\)\\*S$"
+  list ${inputs}/small.mcv)
+mathc_run_test("prove decides one identity" 0 "^prove.identity  proved$"
+  prove "U*V == (x0*V)^(U*x0)" --vars "U V : quat")
+mathc_run_test("run --help explains the options" 0 "--write-baseline FILE" run --help)
+if(MATHC_XMLLINT)
+  add_test(NAME "mathc-verify: run --format junit is well-formed XML (xmllint)"
+           COMMAND sh -c "\"$1\" run \"$2\" \"$3\" --format junit > junit.xml; test $? -le 1 && \"$4\" --noout junit.xml"
+                   sh $<TARGET_FILE:mathc-verify> ${inputs}/small.mcv ${inputs}/wrong.mcv ${MATHC_XMLLINT}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endif()
+
+# Each suite of proofs/ is a test of its own: every verdict must meet its expectation.
+file(GLOB MATHC_SUITES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/proofs/*.mcv)
+foreach(suite_file ${MATHC_SUITES})
+  get_filename_component(suite_name ${suite_file} NAME_WE)
+  add_test(NAME "suite: ${suite_name}" COMMAND mathc-verify run ${suite_file})
+endforeach()

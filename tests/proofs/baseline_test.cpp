@@ -239,3 +239,26 @@ TEST_CASE("changes against a baseline, and which are regressions", "[proofs][bas
     CHECK(c.regressions() == 1);
   }
 }
+
+TEST_CASE("conditions compare by their polynomial, not GiNaC's term order", "[proofs][baseline][condition]") {
+  // Symptom: two runs printed the same factor as `U3 * V0` and `V0 * U3`, and the baseline called it changed.
+  using proofs::canonical_condition;
+  CHECK(canonical_condition("U3 * V0") == canonical_condition("V0 * U3"));
+  CHECK(canonical_condition("W0 * (V3*W3+W1*V1+V2*W2)") == canonical_condition("(V2*W2+V1*W1+W3*V3) * W0"));
+  CHECK(canonical_condition("-A2 + sumsq(A1)") == canonical_condition("sumsq(A1) - A2"));
+  CHECK(canonical_condition("x^2 - 1") == canonical_condition("-1+x^2"));
+  CHECK(canonical_condition("U3") == "U3");
+  CHECK(canonical_condition("U3 - V3") != canonical_condition("V3 - U3"));
+  CHECK(canonical_condition("a/b") != canonical_condition("b/a"));
+  CHECK(canonical_condition("f(a, b)") != canonical_condition("f(b, a)"));
+  CHECK(canonical_condition("a ^ 2") != canonical_condition("2 ^ a"));
+  CHECK(canonical_condition("not ) a condition") == "not)acondition");
+
+  proofs::baseline before;
+  auto results = test::sample_results();
+  for (const auto& r : results) before[r.suite + "." + r.name] = proofs::entry_of(r);
+  before["cinv.formula"].condition = "U1*U3";
+  for (auto& r : results)
+    if (r.name == "formula") r.condition = "U3 * U1";
+  CHECK(proofs::compare(before, results).empty());
+}

@@ -169,7 +169,7 @@ TEST_CASE("errors that do not depend on the inputs", "[proofs][engine]") {
   CHECK_THAT(*undefined.message, Catch::Contains("undefined name 'W'"));
 }
 
-TEST_CASE("--jobs does not change the results", "[proofs][runner]") {
+TEST_CASE("the number of jobs does not change the results", "[proofs][runner]") {
   suite const s = make_suite(
       "suite t\nvars U V S : quat\nholds transform: U*V == (x0*V)^(U*x0)\nfails associative: U*(V*S) == (U*V)*S\n"
       "fails cinv_right: U*cinv(U) == x0\nholds inv: qinv(U)^U == x0\nfails commutes: U^V == V^U\n");

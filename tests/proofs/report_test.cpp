@@ -75,14 +75,11 @@ TEST_CASE("evidence is one line per verdict", "[proofs][verdict][evidence]") {
         "numeric: no counterexample in 1000 trials, not proved (timed out after 10 s)");
   CHECK(find(results, "det").evidence() == "error: division by zero on all 1000 trials");
 
-  SECTION("skipped trials are counted") {
-    auto r = find(results, "qinv");
-    r.skipped = 12;
-    CHECK(r.evidence() == "numeric: no counterexample in 1000 trials, not proved (timed out after 10 s; 12 trials "
-                          "skipped where undefined)");
+  SECTION("a note of the runner's follows the evidence") {
     auto p = find(results, "transform");
-    p.skipped = 1;
-    CHECK(p.evidence() == "proved (1 trial skipped where undefined)");
+    p.skipped = 26;
+    p.message = "skipped 26 inputs where it is undefined: unitV: [0 0 0 0] has magnitude 0";
+    CHECK(p.evidence() == "proved (skipped 26 inputs where it is undefined: unitV: [0 0 0 0] has magnitude 0)");
   }
   SECTION("a counterexample not checked exactly says so") {
     auto r = find(results, "associative");
@@ -435,4 +432,27 @@ TEST_CASE("shell quoting of replay commands", "[proofs][report]") {
   CHECK(proofs::shell_quote("U*V == x0") == "'U*V == x0'");
   CHECK(proofs::shell_quote("it's") == "'it'\\''s'");
   CHECK(proofs::shell_quote("") == "''");
+}
+
+TEST_CASE("progress shows on one line once a run has taken its delay", "[proofs][report][progress]") {
+  std::ostringstream out;
+  SECTION("enabled, past the delay") {
+    proofs::progress_meter meter(out, {"cb.transform", "cb.associative"}, true, 0);
+    meter.update(1, 2);
+    meter.update(2, 2);
+    meter.finish();
+    CHECK(out.str() == "\r\033[K[1/2] cb.transform\r\033[K[2/2] cb.associative\r\033[K");
+  }
+  SECTION("not before the delay") {
+    proofs::progress_meter meter(out, {"cb.transform"}, true, 3600);
+    meter.update(1, 1);
+    meter.finish();
+    CHECK(out.str().empty());
+  }
+  SECTION("not when disabled (standard error is not a terminal)") {
+    proofs::progress_meter meter(out, {"cb.transform"}, false, 0);
+    meter.update(1, 1);
+    meter.finish();
+    CHECK(out.str().empty());
+  }
 }

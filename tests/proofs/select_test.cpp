@@ -20,7 +20,7 @@ std::vector<std::string> names(std::size_t n) {
 
 }  // namespace
 
-TEST_CASE("--shard I/N is parsed and checked", "[proofs][select]") {
+TEST_CASE("a --shard I/N argument is parsed and checked", "[proofs][select]") {
   auto const s = proofs::parse_shard("2/4");
   CHECK(s.index == 2);
   CHECK(s.count == 4);
@@ -62,7 +62,7 @@ TEST_CASE("a shard is stable: adding identities at the end moves no other", "[pr
   }
 }
 
-TEST_CASE("--filter selects by suite.name glob, and shards split what it selects", "[proofs][select][filter]") {
+TEST_CASE("a --filter glob selects by suite.name, and shards split what it selects", "[proofs][select][filter]") {
   std::vector<std::string> const all = {"cb.transform", "cb.associative", "inverse.inv_right", "cbx.other",
                                         "cquat.qinv_dual"};
   CHECK(proofs::select(all, {"cb.*"}) == std::vector<std::size_t>{0, 1});
@@ -78,7 +78,7 @@ TEST_CASE("--filter selects by suite.name glob, and shards split what it selects
   CHECK(proofs::select(all, {"cb.*"}, {2, 2}) == std::vector<std::size_t>{1});
 }
 
-TEST_CASE("--seed takes a number or 'random'", "[proofs][select][seed]") {
+TEST_CASE("a --seed is a number or 'random'", "[proofs][select][seed]") {
   CHECK(proofs::parse_seed("20261213") == 20261213u);
   CHECK(proofs::parse_seed("0") == 0u);
   CHECK(proofs::parse_seed("18446744073709551615") == 18446744073709551615ull);

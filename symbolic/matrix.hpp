@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// symbolic/matrix.hpp: the matrix of an expression linear in one input, EXPR = M·V, as `mathc-verify matrix`
+// prints it: the left- and right-multiplication matrices of `*` and `^`, the sign flips x0*V and U*x0.
+// Command: docs/expand.md, "matrix".
+#pragma once
+
+#include "core/error.hpp"
+#include "symbolic/print.hpp"
+#include "symbolic/symbolic_backend.hpp"
+
+#include <ginac/ginac.h>
+
+#include <string>
+#include <vector>
+
+namespace mathc::sym {
+
+/// M with EXPR = M·V. A row per real part of the result (`[0]`..`[3]`; for a complex result `re[0]`..`re[3]`,
+/// then `im[0]`..`im[3]`: the real and imaginary parts stacked), a column per symbol of V (`V0`..`V3`;
+/// `Vr0`..`Vr3`, `Vi0`..`Vi3` for a cquat). So a complex quaternion map is 8x8.
+struct linear_map {
+  std::vector<std::string> row_labels, column_labels;
+  std::vector<std::vector<GiNaC::ex>> entries;  ///< entries[row][column], each normal()ised
+};
+
+/// The expression is not linear in the input: the message says which component and why.
+class not_linear : public error {
+ public:
+  using error::error;
+};
+
+/// The matrix of `v`, the value of the expression `what`, with respect to `wrt`: the derivative of each
+/// component by each of wrt's symbols.
+/// !!! Throws not_linear, "WHAT is not linear in V: ...", when a component is not 0 at V = 0 or has a non-zero
+/// second derivative by two of V's symbols.
+linear_map matrix_of(const lang::symbolic_backend::value& v, const variable& wrt, const std::string& what);
+
+/// The matrix as a table, the column labels on the first line and each row's label before it; entries right
+/// aligned, in GiNaC syntax, their terms in print()'s order.
+std::string to_text(const linear_map& m, const std::vector<variable>& variables);
+/// A `bmatrix` (amsmath).
+std::string to_latex(const linear_map& m, const std::vector<variable>& variables);
+/// `{"matrix": [["U0", ...], ...], "rows": ["[0]", ...], "columns": ["V0", ...]}`, one line.
+std::string to_json(const linear_map& m, const std::vector<variable>& variables);
+
+}  // namespace mathc::sym

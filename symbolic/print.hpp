@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// symbolic/print.hpp: expansions of symbolic values, as `mathc-verify expand` prints them: each component
+// expanded and collected, in INTERFACE.md's symbol names, with a term order that depends only on the expression
+// (GiNaC's own order follows hash values that change from run to run), as text (GiNaC syntax), LaTeX, JSON or
+// C. A rational result is shown over one common denominator; a complex one as its real and imaginary parts.
+// Symbol names: ../shared/spec/INTERFACE.md, "Symbols". Command: docs/expand.md.
+#pragma once
+
+#include "core/lang/input.hpp"
+#include "symbolic/symbolic_backend.hpp"
+
+#include <ginac/ginac.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace mathc::sym {
+
+/// A declared input (`--vars 'U V : quat'`): its symbols come first in the term order, in declaration order,
+/// and LaTeX writes them with subscripts.
+struct variable {
+  std::string name;
+  lang::input_kind kind = lang::input_kind::real;
+};
+
+/// The names of the symbols of `v`, in INTERFACE.md's order: `k`; `zr zi`; `U0..U3`; `Ar0..Ar3 Ai0..Ai3`.
+std::vector<std::string> symbol_names(const variable& v);
+
+/// The three printers of one expression. `text` is GiNaC's syntax (`^` for powers, reads back with GiNaC's
+/// parser), `latex` uses GiNaC's LaTeX for numbers and constants and `U_{0}` for the symbols, `c` is a C
+/// expression of doubles (GiNaC's print_csrc_double for numbers; `U0*U0` for small powers, `pow` otherwise).
+enum class print_style { text, latex, c };
+
+/// `x` printed with its terms in a fixed order: by total degree, highest first, then lexicographically by the
+/// degree of each symbol (the symbols of `variables` in their order first, any other after them by name), then
+/// by text; the factors of a product in the same symbol order.
+std::string print(const GiNaC::ex& x, print_style style, const std::vector<variable>& variables);
+
+/// How expand presents the components.
+struct expand_options {
+  std::vector<variable> variables;     ///< the declared inputs, for the term order and the names
+  std::optional<std::string> collect;  ///< group by the symbols of this input (`--collect U`)
+  bool factor = false;                 ///< factor each numerator and the denominator (`--factor`)
+};
+
+/// A value's components, expanded.
+struct expansion {
+  std::size_t rows = 1, cols = 1;
+  bool complex = false;
+  /// Column-major as the value. Over `denominator` when it is not 1; otherwise each component whole (when
+  /// the denominators could not be combined, each keeps its own).
+  std::vector<GiNaC::ex> re, im;
+  GiNaC::ex denominator = 1;  ///< the common denominator, its numeric content moved into the numerators
+  expand_options options;
+};
+
+/// Expands each component of `v`: a polynomial component is expanded, a rational one normal()ised and the
+/// numerators put over the least common multiple of the denominators.
+/// !!! A `collect` that names no variable of `options.variables` is a mathc::error.
+expansion expansion_of(const lang::symbolic_backend::value& v, const expand_options& options);
+
+/// `[0] = U0*V0+U1*V1+U2*V2+U3*V3`, a line per component (`[r,c]` for a matrix; `re[0]`, then `im[0]` lines,
+/// for a complex value); a common denominator first, as `d = ...`, and the components as `N/d`.
+std::string to_text(const expansion& e);
+
+/// An `align` environment, one row per component, `{[0]} &= ...`, a `d &= ...` row first for a common
+/// denominator; needs amsmath.
+std::string to_latex(const expansion& e);
+
+/// `{"components": ["...", ...]}` for a real value, `{"re": [...], "im": [...]}` for a complex one, each the
+/// whole component in GiNaC syntax, then `"shape": [rows, cols]`, and `"denominator"` when there is a common
+/// one. One line, ending in a newline.
+std::string to_json(const expansion& e);
+
+/// C statements: `const double d = ...;` for a common denominator and `const double t0 = ...;` for each
+/// subexpression that occurs more than once, then `r[0] = ...;` per component (`r_re[k]` and `r_im[k]` for a
+/// complex value), column-major.
+std::string to_c(const expansion& e);
+
+}  // namespace mathc::sym
