@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "cli/cli.hpp"
 
+#include "cli/algebra.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <functional>
@@ -14,6 +16,7 @@ namespace mathc::cli {
 std::function<int()> add_run_command(CLI::App& app);
 std::function<int()> add_prove_command(CLI::App& app);
 std::function<int()> add_list_command(CLI::App& app);
+std::function<int()> add_diff_command(CLI::App& app);  // cli/cmd_diff.cpp
 
 int main(int argc, char** argv) {
   CLI::App app{"mathc-verify: the Math-c quaternion algebra, executable and checkable"};
@@ -33,6 +36,8 @@ int main(int argc, char** argv) {
   auto const run_action = add_run_command(app);
   auto const prove_action = add_prove_command(app);
   auto const list_action = add_list_command(app);
+  auto const diff_action = add_diff_command(app);
+  auto const algebra_action = add_algebra_commands(app);  // expand, matrix, classify: cli/algebra.hpp
 
   try {
     app.parse(argc, argv);
@@ -52,6 +57,8 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("run")) return run_action();
   if (app.got_subcommand("prove")) return prove_action();
   if (app.got_subcommand("list")) return list_action();
+  if (app.got_subcommand("diff")) return diff_action();
+  if (auto const status = algebra_action()) return *status;
   return exit_bad_input;
 }
 

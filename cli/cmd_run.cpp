@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// cli/cmd_run.cpp: `mathc-verify run [SUITE.mcv ...]`: decides every identity of the suites and reports.
+// cli/cmd_run.cpp: `mathc-verify run [SUITE.mcv ...]`: decides every identity of the suites and reports; and the
+// engine options, `--load` and suite loading that `run` and `diff` share (cli/run_options.hpp).
 #include "cli/cli.hpp"
+#include "cli/run_options.hpp"
 
 #include "proofs/baseline.hpp"
 #include "proofs/report.hpp"
@@ -20,43 +22,26 @@
 namespace mathc::cli {
 namespace {
 
-struct run_settings {
-  std::vector<std::string> files;
-  std::size_t trials = 1000;
-  std::string seed = std::to_string(proofs::default_seed);
-  std::vector<std::string> filters;
-  int jobs = 1;
+struct run_settings : engine_settings {
+  std::string variant;
   std::string shard = "1/1";
-  double timeout = 10;
   std::string format = "text";
   std::string baseline, write_baseline;
   std::string replay;
 };
 
-/// Where `run` and `list` look for suites when none is named: proofs/ under the current directory, then the
-/// source tree this program was built from.
-std::vector<std::string> proofs_dirs() {
-  std::vector<std::string> dirs{"proofs"};
-#ifdef MATHC_PROOFS_DIR
-  dirs.push_back(MATHC_PROOFS_DIR);
-#endif
-  return dirs;
-}
-
 int run_command(const run_settings& s) {
   std::ostream& out = std::cout;
   std::ostream& err = std::cerr;
   try {
-    proofs::run_options options;
-    options.trials = s.trials;
-    options.seed = proofs::parse_seed(s.seed);
-    options.timeout = s.timeout;
-    options.jobs = s.jobs > 0 ? s.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    proofs::run_options options = engine_options(s);
     if (!s.replay.empty()) options.replay = s.replay;
     proofs::shard const part = proofs::parse_shard(s.shard);
     auto const format = *proofs::parse_report_format(s.format);  // CLI11 checked it
 
-    proofs::loaded_suites const loaded = proofs::load_suites(proofs::suite_files(s.files, proofs_dirs()));
+    std::shared_ptr<const lang::definitions> variant;
+    if (!s.variant.empty()) variant = lang::load_definitions(s.variant, lang::definitions_kind::variant);
+    proofs::loaded_suites const loaded = load_engine_suites(s, engine_definitions(s, variant));
     for (const auto& e : loaded.errors) err << e.rendered;
 
     std::vector<const proofs::identity*> const all = proofs::identities_of(loaded.suites);
@@ -121,6 +106,8 @@ int run_command(const run_settings& s) {
     bool const all_ok = proofs::summarize(rep.results).ok == rep.results.size();
     bool const regressed = rep.baseline && rep.baseline->regressions() > 0;
     return all_ok && !regressed ? exit_ok : exit_unexpected_verdict;
+  } catch (const lang::definitions_error& e) {
+    err << e.rendered();
   } catch (const proofs::baseline_error& e) {
     err << "mathc-verify run: error: " << e.what() << "\n";
   } catch (const proofs::selection_error& e) {
@@ -133,27 +120,82 @@ int run_command(const run_settings& s) {
 
 }  // namespace
 
-std::function<int()> add_run_command(CLI::App& app) {
-  auto s = std::make_shared<run_settings>();
-  auto* cmd = app.add_subcommand("run", "Decide every identity of the suites and report the verdicts");
-  cmd->add_option("suites", s->files, "Suite files (.mcv); every proofs/*.mcv when none is named")
+void add_engine_options(CLI::App& cmd, engine_settings& s) {
+  cmd.add_option("suites", s.files, "Suite files (.mcv); every proofs/*.mcv when none is named")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--trials", s->trials, "Random numeric trials per identity")->capture_default_str();
-  cmd->add_option("--seed", s->seed,
-                  "Seed of the random inputs, printed in every report; 'random' takes one from the clock")
+  cmd.add_option("--trials", s.trials, "Random numeric trials per identity")->capture_default_str();
+  cmd.add_option("--seed", s.seed, "Seed of the random inputs, printed in every report; 'random' takes one from the clock")
       ->capture_default_str();
-  cmd->add_option("--filter", s->filters, "Decide only the identities whose suite.name matches GLOB (repeatable)")
+  cmd.add_option("--filter", s.filters, "Decide only the identities whose suite.name matches GLOB (repeatable)")
       ->type_name("GLOB")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  cmd->add_option("--jobs,-j", s->jobs, "Identities decided at once (0: one per core); results do not depend on it")
+  cmd.add_option("--jobs,-j", s.jobs, "Identities decided at once (0: one per core); results do not depend on it")
       ->check(CLI::Range(0, 4096))
       ->capture_default_str();
+  cmd.add_option("--timeout", s.timeout, "Seconds for each identity's symbolic proof")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd.add_option("--load", s.loads, "Bring in the function definitions of FILE (repeatable)")
+      ->type_name("FILE")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+      ->check(CLI::ExistingFile);
+}
+
+proofs::run_options engine_options(const engine_settings& s) {
+  proofs::run_options options;
+  options.trials = s.trials;
+  options.seed = proofs::parse_seed(s.seed);
+  options.timeout = s.timeout;
+  options.jobs = s.jobs > 0 ? s.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return options;
+}
+
+std::vector<std::string> proofs_dirs() {
+  std::vector<std::string> dirs{"proofs"};
+#ifdef MATHC_PROOFS_DIR
+  dirs.push_back(MATHC_PROOFS_DIR);
+#endif
+  return dirs;
+}
+
+std::shared_ptr<const lang::definitions> engine_definitions(const engine_settings& s,
+                                                            const std::shared_ptr<const lang::definitions>& variant) {
+  std::shared_ptr<const lang::definitions> out;
+  for (const auto& path : s.loads)
+    out = lang::merge(out, lang::load_definitions(path, lang::definitions_kind::functions));
+  return lang::merge(out, variant);
+}
+
+proofs::loaded_suites load_engine_suites(const engine_settings& s,
+                                         const std::shared_ptr<const lang::definitions>& extra) {
+  proofs::loaded_suites loaded = proofs::load_suites(proofs::suite_files(s.files, proofs_dirs()));
+  if (!extra) return loaded;
+  proofs::loaded_suites out;
+  out.errors = loaded.errors;
+  for (std::size_t k = 0; k < loaded.suites.size(); ++k) {
+    try {
+      proofs::add_definitions(loaded.suites[k], extra);
+    } catch (const lang::definitions_error& e) {
+      out.errors.push_back({loaded.paths[k], e.what(), e.rendered()});
+      continue;
+    }
+    out.suites.push_back(std::move(loaded.suites[k]));
+    out.paths.push_back(loaded.paths[k]);
+  }
+  return out;
+}
+
+std::function<int()> add_run_command(CLI::App& app) {
+  auto s = std::make_shared<run_settings>();
+  auto* cmd = app.add_subcommand("run", "Decide every identity of the suites and report the verdicts");
+  add_engine_options(*cmd, *s);
+  cmd->add_option("--variant", s->variant, "Decide with the rebindings of a variant file in force")
+      ->type_name("FILE")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--shard", s->shard, "Decide the I-th of N stable parts of the selected identities (1-based)")
       ->type_name("I/N")
-      ->capture_default_str();
-  cmd->add_option("--timeout", s->timeout, "Seconds for each identity's symbolic proof")
-      ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_option("--format", s->format, "Report format")
       ->check(CLI::IsMember({"text", "json", "junit"}))

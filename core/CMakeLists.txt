@@ -8,4 +8,4 @@ target_include_directories(mathc_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_
 target_link_libraries(mathc_core PUBLIC Eigen3::Eigen)
 mathc_setup_target(mathc_core)
 target_sources(mathc_core PRIVATE lang/source.cpp lang/diagnostic.cpp lang/lexer.cpp lang/ast.cpp lang/parser.cpp
-  lang/numeric_input.cpp)
+  lang/numeric_input.cpp lang/definitions.cpp)

@@ -130,6 +130,8 @@ loaded_suites load_suites(const std::vector<std::string>& paths) {
       out.paths.push_back(path);
     } catch (const lang::located_error& e) {
       out.errors.push_back({path, e.what(), lang::render(*file, e)});
+    } catch (const lang::definitions_error& e) {
+      out.errors.push_back({path, e.what(), e.rendered()});
     } catch (const error& e) {
       out.errors.push_back({path, e.what(), path + ": error: " + e.what() + "\n"});
     }

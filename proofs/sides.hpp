@@ -23,6 +23,7 @@ template <class Backend, class Input>
 sides<Backend> evaluate_sides(Backend& backend, const identity& id, Input input) {
   lang::scope<typename Backend::value> env;
   env.mode = id.mode;
+  env.functions = id.functions;
   lang::evaluator<Backend> eval(backend, env);
   std::size_t k = 0;
   for (const auto& b : id.scope) {

@@ -7,7 +7,9 @@
 #include "core/lang/diagnostic.hpp"
 #include "core/lang/parser.hpp"
 
+#include <algorithm>
 #include <cctype>
+#include <filesystem>
 #include <set>
 
 namespace mathc::proofs {
@@ -116,6 +118,7 @@ class suite_parser {
       begin = end + 1;
     }
     if (out.name.empty()) throw lang::parse_error("expected a 'suite NAME' line, got end of input", {text.size(), 0});
+    for (auto& id : out.identities) id.functions = functions_;
     return out;
   }
 
@@ -136,8 +139,9 @@ class suite_parser {
     if (directive == "vars") return vars(in);
     if (directive == "let") return let(in);
     if (directive == "mode") return mode(in);
+    if (directive == "load") return load(in, at, end);
     if (directive == "holds" || directive == "fails") return identity_line(out, in, directive, at, end);
-    throw lang::parse_error("expected 'suite', 'vars', 'let', 'mode', 'holds' or 'fails', got " +
+    throw lang::parse_error("expected 'suite', 'vars', 'let', 'mode', 'load', 'holds' or 'fails', got " +
                                 (directive.empty() ? in.got() : "'" + directive + "'"),
                             directive.empty() ? in.here() : at);
   }
@@ -201,6 +205,28 @@ class suite_parser {
     else if (m == "dual") mode_ = quat_mode::dual;
     else throw lang::parse_error("expected 'default' or 'dual', got " + (m.empty() ? in.got() : "'" + m + "'"), at);
     in.expect_end();
+  }
+
+  /// load: PATH   (to the end of the line, relative to the suite's directory)
+  void load(line_reader& in, lang::source_span at, std::size_t end) {
+    in.skip_space();
+    std::size_t const begin = in.pos();
+    std::string path = file_->text.substr(begin, end - begin);
+    while (!path.empty() && std::isspace(static_cast<unsigned char>(path.back()))) path.pop_back();
+    lang::source_span const path_at{begin, std::max<std::size_t>(path.size(), 1)};
+    if (path.empty()) in.fail("a file to load");
+    std::filesystem::path full(path);
+    if (full.is_relative()) full = std::filesystem::path(file_->name).parent_path() / full;
+    std::shared_ptr<const lang::definitions> loaded;
+    try {
+      loaded = lang::load_definitions(full.string(), lang::definitions_kind::functions);
+    } catch (const lang::definitions_error& e) {
+      if (std::string(e.what()) == "cannot read the file")
+        throw lang::parse_error("cannot read '" + full.string() + "'", path_at);
+      throw;
+    }
+    functions_ = lang::merge(functions_, loaded);
+    (void)at;
   }
 
   /// identity: ('holds' | 'fails') NAME ':' EXPR '==' EXPR ['given' EXPR '==' EXPR]
@@ -269,6 +295,7 @@ class suite_parser {
   bindings scope_;
   std::set<std::string> taken_;
   quat_mode mode_ = quat_mode::standard;
+  std::shared_ptr<const lang::definitions> functions_;
 };
 
 }  // namespace
@@ -283,6 +310,20 @@ std::string identity::statement() const {
 }
 
 suite parse_suite(std::shared_ptr<const lang::source_file> file) { return suite_parser(std::move(file)).parse(); }
+
+void add_definitions(suite& s, const std::shared_ptr<const lang::definitions>& extra) {
+  if (!extra) return;
+  // Identities of one suite share their definitions: merge once per distinct table.
+  std::vector<std::pair<const lang::definitions*, std::shared_ptr<const lang::definitions>>> done;
+  for (auto& id : s.identities) {
+    auto it = std::find_if(done.begin(), done.end(), [&](const auto& d) { return d.first == id.functions.get(); });
+    if (it == done.end()) {
+      done.emplace_back(id.functions.get(), lang::merge(id.functions, extra));
+      it = done.end() - 1;
+    }
+    id.functions = it->second;
+  }
+}
 
 suite single_identity(const std::string& statement, const std::string& vars, quat_mode mode) {
   // The same parser reads a suite made of the command line's pieces: one `vars` line per `;`-separated group.

@@ -6,10 +6,12 @@
 //   vars r = [2 4 3 0]                        an input fixed to a constant
 //   let q = unitV(W)                          a derived input
 //   mode dual                                 QuaternionMode for what follows
+//   load lib.m                                user functions, from a file relative to the suite's
 //   holds NAME: LHS == RHS [given P == Q]     an identity and its expected verdict
 #pragma once
 
 #include "core/lang/ast.hpp"
+#include "core/lang/definitions.hpp"
 #include "core/lang/diagnostic.hpp"
 #include "core/lang/input.hpp"
 #include "core/lang/source.hpp"
@@ -41,6 +43,8 @@ struct identity {
   lang::expr_ptr given_lhs, given_rhs;  ///< both null without `given`
   quat_mode mode = quat_mode::standard;
   bindings scope;  ///< in declaration order, as visible at the identity's line
+  /// The user functions and rebindings its sides see: the suite's `load`s, then `run --load` and `--variant`.
+  std::shared_ptr<const lang::definitions> functions;
   std::shared_ptr<const lang::source_file> file;
   lang::source_span span;  ///< the whole line
   std::string statement() const;  ///< `LHS == RHS [given P == Q]` as written
@@ -64,8 +68,13 @@ class suite_error : public lang::parse_error {
   std::shared_ptr<const lang::source_file> file_;
 };
 
-/// Parses a suite; a syntax error is a lang::parse_error with its span in `file`.
+/// Parses a suite; a syntax error is a lang::parse_error with its span in `file`. A `load`ed file that cannot be
+/// read is a parse_error at the `load` line; one that does not parse, a lang::definitions_error.
 suite parse_suite(std::shared_ptr<const lang::source_file> file);
+
+/// Puts `extra` (functions from `--load`, a variant) in force for every identity of `s`, after the suite's own
+/// `load`s; a clash is a lang::definitions_error.
+void add_definitions(suite& s, const std::shared_ptr<const lang::definitions>& extra);
 
 /// A one-identity suite for `mathc-verify prove 'LHS == RHS' --vars 'U V : quat; k : real'`; its syntax errors
 /// are suite_error, in the suite text built from the arguments (`<prove>`).

@@ -8,6 +8,7 @@
 #include "symbolic/format.hpp"
 #include "symbolic/hamilton.hpp"
 #include "symbolic/norm.hpp"
+#include "symbolic/residual.hpp"
 
 namespace mathc::sym {
 
@@ -16,7 +17,7 @@ namespace {
 /// sumsq(u), or a domain_error naming `op` when it normal()s to 0.
 GiNaC::ex invertible_sumsq(const char* op, const quat& u) {
   GiNaC::ex const s = sumsq(u);
-  if (GiNaC::normal(s).is_zero())
+  if (sym::is_zero(s))
     throw domain_error(std::string(op) + ": " + format_quat(u) + " is not invertible (sumsq is 0)");
   return s;
 }
@@ -28,7 +29,7 @@ quat qinv(const quat& u) { return scale(1 / invertible_sumsq("qinv", u), conj(u)
 cquat qinv(const cquat& a, quat_mode mode) {
   if (mode == quat_mode::standard) {
     quat const d = det(a);
-    if (GiNaC::normal(sumsq(d)).is_zero())
+    if (sym::is_zero(sumsq(d)))
       throw domain_error("qinv: " + format_quat(a) + " is not invertible in default mode (det is " + format_quat(d) +
                          ")");
     // qinv(det(A)) is real, so its product with Ai° - i*Ar° is the same in either mode: re qinv(det)^Ai°,
@@ -36,7 +37,7 @@ cquat qinv(const cquat& a, quat_mode mode) {
     quat const inv_det = qinv(d);
     return {hamilton(inv_det, conj(a.im)), scale(-1, hamilton(inv_det, conj(a.re)))};
   }
-  if (GiNaC::normal(sumsq(a.re)).is_zero())
+  if (sym::is_zero(sumsq(a.re)))
     throw domain_error("qinv: " + format_quat(a) + " is not invertible in dual mode (its real part is 0)");
   quat const inv_re = qinv(a.re);
   // `^` associates to the left: (qinv(Ar) ^ Ai) ^ qinv(Ar).

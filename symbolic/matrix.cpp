@@ -49,7 +49,12 @@ linear_map matrix_of(const lang::symbolic_backend::value& v, const variable& wrt
   for (const auto& s : symbols) at_zero[s] = 0;
   for (std::size_t r = 0; r < parts.size(); ++r) {
     ex const p = parts[r].expand();
-    ex const constant = GiNaC::normal(p.subs(at_zero));
+    ex constant;
+    try {
+      constant = GiNaC::normal(p.subs(at_zero));
+    } catch (const std::exception&) {  // a pole at V = 0: GiNaC's "division by zero"
+      throw not_linear(prefix + m.row_labels[r] + " has no value where " + wrt.name + " = 0");
+    }
     if (!constant.is_zero())
       throw not_linear(prefix + m.row_labels[r] + " is " + print(constant, print_style::text, {}) + " where " +
                        wrt.name + " = 0, not 0");
@@ -83,6 +88,9 @@ std::string to_text(const linear_map& m, const std::vector<variable>& variables)
     }
     cells.push_back(std::move(row));
   }
+  // One width for every column, so that the matrix reads as a grid.
+  std::size_t const column_width = widths.empty() ? 0 : *std::max_element(widths.begin(), widths.end());
+  std::fill(widths.begin(), widths.end(), column_width);
   std::string out = std::string(label_width, ' ');
   for (std::size_t j = 0; j < m.column_labels.size(); ++j) out += "  " + pad_left(m.column_labels[j], widths[j]);
   out += "\n";

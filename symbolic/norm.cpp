@@ -5,6 +5,7 @@
 
 #include "core/error.hpp"
 #include "symbolic/format.hpp"
+#include "symbolic/residual.hpp"
 
 namespace mathc::sym {
 
@@ -28,26 +29,26 @@ complex dot(const cquat& a, const cquat& b) {
 }
 
 GiNaC::ex unit_v(const GiNaC::ex& x) {
-  if (GiNaC::normal(x).is_zero()) throw_no_direction(format_number(x));
+  if (sym::is_zero(x)) throw_no_direction(format_number(x));
   return x / GiNaC::abs(x);
 }
 
 complex unit_v(const complex& z) {
   GiNaC::ex const magnitude2 = z.re * z.re + z.im * z.im;
-  if (GiNaC::normal(magnitude2).is_zero()) throw_no_direction(format_number(z));
+  if (sym::is_zero(magnitude2)) throw_no_direction(format_number(z));
   GiNaC::ex const magnitude = GiNaC::sqrt(magnitude2);
   return {z.re / magnitude, z.im / magnitude};
 }
 
 quat unit_v(const quat& u) {
   GiNaC::ex const s = sumsq(u);
-  if (GiNaC::normal(s).is_zero()) throw_no_direction(format_quat(u));
+  if (sym::is_zero(s)) throw_no_direction(format_quat(u));
   return scale(1 / GiNaC::sqrt(s), u);
 }
 
 cquat unit_v(const cquat& a) {
   GiNaC::ex const s = sumsq(a);
-  if (GiNaC::normal(s).is_zero()) throw_no_direction(format_quat(a));
+  if (sym::is_zero(s)) throw_no_direction(format_quat(a));
   return scale(1 / GiNaC::sqrt(s), a);
 }
 

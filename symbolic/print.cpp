@@ -547,8 +547,13 @@ expansion expansion_of(const lang::symbolic_backend::value& v, const expand_opti
         if (!GiNaC::divide(common, dens[k], q)) throw error("no common denominator");
         scaled.push_back((nums[k] * q).expand());
       }
+      // Integer coefficients in the numerators: `Ai0/d` with d = 2*(...), not `Ai0/2/d`.
+      numeric scale = 1;
+      for (const ex& n : scaled)
+        if (!n.is_zero()) scale = GiNaC::lcm(scale, n.integer_content().denom());
+      for (auto& n : scaled) n = (n * scale).expand();
       nums = scaled;
-      out.denominator = common;
+      out.denominator = (common * scale).expand();
     } catch (const std::exception&) {
       // Not polynomials (a square root of a symbol, say): each component keeps its own denominator.
       for (std::size_t k = 0; k < nums.size(); ++k) nums[k] = nums[k] / dens[k];
@@ -658,9 +663,9 @@ std::string to_c(const expansion& e) {
   GiNaC::exmap so_far;
   for (const ex& y : repeated) {
     ex const value = y.subs(so_far);
-    if (is_a<GiNaC::symbol>(value) ||
-        (is_a<GiNaC::power>(value) && is_a<GiNaC::symbol>(value.op(0))))
-      continue;  // already a name, or a power of one
+    bool const integer_power = is_a<GiNaC::power>(value) && is_a<GiNaC::symbol>(value.op(0)) &&
+                               is_a<numeric>(value.op(1)) && ex_to<numeric>(value.op(1)).is_integer();
+    if (is_a<GiNaC::symbol>(value) || integer_power) continue;  // already a name, or a product of one
     std::string const name = prefix + std::to_string(temporaries.size());
     GiNaC::symbol const t(name);
     temporaries.emplace_back(name, value);

@@ -2,6 +2,8 @@
 // symbolic/residual.cpp: GiNaC::normal() per component; no expand(), which normal() already does to numerators.
 #include "symbolic/residual.hpp"
 
+#include <exception>
+
 namespace mathc::sym {
 
 GiNaC::ex residual(const GiNaC::ex& lhs, const GiNaC::ex& rhs) { return GiNaC::normal(lhs - rhs); }
@@ -16,7 +18,40 @@ quat residual(const quat& lhs, const quat& rhs) {
 
 cquat residual(const cquat& lhs, const cquat& rhs) { return {residual(lhs.re, rhs.re), residual(lhs.im, rhs.im)}; }
 
-bool is_zero(const GiNaC::ex& x) { return GiNaC::normal(x).is_zero(); }
+namespace {
+
+void collect_symbols(const GiNaC::ex& e, GiNaC::exset& out) {
+  if (GiNaC::is_a<GiNaC::symbol>(e)) out.insert(e);
+  for (std::size_t k = 0; k < e.nops(); ++k) collect_symbols(e.op(k), out);
+}
+
+/// True when x is a number other than 0 at one rational point, exactly: then it is not identically 0. normal()
+/// of a large quotient can take GiNaC's modular gcd minutes (qinv(qinv(B*A)) in default mode: 0.1 s in some runs,
+/// over a minute in others), whereas most values that are not 0 show it at the first point.
+bool is_nonzero_somewhere(const GiNaC::ex& x) {
+  GiNaC::exset symbols;
+  collect_symbols(x, symbols);
+  GiNaC::exmap point;
+  long n = 0;
+  for (const auto& s : symbols) {  // distinct, unremarkable rationals: 3/8, 5/9, 7/10, ...
+    ++n;
+    point[s] = GiNaC::numeric(2 * n + 1, n + 7);
+  }
+  try {
+    GiNaC::ex const at = x.subs(point, GiNaC::subs_options::no_pattern);
+    return GiNaC::is_a<GiNaC::numeric>(at) && !at.is_zero();
+  } catch (const std::exception&) {  // a pole at the point decides nothing
+    return false;
+  }
+}
+
+}  // namespace
+
+bool is_zero(const GiNaC::ex& x) {
+  if (GiNaC::is_a<GiNaC::numeric>(x)) return x.is_zero();
+  if (is_nonzero_somewhere(x)) return false;
+  return GiNaC::normal(x).is_zero();
+}
 
 bool is_zero(const complex& z) { return sym::is_zero(z.re) && sym::is_zero(z.im); }
 

@@ -15,7 +15,8 @@ complex residual(const complex& lhs, const complex& rhs);
 quat residual(const quat& lhs, const quat& rhs);
 cquat residual(const cquat& lhs, const cquat& rhs);
 
-/// True when every component normal()s to 0: the value is identically zero.
+/// True when every component normal()s to 0: the value is identically zero. A component that is a number other
+/// than 0 at one rational point is decided there, without normal().
 bool is_zero(const GiNaC::ex& x);
 bool is_zero(const complex& z);
 bool is_zero(const quat& u);

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // symbolic/symbolic_backend.cpp: complex scalars as pairs of real expressions, quaternion operations by
 // symbolic/'s functions. Nothing is expanded here: results stay as GiNaC builds them, and normal() is called
-// only to decide a zero (a divisor, a singular matrix) and on matrix entries, which GiNaC's elimination needs.
+// only to decide a zero (a divisor, a singular matrix; after a test at one point) and on matrix entries.
 // Twin: core/lang/numeric_backend.cpp.
 #include "symbolic/symbolic_backend.hpp"
 
@@ -83,7 +83,9 @@ sym::cquat complex_quat(const quat4& q) {
   return {{q[0].re, q[1].re, q[2].re, q[3].re}, {q[0].im, q[1].im, q[2].im, q[3].im}};
 }
 
-quat4 from(const sym::quat& q) { return {real_element(q[0]), real_element(q[1]), real_element(q[2]), real_element(q[3])}; }
+quat4 from(const sym::quat& q) {
+  return {real_element(q[0]), real_element(q[1]), real_element(q[2]), real_element(q[3])};
+}
 quat4 from(const sym::cquat& a) {
   return {element{a.re[0], a.im[0]}, element{a.re[1], a.im[1]}, element{a.re[2], a.im[2]}, element{a.re[3], a.im[3]}};
 }
@@ -283,7 +285,7 @@ element symbolic_backend::heronf(const element& a, const element& b, const eleme
 std::vector<element> symbolic_backend::inverse(const value& square) const {
   bool const real = is_real_matrix(square);
   GiNaC::matrix const m = ginac_matrix(square, real);
-  if (GiNaC::normal(m.determinant()).is_zero())
+  if (sym::is_zero(m.determinant()))
     throw domain_error("inv: the " + shape_of(square) + " matrix is singular");
   GiNaC::matrix const inverse = m.inverse();
   std::vector<element> out;
@@ -319,9 +321,39 @@ symbolic_backend::value symbolic_input(std::string_view name, input_kind kind) {
   return v;
 }
 
+namespace {
+
+/// ex::subs for a map from symbols, visiting each distinct subexpression once: GiNaC's subs walks the tree, and
+/// a quotient such as qinv(U) refers to its denominator sumsq(U) from every component, so a nested inverse is a
+/// small graph but an exponentially large tree. Keyed by the expression (hash, then structure), not by address:
+/// the operands of a sum or product are built afresh by op(), so an address is reused by unrelated temporaries.
+class shared_subs : public GiNaC::map_function {
+ public:
+  explicit shared_subs(const GiNaC::exmap& m) : m_(m) {}
+
+  ex operator()(const ex& e) override {
+    if (GiNaC::is_a<GiNaC::symbol>(e)) {
+      auto const found = m_.find(e);
+      return found == m_.end() ? e : found->second;
+    }
+    if (e.nops() == 0) return e;
+    if (auto const found = done_.find(e); found != done_.end()) return found->second;
+    ex result = e.map(*this);
+    done_.emplace(e, result);
+    return result;
+  }
+
+ private:
+  const GiNaC::exmap& m_;
+  GiNaC::exmap done_;
+};
+
+}  // namespace
+
 symbolic_backend::value substitute(const symbolic_backend::value& v, const GiNaC::exmap& m) {
+  shared_subs subs(m);
   symbolic_backend::value out = v;
-  for (auto& e : out.elements) e = sym::subs(e, m);
+  for (auto& e : out.elements) e = {subs(e.re), subs(e.im)};
   return out;
 }
 

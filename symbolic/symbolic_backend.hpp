@@ -85,8 +85,9 @@ class symbolic_backend {
 /// !!! Names are not checked for clashes: a real `U0` and a quat `U` share a symbol.
 symbolic_backend::value symbolic_input(std::string_view name, input_kind kind);
 
-/// Every element with the substitution `m` applied (sym::subs): with sym::bind's exact values for all the
-/// symbols, the exact value of the expression at that point.
+/// Every element with the substitution `m` (from symbols, as sym::bind makes) applied, as sym::subs does but
+/// visiting each shared subexpression once: with exact values for all the symbols, the exact value of the
+/// expression at that point.
 symbolic_backend::value substitute(const symbolic_backend::value& v, const GiNaC::exmap& m);
 
 /// The value as a matrix of doubles (sym::to_numeric of each part, column-major as the value).

@@ -17,14 +17,19 @@ mathc_add_test(mathc_core_tests core
   SOURCES core/algebra_test.cpp core/examples_test.cpp core/errors_test.cpp)
 
 mathc_add_test(mathc_symbolic_tests symbolic
-  LIBRARIES mathc::symbolic
+  LIBRARIES mathc::symbolic nlohmann_json::nlohmann_json
   SOURCES symbolic/quat_test.cpp symbolic/hamilton_test.cpp symbolic/cb_test.cpp symbolic/inverse_test.cpp
           symbolic/det_test.cpp symbolic/norm_test.cpp symbolic/errors_test.cpp symbolic/differential_test.cpp
-          symbolic/evaluate_test.cpp)
+          symbolic/evaluate_test.cpp symbolic/print_test.cpp symbolic/matrix_test.cpp symbolic/function_test.cpp)
+# expand's LaTeX is also compiled by pdflatex when it is installed (Debian: texlive-latex-base).
+find_program(MATHC_PDFLATEX pdflatex)
+if(MATHC_PDFLATEX)
+  target_compile_definitions(mathc_symbolic_tests PRIVATE MATHC_PDFLATEX="${MATHC_PDFLATEX}")
+endif()
 
 mathc_add_test(mathc_lang_tests lang
   LIBRARIES mathc::core
-  SOURCES core/lang/lexer_test.cpp core/lang/parser_test.cpp core/lang/diagnostic_test.cpp)
+  SOURCES core/lang/lexer_test.cpp core/lang/parser_test.cpp core/lang/diagnostic_test.cpp core/lang/function_test.cpp)
 
 add_subdirectory(cli)
 add_subdirectory(proofs)

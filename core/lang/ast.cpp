@@ -157,6 +157,17 @@ std::string dump(const statement& s) {
       for (std::size_t i = 0; i < m.targets.size(); ++i) targets += (i > 0 ? " " : "") + m.targets[i];
       return "(= " + targets + "] " + dump(*m.value) + ")";
     }
+    std::string operator()(const function_statement& f) {
+      const function_definition& d = *f.definition;
+      auto list = [](const std::vector<std::string>& names) {
+        std::string out;
+        for (std::size_t i = 0; i < names.size(); ++i) out += (i > 0 ? " " : "") + names[i];
+        return out;
+      };
+      std::string out = "(function [" + list(d.outputs) + "] " + d.name + " (" + list(d.params) + ") (";
+      for (std::size_t i = 0; i < d.body.size(); ++i) out += (i > 0 ? " " : "") + dump(d.body[i]);
+      return out + "))";
+    }
   };
   std::string out = std::visit(visitor{}, s.node);
   return s.silent ? out + ";" : out;

@@ -94,10 +94,33 @@ struct multi_assignment {
   expr_ptr value;
 };
 
+struct function_definition;
+
+/// `function W = f(U, V) ... end`: defines f for the rest of the session or file; prints nothing.
+struct function_statement {
+  std::shared_ptr<const function_definition> definition;
+};
+
 struct statement {
-  std::variant<expression_statement, assignment, multi_assignment> node;
+  std::variant<expression_statement, assignment, multi_assignment, function_statement> node;
   bool silent = false;  ///< ended by `;`: evaluated, not printed
   source_span span;
+};
+
+/// A user function: `function W = name(U, V)`, `function [B1, B2] = name(k1, k2)` or `function name(x)`, its
+/// body, and `end` (or `endfunction`). Shared, never copied: the evaluator's function table, a suite's identities
+/// and a session all hold the same one.
+struct function_definition {
+  std::string name;
+  source_span name_span;
+  std::vector<std::string> params;
+  std::vector<source_span> param_spans;
+  std::vector<std::string> outputs;  ///< empty for `function name(x)`
+  std::vector<source_span> output_spans;
+  std::vector<statement> body;
+  source_span span;  ///< from `function` to its `end`
+  /// The text the spans point into, so an error inside the body can name its place.
+  std::shared_ptr<const source_file> file;
 };
 
 struct program {
@@ -106,7 +129,7 @@ struct program {
 
 /// S-expressions for tests and `--dump`: `(* U (^ V S))`, `(neg x)`, `(° q)`, `(qinv U)`, `(V (: 1 3))`,
 /// `[1 2; 3 4]`, `4i`; statements `(= V expr)`, `(= (V 0) expr)`, `(= [k1 k2 r] expr)`, and `;` after a
-/// silent one.
+/// silent one; a definition `(function [W] f (U V) (body...))`.
 std::string dump(const expr& e);
 std::string dump(const statement& s);
 

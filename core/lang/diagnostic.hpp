@@ -41,6 +41,13 @@ class eval_error : public located_error {
   bool domain_;
 };
 
+/// An eval_error raised inside a user function or a rebinding, reported at the outermost call into it; its message
+/// ends with the place inside, `(in 'f' at lib.m:3:7)` (core/lang/evaluate.hpp).
+class call_error : public eval_error {
+ public:
+  using eval_error::eval_error;
+};
+
 /// `file:line:col: error: message`, then the source line and a caret under the span's first byte with `~` under
 /// the rest of the span on that line; tabs in the line are copied so the caret aligns. Ends with a newline.
 std::string render(const source_file& file, source_span span, const std::string& message);

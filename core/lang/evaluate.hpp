@@ -23,6 +23,7 @@
 #include "core/error.hpp"
 #include "core/lang/ast.hpp"
 #include "core/lang/builtins.hpp"
+#include "core/lang/definitions.hpp"
 #include "core/lang/diagnostic.hpp"
 #include "core/lang/value.hpp"
 #include "core/mode.hpp"
@@ -30,7 +31,9 @@
 #include <array>
 #include <cmath>
 #include <complex>
+#include <initializer_list>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -38,11 +41,15 @@
 
 namespace mathc::lang {
 
-/// The variables and the QuaternionMode of one environment scope.
+/// The variables and the QuaternionMode of one environment scope, and the user functions and rebindings it sees.
+/// A call of a user function runs in a scope of its own: its parameters, the default mode, the same functions.
 template <class Value>
 struct scope {
   std::map<std::string, Value> variables;
   quat_mode mode = quat_mode::standard;
+  std::shared_ptr<const definitions> functions;  ///< null: none
+  unsigned standard = 0;  ///< rebind_bit()s of the targets that mean the standard operation here (inside their rebinding)
+  int calls = 0;          ///< user calls (functions and rebindings) between the outermost scope and this one
 };
 
 /// What a statement asks to print: `name = value`, in order (a destructuring prints one per name).
@@ -50,7 +57,11 @@ template <class Value>
 using printout = std::vector<std::pair<std::string, Value>>;
 
 /// Deeper expression trees than this are an error rather than a risk to the stack.
+/// Counted over every call, since one evaluator runs them all: nested calls cannot exhaust the stack either.
 inline constexpr int max_evaluation_depth = 2000;
+
+/// Calls of user functions and rebindings nested deeper than this are an error.
+inline constexpr int max_call_depth = 200;
 
 template <class Backend>
 class evaluator {
@@ -59,7 +70,7 @@ class evaluator {
   using value = basic_value<element>;
   using quat4 = std::array<element, 4>;
 
-  evaluator(Backend& backend, scope<value>& env) : backend_(backend), env_(env) {}
+  evaluator(Backend& backend, scope<value>& env) : backend_(backend), env_(&env) {}
 
   /// Runs one statement and returns what it prints (nothing when silent).
   printout<value> execute(const statement& s) {
@@ -99,19 +110,23 @@ class evaluator {
       set_mode(*c);
       return {};
     }
+    if (auto [f, args] = user_call(*s.value); f && f->outputs.empty()) {
+      call_function(*f, *args, callee_span(*s.value), 0);
+      return {};
+    }
     value v = evaluate(*s.value);
-    env_.variables["ans"] = v;
+    env_->variables["ans"] = v;
     return {{"ans", std::move(v)}};
   }
 
   printout<value> run(const assignment& s) {
     value v = evaluate(*s.value);
     if (s.indices.empty()) {
-      env_.variables[s.target] = v;
+      env_->variables[s.target] = v;
       return {{s.target, std::move(v)}};
     }
-    auto it = env_.variables.find(s.target);
-    if (it == env_.variables.end())
+    auto it = env_->variables.find(s.target);
+    if (it == env_->variables.end())
       throw eval_error("undefined name '" + s.target + "' (an indexed assignment needs an existing variable)",
                        s.target_span);
     value& target = it->second;
@@ -125,15 +140,24 @@ class evaluator {
     return {{s.target, target}};
   }
 
+  printout<value> run(const function_statement& s) {
+    env_->functions = with_function(env_->functions, s.definition);
+    return {};
+  }
+
   printout<value> run(const multi_assignment& s) {
-    std::vector<value> items = top_level_items(*s.value);
+    std::vector<value> items;
+    if (auto [f, args] = user_call(*s.value); f)
+      items = call_function(*f, *args, callee_span(*s.value), s.targets.size());
+    else
+      items = top_level_items(*s.value);
     if (items.size() != s.targets.size())
       throw eval_error("[" + std::to_string(s.targets.size()) + " names] = a value of " +
                            std::to_string(items.size()) + " item" + (items.size() == 1 ? "" : "s"),
                        s.value->span);
     printout<value> out;
     for (std::size_t k = 0; k < items.size(); ++k) {
-      env_.variables[s.targets[k]] = items[k];
+      env_->variables[s.targets[k]] = items[k];
       out.emplace_back(s.targets[k], std::move(items[k]));
     }
     return out;
@@ -153,7 +177,7 @@ class evaluator {
   }
 
   bool is_mode_call(const call& c) const {
-    return c.callee == "QuaternionMode" && !env_.variables.count(c.callee);
+    return c.callee == "QuaternionMode" && !env_->variables.count(c.callee);
   }
 
   void set_mode(const call& c) {
@@ -166,9 +190,138 @@ class evaluator {
                            (a.is_scalar() ? " value that is not a constant" : " value"),
                        c.args[0]->span);
     try {
-      env_.mode = quaternion_mode(k->real());
+      env_->mode = quaternion_mode(k->real());
     } catch (const error& err) {
       throw eval_error(err.what(), c.args[0]->span);
+    }
+  }
+
+  // ---- user functions and rebindings
+
+  /// Points the evaluator at another scope for as long as it lives.
+  class entered {
+   public:
+    entered(evaluator& e, scope<value>& s) : e_(e), saved_(e.env_) { e_.env_ = &s; }
+    ~entered() { e_.env_ = saved_; }
+    entered(const entered&) = delete;
+    entered& operator=(const entered&) = delete;
+
+   private:
+    evaluator& e_;
+    scope<value>* saved_;
+  };
+
+  const function_definition* find_function(const std::string& name) const {
+    if (!env_->functions || env_->variables.count(name)) return nullptr;
+    return env_->functions->find_function(name);
+  }
+
+  /// The user function `e` calls, `f(a, b)` or a bare `f`, and its arguments; null when `e` calls none.
+  std::pair<const function_definition*, const std::vector<expr_ptr>*> user_call(const expr& e) const {
+    static const std::vector<expr_ptr> no_arguments;
+    if (const auto* c = std::get_if<call>(&e.node))
+      if (const auto* f = find_function(c->callee)) return {f, &c->args};
+    if (const auto* n = std::get_if<name>(&e.node))
+      if (const auto* f = find_function(n->id)) return {f, &no_arguments};
+    return {nullptr, nullptr};
+  }
+
+  /// The span of the callee of a user call, where its errors point.
+  static source_span callee_span(const expr& e) {
+    if (const auto* c = std::get_if<call>(&e.node)) return c->callee_span;
+    return e.span;
+  }
+
+  /// A new scope for a call from the current one, or an error past max_call_depth.
+  scope<value> callee_scope(const std::string& what, source_span at) const {
+    scope<value> local;
+    local.functions = env_->functions;
+    local.standard = env_->standard;
+    local.calls = env_->calls + 1;
+    if (local.calls > max_call_depth)
+      throw eval_error("recursion deeper than " + std::to_string(max_call_depth) + " calls in " + what, at);
+    return local;
+  }
+
+  /// An error from inside a call, moved to the call `at`: the message names the place inside, once, for the
+  /// innermost call (an outer call only moves it again).
+  [[noreturn]] static void relocate(const eval_error& e, const std::string& what, const source_file* file,
+                                    source_span at) {
+    if (dynamic_cast<const call_error*>(&e)) throw call_error(e.what(), at, e.domain());
+    std::string place = file ? file->name + ":" + position(*file, e.span()) : "";
+    throw call_error(std::string(e.what()) + " (in " + what + (place.empty() ? "" : " at " + place) + ")", at,
+                     e.domain());
+  }
+
+  /// Calls `f` with `args` evaluated here: a new scope with the parameters bound, in the default mode, the body
+  /// run without printing. Returns the first `wanted` outputs.
+  std::vector<value> call_function(const function_definition& f, const std::vector<expr_ptr>& args, source_span at,
+                                   std::size_t wanted) {
+    if (args.size() != f.params.size())
+      throw eval_error(f.name + " takes " + std::to_string(f.params.size()) + " argument" +
+                           (f.params.size() == 1 ? "" : "s") + ", got " + std::to_string(args.size()),
+                       at);
+    if (wanted > f.outputs.size()) {
+      if (f.outputs.empty()) throw eval_error(f.name + " has no output, so it has no value", at);
+      throw eval_error(f.name + " has " + std::to_string(f.outputs.size()) + " output" +
+                           (f.outputs.size() == 1 ? "" : "s") + ", " + std::to_string(wanted) + " are asked for",
+                       at);
+    }
+    std::string const what = "'" + f.name + "'";
+    scope<value> local = callee_scope(what, at);
+    for (std::size_t k = 0; k < args.size(); ++k) local.variables[f.params[k]] = evaluate(*args[k]);
+    {
+      entered const in(*this, local);
+      try {
+        for (const auto& s : f.body) std::visit([&](const auto& node) { run(node); }, s.node);
+      } catch (const eval_error& e) {
+        relocate(e, what, f.file.get(), at);
+      } catch (const error& e) {
+        throw call_error(std::string(e.what()) + " (in " + what + ")", at);
+      }
+    }
+    std::vector<value> out;
+    for (std::size_t k = 0; k < wanted; ++k) {
+      auto it = local.variables.find(f.outputs[k]);
+      if (it == local.variables.end()) throw eval_error(f.name + " did not set its output '" + f.outputs[k] + "'", at);
+      out.push_back(std::move(it->second));
+    }
+    return out;
+  }
+
+  /// The rebinding in force for `target` applied to `args`, if any: not inside one of its own (there `target` is
+  /// the standard operation), in the current mode, of the kinds it names.
+  const rebinding* find_rebinding(const rebind_target& target, std::initializer_list<const value*> args) const {
+    if (!env_->functions || env_->functions->rebindings.empty() || (env_->standard & rebind_bit(target)))
+      return nullptr;
+    for (const auto& r : env_->functions->rebindings) {
+      if (r->target != target || (r->mode && *r->mode != env_->mode)) continue;
+      bool match = true;
+      std::size_t k = 0;
+      for (const value* a : args) {
+        if (k < r->kinds.size() && r->kinds[k] && !has_kind(a->rows, a->cols, a->complex, *r->kinds[k])) match = false;
+        ++k;
+      }
+      if (match) return r.get();
+    }
+    return nullptr;
+  }
+
+  /// Evaluates a rebinding's expression with its parameters bound to `args`, in the current mode.
+  value call_rebinding(const rebinding& r, std::initializer_list<const value*> args, source_span at) {
+    std::string const what = "the rebinding of '" + r.spelling + "'";
+    scope<value> local = callee_scope(what, at);
+    local.mode = env_->mode;
+    local.standard |= rebind_bit(r.target);
+    std::size_t k = 0;
+    for (const value* a : args) local.variables[r.params[k++]] = *a;
+    entered const in(*this, local);
+    try {
+      return evaluate(*r.body);
+    } catch (const eval_error& e) {
+      relocate(e, what, r.file.get(), at);
+    } catch (const error& e) {
+      throw call_error(std::string(e.what()) + " (in " + what + ")", at);
     }
   }
 
@@ -179,7 +332,7 @@ class evaluator {
   }
 
   value eval(const name& n, source_span span) {
-    if (auto it = env_.variables.find(n.id); it != env_.variables.end()) return it->second;
+    if (auto it = env_->variables.find(n.id); it != env_->variables.end()) return it->second;
     if (auto c = find_constant(n.id)) {
       switch (*c) {
         case constant::pi: return scalar(backend_.constant(std::acos(-1.0)), false);
@@ -191,6 +344,7 @@ class evaluator {
         }
       }
     }
+    if (const auto* f = find_function(n.id)) return call_function(*f, {}, span, 1)[0];
     if (find_builtin(n.id)) throw eval_error("'" + n.id + "' is a function: call it with arguments", span);
     throw eval_error("undefined name '" + n.id + "'", span);
   }
@@ -202,15 +356,16 @@ class evaluator {
     return v;
   }
 
-  value eval(const conjugate& c, source_span) {
+  value eval(const conjugate& c, source_span span) {
     value v = evaluate(*c.operand);
     if (!v.is_quat()) throw error("° needs a quaternion (1x4 or 4x1), got " + shape_of(v));
+    if (const rebinding* r = find_rebinding(quat_operator::conj, {&v})) return call_rebinding(*r, {&v}, span);
     return with_quat(v, backend_.conj(quat_of(v), v.complex));
   }
 
   value eval(const range&, source_span) { throw error("a range a:b is only allowed as an index, as in q(1:3)"); }
 
-  value eval(const binary& b, source_span) {
+  value eval(const binary& b, source_span span) {
     if (b.op == binary_op::equal) throw error("'==' states an identity: decide it with mathc-verify prove");
     value const lhs = evaluate(*b.lhs);
     value const rhs = evaluate(*b.rhs);
@@ -218,24 +373,27 @@ class evaluator {
       case binary_op::add: return elementwise(lhs, rhs, "+", [&](auto& x, auto& y) { return backend_.add(x, y); });
       case binary_op::subtract:
         return elementwise(lhs, rhs, "-", [&](auto& x, auto& y) { return backend_.subtract(x, y); });
-      case binary_op::multiply: return multiply(lhs, rhs);
+      case binary_op::multiply: return multiply(lhs, rhs, span);
       case binary_op::divide:
         if (!rhs.is_scalar())
           throw error("/ between " + shape_of(lhs) + " and " + shape_of(rhs) + " (only division by a scalar)");
         return elementwise(lhs, rhs, "/", [&](auto& x, auto& y) { return backend_.divide(x, y); });
-      case binary_op::power: return power(lhs, rhs);
+      case binary_op::power: return power(lhs, rhs, span);
       case binary_op::concat: return concat(lhs, rhs);
       case binary_op::equal: break;
     }
     throw error("unknown operator");
   }
 
-  value multiply(const value& lhs, const value& rhs) {
+  value multiply(const value& lhs, const value& rhs, source_span span) {
     if (lhs.is_scalar() || rhs.is_scalar())
       return elementwise(lhs, rhs, "*", [&](auto& x, auto& y) { return backend_.multiply(x, y); });
-    if (lhs.is_quat() && rhs.is_quat() && lhs.rows == rhs.rows)
-      return with_quat(lhs, backend_.cb(quat_of(lhs), quat_of(rhs), lhs.complex || rhs.complex, env_.mode),
+    if (lhs.is_quat() && rhs.is_quat() && lhs.rows == rhs.rows) {
+      if (const rebinding* r = find_rebinding(quat_operator::cb, {&lhs, &rhs}))
+        return call_rebinding(*r, {&lhs, &rhs}, span);
+      return with_quat(lhs, backend_.cb(quat_of(lhs), quat_of(rhs), lhs.complex || rhs.complex, env_->mode),
                        lhs.complex || rhs.complex);
+    }
     if (lhs.cols != rhs.rows)
       throw error("* between " + shape_of(lhs) + " and " + shape_of(rhs) +
                   " (the CB product takes two 4-vectors of the same orientation; a matrix product needs the "
@@ -250,12 +408,15 @@ class evaluator {
     return transpose_fill(out);
   }
 
-  value power(const value& lhs, const value& rhs) {
+  value power(const value& lhs, const value& rhs, source_span span) {
     bool const complex = lhs.complex || rhs.complex;
     if (lhs.is_scalar() && rhs.is_scalar())
       return scalar(backend_.power(lhs.elements[0], rhs.elements[0], complex), complex);
-    if (lhs.is_quat() && rhs.is_quat())
-      return with_quat(lhs, backend_.hamilton(quat_of(lhs), quat_of(rhs), complex, env_.mode), complex);
+    if (lhs.is_quat() && rhs.is_quat()) {
+      if (const rebinding* r = find_rebinding(quat_operator::hamilton, {&lhs, &rhs}))
+        return call_rebinding(*r, {&lhs, &rhs}, span);
+      return with_quat(lhs, backend_.hamilton(quat_of(lhs), quat_of(rhs), complex, env_->mode), complex);
+    }
     throw error("^ between " + shape_of(lhs) + " and " + shape_of(rhs) +
                 " (the Hamilton product takes two 4-vectors, a power two scalars)");
   }
@@ -321,7 +482,7 @@ class evaluator {
   }
 
   value eval(const call& c, source_span) {
-    if (auto it = env_.variables.find(c.callee); it != env_.variables.end()) {
+    if (auto it = env_->variables.find(c.callee); it != env_->variables.end()) {
       const value& v = it->second;
       std::vector<std::size_t> const where = indices_of(v, c.callee, c.args);
       value out;
@@ -332,6 +493,7 @@ class evaluator {
       out.cols = column ? 1 : where.size();
       return out;
     }
+    if (const auto* f = find_function(c.callee)) return call_function(*f, c.args, c.callee_span, 1)[0];
     auto const info = find_builtin(c.callee);
     if (!info) {
       if (find_constant(c.callee)) throw eval_error("'" + c.callee + "' is a constant, not a function", c.callee_span);
@@ -345,14 +507,28 @@ class evaluator {
                        c.callee_span);
     std::vector<value> args;
     for (const auto& a : c.args) args.push_back(evaluate(*a));
+    if (const rebinding* r = rebinding_for(info->id, args)) {
+      if (args.size() == 1) return call_rebinding(*r, {&args[0]}, c.callee_span);
+      if (args.size() == 2) return call_rebinding(*r, {&args[0], &args[1]}, c.callee_span);
+      return call_rebinding(*r, {&args[0], &args[1], &args[2]}, c.callee_span);
+    }
     return apply(*info, args);
+  }
+
+  const rebinding* rebinding_for(builtin id, const std::vector<value>& args) const {
+    switch (args.size()) {
+      case 1: return find_rebinding(id, {&args[0]});
+      case 2: return find_rebinding(id, {&args[0], &args[1]});
+      case 3: return find_rebinding(id, {&args[0], &args[1], &args[2]});
+      default: return nullptr;
+    }
   }
 
   value apply(const builtin_info& f, const std::vector<value>& args) {
     std::string const name(f.name);
     const value& x = args[0];
     switch (f.id) {
-      case builtin::qinv: return with_quat(x, backend_.qinv(require_quat(x, name), x.complex, env_.mode));
+      case builtin::qinv: return with_quat(x, backend_.qinv(require_quat(x, name), x.complex, env_->mode));
       case builtin::cinv:
         if (x.complex) throw error("cinv: defined for real quaternions, got a complex " + shape_of(x));
         return with_quat(x, backend_.cinv(require_quat(x, name)));
@@ -500,7 +676,7 @@ class evaluator {
   }
 
   Backend& backend_;
-  scope<value>& env_;
+  scope<value>* env_;  ///< the current scope: a call points it at its own for as long as it runs
   int depth_ = 0;
 };
 

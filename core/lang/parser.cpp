@@ -4,10 +4,13 @@
 // rules that do recurse (brackets, parentheses, prefix signs) count their depth and stop at max_nesting.
 #include "core/lang/parser.hpp"
 
+#include "core/lang/builtins.hpp"
+#include "core/lang/definitions.hpp"
 #include "core/lang/diagnostic.hpp"
 #include "core/lang/lexer.hpp"
 #include "core/lang/token.hpp"
 
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -33,11 +36,13 @@ expr_ptr make(Node node, source_span span) {
 
 class parser {
  public:
-  parser(const source_file& file, std::size_t offset) : text_(file.text), lexer_(file.text, offset) {
+  parser(const source_file& file, std::size_t offset, std::shared_ptr<const source_file> shared = nullptr)
+      : file_(file), shared_(std::move(shared)), text_(file.text), lexer_(file.text, offset) {
     current_ = lexer_.next();
   }
 
   program parse_program();
+  definitions parse_definitions(definitions_kind kind);
   expr_ptr parse_whole_expression();
   expr_ptr parse_expression();
 
@@ -108,6 +113,31 @@ class parser {
     }
   }
 
+  /// True at an identifier spelled `word`.
+  bool at_word(std::string_view word) {
+    return at(token_kind::identifier) && text_.substr(peek().span.offset, peek().span.length) == word;
+  }
+  std::string spelling(const token& t) const { return std::string(text_.substr(t.span.offset, t.span.length)); }
+  /// The token after the lookahead one.
+  token peek_second() {
+    peek();
+    lexer probe = lexer_;
+    return probe.next();
+  }
+  /// `line:col` of `span`, for messages that point at another place.
+  std::string where(source_span span) const { return position(file_, span); }
+  /// The file as a shared_ptr, for the definitions that keep it; a copy when the caller gave none.
+  std::shared_ptr<const source_file> shared_file() {
+    if (!shared_) shared_ = std::make_shared<const source_file>(file_);
+    return shared_;
+  }
+  /// A statement's end: an optional ';' or ',', then a newline or the end of input.
+  void end_of_line(const char* after);
+
+  /// A statement or, at `function`, a definition; `defined` holds the file's functions so far.
+  statement parse_top_statement(std::map<std::string, source_span>& defined);
+  std::shared_ptr<const function_definition> parse_function();
+  void parse_rebind(definitions& out);
   statement parse_statement();
   statement make_assignment(expr_ptr target, expr_ptr value);
   expr_ptr parse_concat();
@@ -123,6 +153,8 @@ class parser {
   expr_ptr parse_argument();
   expr_ptr parse_matrix();
 
+  const source_file& file_;
+  std::shared_ptr<const source_file> shared_;
   std::string_view text_;
   lexer lexer_;
   token current_;
@@ -134,14 +166,238 @@ class parser {
 /// separator: newline | ';' | ','
 program parser::parse_program() {
   program p;
+  std::map<std::string, source_span> defined;
   while (!at(token_kind::end)) {
     if (at(token_kind::newline) || at(token_kind::semicolon) || at(token_kind::comma)) {
       take();
       continue;
     }
-    p.statements.push_back(parse_statement());
+    p.statements.push_back(parse_top_statement(defined));
   }
   return p;
+}
+
+statement parser::parse_top_statement(std::map<std::string, source_span>& defined) {
+  if (!at_word("function")) return parse_statement();
+  statement s;
+  auto f = parse_function();
+  if (auto it = defined.find(f->name); it != defined.end())
+    throw parse_error("redefining '" + f->name + "' (first defined at " + where(it->second) + ")", f->name_span);
+  defined[f->name] = f->span;
+  s.span = f->span;
+  s.node = function_statement{std::move(f)};
+  return s;
+}
+
+void parser::end_of_line(const char* after) {
+  if (at(token_kind::semicolon) || at(token_kind::comma)) take();
+  if (!at(token_kind::newline) && !at(token_kind::end)) fail(std::string("end of line after ") + after, peek());
+}
+
+/// function: 'function' [ outputs '=' ] NAME [ '(' [ NAME { ',' NAME } ] ')' ] body ( 'end' | 'endfunction' )
+/// outputs: NAME | '[' [ NAME { [ ',' ] NAME } ] ']'
+/// body: { separator | statement }, where `end` or `endfunction` alone on its line closes the function
+// `end` is a keyword only there: anywhere else it is an ordinary name.
+std::shared_ptr<const function_definition> parser::parse_function() {
+  auto f = std::make_shared<function_definition>();
+  token const keyword = take();
+  auto check_unique = [&](const std::vector<std::string>& names, const token& t, const char* what) {
+    for (const auto& n : names)
+      if (n == spelling(t)) throw parse_error(std::string(what) + " '" + n + "' appears twice", t.span);
+  };
+  if (at(token_kind::lbracket)) {
+    take();
+    while (!at(token_kind::rbracket)) {
+      if (!f->outputs.empty() && at(token_kind::comma)) take();
+      if (!at(token_kind::identifier)) fail("an output name or ']'", peek());
+      token const t = take();
+      check_unique(f->outputs, t, "output");
+      f->outputs.push_back(spelling(t));
+      f->output_spans.push_back(t.span);
+    }
+    take();
+    if (!at(token_kind::assign)) fail("'=' after the outputs", peek());
+    take();
+  } else if (at(token_kind::identifier) && peek_second().kind == token_kind::assign) {
+    token const t = take();
+    f->outputs.push_back(spelling(t));
+    f->output_spans.push_back(t.span);
+    take();
+  }
+  if (!at(token_kind::identifier)) fail("the function's name", peek());
+  token const name = take();
+  f->name = spelling(name);
+  f->name_span = name.span;
+  if (find_builtin(f->name))
+    throw parse_error("'" + f->name + "' is a built-in function and cannot be redefined (a variant file can rebind it)",
+                      name.span);
+  if (find_constant(f->name)) throw parse_error("'" + f->name + "' is a constant and cannot be a function", name.span);
+  if (f->name == "function" || f->name == "end" || f->name == "endfunction")
+    throw parse_error("'" + f->name + "' is a keyword and cannot be a function's name", name.span);
+  if (at(token_kind::lparen)) {
+    inside const in(*this, context::paren);
+    take();
+    while (!at(token_kind::rparen)) {
+      if (!f->params.empty()) {
+        if (!at(token_kind::comma)) fail("',' or ')' in the parameter list", peek());
+        take();
+      }
+      if (!at(token_kind::identifier)) fail("a parameter name", peek());
+      token const t = take();
+      check_unique(f->params, t, "parameter");
+      f->params.push_back(spelling(t));
+      f->param_spans.push_back(t.span);
+    }
+    take();
+  }
+  end_of_line("the function's header");
+  std::string const opened = where(keyword.span);
+  for (;;) {
+    if (at(token_kind::newline) || at(token_kind::semicolon) || at(token_kind::comma)) {
+      take();
+      continue;
+    }
+    if (at(token_kind::end)) fail("'end' to close function '" + f->name + "' (opened at " + opened + ")", peek());
+    if (at_word("end") || at_word("endfunction")) {
+      token_kind const next = peek_second().kind;
+      if (next == token_kind::newline || next == token_kind::end || next == token_kind::semicolon ||
+          next == token_kind::comma) {
+        token const close = take();
+        end_of_line("'end'");
+        f->span = merge(keyword.span, close.span);
+        break;
+      }
+    }
+    if (at_word("function"))
+      throw parse_error("a function cannot be defined inside another (function '" + f->name + "', opened at " +
+                            opened + ", has no 'end' before this)",
+                        peek().span);
+    f->body.push_back(parse_statement());
+  }
+  f->file = shared_file();
+  return f;
+}
+
+/// definitions: { separator | function | 'variant' NAME | rebind }
+// 'variant' and 'rebind' only in a variant file, whose 'variant' line comes before anything else.
+definitions parser::parse_definitions(definitions_kind kind) {
+  definitions out;
+  std::map<std::string, source_span> defined;
+  bool const variant = kind == definitions_kind::variant;
+  while (!at(token_kind::end)) {
+    if (at(token_kind::newline) || at(token_kind::semicolon) || at(token_kind::comma)) {
+      take();
+      continue;
+    }
+    if (variant && at_word("variant")) {
+      token const t = take();
+      if (!out.variant.empty())
+        throw parse_error("a second 'variant' line (this file is variant '" + out.variant + "')", t.span);
+      if (!at(token_kind::identifier)) fail("the variant's name", peek());
+      out.variant = spelling(take());
+      end_of_line("the variant's name");
+      continue;
+    }
+    if (variant && out.variant.empty()) fail("'variant NAME' first", peek());
+    if (variant && at_word("rebind")) {
+      parse_rebind(out);
+      continue;
+    }
+    if (!at_word("function"))
+      fail(variant ? "'rebind', 'function' or end of input" : "'function', a comment or end of input", peek());
+    statement s = parse_top_statement(defined);
+    auto f = std::get<function_statement>(s.node).definition;
+    out.functions[f->name] = std::move(f);
+  }
+  if (variant && out.variant.empty()) fail("a 'variant NAME' line", peek());
+  return out;
+}
+
+/// rebind: 'rebind' [ 'default' | 'dual' ] target '=' expression
+/// target: NAME '(' param { ',' param } ')' | NAME ( '*' | '^' ) NAME | NAME ( '°' | "'" )
+/// param: NAME [ ':' KIND ]
+void parser::parse_rebind(definitions& out) {
+  token const keyword = take();
+  auto r = std::make_shared<rebinding>();
+  if ((at_word("default") || at_word("dual")) && peek_second().kind == token_kind::identifier)
+    r->mode = spelling(take()) == "dual" ? quat_mode::dual : quat_mode::standard;
+  if (!at(token_kind::identifier)) fail("a built-in call 'NAME(...)', 'U * V', 'U ^ V' or 'U°' after 'rebind'", peek());
+  token const first = take();
+  auto add_param = [&](const token& t) {
+    for (const auto& p : r->params)
+      if (p == spelling(t)) throw parse_error("parameter '" + p + "' appears twice", t.span);
+    r->params.push_back(spelling(t));
+    r->kinds.push_back(std::nullopt);
+  };
+  source_span target_span = first.span;
+  if (at(token_kind::lparen)) {
+    r->spelling = spelling(first);
+    auto const info = find_builtin(r->spelling);
+    if (!info) {
+      if (find_constant(r->spelling))
+        throw parse_error("cannot rebind '" + r->spelling + "': it is a constant, not a built-in function", first.span);
+      throw parse_error("cannot rebind '" + r->spelling + "': not a built-in function", first.span);
+    }
+    if (info->id == builtin::quaternion_mode)
+      throw parse_error("cannot rebind 'QuaternionMode': it sets the mode, it computes nothing", first.span);
+    r->target = info->id;
+    inside const in(*this, context::paren);
+    token const open = take();
+    while (!at(token_kind::rparen)) {
+      if (!r->params.empty()) {
+        if (!at(token_kind::comma)) fail("',' or ')' in the parameter list", peek());
+        take();
+      }
+      if (!at(token_kind::identifier)) fail("a parameter name", peek());
+      add_param(take());
+      if (at(token_kind::colon)) {
+        take();
+        if (!at(token_kind::identifier)) fail("a kind (real, complex, quat or cquat)", peek());
+        token const k = take();
+        auto const kind = parse_input_kind(spelling(k));
+        if (!kind)
+          throw parse_error("unknown kind '" + spelling(k) + "' (expected real, complex, quat or cquat)", k.span);
+        r->kinds.back() = kind;
+      }
+    }
+    token const close = take();
+    if (static_cast<int>(r->params.size()) != info->arity)
+      throw parse_error(r->spelling + " takes " + std::to_string(info->arity) + " argument" +
+                            (info->arity == 1 ? "" : "s") + ", the rebinding has " + std::to_string(r->params.size()),
+                        merge(open.span, close.span));
+  } else if (at(token_kind::star) || at(token_kind::caret)) {
+    token const op = take();
+    r->target = op.kind == token_kind::star ? quat_operator::cb : quat_operator::hamilton;
+    r->spelling = op.kind == token_kind::star ? "*" : "^";
+    target_span = op.span;
+    add_param(first);
+    if (!at(token_kind::identifier)) fail("a parameter name after '" + r->spelling + "'", peek());
+    add_param(take());
+  } else if (at(token_kind::degree) || at(token_kind::apostrophe)) {
+    target_span = take().span;
+    r->target = quat_operator::conj;
+    r->spelling = "°";
+    add_param(first);
+  } else if (at(token_kind::plus) || at(token_kind::minus) || at(token_kind::slash) || at(token_kind::concat) ||
+             at(token_kind::equal_equal)) {
+    token const op = peek();
+    throw parse_error("cannot rebind '" + spelling(op) +
+                          "': only the quaternion operators '*' (the CB product), '^' (the Hamilton product) and "
+                          "'°' can be rebound",
+                      op.span);
+  } else {
+    fail("'(', '*', '^' or '°' after '" + spelling(first) + "'", peek());
+  }
+  if (!at(token_kind::assign)) fail("'=' and the rebinding's expression", peek());
+  take();
+  r->body = parse_expression();
+  end_of_line("the rebinding");
+  r->span = merge(keyword.span, r->body->span);
+  r->file = shared_file();
+  for (const auto& q : out.rebindings)
+    if (overlap(*q, *r))
+      throw parse_error("rebinding '" + r->spelling + "' twice (first at " + where(q->span) + ")", target_span);
+  out.rebindings.push_back(std::move(r));
 }
 
 /// statement: expression [ '=' expression ] [ ';' | ',' ]   -- then a newline or the end
@@ -412,6 +668,11 @@ expr_ptr parser::parse_whole_expression() {
 }  // namespace
 
 program parse_program(const source_file& file) { return parser(file, 0).parse_program(); }
+
+definitions parse_definitions(std::shared_ptr<const source_file> file, definitions_kind kind) {
+  const source_file& f = *file;
+  return parser(f, 0, std::move(file)).parse_definitions(kind);
+}
 
 expr_ptr parse_expression(const source_file& file) { return parser(file, 0).parse_whole_expression(); }
 

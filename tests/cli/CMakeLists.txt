@@ -37,6 +37,9 @@ mathc_cli_test("a doctest mismatch exits 1" 1 "^  got:      ans = 4$"
   doctest ${CMAKE_CURRENT_SOURCE_DIR}/mismatch.md)
 mathc_cli_test("usage errors exit 2" 2 "A subcommand is required" frobnicate)
 
+include(${CMAKE_CURRENT_SOURCE_DIR}/expand.cmake)  # expand, matrix, classify and docs/expand.md
+
 mathc_add_test(mathc_cli_tests cli
   LIBRARIES mathc::cli
   SOURCES eval_test.cpp doctest_test.cpp)
+include(variants.cmake)

@@ -54,3 +54,16 @@ TEST_CASE("a statement expected to fail must fail with the message", "[cli][doct
   CHECK(run_doctest(">>> qinv([0 0 0 0])\nerror: shape\n").failures.size() == 1);
   SECTION("and a silent statement must print nothing") { CHECK(run_doctest(">>> 1+1\n").failures.size() == 1); }
 }
+
+TEST_CASE("a ... line continues the statement above it, so a definition is one example", "[cli][doctest][function]") {
+  auto const report = run_doctest(
+      ">>> function W = twice(U)\n"
+      "...   W = 2*U;\n"
+      "... end\n"
+      ">>> twice([1 2 3 4])\n"
+      "ans = [2 4 6 8]\n"
+      ">>> twice(1, 2)\n"
+      "error: twice takes 1 argument, got 2\n");
+  CHECK(report.examples == 3);
+  CHECK(report.failures.empty());
+}

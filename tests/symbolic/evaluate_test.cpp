@@ -278,8 +278,8 @@ TEST_CASE("an exact point: inputs substituted or given as constants evaluate exa
   GiNaC::exmap m;
   sym::bind(m, "U", num::quat(1, 2, 3, 4));
   sym::bind(m, "V", num::quat(0.5, -1, 0, 2));
-  svalue const w = mathc::lang::substitute(evaluate("U*V"), m);  // [0.5+2*-1/2... ] by the formula
-  // u0 v0 + u1 v1 + u2 v2 + u3 v3 = 0.5 - 2 + 0 + 8
+  svalue const w = mathc::lang::substitute(evaluate("U*V"), m);
+  // (U*V)(0) = u0 v0 + u1 v1 + u2 v2 + u3 v3 = 0.5 - 2 + 0 + 8
   CHECK(is_exactly(w.elements[0].re, GiNaC::numeric(13, 2)));
   CHECK(mathc::lang::to_numeric(w)(0, 0) == std::complex<double>(6.5, 0));
 
@@ -310,8 +310,9 @@ TEST_CASE("an exact point: inputs substituted or given as constants evaluate exa
 }
 
 TEST_CASE("errors are located at the node that fails", "[symbolic][evaluate][error]") {
+  // `domain`: a value outside the operation's domain (mathc::domain_error), not a limit of the backend.
   auto const throws = [](const std::string& text, const std::string& message, std::size_t offset,
-                         std::size_t length) {
+                         std::size_t length, bool domain) {
     CAPTURE(text);
     try {
       evaluate(text);
@@ -320,17 +321,18 @@ TEST_CASE("errors are located at the node that fails", "[symbolic][evaluate][err
       CHECK(std::string(e.what()) == message);
       CHECK(e.span().offset == offset);
       CHECK(e.span().length == length);
+      CHECK(e.domain() == domain);
     }
   };
-  throws("U + qinv([0 0 0 0])", "qinv: [0 0 0 0] is not invertible (sumsq is 0)", 4, 15);
-  throws("1/0", "division by zero", 0, 3);
-  throws("k/(k-k)", "division by zero", 0, 7);
-  throws("inv([1 2; 2 4])", "inv: the 2x2 matrix is singular", 0, 15);
-  throws("sqrt(-4)", "sqrt: -4 is negative (a complex argument gives the complex root)", 0, 8);
-  throws("(-8)^0.5", "^: -8^0.5 has no real value (a complex operand gives the complex one)", 0, 8);
-  throws("z^0.5", "^: non-integer power of a complex value is not supported symbolically", 0, 5);
-  throws("sqrt(z)", "sqrt: the complex root of a symbolic value is not supported symbolically", 0, 7);
-  throws("unitV(U-U)", "unitV: [0 0 0 0] has magnitude 0, so it has no direction", 0, 10);
+  throws("U + qinv([0 0 0 0])", "qinv: [0 0 0 0] is not invertible (sumsq is 0)", 4, 15, true);
+  throws("1/0", "division by zero", 0, 3, true);
+  throws("k/(k-k)", "division by zero", 0, 7, true);
+  throws("inv([1 2; 2 4])", "inv: the 2x2 matrix is singular", 0, 15, true);
+  throws("sqrt(-4)", "sqrt: -4 is negative (a complex argument gives the complex root)", 0, 8, true);
+  throws("(-8)^0.5", "^: -8^0.5 has no real value (a complex operand gives the complex one)", 0, 8, true);
+  throws("unitV(U-U)", "unitV: [0 0 0 0] has magnitude 0, so it has no direction", 0, 10, true);
+  throws("z^0.5", "^: non-integer power of a complex value is not supported symbolically", 0, 5, false);
+  throws("sqrt(z)", "sqrt: the complex root of a symbolic value is not supported symbolically", 0, 7, false);
 }
 
 // ---- the comparative test
@@ -448,12 +450,6 @@ std::string scientific(double x) {
   return out.str();
 }
 
-bool is_domain_message(const std::string& m) {
-  for (const char* s : {"not invertible", "division by zero", "has magnitude 0", "singular"})
-    if (m.find(s) != std::string::npos) return true;
-  return false;
-}
-
 /// `text` through both backends over one batch: the numeric evaluator walks the tree once for all lanes, the
 /// symbolic one once over symbols, and each lane's exact inputs substituted into the symbolic result must round
 /// to the numeric lane within a relative 1e-9 of the result's largest magnitude (plus 1e-12 for values that are
@@ -469,7 +465,7 @@ void compare(const std::string& text, const batch& inputs, quat_mode mode, tally
   try {
     nv = evaluator<numeric_backend>(nb, nscope).evaluate(*tree);
   } catch (const mathc::lang::eval_error& e) {
-    CHECK(is_domain_message(e.what()));  // the expressions make no shape errors
+    CHECK(e.domain());  // the expressions make no shape errors
     ++out.skipped;
     return;
   }
@@ -480,7 +476,7 @@ void compare(const std::string& text, const batch& inputs, quat_mode mode, tally
     sv = evaluator<symbolic_backend>(sb, sscope).evaluate(*tree);
   } catch (const mathc::lang::eval_error& e) {
     // Zero after normal(), but not exactly 0.0 in every lane: say qinv(((U+V)-V)-U).
-    CHECK(is_domain_message(e.what()));
+    CHECK(e.domain());
     ++out.skipped;
     return;
   }
@@ -551,7 +547,10 @@ TEST_CASE("scalar, matrix and complex functions: the numeric and symbolic evalua
                              "cj(z)*real(z) - imag(z)", "dot(A, B)", "dot(U, V)", "dot([z k 1i], [1 z k])",
                              "sumsq(A)", "sumsq([U k z])", "sqrt(sumsq(U))", "heronf(2 + k^2, 2 + k^2, 3)",
                              "unitV(A)", "unitV(U)*k", "qinv(A)^B", "[1 2 3]*[z; k; 1]", "[U; V]*[z; 1; k; 1i]",
-                             "(z*U) <-> k", "U' - U°", "2.5*U - U/0.4", "cos(pi/3)*U", "sqrt(-1+0i)*A");
+                             "(z*U) <-> k", "U' - U°", "2.5*U - U/0.4", "cos(pi/3)*U", "sqrt(-1+0i)*A",
+                             // In default mode these took 0.1 s in some runs and over a minute in others, in
+                             // normal(sumsq(det(...))) deciding invertibility: sym::is_zero now tries a point first.
+                             "qinv(qinv(B*A))", "qinv(-qinv(B)^qinv(A+B))", "unitV(cinv((V*U)*(V-U)))");
   auto const mode = GENERATE(quat_mode::standard, quat_mode::dual);
   random_source rng(404);
   batch const inputs(rng);

@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// cli/algebra.hpp: the commands that show the algebra's formulas, `expand`, `matrix` and `classify`
+// (cli/cmd_expand.cpp, cli/cmd_matrix.cpp, cli/cmd_classify.cpp), and the symbolic evaluation they share.
+#pragma once
+
+#include "symbolic/print.hpp"
+#include "symbolic/symbolic_backend.hpp"
+
+#include <functional>
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace CLI {
+class App;
+}
+
+namespace mathc::cli {
+
+/// Registers `expand`, `matrix` and `classify` on `app`; after parsing, the returned function runs the one given
+/// and returns its exit status, or nullopt when none of them was given.
+std::function<std::optional<int>()> add_algebra_commands(CLI::App& app);
+
+std::function<int()> add_expand_command(CLI::App& app);
+std::function<int()> add_matrix_command(CLI::App& app);
+std::function<int()> add_classify_command(CLI::App& app);
+
+/// An expression evaluated over symbolic inputs.
+struct symbolic_result {
+  lang::symbolic_backend::value value;
+  std::vector<sym::variable> variables;  ///< the declared inputs, in order
+};
+
+/// Parses `text` as one expression (source name `<COMMAND>`) and `vars` as a suite's declarations (`vars` and
+/// `let` groups separated by `;`), and evaluates the expression with each input its symbols (INTERFACE.md,
+/// "Symbols") in `mode` ("default" or "dual"). Errors are written to `err`, rendered with their place in the
+/// expression where they have one (`<expand>:1:5: error: ...` and a caret); nullopt then.
+std::optional<symbolic_result> evaluate_symbolically(const std::string& command, const std::string& text,
+                                                     const std::string& vars, const std::string& mode,
+                                                     std::ostream& err);
+
+}  // namespace mathc::cli

@@ -1,0 +1,115 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// cli/cmd_classify.cpp: `mathc-verify classify [FILE]`: the properties of each product, decided by the engine
+// from proofs/classify.mcv (or FILE) and laid out as a table (proofs/classify.hpp).
+#include "cli/algebra.hpp"
+
+#include "cli/cli.hpp"
+
+#include "proofs/classify.hpp"
+#include "proofs/report.hpp"
+#include "proofs/select.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <unistd.h>
+
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <memory>
+
+namespace mathc::cli {
+namespace {
+
+struct classify_settings {
+  std::string file;
+  std::string format = "text";
+  std::size_t trials = 1000;
+  std::string seed = std::to_string(proofs::default_seed);
+  double timeout = 10;
+  int jobs = 1;
+  bool transpose = false;
+};
+
+/// FILE, or classify.mcv in ./proofs, then in the source tree's proofs/.
+std::string suite_path(const std::string& named) {
+  if (!named.empty()) return named;
+  std::vector<std::string> candidates{"proofs/classify.mcv"};
+#ifdef MATHC_PROOFS_DIR
+  candidates.push_back(std::string(MATHC_PROOFS_DIR) + "/classify.mcv");
+#endif
+  for (const auto& c : candidates)
+    if (std::ifstream(c)) return c;
+  throw error("no proofs/classify.mcv here or in " +
+#ifdef MATHC_PROOFS_DIR
+              std::string(MATHC_PROOFS_DIR)
+#else
+              std::string("the source tree")
+#endif
+              + ": name the suite file");
+}
+
+int classify_command(const classify_settings& s) {
+  std::ostream& out = std::cout;
+  std::ostream& err = std::cerr;
+  try {
+    proofs::run_options options;
+    options.trials = s.trials;
+    options.seed = proofs::parse_seed(s.seed);
+    options.timeout = s.timeout;
+    options.jobs = s.jobs;
+
+    proofs::loaded_suites const loaded = proofs::load_suites({suite_path(s.file)});
+    if (!loaded.errors.empty()) {
+      for (const auto& e : loaded.errors) err << e.rendered;
+      return exit_bad_input;
+    }
+    const proofs::suite& suite = loaded.suites.front();
+    std::vector<std::string> names;
+    for (const auto& id : suite.identities) names.push_back(id.suite + "." + id.name);
+
+    proofs::progress_meter meter(err, names, ::isatty(STDERR_FILENO) == 1);
+    proofs::classification const c =
+        proofs::classify(suite, options, [&](std::size_t done, std::size_t total) { meter.update(done, total); });
+    meter.finish();
+    proofs::write_classification(out, c, *proofs::parse_classify_format(s.format), s.transpose);
+    out << std::flush;
+    return proofs::all_ok(c) ? exit_ok : exit_unexpected_verdict;
+  } catch (const error& e) {
+    err << "mathc-verify classify: error: " << e.what() << "\n";
+  }
+  return exit_bad_input;
+}
+
+}  // namespace
+
+std::function<int()> add_classify_command(CLI::App& app) {
+  auto s = std::make_shared<classify_settings>();
+  auto* cmd = app.add_subcommand(
+      "classify", "Decide which algebraic properties each product has, and print them as a table");
+  cmd->add_option("suite", s->file, "The suite of properties; proofs/classify.mcv when omitted")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--format", s->format, "text, md (Markdown) or json")
+      ->check(CLI::IsMember({"text", "md", "markdown", "json"}))
+      ->capture_default_str();
+  cmd->add_flag("--transpose", s->transpose, "Swap rows and columns of the text or Markdown table");
+  cmd->add_option("--trials", s->trials, "Random numeric trials per identity")->capture_default_str();
+  cmd->add_option("--seed", s->seed, "Seed of the random inputs; 'random' takes one from the clock")
+      ->capture_default_str();
+  cmd->add_option("--timeout", s->timeout, "Seconds for each symbolic proof")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--jobs,-j", s->jobs, "Identities decided at once")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->footer(
+      "Each identity of the suite is named ROW.PROPERTY (cb.associative, hamilton.composition): a row per product\n"
+      "(the CB product, the Hamilton product, complex quaternions in default and in dual mode), a column per\n"
+      "property. A cell is proved, refuted, conditional, numeric (no counterexample, no proof in time) or error;\n"
+      "a footnote gives the counterexample, the condition or the reason. Markdown and JSON have a row per product;\n"
+      "the text table a row per property, to fit a terminal (--transpose swaps either). A cell marked ! does not\n"
+      "meet the suite's expectation: exit status 1 then, 2 on bad usage or a suite that does not parse.\n"
+      "Add a property: a line `holds cb.my_property: ...` in a copy of proofs/classify.mcv, named as FILE.\n"
+      "Example: mathc-verify classify --format md --jobs 2");
+  return [s] { return classify_command(*s); };
+}
+
+}  // namespace mathc::cli

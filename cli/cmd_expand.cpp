@@ -1,0 +1,152 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// cli/cmd_expand.cpp: `mathc-verify expand 'EXPR' --vars 'U V : quat'`: each component of an expression over
+// symbolic inputs, expanded, as text, LaTeX, JSON or C (symbolic/print.hpp). Also the symbolic evaluation that
+// `matrix` shares, and add_algebra_commands, which registers expand, matrix and classify.
+#include "cli/algebra.hpp"
+
+#include "cli/cli.hpp"
+
+#include "core/lang/diagnostic.hpp"
+#include "core/lang/evaluate.hpp"
+#include "core/lang/parser.hpp"
+#include "proofs/suite.hpp"
+#include "symbolic/print.hpp"
+#include "symbolic/symbolic_backend.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+namespace mathc::cli {
+
+std::optional<symbolic_result> evaluate_symbolically(const std::string& command, const std::string& text,
+                                                     const std::string& vars, const std::string& mode,
+                                                     std::ostream& err) {
+  std::string const who = "mathc-verify " + command + ": error: ";
+  lang::source_file const file{"<" + command + ">", text};
+  lang::expr_ptr expr;
+  try {
+    expr = lang::parse_expression(file);
+  } catch (const lang::located_error& e) {
+    err << lang::render(file, e);
+    return std::nullopt;
+  }
+
+  quat_mode const m = mode == "dual" ? quat_mode::dual : quat_mode::standard;
+  proofs::suite declared;
+  try {
+    // The declarations are read by the suite parser, so they follow a suite's `vars` and `let` rules exactly.
+    declared = proofs::single_identity("0 == 0", vars, m);
+  } catch (const lang::located_error& e) {
+    err << who << "--vars '" << vars << "': " << e.what() << "\n";
+    return std::nullopt;
+  }
+  const proofs::identity& id = declared.identities.front();
+
+  symbolic_result out;
+  lang::symbolic_backend backend;
+  lang::scope<lang::symbolic_backend::value> env;
+  env.mode = m;
+  lang::evaluator<lang::symbolic_backend> ev(backend, env);
+  for (const auto& b : id.scope) {
+    if (b->from == proofs::binding::source::input) {
+      env.variables[b->name] = lang::symbolic_input(b->name, b->kind);
+      out.variables.push_back({b->name, b->kind});
+      continue;
+    }
+    try {
+      env.variables[b->name] = ev.evaluate(*b->value);
+    } catch (const error& e) {
+      err << who << "--vars: " << b->name << ": " << e.what() << "\n";
+      return std::nullopt;
+    }
+  }
+  try {
+    out.value = ev.evaluate(*expr);
+  } catch (const lang::located_error& e) {
+    err << lang::render(file, e);
+    return std::nullopt;
+  } catch (const error& e) {
+    err << who << e.what() << "\n";
+    return std::nullopt;
+  }
+  return out;
+}
+
+namespace {
+
+struct expand_settings {
+  std::string expression;
+  std::string vars;
+  std::string mode = "default";
+  std::string format = "text";
+  std::string collect;
+  bool factor = false;
+};
+
+int expand_command(const expand_settings& s) {
+  std::ostream& out = std::cout;
+  std::ostream& err = std::cerr;
+  auto const evaluated = evaluate_symbolically("expand", s.expression, s.vars, s.mode, err);
+  if (!evaluated) return exit_bad_input;
+  try {
+    sym::expand_options options;
+    options.variables = evaluated->variables;
+    if (!s.collect.empty()) options.collect = s.collect;
+    options.factor = s.factor;
+    sym::expansion const e = sym::expansion_of(evaluated->value, options);
+    if (s.format == "latex") out << sym::to_latex(e);
+    else if (s.format == "json") out << sym::to_json(e);
+    else if (s.format == "c") out << sym::to_c(e);
+    else out << sym::to_text(e);
+    out << std::flush;
+    return exit_ok;
+  } catch (const error& e) {
+    err << "mathc-verify expand: error: " << e.what() << "\n";
+  }
+  return exit_bad_input;
+}
+
+}  // namespace
+
+std::function<int()> add_expand_command(CLI::App& app) {
+  auto s = std::make_shared<expand_settings>();
+  auto* cmd = app.add_subcommand("expand", "Print each component of an expression over symbolic inputs, expanded");
+  cmd->add_option("expression", s->expression, "A Math-c expression, 'U*V'")->required();
+  cmd->add_option("--vars", s->vars, "Its inputs, as a suite declares them: 'U V : quat; k : real'")
+      ->type_name("DECLS");
+  cmd->add_option("--mode", s->mode, "QuaternionMode of complex quaternions")
+      ->check(CLI::IsMember({"default", "dual"}))
+      ->capture_default_str();
+  cmd->add_option("--format", s->format, "text, latex (an align environment), json or c (C statements)")
+      ->check(CLI::IsMember({"text", "latex", "json", "c"}))
+      ->capture_default_str();
+  auto* collect = cmd->add_option("--collect", s->collect, "Group the terms by the components of this input")
+                      ->type_name("NAME");
+  cmd->add_flag("--factor", s->factor, "Factor each component (and the common denominator)")->excludes(collect);
+  cmd->footer(
+      "An input U : quat is [U0 U1 U2 U3], A : cquat is [Ar0+i*Ai0 ...], z : complex is zr+i*zi, k : real is k.\n"
+      "Terms are in a fixed order (by degree, then by the inputs' components in declaration order), so two runs\n"
+      "print the same lines. A rational result is shown over a common denominator d; a complex one as its real\n"
+      "(re) and imaginary (im) parts.\n"
+      "Example: mathc-verify expand 'U*V' --vars 'U V : quat'\n"
+      "         mathc-verify expand 'qinv(U)' --vars 'U : quat' --format latex");
+  return [s] { return expand_command(*s); };
+}
+
+std::function<std::optional<int>()> add_algebra_commands(CLI::App& app) {
+  auto const expand_action = add_expand_command(app);
+  auto const matrix_action = add_matrix_command(app);
+  auto const classify_action = add_classify_command(app);
+  return [&app, expand_action, matrix_action, classify_action]() -> std::optional<int> {
+    if (app.got_subcommand("expand")) return expand_action();
+    if (app.got_subcommand("matrix")) return matrix_action();
+    if (app.got_subcommand("classify")) return classify_action();
+    return std::nullopt;
+  };
+}
+
+}  // namespace mathc::cli

@@ -1,0 +1,79 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// cli/cmd_matrix.cpp: `mathc-verify matrix 'EXPR' --wrt V --vars 'U V : quat'`: the matrix M with EXPR = M·V of
+// an expression linear in V (symbolic/matrix.hpp).
+#include "cli/algebra.hpp"
+
+#include "cli/cli.hpp"
+
+#include "symbolic/matrix.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <functional>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+namespace mathc::cli {
+
+namespace {
+
+struct matrix_settings {
+  std::string expression;
+  std::string wrt;
+  std::string vars;
+  std::string mode = "default";
+  std::string format = "text";
+};
+
+int matrix_command(const matrix_settings& s) {
+  std::ostream& out = std::cout;
+  std::ostream& err = std::cerr;
+  auto const evaluated = evaluate_symbolically("matrix", s.expression, s.vars, s.mode, err);
+  if (!evaluated) return exit_bad_input;
+  const auto& vars = evaluated->variables;
+  auto const wrt = std::find_if(vars.begin(), vars.end(), [&](const sym::variable& v) { return v.name == s.wrt; });
+  if (wrt == vars.end()) {
+    err << "mathc-verify matrix: error: --wrt " << s.wrt << ": no input named " << s.wrt
+        << " (declare it with --vars)\n";
+    return exit_bad_input;
+  }
+  try {
+    sym::linear_map const m = sym::matrix_of(evaluated->value, *wrt, s.expression);
+    if (s.format == "latex") out << sym::to_latex(m, vars);
+    else if (s.format == "json") out << sym::to_json(m, vars);
+    else out << sym::to_text(m, vars);
+    out << std::flush;
+    return exit_ok;
+  } catch (const error& e) {
+    err << "mathc-verify matrix: error: " << e.what() << "\n";
+  }
+  return exit_bad_input;
+}
+
+}  // namespace
+
+std::function<int()> add_matrix_command(CLI::App& app) {
+  auto s = std::make_shared<matrix_settings>();
+  auto* cmd = app.add_subcommand("matrix", "Print the matrix M with EXPR = M·V of an expression linear in V");
+  cmd->add_option("expression", s->expression, "A Math-c expression linear in the input --wrt, 'U*V'")->required();
+  cmd->add_option("--wrt", s->wrt, "The input V the expression is linear in")->type_name("NAME")->required();
+  cmd->add_option("--vars", s->vars, "Its inputs, as a suite declares them: 'U V : quat'")->type_name("DECLS");
+  cmd->add_option("--mode", s->mode, "QuaternionMode of complex quaternions")
+      ->check(CLI::IsMember({"default", "dual"}))
+      ->capture_default_str();
+  cmd->add_option("--format", s->format, "text (a table), latex (a bmatrix) or json")
+      ->check(CLI::IsMember({"text", "latex", "json"}))
+      ->capture_default_str();
+  cmd->footer(
+      "A row per component of the result, a column per component of V: M(r,c) is the derivative of component r\n"
+      "by component c. For a complex result or V the real and imaginary parts are stacked (re[0..3], im[0..3];\n"
+      "Vr0..Vr3, Vi0..Vi3), so a complex quaternion map is 8x8. An expression that is not linear in V is an\n"
+      "error (exit status 2) that says which component and why.\n"
+      "Example: mathc-verify matrix 'U*V' --wrt V --vars 'U V : quat'   (left multiplication by U)\n"
+      "         mathc-verify matrix 'x0*V' --wrt V --vars 'V : quat'    (diag(1, -1, -1, 1))");
+  return [s] { return matrix_command(*s); };
+}
+
+}  // namespace mathc::cli

@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// cli/run_options.hpp: what `run` and `diff` share: the options of the verdict engine (trials, seed, filter, jobs,
+// timeout), `--load`, and reading the suites with the loaded functions and a variant in force.
+#pragma once
+
+#include "core/lang/definitions.hpp"
+#include "proofs/runner.hpp"
+#include "proofs/select.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace mathc::cli {
+
+struct engine_settings {
+  std::vector<std::string> files;
+  std::size_t trials = 1000;
+  std::string seed = std::to_string(proofs::default_seed);
+  std::vector<std::string> filters;
+  int jobs = 1;
+  double timeout = 10;
+  std::vector<std::string> loads;  ///< `--load FILE.m`, repeatable
+};
+
+/// Registers the options of `engine_settings` on `cmd` (the suites as positional arguments).
+void add_engine_options(CLI::App& cmd, engine_settings& s);
+
+/// The runner's options; a bad `--seed` is a proofs::selection_error.
+proofs::run_options engine_options(const engine_settings& s);
+
+/// Where `run`, `diff` and `list` look for suites when none is named: proofs/ under the current directory, then
+/// the source tree this program was built from.
+std::vector<std::string> proofs_dirs();
+
+/// The `--load` files' functions merged, then `variant` (may be null); a lang::definitions_error when one does not
+/// parse or two clash.
+std::shared_ptr<const lang::definitions> engine_definitions(const engine_settings& s,
+                                                            const std::shared_ptr<const lang::definitions>& variant);
+
+/// The suites of `s.files` (every proofs/*.mcv when none is named), `extra` in force for each identity. A clash
+/// between a suite's `load`s and `extra` is reported as that suite's file error.
+proofs::loaded_suites load_engine_suites(const engine_settings& s,
+                                         const std::shared_ptr<const lang::definitions>& extra);
+
+}  // namespace mathc::cli

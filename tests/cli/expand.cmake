@@ -1,0 +1,63 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
+# tests/cli/expand.cmake: `expand`, `matrix` and `classify` on the real executable (included from
+# tests/cli/CMakeLists.txt, after mathc_cli_test), and the examples of docs/expand.md, run and compared.
+
+# Every `$ mathc-verify ...` example of docs/expand.md prints exactly what the page shows.
+add_test(NAME "mathc-verify: docs/expand.md examples print what they show"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/doc_commands.sh $<TARGET_FILE:mathc-verify> ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_SOURCE_DIR}/docs/expand.md)
+mathc_cli_test("docs/expand.md transcripts run as doctests" 0 "doctest: [0-9]+ passed, 0 failed"
+  doctest ${PROJECT_SOURCE_DIR}/docs/expand.md)
+
+mathc_cli_test("expand prints the CB product in a fixed term order" 0 "^\\[1\\] = -U0\\*V1\\+U1\\*V0-U2\\*V3\\+U3\\*V2$"
+  expand "U*V" --vars "U V : quat")
+mathc_cli_test("expand shows a common denominator once" 0 "^d = U0\\^2\\+U1\\^2\\+U2\\^2\\+U3\\^2$"
+  expand "qinv(U)" --vars "U : quat")
+mathc_cli_test("expand --format json has components" 0 "^\\{\"components\": \\[\"V0\", \"-V1\", \"-V2\", \"V3\"\\]"
+  expand "x0*V" --vars "V : quat" --format json)
+mathc_cli_test("expand --format json of a complex value has re and im" 0 "^\\{\"re\": \\[.*\\], \"im\": \\["
+  expand "A^B" --vars "A B : cquat" --format json)
+mathc_cli_test("expand --format latex is an align environment" 0 "^  \\{\\[3\\]\\} &= -U_\\{3\\}$"
+  expand "U*x0" --vars "U : quat" --format latex)
+mathc_cli_test("expand --format c writes r[k]" 0 "^r\\[3\\] = -U3;$"
+  expand "U*x0" --vars "U : quat" --format c)
+mathc_cli_test("expand --mode dual drops i^2" 0 "^re\\[0\\] = Ar0\\^2-Ar1\\^2-Ar2\\^2-Ar3\\^2$"
+  expand "A^A" --vars "A : cquat" --mode dual)
+mathc_cli_test("expand: a parse error names line and column" 2
+  "^<expand>:1:5: error: expected '\\)' to close '\\(', got end of input$" expand "U*(V" --vars "U V : quat")
+mathc_cli_test("expand: an undeclared input is an error in place" 2 "^<expand>:1:3: error: undefined name 'W'$"
+  expand "U*W" --vars "U : quat")
+mathc_cli_test("expand: bad --vars is an error" 2 "^mathc-verify expand: error: --vars 'U : quaternion': unknown variable kind"
+  expand "U" --vars "U : quaternion")
+mathc_cli_test("expand --collect and --factor exclude each other" 2 "excludes"
+  expand "U*V" --vars "U V : quat" --collect U --factor)
+mathc_cli_test("expand --collect of an unknown input" 2 "--collect W: no input named W"
+  expand "U*V" --vars "U V : quat" --collect W)
+mathc_cli_test("expand --help explains the formats" 0 "--format TEXT:\\{text,latex,json,c\\}" expand --help)
+# Two processes print the same lines (GiNaC's own term order changes from run to run).
+add_test(NAME "mathc-verify: expand prints the same lines in two runs"
+         COMMAND sh -c "a=$(\"$1\" expand 'qinv(A)' --vars 'A : cquat' --mode dual); b=$(\"$1\" expand 'qinv(A)' --vars 'A : cquat' --mode dual); test -n \"$a\" && test \"$a\" = \"$b\""
+                 sh $<TARGET_FILE:mathc-verify>)
+
+mathc_cli_test("matrix of U^V by V is left multiplication" 0 "^\\[1\\]   U1   U0  -U3   U2$"
+  matrix "U^V" --wrt V --vars "U V : quat")
+mathc_cli_test("matrix of x0*V is diag(1,-1,-1,1)" 0 "^\\[2\\]   0   0  -1   0$"
+  matrix "x0*V" --wrt V --vars "V : quat")
+mathc_cli_test("matrix refuses what is not linear" 2
+  "^mathc-verify matrix: error: U\\*V\\*V is not linear in V: the derivative of \\[0\\] by V0 and V0 is 2\\*U0, not 0$"
+  matrix "U*V*V" --wrt V --vars "U V : quat")
+mathc_cli_test("matrix --wrt an undeclared input" 2 "--wrt W: no input named W" matrix "U*V" --wrt W --vars "U V : quat")
+mathc_cli_test("matrix --help explains M" 0 "EXPR = M·V" matrix --help)
+
+mathc_cli_test("classify places the Hamilton product" 0
+  "^\\| Hamilton product U\\^V \\| proved \\| refuted \\[[0-9]+\\] \\| refuted \\[[0-9]+\\] \\| proved \\| proved \\| proved \\|"
+  classify ${PROJECT_SOURCE_DIR}/proofs/classify.mcv --format md --jobs 2)
+mathc_cli_test("classify: the CB product is not power-associative" 0
+  "^power-associative +refuted \\[[0-9]+\\] +proved +proved +proved$" classify --jobs 2)
+mathc_cli_test("classify --format json has rows and footnotes" 0 "^\\{\"rows\":\\[\\{\"key\":\"cb\""
+  classify --format json --jobs 2)
+mathc_cli_test("classify exits 1 when a verdict is not the expected one" 1 "refuted \\[[0-9]+\\] !"
+  classify ${PROJECT_SOURCE_DIR}/tests/proofs/inputs/wrong.mcv)
+mathc_cli_test("classify of a suite that does not parse names file, line and column" 2
+  "unclosed.mcv:6:18: error: expected '\\)' to close '\\(', got '=='" classify ${PROJECT_SOURCE_DIR}/tests/proofs/inputs/unclosed.mcv)
+mathc_cli_test("classify --help explains the cells" 0 "ROW.PROPERTY" classify --help)
