@@ -5,6 +5,7 @@
 #include "cli/algebra.hpp"
 
 #include "cli/cli.hpp"
+#include "cli/input_options.hpp"
 
 #include "core/lang/diagnostic.hpp"
 #include "core/lang/evaluate.hpp"
@@ -116,11 +117,7 @@ std::function<int()> add_expand_command(CLI::App& app) {
   auto s = std::make_shared<expand_settings>();
   auto* cmd = app.add_subcommand("expand", "Print each component of an expression over symbolic inputs, expanded");
   cmd->add_option("expression", s->expression, "A Math-c expression, 'U*V'")->required();
-  cmd->add_option("--vars", s->vars, "Its inputs, as a suite declares them: 'U V : quat; k : real'")
-      ->type_name("DECLS");
-  cmd->add_option("--mode", s->mode, "QuaternionMode of complex quaternions")
-      ->check(CLI::IsMember({"default", "dual"}))
-      ->capture_default_str();
+  add_input_options(*cmd, s->vars, s->mode);
   cmd->add_option("--format", s->format, "text, latex (an align environment), json or c (C statements)")
       ->check(CLI::IsMember({"text", "latex", "json", "c"}))
       ->capture_default_str();

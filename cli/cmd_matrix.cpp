@@ -4,6 +4,7 @@
 #include "cli/algebra.hpp"
 
 #include "cli/cli.hpp"
+#include "cli/input_options.hpp"
 
 #include "symbolic/matrix.hpp"
 
@@ -59,10 +60,7 @@ std::function<int()> add_matrix_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("matrix", "Print the matrix M with EXPR = M·V of an expression linear in V");
   cmd->add_option("expression", s->expression, "A Math-c expression linear in the input --wrt, 'U*V'")->required();
   cmd->add_option("--wrt", s->wrt, "The input V the expression is linear in")->type_name("NAME")->required();
-  cmd->add_option("--vars", s->vars, "Its inputs, as a suite declares them: 'U V : quat'")->type_name("DECLS");
-  cmd->add_option("--mode", s->mode, "QuaternionMode of complex quaternions")
-      ->check(CLI::IsMember({"default", "dual"}))
-      ->capture_default_str();
+  add_input_options(*cmd, s->vars, s->mode);
   cmd->add_option("--format", s->format, "text (a table), latex (a bmatrix) or json")
       ->check(CLI::IsMember({"text", "latex", "json"}))
       ->capture_default_str();

@@ -2,6 +2,7 @@
 // cli/cmd_prove.cpp: `mathc-verify prove 'LHS == RHS [given P == Q]' --vars 'U V : quat'`: one identity, decided
 // by the engine `run` uses and reported the same way.
 #include "cli/cli.hpp"
+#include "cli/input_options.hpp"
 
 #include "core/lang/diagnostic.hpp"
 #include "proofs/report.hpp"
@@ -81,11 +82,7 @@ std::function<int()> add_prove_command(CLI::App& app) {
   auto s = std::make_shared<prove_settings>();
   auto* cmd = app.add_subcommand("prove", "Decide one identity with the engine of `run`, and report it the same way");
   cmd->add_option("identity", s->statement, "The identity, 'LHS == RHS' or 'LHS == RHS given P == Q'")->required();
-  cmd->add_option("--vars", s->vars, "Its inputs, as a suite declares them: 'U V : quat; k : real'")
-      ->type_name("DECLS");
-  cmd->add_option("--mode", s->mode, "QuaternionMode of complex quaternions")
-      ->check(CLI::IsMember({"default", "dual"}))
-      ->capture_default_str();
+  add_input_options(*cmd, s->vars, s->mode);
   cmd->add_option("--trials", s->trials, "Random numeric trials")->capture_default_str();
   cmd->add_option("--seed", s->seed, "Seed of the random inputs; 'random' takes one from the clock")
       ->capture_default_str();
