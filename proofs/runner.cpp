@@ -5,6 +5,7 @@
 
 #include "core/error.hpp"
 #include "core/format.hpp"
+#include "proofs/degree.hpp"
 #include "proofs/exact.hpp"
 #include "proofs/prove.hpp"
 #include "proofs/shrink.hpp"
@@ -18,6 +19,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <random>
 #include <set>
 
@@ -84,24 +86,50 @@ numeric_evidence gather(const identity& id, const run_options& options) {
   return out;
 }
 
-/// Small integer points, checked exactly: a counterexample for an identity the prover refuted where the
-/// trials found none (each point is nonzero with probability >= 1 - d/7 per the Schwartz-Zippel lemma).
-std::optional<counterexample> search_exactly(const identity& id, std::uint64_t seed) {
+/// Exact evaluation at random integer points, Maple's testeq: the first point where LHS - RHS is not 0 is an exact
+/// counterexample; if it vanishes at all of them, a non-zero numerator of degree d would have done so with
+/// probability at most (d/|S|)^k (Schwartz-Zippel), S the integers drawn from and k the points where it is
+/// defined.
+struct random_evaluation {
+  std::optional<counterexample> counter;
+  std::size_t points = 0;  ///< where the identity was defined
+  std::size_t set_size = 0;
+};
+
+random_evaluation evaluate_randomly(const identity& id, std::uint64_t seed, int range, int attempts) {
+  random_evaluation out;
+  out.set_size = static_cast<std::size_t>(2 * range + 1);
   std::mt19937_64 rng(seed);
-  std::uniform_int_distribution<int> small(-3, 3);
-  for (int attempt = 0; attempt < 40; ++attempt) {
+  std::uniform_int_distribution<int> draw(-range, range);
+  for (int attempt = 0; attempt < attempts; ++attempt) {
     point p;
     for (const auto& b : id.scope) {
       if (b->from != binding::source::input) continue;
       input_value v{b->name, lang::is_complex(b->kind), {}};
       for (std::size_t c = 0; c < lang::components(b->kind); ++c)
-        v.components.emplace_back(small(rng), v.complex ? small(rng) : 0);
+        v.components.emplace_back(draw(rng), v.complex ? draw(rng) : 0);
       p.push_back(std::move(v));
     }
     exact_result const e = exact_at(id, p);
-    if (e.defined && !e.zero) return counterexample{shown_inputs(id, p), shown_inputs(id, p), e.difference, true, replay_token(id, p)};
+    if (!e.defined) continue;
+    ++out.points;
+    if (!e.zero) {
+      out.counter = counterexample{shown_inputs(id, p), shown_inputs(id, p), e.difference, true, replay_token(id, p)};
+      return out;
+    }
   }
-  return std::nullopt;
+  return out;
+}
+
+/// "holds at 8 exact random points ...; error probability <= (d/|S|)^k = p".
+std::string schwartz_zippel_note(const identity& id, const random_evaluation& e) {
+  std::string note = "holds at " + std::to_string(e.points) + " exact random points of [-" +
+                     std::to_string(e.set_size / 2) + ", " + std::to_string(e.set_size / 2) + "]";
+  auto const d = numerator_degree_bound(id);
+  if (!d) return note + " (no degree bound: the identity is not rational, so no error probability)";
+  double const p = std::pow(static_cast<double>(*d) / static_cast<double>(e.set_size), static_cast<double>(e.points));
+  return note + ", error probability <= (" + std::to_string(*d) + "/" + std::to_string(e.set_size) + ")^" +
+         std::to_string(e.points) + " = " + num::format_number(std::min(p, 1.0));
 }
 
 std::string plural(std::size_t n, const char* word) { return std::to_string(n) + " " + word + (n == 1 ? "" : "s"); }
@@ -130,7 +158,13 @@ result combine(const identity& id, const run_options& options, numeric_evidence 
     if (!refuted_numerically && r.trials) notes.insert(notes.begin(), "holds at the replayed inputs");
   } else if (!pr) {
     notes.insert(notes.begin(), "timed out after " + num::format_number(options.timeout) + " s");
-    r.got = refuted_numerically ? verdict::refuted : r.trials ? verdict::numeric : verdict::error;
+    if (!refuted_numerically && !id.given_lhs) {
+      // The second opinion where the expansion was too large: exact values at random points.
+      random_evaluation const e = evaluate_randomly(id, identity_seed(options.seed, id) + 2, 1000, 8);
+      if (e.counter) ev.counter = e.counter;
+      else if (e.points) notes.insert(notes.begin() + 1, schwartz_zippel_note(id, e));
+    }
+    r.got = ev.counter ? verdict::refuted : r.trials ? verdict::numeric : verdict::error;
   } else if (pr->outcome == proof::status::error) {
     notes.insert(notes.begin(), pr->message);
     r.got = refuted_numerically ? verdict::refuted : verdict::error;
@@ -151,7 +185,8 @@ result combine(const identity& id, const run_options& options, numeric_evidence 
       if (!refuted_numerically) notes.insert(notes.begin(), "the residual was not shown to vanish where the condition holds");
     } else {
       r.got = pr->condition ? verdict::conditional : verdict::refuted;
-      if (!ev.counter && !options.replay) ev.counter = search_exactly(id, identity_seed(options.seed, id) + 1);
+      // Refuted symbolically, but no trial failed: small exact points find where.
+      if (!ev.counter) ev.counter = evaluate_randomly(id, identity_seed(options.seed, id) + 1, 3, 40).counter;
     }
   }
   if (r.trials == 0 && r.skipped > 0 && r.got != verdict::proved && !ev.counter) {

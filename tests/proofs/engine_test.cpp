@@ -2,6 +2,7 @@
 // tests/proofs/engine_test.cpp: the verdict engine on small suites: verdicts, the shrinker, the exact re-check,
 // the tolerance, conditions, `given`, replay, --jobs determinism and the timeout.
 #include "core/lang/diagnostic.hpp"
+#include "proofs/degree.hpp"
 #include "proofs/exact.hpp"
 #include "proofs/prove.hpp"
 #include "proofs/runner.hpp"
@@ -205,6 +206,22 @@ TEST_CASE("a symbolic proof that runs too long is stopped, the numeric evidence 
   CHECK(r[0].trials > 0);
   REQUIRE(r[0].message);
   CHECK_THAT(*r[0].message, Catch::Contains("timed out after"));
+  // The second opinion: exact values at random points, with the Schwartz-Zippel bound.
+  CHECK_THAT(*r[0].message, Catch::Contains("exact random points of [-1000, 1000], error probability <= (96/2001)^"));
+}
+
+TEST_CASE("degree bounds for the Schwartz-Zippel lemma", "[proofs][degree]") {
+  auto bound = [](const std::string& body) {
+    suite const s = make_suite("suite t\nvars U V : quat\nvars k : real\n" + body);
+    return numerator_degree_bound(s.identities[0]);
+  };
+  CHECK(bound("holds a: U*V == V*U\n") == 2u);
+  CHECK(bound("holds a: U^V^U == k*U\n") == 3u);
+  CHECK(bound("holds a: k^3 == k\n") == 3u);
+  CHECK(bound("holds a: U/k == U\n") == 2u);  // U - k*U over the denominator k
+  CHECK(bound("holds a: qinv(U)^U == x0\n") == 6u);  // U°/sumsq(U) bounded as in every mode
+  CHECK_FALSE(bound("holds a: unitV(U) == U\n"));      // not rational
+  CHECK_FALSE(bound("holds a: sqrt(k) == k\n"));
 }
 
 TEST_CASE("suite syntax errors carry their place", "[proofs][suite]") {
