@@ -8,6 +8,7 @@
 #include "core/lang/parser.hpp"
 #include "symbolic/quat.hpp"
 #include "symbolic/residual.hpp"
+#include "tests/support/symbolic_evaluate.hpp"
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
@@ -27,14 +28,7 @@ std::vector<sym::variable> const cquats{{"A", input_kind::cquat}, {"B", input_ki
 
 sym::linear_map matrix(const std::string& text, const std::vector<sym::variable>& variables, std::size_t wrt,
                        mathc::quat_mode mode = mathc::quat_mode::standard) {
-  lang::source_file const file{"<test>", text};
-  lang::expr_ptr const e = lang::parse_expression(file);
-  lang::symbolic_backend backend;
-  lang::scope<lang::symbolic_backend::value> env;
-  env.mode = mode;
-  for (const auto& v : variables) env.variables[v.name] = lang::symbolic_input(v.name, v.kind);
-  lang::evaluator<lang::symbolic_backend> ev(backend, env);
-  return sym::matrix_of(ev.evaluate(*e), variables[wrt], text);
+  return sym::matrix_of(mathc::test::evaluate_symbolic(text, variables, mode), variables[wrt], text);
 }
 
 using grid = std::vector<std::vector<ex>>;

@@ -9,6 +9,7 @@
 #include "symbolic/quat.hpp"
 #include "symbolic/residual.hpp"
 #include "symbolic/symbolic_backend.hpp"
+#include "tests/support/symbolic_evaluate.hpp"
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
@@ -29,14 +30,7 @@ namespace {
 /// `text` evaluated over the symbols of `variables`, in `mode`.
 lang::symbolic_backend::value evaluate(const std::string& text, const std::vector<sym::variable>& variables,
                                        mathc::quat_mode mode = mathc::quat_mode::standard) {
-  lang::source_file const file{"<test>", text};
-  lang::expr_ptr const e = lang::parse_expression(file);
-  lang::symbolic_backend backend;
-  lang::scope<lang::symbolic_backend::value> env;
-  env.mode = mode;
-  for (const auto& v : variables) env.variables[v.name] = lang::symbolic_input(v.name, v.kind);
-  lang::evaluator<lang::symbolic_backend> ev(backend, env);
-  return ev.evaluate(*e);
+  return mathc::test::evaluate_symbolic(text, variables, mode);
 }
 
 sym::expansion expand(const std::string& text, const std::vector<sym::variable>& variables,
