@@ -8,7 +8,8 @@ endif()
 set_target_properties(nlohmann_json::nlohmann_json PROPERTIES IMPORTED_GLOBAL TRUE)
 
 add_library(mathc_proofs
-  suite.cpp sides.cpp trial.cpp exact.cpp degree.cpp shrink.cpp prove.cpp runner.cpp
+  suite.cpp sides.cpp trial.cpp exact.cpp condition.cpp definite.cpp roots.cpp variety.cpp degree.cpp shrink.cpp
+  prove.cpp runner.cpp
   verdict.cpp report.cpp baseline.cpp select.cpp classify.cpp)
 add_library(mathc::proofs ALIAS mathc_proofs)
 target_include_directories(mathc_proofs PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)

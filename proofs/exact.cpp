@@ -8,22 +8,10 @@
 
 #include <ginac/ginac.h>
 
-#include <sstream>
-
 namespace mathc::proofs {
 namespace {
 
 using lang::symbolic_backend;
-
-symbolic_backend::value exact_input(const binding& b, const input_value& v) {
-  symbolic_backend::value out;
-  out.rows = 1;
-  out.cols = v.components.size();
-  out.complex = v.complex;
-  for (const auto& z : v.components) out.elements.push_back({sym::from_numeric(z.real()), sym::from_numeric(z.imag())});
-  (void)b;
-  return out;
-}
 
 std::string print(const GiNaC::ex& e) { return sym::format_stable(e); }
 
@@ -48,26 +36,30 @@ bool vanishes(const GiNaC::ex& e, double scale) {
   return GiNaC::ex_to<GiNaC::numeric>(x).to_double() <= 1e-40 * (1 + scale);
 }
 
-}  // namespace
-
-exact_result exact_at(const identity& id, const point& p) {
-  exact_result out;
-  symbolic_backend backend;
-  sides<symbolic_backend> s;
-  try {
-    s = evaluate_sides(backend, id, [&](const binding& b, std::size_t k) { return exact_input(b, p[k]); });
-  } catch (const lang::eval_error& e) {
-    if (!e.domain()) throw;
-    return {false, false, {}, e.what()};
-  } catch (const domain_error& e) {
-    return {false, false, {}, e.what()};
-  }
+double scale_of(const symbolic_backend::value& a, const symbolic_backend::value& b) {
   double scale = 0;
-  for (const auto* side : {&s.lhs, &s.rhs})
+  for (const auto* side : {&a, &b})
     for (const auto& e : side->elements) {
       GiNaC::ex const x = GiNaC::evalf(GiNaC::abs(e.re) + GiNaC::abs(e.im));
       if (GiNaC::is_a<GiNaC::numeric>(x)) scale = std::max(scale, GiNaC::ex_to<GiNaC::numeric>(x).to_double());
     }
+  return scale;
+}
+
+template <class Input>
+exact_result evaluate_exactly(const identity& id, Input input) {
+  exact_result out;
+  symbolic_backend backend;
+  sides<symbolic_backend> s;
+  try {
+    s = evaluate_sides(backend, id, input);
+  } catch (const lang::eval_error& e) {
+    if (!e.domain()) throw;
+    return {false, false, false, {}, e.what()};
+  } catch (const domain_error& e) {
+    return {false, false, false, {}, e.what()};
+  }
+  double const scale = scale_of(s.lhs, s.rhs);
   out.zero = true;
   for (std::size_t k = 0; k < s.lhs.size(); ++k) {
     GiNaC::ex const re = GiNaC::normal(s.lhs.elements[k].re - s.rhs.elements[k].re);
@@ -75,6 +67,72 @@ exact_result exact_at(const identity& id, const point& p) {
     bool const zero = vanishes(re, scale) && vanishes(im, scale);
     out.zero = out.zero && zero;
     out.difference.push_back(zero ? "0" : print(re, im));
+  }
+  if (s.given_lhs) {
+    double const given_scale = scale_of(*s.given_lhs, *s.given_rhs);
+    for (std::size_t k = 0; k < s.given_lhs->size(); ++k)
+      out.on_condition = out.on_condition &&
+                         vanishes(s.given_lhs->elements[k].re - s.given_rhs->elements[k].re, given_scale) &&
+                         vanishes(s.given_lhs->elements[k].im - s.given_rhs->elements[k].im, given_scale);
+  }
+  return out;
+}
+
+}  // namespace
+
+exact_result exact_at(const identity& id, const point& p) {
+  return evaluate_exactly(id, [&](const binding&, std::size_t k) {
+    symbolic_backend::value out;
+    out.rows = 1;
+    out.cols = p[k].components.size();
+    out.complex = p[k].complex;
+    for (const auto& z : p[k].components)
+      out.elements.push_back({sym::from_numeric(z.real()), sym::from_numeric(z.imag())});
+    return out;
+  });
+}
+
+exact_result exact_at(const identity& id, const GiNaC::exmap& values) {
+  return evaluate_exactly(id, [&](const binding& b, std::size_t) {
+    symbolic_backend::value v = lang::symbolic_input(b.name, b.kind);
+    for (auto& e : v.elements) {
+      e.re = e.re.subs(values);
+      e.im = e.im.subs(values);
+      if (!GiNaC::is_a<GiNaC::numeric>(GiNaC::evalf(e.re)) || !GiNaC::is_a<GiNaC::numeric>(GiNaC::evalf(e.im)))
+        throw error("exact_at: no value for a component of " + b.name);
+    }
+    return v;
+  });
+}
+
+point as_point(const identity& id, const GiNaC::exmap& values) {
+  point out;
+  for (const auto& b : id.scope) {
+    if (b->from != binding::source::input) continue;
+    symbolic_backend::value const v = lang::symbolic_input(b->name, b->kind);
+    input_value in{b->name, v.complex, {}, {}};
+    bool exact = true;
+    for (const auto& e : v.elements) {
+      GiNaC::ex const re = e.re.subs(values), im = e.im.subs(values);
+      num::complex const z(sym::to_numeric(re), sym::to_numeric(im));
+      exact = exact && (sym::from_numeric(z.real()) - re).is_zero() && (sym::from_numeric(z.imag()) - im).is_zero();
+      in.components.push_back(z);
+      in.exact.push_back(print(re, im));
+    }
+    if (exact) in.exact.clear();
+    out.push_back(std::move(in));
+  }
+  return out;
+}
+
+std::vector<GiNaC::ex> input_symbols(const identity& id) {
+  std::vector<GiNaC::ex> out;
+  for (const auto& b : id.scope) {
+    if (b->from != binding::source::input) continue;
+    for (const auto& e : lang::symbolic_input(b->name, b->kind).elements) {
+      if (GiNaC::is_a<GiNaC::symbol>(e.re)) out.push_back(e.re);
+      if (GiNaC::is_a<GiNaC::symbol>(e.im)) out.push_back(e.im);
+    }
   }
   return out;
 }

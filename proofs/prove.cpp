@@ -3,14 +3,19 @@
 
 #include "core/error.hpp"
 #include "core/lang/diagnostic.hpp"
+#include "proofs/condition.hpp"
+#include "proofs/definite.hpp"
+#include "proofs/report.hpp"
+#include "proofs/roots.hpp"
 #include "proofs/sides.hpp"
+#include "proofs/variety.hpp"
 #include "symbolic/format.hpp"
 #include "symbolic/symbolic_backend.hpp"
 
 #include <ginac/ginac.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <sstream>
 
 namespace mathc::proofs {
 namespace {
@@ -19,98 +24,6 @@ using GiNaC::ex;
 using lang::symbolic_backend;
 
 std::string print(const ex& e) { return sym::format_stable(e); }
-
-/// Replaces each b^(k/2) by t^k for a new symbol t with t^2 = b, innermost roots first.
-class root_eliminator : public GiNaC::map_function {
- public:
-  struct root {
-    GiNaC::symbol t;
-    ex radicand;
-  };
-
-  ex operator()(const ex& e) override {
-    if (!GiNaC::is_a<GiNaC::power>(e)) return e.map(*this);
-    ex const base = e.op(0).map(*this);
-    ex const exponent = e.op(1);
-    if (GiNaC::is_a<GiNaC::numeric>(exponent)) {
-      GiNaC::numeric const n = GiNaC::ex_to<GiNaC::numeric>(exponent);
-      if (n.is_rational() && n.denom() == 2) return GiNaC::pow(root_of(base), n.numer());
-    }
-    return GiNaC::pow(base, exponent.map(*this));
-  }
-
-  /// `n` with every t^2 replaced by its radicand: pseudo-remainders by q t^2 - p, outermost root first.
-  ex reduce(ex n) const {
-    for (auto it = roots_.rbegin(); it != roots_.rend(); ++it) {
-      ex const r = GiNaC::normal(it->radicand);
-      ex const relation = GiNaC::denom(r) * GiNaC::pow(it->t, 2) - GiNaC::numer(r);
-      n = n.expand();
-      if (n.degree(it->t) >= 2) n = GiNaC::prem(n, relation, it->t);
-    }
-    return n.expand();
-  }
-
-  /// The roots put back, for display.
-  ex restore(ex e) const {
-    for (auto it = roots_.rbegin(); it != roots_.rend(); ++it) e = e.subs(it->t == GiNaC::sqrt(it->radicand));
-    return e;
-  }
-
-  bool has_roots(const ex& e) const {
-    for (const auto& r : roots_)
-      if (e.has(r.t)) return true;
-    return false;
-  }
-
- private:
-  /// The root of `base` (free of other roots' powers): an existing t when `base` equals its radicand as a
-  /// rational function, 1/t when it equals the radicand's reciprocal (normal() writes both forms), else a new t.
-  ex root_of(const ex& base) {
-    ex const radicand = GiNaC::normal(base);
-    for (const auto& r : roots_) {
-      if (GiNaC::normal(r.radicand - radicand).is_zero()) return r.t;
-      if (GiNaC::normal(r.radicand * radicand - 1).is_zero()) return 1 / r.t;
-    }
-    roots_.push_back({GiNaC::symbol("t" + std::to_string(roots_.size())), radicand});
-    return roots_.back().t;
-  }
-
-  std::vector<root> roots_;
-};
-
-/// The numerator of `e` with roots eliminated and reduced: 0 exactly when `e` is identically 0.
-ex reduced_numerator(root_eliminator& roots, const ex& e) {
-  ex const without_roots = roots(e);
-  return roots.reduce(GiNaC::numer(GiNaC::normal(without_roots)));
-}
-
-/// A sum of squares with positive coefficients: it vanishes only where all its variables do.
-bool is_sum_of_squares(const ex& f) {
-  ex const e = f.expand();
-  auto square_term = [](const ex& term) {
-    ex coefficient = 1;
-    auto even = [](const ex& factor) {
-      return GiNaC::is_a<GiNaC::power>(factor) && GiNaC::is_a<GiNaC::numeric>(factor.op(1)) &&
-             GiNaC::ex_to<GiNaC::numeric>(factor.op(1)).is_even();
-    };
-    if (GiNaC::is_a<GiNaC::mul>(term)) {
-      for (std::size_t k = 0; k < term.nops(); ++k) {
-        const ex& factor = term.op(k);
-        if (GiNaC::is_a<GiNaC::numeric>(factor)) coefficient = factor;
-        else if (!even(factor)) return false;
-      }
-    } else if (!even(term)) {
-      return false;
-    }
-    return GiNaC::ex_to<GiNaC::numeric>(coefficient).is_positive();
-  };
-  if (GiNaC::is_a<GiNaC::add>(e)) {
-    for (std::size_t k = 0; k < e.nops(); ++k)
-      if (!GiNaC::is_a<GiNaC::numeric>(e.op(k)) && !square_term(e.op(k))) return false;
-    return true;
-  }
-  return square_term(e);
-}
 
 /// `sumsq(X) - sumsq(Y)` when `f` is that, up to sign, for two of the identity's quaternion inputs.
 std::optional<std::string> recognise(const identity& id, const ex& f) {
@@ -136,18 +49,21 @@ std::optional<std::string> recognise(const identity& id, const ex& f) {
   return std::nullopt;
 }
 
-/// Factors with more terms than this are left in the residual: no one reads them as a condition.
-constexpr std::size_t max_condition_terms = 16;
+/// The exact points of a proof's check and of its conditions are fixed by the identity's name: reports repeat.
+std::uint64_t check_seed(const identity& id) { return identity_seed(0x5ec0d, id); }
 
-/// The factors of `g` that can be conditions: bases of its non-constant factors that are not sums of squares.
-std::vector<ex> condition_factors(const ex& g) {
+/// The factors of `g` that could be conditions: non-constant, polynomial in the inputs, free of roots (a factor
+/// with a root in it restates the identity), and not definite or semidefinite (no real zero, or zeros only where
+/// inputs are 0).
+std::vector<ex> candidate_factors(const ex& g, const root_set& roots) {
   std::vector<ex> out;
   ex const f = GiNaC::factor(g);
   auto consider = [&](ex factor) {
     if (GiNaC::is_a<GiNaC::power>(factor)) factor = factor.op(0);
-    if (GiNaC::is_a<GiNaC::numeric>(factor) || is_sum_of_squares(factor)) return;
-    ex const terms = factor.expand();
-    if (GiNaC::is_a<GiNaC::add>(terms) && terms.nops() > max_condition_terms) return;
+    factor = factor.expand();
+    if (GiNaC::is_a<GiNaC::numeric>(factor) || roots.has_roots(factor)) return;
+    if (!factor.info(GiNaC::info_flags::rational_polynomial)) return;
+    if (form_of(factor) != sign_form::indefinite) return;
     for (const auto& seen : out)
       if ((seen - factor).expand().is_zero() || (seen + factor).expand().is_zero()) return;
     out.push_back(factor);
@@ -160,26 +76,54 @@ std::vector<ex> condition_factors(const ex& g) {
   return out;
 }
 
-/// Whether `n` vanishes wherever `g` does: g divides it, or it does after eliminating one variable with g.
-bool vanishes_where(root_eliminator& roots, const ex& n, const ex& g) {
-  if (n.is_zero()) return true;
-  ex quotient;
-  if (GiNaC::divide(n, g, quotient)) return true;
-  for (GiNaC::const_preorder_iterator it = g.preorder_begin(); it != g.preorder_end(); ++it) {
-    if (!GiNaC::is_a<GiNaC::symbol>(*it)) continue;
-    ex const x = *it;
-    int const degree = g.degree(x);
-    if (degree == 1) {
-      ex const solution = -g.coeff(x, 0) / g.coeff(x, 1);
-      if (reduced_numerator(roots, n.subs(x == solution)).is_zero()) return true;
-    } else if (degree == 2 && n.degree(x) >= 2) {
-      if (roots.reduce(GiNaC::prem(n, g, x)).is_zero()) return true;
-    }
+std::string joined(const std::vector<std::string>& parts) {
+  std::string out;
+  for (const auto& p : parts) out += (out.empty() ? "" : ", ") + p;
+  return out;
+}
+
+std::string plural(std::size_t n, const char* word) { return std::to_string(n) + " " + word + (n == 1 ? "" : "s"); }
+
+/// The second opinion on a proof: LHS - RHS exactly at random integer points (on each component of the
+/// condition's equations, when there are any). A point where it is not 0 means an unsound step: an error.
+void check_exactly(const identity& id, const std::vector<ex>& equations, proof& out) {
+  std::vector<exact_sample> const points =
+      equations.empty() ? samples(id, check_seed(id), 3, 30) : samples_on(id, equations, check_seed(id), 2, 30);
+  for (const auto& s : points) {
+    if (s.value.zero) continue;
+    out.outcome = proof::status::error;
+    out.counter = counterexample_at(id, s);
+    out.message = "internal error: the symbolic proof says LHS - RHS = 0, but at " +
+                  format_inputs(out.counter->inputs) + " it is exactly [" + joined(s.value.difference) +
+                  "]; a step of the prover is unsound: please report it";
+    return;
   }
-  return false;
+  if (points.empty()) {
+    if (!equations.empty()) {
+      out.outcome = proof::status::error;
+      out.message = "no real point of the condition was found where the identity is defined; a condition without "
+                    "one proves nothing";
+    } else {
+      out.outcome = proof::status::unknown;
+      out.notes.push_back("the symbolic proof could not be checked: no integer point was found where it is defined");
+    }
+    return;
+  }
+  out.notes.push_back("checked exactly at " + plural(points.size(), "random point") +
+                      (equations.empty() ? "" : " on the condition"));
 }
 
 }  // namespace
+
+std::optional<std::string> proof::condition() const {
+  if (condition_factors.empty()) return std::nullopt;
+  std::string text;
+  for (const auto& f : condition_factors) {
+    bool const sum = condition_factors.size() > 1 && f.find_first_of("+-", 1) != std::string::npos;
+    text += (text.empty() ? "" : " * ") + (sum ? "(" + f + ")" : f);
+  }
+  return text;
+}
 
 proof prove(const identity& id) {
   proof out;
@@ -192,108 +136,153 @@ proof prove(const identity& id) {
     return out;
   }
 
-  root_eliminator roots;
-  std::vector<std::pair<std::string, ex>> numerators;  // component label, reduced numerator
-  std::vector<std::string> residual;
+  root_set roots;
+  std::vector<ex> numerators;  // of each non-zero real and imaginary part, roots reduced
   for (std::size_t k = 0; k < s.lhs.size(); ++k) {
     // Roots are replaced before anything is normal()ised: normal() rewrites the radicands inside roots.
     ex const re = s.lhs.elements[k].re - s.rhs.elements[k].re;
     ex const im = s.lhs.elements[k].im - s.rhs.elements[k].im;
     std::string const label = s.lhs.size() == 1 ? "" : "[" + std::to_string(k) + "] = ";
-    ex const n_re = reduced_numerator(roots, re), n_im = reduced_numerator(roots, im);
-    if (!n_re.is_zero()) numerators.emplace_back(label, n_re);
-    if (!n_im.is_zero()) numerators.emplace_back(label + "i*", n_im);
+    ex const n_re = roots.reduced_numerator(re), n_im = roots.reduced_numerator(im);
+    if (!n_re.is_zero()) numerators.push_back(n_re);
+    if (!n_im.is_zero()) numerators.push_back(n_im);
     if (!n_re.is_zero() || !n_im.is_zero()) {
       std::string text = label;
       if (!n_re.is_zero()) text += print(GiNaC::normal(re));
       if (!n_im.is_zero()) text += (n_re.is_zero() ? "" : " + ") + std::string("i*(") + print(GiNaC::normal(im)) + ")";
-      residual.push_back(text);
+      out.residual.push_back(text);
     }
   }
 
-  if (numerators.empty()) {
+  std::vector<ex> conditions;  // the `given` equations, in the same roots
+  if (s.given_lhs) {
+    for (std::size_t k = 0; k < s.given_lhs->size(); ++k)
+      for (const ex& d : {s.given_lhs->elements[k].re - s.given_rhs->elements[k].re,
+                          s.given_lhs->elements[k].im - s.given_rhs->elements[k].im}) {
+        ex const g = roots.reduced_numerator(d);
+        if (g.is_zero()) continue;
+        if (!roots.has_roots(g) && form_of(g) == sign_form::definite) {
+          out.message = "the condition has no real solution: " + print(roots.restore(g)) + " is never 0";
+          return out;
+        }
+        conditions.push_back(g);
+      }
+  }
+
+  bool const vanishes = std::all_of(numerators.begin(), numerators.end(), [&](const ex& n) {
+    return conditions.empty() ? roots.vanishes(n) : vanishes_on(n, conditions, roots);
+  });
+  if (vanishes) {
     out.outcome = proof::status::zero;
+    out.residual.clear();
+    check_exactly(id, conditions.empty() ? std::vector<ex>{} : condition_equations(id), out);
     return out;
   }
 
-  if (s.given_lhs) {
-    std::vector<ex> conditions;
-    for (std::size_t k = 0; k < s.given_lhs->size(); ++k) {
-      for (const ex& d : {s.given_lhs->elements[k].re - s.given_rhs->elements[k].re,
-                          s.given_lhs->elements[k].im - s.given_rhs->elements[k].im}) {
-        ex const g = reduced_numerator(roots, d);
-        if (!g.is_zero()) conditions.push_back(g);
+  if (!conditions.empty()) {
+    // Not shown to vanish on the condition: an exact point on it where it does not is a counterexample.
+    out.outcome = proof::status::unknown;
+    for (const auto& p : samples_on(id, condition_equations(id), check_seed(id), 1, 30))
+      if (!p.value.zero) {
+        out.outcome = proof::status::nonzero;
+        out.counter = counterexample_at(id, p);
+        break;
       }
-    }
-    bool all = !conditions.empty();
-    for (const auto& [label, n] : numerators) {
-      bool any = false;
-      for (const auto& g : conditions) any = any || vanishes_where(roots, n, g);
-      all = all && any;
-    }
-    if (all) {
-      out.outcome = proof::status::zero;
-      return out;
-    }
+    if (!out.counter) out.notes.push_back("the residual was not shown to vanish where the condition holds");
+    return out;
   }
 
-  out.outcome = proof::status::nonzero;
-  out.residual = residual;
-  ex common = numerators[0].second;
-  for (std::size_t k = 1; k < numerators.size(); ++k) common = GiNaC::gcd(common, numerators[k].second);
-  std::vector<ex> const factors = condition_factors(common);
-  if (!factors.empty()) {
-    std::vector<std::string> pieces;
-    for (const auto& f : factors) {
-      ex const shown = roots.restore(f);
-      std::string const piece = recognise(id, shown).value_or(print(shown));
-      bool const sum = piece.find_first_of("+-", 1) != std::string::npos;
-      pieces.push_back(factors.size() > 1 && sum ? "(" + piece + ")" : piece);
+  bool const with_roots = std::any_of(numerators.begin(), numerators.end(), [&](const ex& n) { return roots.has_roots(n); });
+  out.outcome = with_roots ? proof::status::unknown : proof::status::nonzero;
+  if (with_roots) out.notes.push_back("the residual has square roots whose signs did not settle whether it is 0");
+
+  ex common = numerators[0];
+  for (std::size_t k = 1; k < numerators.size(); ++k) common = GiNaC::gcd(common, numerators[k]);
+  for (const ex& f : candidate_factors(common, roots)) {
+    // Every component's numerator is a multiple of f, so the identity holds where f = 0 and it is defined; a
+    // point of that kind shows the set is not empty, nor only where the identity is undefined.
+    std::vector<exact_sample> const on = samples_on(id, {f}, check_seed(id), 1, 12);
+    std::string const text = recognise(id, f).value_or(print(f));
+    if (on.empty()) {
+      out.notes.push_back("not a condition, as no point of it was found where the identity is defined: " + text + " = 0");
+      continue;
     }
-    std::sort(pieces.begin(), pieces.end());  // GiNaC's factor order changes from one process to the next
-    std::string text;
-    for (const auto& p : pieces) text += (text.empty() ? "" : " * ") + p;
-    out.condition = text;
+    if (!on[0].value.zero) {
+      out.outcome = proof::status::error;
+      out.message = "internal error: " + text + " divides the residual, but at a point where it is 0 the residual is [" +
+                    joined(on[0].value.difference) + "]; please report it";
+      return out;
+    }
+    out.condition_factors.push_back(text);
+  }
+  std::sort(out.condition_factors.begin(), out.condition_factors.end());  // GiNaC's factor order varies by process
+  return out;
+}
+
+namespace {
+
+using json = nlohmann::json;
+
+json to_json(const std::vector<input_value>& inputs) {
+  json out = json::array();
+  for (const auto& v : inputs) {
+    json components = json::array();
+    for (auto z : v.components) components.push_back({z.real(), z.imag()});
+    out.push_back({{"name", v.name}, {"complex", v.complex}, {"components", components}, {"exact", v.exact}});
   }
   return out;
 }
 
-std::string serialize(const proof& p) {
-  std::string out = std::to_string(static_cast<int>(p.outcome)) + "\n";
-  auto field = [&](const char* tag, const std::string& s) {
-    std::string escaped;
-    for (char c : s) escaped += c == '\n' ? std::string("\\n") : c == '\\' ? std::string("\\\\") : std::string(1, c);
-    out += std::string(tag) + " " + escaped + "\n";
-  };
-  for (const auto& r : p.residual) field("residual", r);
-  if (p.condition) field("condition", *p.condition);
-  field("message", p.message);
+std::vector<input_value> inputs_from(const json& j) {
+  std::vector<input_value> out;
+  for (const auto& v : j) {
+    input_value in{v.at("name").get<std::string>(), v.at("complex").get<bool>(), {}, {}};
+    for (const auto& z : v.at("components")) in.components.emplace_back(z.at(0).get<double>(), z.at(1).get<double>());
+    in.exact = v.at("exact").get<std::vector<std::string>>();
+    out.push_back(std::move(in));
+  }
   return out;
+}
+
+}  // namespace
+
+std::string serialize(const proof& p) {
+  json j{{"outcome", static_cast<int>(p.outcome)},
+         {"residual", p.residual},
+         {"condition_factors", p.condition_factors},
+         {"message", p.message},
+         {"notes", p.notes}};
+  if (p.counter)
+    j["counter"] = {{"inputs", to_json(p.counter->inputs)},
+                    {"first_found", to_json(p.counter->first_found)},
+                    {"difference", p.counter->difference},
+                    {"exact", p.counter->exact},
+                    {"replay", p.counter->replay}};
+  return j.dump();
 }
 
 proof deserialize(const std::string& text) {
-  proof p;
-  std::istringstream in(text);
-  std::string line;
-  if (!std::getline(in, line) || line.empty()) throw error("the proof's process sent nothing back");
-  p.outcome = static_cast<proof::status>(std::stoi(line));
-  while (std::getline(in, line)) {
-    auto const space = line.find(' ');
-    std::string const tag = line.substr(0, space);
-    std::string value, raw = space == std::string::npos ? "" : line.substr(space + 1);
-    for (std::size_t k = 0; k < raw.size(); ++k) {
-      if (raw[k] == '\\' && k + 1 < raw.size()) {
-        value += raw[k + 1] == 'n' ? '\n' : raw[k + 1];
-        ++k;
-      } else {
-        value += raw[k];
-      }
+  if (text.empty()) throw error("the proof's process sent nothing back");
+  try {
+    json const j = json::parse(text);
+    proof p;
+    int const outcome = j.at("outcome").get<int>();
+    if (outcome < 0 || outcome > static_cast<int>(proof::status::error)) throw error("unknown outcome");
+    p.outcome = static_cast<proof::status>(outcome);
+    p.residual = j.at("residual").get<std::vector<std::string>>();
+    p.condition_factors = j.at("condition_factors").get<std::vector<std::string>>();
+    p.message = j.at("message").get<std::string>();
+    p.notes = j.at("notes").get<std::vector<std::string>>();
+    if (j.contains("counter")) {
+      const json& c = j.at("counter");
+      p.counter = counterexample{inputs_from(c.at("inputs")), inputs_from(c.at("first_found")),
+                                 c.at("difference").get<std::vector<std::string>>(), c.at("exact").get<bool>(),
+                                 c.at("replay").get<std::string>()};
     }
-    if (tag == "residual") p.residual.push_back(value);
-    else if (tag == "condition") p.condition = value;
-    else if (tag == "message") p.message = value;
+    return p;
+  } catch (const json::exception& e) {
+    throw error(std::string("the proof's process sent back something that is not a proof: ") + e.what());
   }
-  return p;
 }
 
 }  // namespace mathc::proofs

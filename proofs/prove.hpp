@@ -1,12 +1,16 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// proofs/prove.hpp: the symbolic proof of an identity. LHS - RHS over symbolic inputs, normal()ised; square roots
-// of non-constants (from unitV, heronf, sqrt) become new symbols t with t^2 = f, reduced by pseudo-division, so
-// they cannot defeat the test for 0. A non-zero residual is factored: a non-constant factor common to every
-// component's numerator is the condition under which the identity holds. A factor that vanishes only on a
-// small set, a sum of squares such as sumsq(U), is not a condition.
+// proofs/prove.hpp: the symbolic proof of an identity, and its exact second check. LHS - RHS over symbolic inputs,
+// normal()ised, its square roots made polynomial (proofs/roots.hpp). Without `given`, it holds when each
+// component's numerator vanishes; with `given`, when each vanishes on the condition's real zero set (a case split,
+// proofs/variety.hpp). Every such proof is then checked by exact evaluation at random integer points (on each
+// component of the condition); a disagreement is an error, never a verdict. A residual that does not vanish is
+// factored: a factor common to every component, free of roots, not definite, and with an exact point on it where
+// the identity is defined (and so holds), is a condition under which the identity holds.
+// What each outcome means and how it is earned: docs/verdicts.md.
 #pragma once
 
 #include "proofs/suite.hpp"
+#include "proofs/verdict.hpp"
 
 #include <optional>
 #include <string>
@@ -16,20 +20,28 @@ namespace mathc::proofs {
 
 struct proof {
   enum class status {
-    zero,        ///< LHS - RHS is identically 0 (with `given`: wherever the condition holds)
-    nonzero,     ///< it is not; `residual` says what is left
-    error,       ///< the identity could not be evaluated symbolically; `message` says why
+    zero,     ///< LHS - RHS is 0 wherever it is defined (with `given`: at every real point of the condition),
+              ///< and the exact second check agreed
+    nonzero,  ///< it is not: a rational residual, or an exact counterexample in `counter`
+    unknown,  ///< neither was shown: roots whose signs were not settled, a condition not decided
+    error,    ///< not evaluated symbolically, a condition with no real point, or the second check disagreed
   };
   status outcome = status::error;
-  std::vector<std::string> residual;     ///< non-zero components of LHS - RHS, `[3] = -2*U3`
-  std::optional<std::string> condition;  ///< the common factor, `U3`, `sumsq(A1) - sumsq(A2)`
-  std::string message;
+  std::vector<std::string> residual;           ///< non-zero components of LHS - RHS, `[3] = -2*U3`
+  std::vector<std::string> condition_factors;  ///< the factors of the condition, each in full: `U3`, `sumsq(A1) - sumsq(A2)`
+  std::optional<counterexample> counter;       ///< exact; with `given`, on the condition
+  std::string message;                         ///< why, for error
+  std::vector<std::string> notes;              ///< the evidence: the second check, factors not taken as conditions
+
+  /// The condition: its factors joined by ` * `, or nullopt.
+  std::optional<std::string> condition() const;
 };
 
 proof prove(const identity& id);
 
-/// One line per field, for the child process that runs a proof to send it to its parent.
+/// As JSON text, for the child process that runs a proof to send it to its parent.
 std::string serialize(const proof& p);
+/// !!! Text that is not a serialized proof is a mathc::error.
 proof deserialize(const std::string& text);
 
 }  // namespace mathc::proofs

@@ -183,6 +183,11 @@ json result_json(const report& rep, const result& r) {
     j["first_found"] = inputs_of(r.counter->first_found);
     j["difference"] = r.counter->difference;
     j["exact"] = r.counter->exact;
+    // Points solved onto a condition have values that are not doubles (1/3, sqrt(2)): their exact texts.
+    json exact_inputs = json::object();
+    for (const auto& v : r.counter->inputs)
+      if (!v.exact.empty()) exact_inputs[v.name] = v.exact;
+    if (!exact_inputs.empty()) j["exact_inputs"] = exact_inputs;
   }
   std::string const replay = replay_of(rep, r);
   j["replay"] = r.counter && !r.counter->replay.empty() ? json(r.counter->replay) : json(nullptr);

@@ -5,6 +5,7 @@
 
 #include "core/error.hpp"
 #include "core/format.hpp"
+#include "proofs/condition.hpp"
 #include "proofs/degree.hpp"
 #include "proofs/exact.hpp"
 #include "proofs/prove.hpp"
@@ -48,20 +49,37 @@ struct numeric_evidence {
   std::size_t false_alarms = 0;  ///< trial failures that the exact check showed to be rounding
 };
 
-std::optional<counterexample> checked(const identity& id, const point& found, bool shrinkable) {
-  // Shrinking would move a point off a `given` condition.
-  point const small = shrinkable && !id.given_lhs ? shrink(id, found) : found;
+/// A trial failure as an exact counterexample, or nullopt when it was rounding. Without `given`, the shrunk point
+/// (or the one found) is evaluated exactly; with one, the point is first moved exactly onto the condition, since a
+/// trial's point is on it only up to rounding.
+std::optional<counterexample> checked(const identity& id, const point& found, bool shrinkable,
+                                      const std::vector<GiNaC::ex>& condition) {
+  if (id.given_lhs) {
+    std::optional<GiNaC::exmap> const on = project(id, condition, found);
+    if (!on) return std::nullopt;
+    exact_result const e = exact_at(id, *on);
+    if (!e.defined || !e.on_condition || e.zero) return std::nullopt;
+    counterexample c = counterexample_at(id, {*on, e});
+    c.first_found = shown_inputs(id, found);
+    return c;
+  }
+  point const small = shrinkable ? shrink(id, found) : found;
   for (const point* p : {&small, &found}) {
-    if (id.given_lhs) {
-      // A point on the condition is only approximately on it once rounded, so it is not checked exactly.
-      return counterexample{shown_inputs(id, *p), shown_inputs(id, found), {}, false, replay_token(id, *p)};
-    }
     exact_result const e = exact_at(id, *p);
     if (e.defined && !e.zero) {
       return counterexample{shown_inputs(id, *p), shown_inputs(id, found), e.difference, true, replay_token(id, *p)};
     }
   }
   return std::nullopt;
+}
+
+/// The condition's equations, for moving trial failures onto it; none when it cannot be evaluated symbolically.
+std::vector<GiNaC::ex> equations_of(const identity& id) {
+  try {
+    return condition_equations(id);
+  } catch (const std::exception&) {
+    return {};
+  }
 }
 
 numeric_evidence gather(const identity& id, const run_options& options) {
@@ -73,14 +91,15 @@ numeric_evidence gather(const identity& id, const run_options& options) {
     out.trials.skipped = c.outcome == check::undefined ? 1 : 0;
     out.trials.skip_reason = c.reason;
     if (c.outcome != check::undefined) {
-      if (auto ce = checked(id, p, false)) out.counter = ce;
+      if (auto ce = checked(id, p, false, equations_of(id))) out.counter = ce;
       else out.trials.max_error = c.error;
     }
     return out;
   }
   out.trials = run_trials(id, options.trials, identity_seed(options.seed, id));
+  std::vector<GiNaC::ex> const condition = out.trials.failures.empty() ? std::vector<GiNaC::ex>{} : equations_of(id);
   for (const point& p : out.trials.failures) {
-    if ((out.counter = checked(id, p, true))) break;
+    if ((out.counter = checked(id, p, true, condition))) break;
     ++out.false_alarms;
   }
   return out;
@@ -105,7 +124,7 @@ random_evaluation evaluate_randomly(const identity& id, std::uint64_t seed, int 
     point p;
     for (const auto& b : id.scope) {
       if (b->from != binding::source::input) continue;
-      input_value v{b->name, lang::is_complex(b->kind), {}};
+      input_value v{b->name, lang::is_complex(b->kind), {}, {}};
       for (std::size_t c = 0; c < lang::components(b->kind); ++c)
         v.components.emplace_back(draw(rng), v.complex ? draw(rng) : 0);
       p.push_back(std::move(v));
@@ -167,26 +186,35 @@ result combine(const identity& id, const run_options& options, numeric_evidence 
     r.got = ev.counter ? verdict::refuted : r.trials ? verdict::numeric : verdict::error;
   } else if (pr->outcome == proof::status::error) {
     notes.insert(notes.begin(), pr->message);
-    r.got = refuted_numerically ? verdict::refuted : verdict::error;
+    // A second check that disagreed is an error whatever else was found; otherwise an exact counterexample stands.
+    if (pr->counter) ev.counter = pr->counter;
+    r.got = refuted_numerically && !pr->counter ? verdict::refuted : verdict::error;
   } else if (pr->outcome == proof::status::zero) {
-    if (refuted_numerically && ev.counter->exact) {
+    if (refuted_numerically) {
       r.got = verdict::error;
       notes.insert(notes.begin(), "the symbolic proof and the exact counterexample disagree: a bug in a backend");
     } else {
       r.got = verdict::proved;
-      if (refuted_numerically) notes.push_back("a trial failure on the condition, not checked exactly, is rounding: the proof is symbolic");
-      ev.counter.reset();
     }
+    notes.insert(notes.end(), pr->notes.begin(), pr->notes.end());
   } else {
+    // Not 0, or not shown to be: only an exact counterexample refutes, and a condition needs one off it.
     r.residual = pr->residual;
-    r.condition = pr->condition;
-    if (id.given_lhs) {
-      r.got = refuted_numerically ? verdict::refuted : verdict::numeric;
-      if (!refuted_numerically) notes.insert(notes.begin(), "the residual was not shown to vanish where the condition holds");
+    r.condition = pr->condition();
+    r.condition_factors = pr->condition_factors;
+    if (!ev.counter) ev.counter = pr->counter;
+    if (!ev.counter && !id.given_lhs) {
+      // Small exact points find where, then larger ones.
+      ev.counter = evaluate_randomly(id, identity_seed(options.seed, id) + 1, 3, 40).counter;
+      if (!ev.counter) ev.counter = evaluate_randomly(id, identity_seed(options.seed, id) + 3, 1000, 12).counter;
+    }
+    notes.insert(notes.end(), pr->notes.begin(), pr->notes.end());
+    if (!ev.counter) {
+      r.got = verdict::numeric;
+      if (pr->outcome == proof::status::nonzero)
+        notes.insert(notes.begin(), "the residual is not 0, but no exact counterexample was found");
     } else {
-      r.got = pr->condition ? verdict::conditional : verdict::refuted;
-      // Refuted symbolically, but no trial failed: small exact points find where.
-      if (!ev.counter) ev.counter = evaluate_randomly(id, identity_seed(options.seed, id) + 1, 3, 40).counter;
+      r.got = r.condition && !id.given_lhs ? verdict::conditional : verdict::refuted;
     }
   }
   if (r.trials == 0 && r.skipped > 0 && r.got != verdict::proved && !ev.counter) {
@@ -322,7 +350,8 @@ std::vector<result> run(const std::vector<const identity*>& ids, const run_optio
         try {
           pr = deserialize(c.output);
         } catch (const std::exception& e) {
-          pr = proof{proof::status::error, {}, std::nullopt, std::string("the proof's process failed: ") + e.what()};
+          pr = proof{};
+          pr->message = std::string("the proof's process failed: ") + e.what();
         }
       }
       finish(c.index, combine(id, options, std::move(c.evidence), pr, c.numeric_seconds + elapsed));

@@ -119,7 +119,7 @@ point parse_replay(const identity& id, const std::string& token) {
   point p;
   for (const auto& b : id.scope) {
     if (b->from != binding::source::input) continue;
-    input_value v{b->name, lang::is_complex(b->kind), {}};
+    input_value v{b->name, lang::is_complex(b->kind), {}, {}};
     auto const it = given.find(b->name);
     if (it == given.end()) {
       if (std::find(used.begin(), used.end(), b->name) != used.end())

@@ -35,7 +35,7 @@ class input_generator {
   explicit input_generator(std::uint64_t seed) : rng_(seed) {}
 
   input_value draw(const binding& b) {
-    input_value v{b.name, lang::is_complex(b.kind), {}};
+    input_value v{b.name, lang::is_complex(b.kind), {}, {}};
     std::size_t const n = lang::components(b.kind);
     std::vector<double> re = draw_reals(n), im = v.complex ? draw_reals(n) : std::vector<double>(n, 0.0);
     if (b.kind == lang::input_kind::cquat) null_element(re, im);

@@ -33,6 +33,9 @@ struct input_value {
   std::string name;
   bool complex = false;
   std::vector<std::complex<double>> components;
+  /// The exact value of each component where one is not a double (`1/3`, `sqrt(2)`: a point solved onto a
+  /// condition); empty when the doubles are the values.
+  std::vector<std::string> exact;
 };
 
 struct counterexample {
@@ -54,7 +57,8 @@ struct result {
   double seconds = 0;
   std::optional<counterexample> counter;
   std::vector<std::string> residual;  ///< non-zero components of the symbolic LHS - RHS
-  std::optional<std::string> condition;
+  std::optional<std::string> condition;      ///< the factors joined by ` * `, in full
+  std::vector<std::string> condition_factors;  ///< each factor in full; the text report shortens long ones
   std::optional<std::string> message;  ///< an error's reason, or a note (unproved, could not satisfy `given`)
 
   bool ok() const { return meets(got, expected); }

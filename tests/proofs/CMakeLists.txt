@@ -37,7 +37,7 @@ mathc_run_test("run --baseline of a missing file is an error" 2 "cannot read bas
   run ${inputs}/small.mcv --baseline ${CMAKE_CURRENT_BINARY_DIR}/no-such-baseline.json)
 mathc_run_test("list shows suite.name, expectation and statement" 0 "^small.associative  fails  U\\*\\(V\\*S\\) == \\(U\\*V\\)\\*S$"
   list ${inputs}/small.mcv)
-mathc_run_test("prove decides one identity" 0 "^prove.identity  proved$"
+mathc_run_test("prove decides one identity" 0 "^prove.identity  proved  \\(checked exactly at 3 random points\\)$"
   prove "U*V == (x0*V)^(U*x0)" --vars "U V : quat")
 mathc_run_test("run --help explains the options" 0 "--write-baseline FILE" run --help)
 if(MATHC_XMLLINT)

@@ -65,7 +65,7 @@ TEST_CASE("a false identity is refuted with a shrunk, exactly checked counterexa
 TEST_CASE("the shrinker keeps the failure and reaches small integers", "[proofs][shrink]") {
   suite const s = make_suite("suite t\nvars U : quat\nfails one_sign: U*x0 == U\n");
   const identity& id = s.identities[0];
-  point const found{{"U", false, quat(0.37, -2.5, 13.25, -0.015)}};
+  point const found{{"U", false, quat(0.37, -2.5, 13.25, -0.015), {}}};
   REQUIRE(check_at(id, found).outcome == check::fails);
   point const small = shrink(id, found);
   CHECK(small[0].components == quat(0, 0, 0, -1));
@@ -112,7 +112,7 @@ TEST_CASE("rounding never refutes a true identity: failures are re-checked exact
   // (U + 1e17) - 1e17 loses U's scalar part in doubles; exactly it is U.
   suite const s = make_suite("suite t\nvars U : quat\nholds cancel: (U + [1e17 0 0 0]) - [1e17 0 0 0] == U\n");
   const identity& id = s.identities[0];
-  point const p{{"U", false, quat(0.3, 1, 2, 3)}};
+  point const p{{"U", false, quat(0.3, 1, 2, 3), {}}};
   CHECK(check_at(id, p).outcome == check::fails);
   exact_result const e = exact_at(id, p);
   CHECK(e.defined);
@@ -127,12 +127,12 @@ TEST_CASE("rounding never refutes a true identity: failures are re-checked exact
 TEST_CASE("the tolerance scales with the values compared", "[proofs][trial]") {
   suite const s = make_suite(
       "suite t\nvars U : quat\nholds inv: qinv(U)^U == x0\nfails tiny: U == U + [1e-6 0 0 0]\n");
-  point const big{{"U", false, quat(1e150, -3e149, 2e150, 1e149)}};
-  point const small{{"U", false, quat(1e-150, -3e-149, 2e-150, 1e-149)}};
+  point const big{{"U", false, quat(1e150, -3e149, 2e150, 1e149), {}}};
+  point const small{{"U", false, quat(1e-150, -3e-149, 2e-150, 1e-149), {}}};
   CHECK(check_at(s.identities[0], big).outcome == check::holds);
   CHECK(check_at(s.identities[0], small).outcome == check::holds);
   // A difference of 1e-6 against values of size 1 is a failure, not rounding.
-  CHECK(check_at(s.identities[1], point{{"U", false, quat(1, 0, 0, 0)}}).outcome == check::fails);
+  CHECK(check_at(s.identities[1], point{{"U", false, quat(1, 0, 0, 0), {}}}).outcome == check::fails);
 }
 
 TEST_CASE("undefined inputs are skipped and counted; undefined everywhere is an error", "[proofs][engine]") {

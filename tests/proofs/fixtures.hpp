@@ -10,13 +10,13 @@
 
 namespace mathc::test {
 
-inline proofs::input_value real_input(std::string name, double x) { return {std::move(name), false, {x}}; }
-inline proofs::input_value complex_input(std::string name, std::complex<double> z) { return {std::move(name), true, {z}}; }
+inline proofs::input_value real_input(std::string name, double x) { return {std::move(name), false, {x}, {}}; }
+inline proofs::input_value complex_input(std::string name, std::complex<double> z) { return {std::move(name), true, {z}, {}}; }
 inline proofs::input_value quat_input(std::string name, double a, double b, double c, double d) {
-  return {std::move(name), false, {a, b, c, d}};
+  return {std::move(name), false, {a, b, c, d}, {}};
 }
 inline proofs::input_value cquat_input(std::string name, std::vector<std::complex<double>> c) {
-  return {std::move(name), true, std::move(c)};
+  return {std::move(name), true, std::move(c), {}};
 }
 
 inline proofs::result make_result(std::string suite, std::string name, std::string statement, proofs::expectation e,

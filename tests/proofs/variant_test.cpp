@@ -143,8 +143,10 @@ TEST_CASE("a variant's rebindings are in force for trials, exact checks and proo
     suite s = make_suite("cq.mcv", dual);
     add_definitions(s, variant("variant dq\nrebind dual qinv(A : cquat) = real(A)° - 1i*(real(A)°^imag(A)^real(A)°)\n"));
     CHECK(decide_named(s, "qinv_formula").got == verdict::proved);
-    // The conjugate reading is an inverse only where sumsq(Ar) = 1; the residual has no single factor saying so.
-    CHECK(decide_named(s, "dual_qinv_left").got == verdict::refuted);
+    // An inverse only on the unit sphere of Ar: the condition is that sphere (a constant term, not definite).
+    result const r = decide_named(s, "dual_qinv_left");
+    CHECK(r.got == verdict::conditional);
+    CHECK(r.condition == std::optional<std::string>("-1+Ar0^2+Ar1^2+Ar2^2+Ar3^2"));
   }
   SECTION("a function of a variant clashing with a suite's is an error") {
     suite s = make_suite("s.mcv", "suite s\nvars U : quat\nholds t: U == U\n");

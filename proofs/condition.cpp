@@ -1,0 +1,91 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include "proofs/condition.hpp"
+
+#include "proofs/shrink.hpp"
+#include "proofs/sides.hpp"
+#include "proofs/variety.hpp"
+#include "symbolic/symbolic_backend.hpp"
+
+#include <algorithm>
+#include <random>
+
+namespace mathc::proofs {
+
+using GiNaC::ex;
+
+std::vector<ex> condition_equations(const identity& id) {
+  if (!id.given_lhs) return {};
+  lang::symbolic_backend backend;
+  auto const s = evaluate_sides(backend, id, [](const binding& b, std::size_t) {
+    return lang::symbolic_input(b.name, b.kind);
+  });
+  std::vector<ex> out;
+  for (std::size_t k = 0; k < s.given_lhs->size(); ++k)
+    for (const ex& d : {s.given_lhs->elements[k].re - s.given_rhs->elements[k].re,
+                        s.given_lhs->elements[k].im - s.given_rhs->elements[k].im}) {
+      ex const n = GiNaC::numer(GiNaC::normal(d)).expand();
+      if (!n.is_zero()) out.push_back(n);
+    }
+  return out;
+}
+
+std::vector<exact_sample> samples_on(const identity& id, const std::vector<ex>& equations, std::uint64_t seed,
+                                     std::size_t count, int attempts) {
+  std::vector<std::vector<ex>> const parts = equations.empty() ? std::vector<std::vector<ex>>{{}} : components(equations);
+  std::vector<ex> const symbols = input_symbols(id);
+  std::mt19937_64 rng(seed);
+  std::vector<exact_sample> out;
+  for (const auto& part : parts) {
+    std::vector<exact_sample> rational, other;
+    for (int a = 0; a < attempts && rational.size() < count; ++a) {
+      // Small integers first, as a person would try them; fifths, which keep a quadratic such as
+      // sumsq(U) = 1 solvable; then larger integers, which avoid special positions.
+      int const kind = a % 4;
+      int const range = kind == 0 ? 3 : kind == 1 ? 4 : kind == 2 ? 20 : 1000;
+      std::uniform_int_distribution<int> draw(-range, range);
+      std::optional<GiNaC::exmap> const p = point_on(part, symbols, [&](const ex&) {
+        return kind == 1 ? ex(GiNaC::numeric(draw(rng), 5)) : ex(draw(rng));
+      });
+      if (!p) continue;
+      bool const is_rational = is_rational_point(*p);
+      if (!is_rational && other.size() >= count) continue;
+      exact_result const value = exact_at(id, *p);
+      if (!value.defined || !value.on_condition) continue;
+      (is_rational ? rational : other).push_back({*p, value});
+    }
+    rational.insert(rational.end(), other.begin(), other.end());  // rational ones first
+    if (rational.size() > count) rational.resize(count);
+    for (auto& s : rational) out.push_back(std::move(s));
+  }
+  return out;
+}
+
+std::vector<exact_sample> samples(const identity& id, std::uint64_t seed, std::size_t count, int attempts) {
+  return samples_on(id, {}, seed, count, attempts);
+}
+
+std::optional<GiNaC::exmap> project(const identity& id, const std::vector<ex>& equations, const point& p) {
+  GiNaC::exmap from_trial;
+  std::size_t k = 0;
+  for (const auto& b : id.scope) {
+    if (b->from != binding::source::input) continue;
+    auto const v = lang::symbolic_input(b->name, b->kind);
+    for (std::size_t c = 0; c < v.size(); ++c) {
+      if (GiNaC::is_a<GiNaC::symbol>(v.elements[c].re)) from_trial[v.elements[c].re] = sym::from_numeric(p[k].components[c].real());
+      if (GiNaC::is_a<GiNaC::symbol>(v.elements[c].im)) from_trial[v.elements[c].im] = sym::from_numeric(p[k].components[c].imag());
+    }
+    ++k;
+  }
+  return point_on(equations, input_symbols(id), [&](const ex& s) { return from_trial.at(s); });
+}
+
+counterexample counterexample_at(const identity& id, const exact_sample& s) {
+  point const all = as_point(id, s.values);
+  std::vector<std::string> const used = used_inputs(id);
+  point shown;
+  for (const auto& v : all)
+    if (std::find(used.begin(), used.end(), v.name) != used.end()) shown.push_back(v);
+  return counterexample{shown, shown, s.value.difference, true, replay_token(id, all)};
+}
+
+}  // namespace mathc::proofs

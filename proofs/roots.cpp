@@ -1,0 +1,144 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include "proofs/roots.hpp"
+
+namespace mathc::proofs {
+
+using GiNaC::ex;
+
+ex root_set::operator()(const ex& e) {
+  if (!GiNaC::is_a<GiNaC::power>(e)) return e.map(*this);
+  ex const base = e.op(0).map(*this);
+  ex const exponent = e.op(1);
+  if (GiNaC::is_a<GiNaC::numeric>(exponent)) {
+    GiNaC::numeric const n = GiNaC::ex_to<GiNaC::numeric>(exponent);
+    if (n.is_rational() && n.denom() == 2) return GiNaC::pow(root_of(base), n.numer());
+  }
+  return GiNaC::pow(base, exponent.map(*this));
+}
+
+// An existing t when `base` equals its radicand as a rational function, 1/t when it equals the radicand's
+// reciprocal (normal() writes both forms; sqrt(1/f) = 1/sqrt(f) for the principal roots of f > 0), else a new t.
+ex root_set::root_of(const ex& base) {
+  ex const radicand = GiNaC::normal(base);
+  for (const auto& r : roots_) {
+    if (GiNaC::normal(r.radicand - radicand).is_zero()) return r.t;
+    if (GiNaC::normal(r.radicand * radicand - 1).is_zero()) return 1 / r.t;
+  }
+  roots_.push_back({GiNaC::symbol("t" + std::to_string(roots_.size())), radicand});
+  return roots_.back().t;
+}
+
+ex root_set::reduce(ex n) const {
+  for (auto it = roots_.rbegin(); it != roots_.rend(); ++it) {
+    ex const r = GiNaC::normal(it->radicand);
+    ex const q = GiNaC::denom(r);
+    n = n.expand();
+    // Where q vanishes the root is undefined; a relation without t^2 would reduce nothing soundly.
+    if (q.is_zero() || n.degree(it->t) < 2) continue;
+    n = GiNaC::prem(n, q * GiNaC::pow(it->t, 2) - GiNaC::numer(r), it->t);
+  }
+  return n.expand();
+}
+
+ex root_set::reduced_numerator(const ex& e) { return reduce(GiNaC::numer(GiNaC::normal((*this)(e)))); }
+
+bool root_set::vanishes(const ex& n) const {
+  ex const r = reduce(n);
+  if (r.is_zero()) return true;
+  if (!has_roots(r)) return false;
+  ex const factored = GiNaC::factor(r);
+  auto check = [&](ex f) {
+    if (GiNaC::is_a<GiNaC::power>(f)) f = f.op(0);
+    return has_roots(f) && factor_vanishes(f.expand());
+  };
+  if (!GiNaC::is_a<GiNaC::mul>(factored)) return check(factored);
+  for (std::size_t k = 0; k < factored.nops(); ++k)
+    if (check(factored.op(k))) return true;
+  return false;
+}
+
+// h = a*t + b with a, b free of t. With t >= 0: if a*t and -b have one sign, then a*t = -b follows from
+// (a*t)^2 = b^2, which is a^2*p - b^2*q = 0 for t^2 = p/q, a polynomial free of t decided recursively.
+bool root_set::factor_vanishes(const ex& h) const {
+  for (auto it = roots_.rbegin(); it != roots_.rend(); ++it) {
+    if (!h.is_polynomial(it->t) || h.degree(it->t) != 1) continue;
+    ex const a = h.coeff(it->t, 1), b = h.coeff(it->t, 0);
+    bool const same_sign = (nonnegative(a) && nonnegative(-b)) || (nonnegative(-a) && nonnegative(b));
+    if (!same_sign) continue;
+    ex const r = GiNaC::normal(it->radicand);
+    if (vanishes((GiNaC::pow(a, 2) * GiNaC::numer(r) - GiNaC::pow(b, 2) * GiNaC::denom(r)).expand())) return true;
+  }
+  return false;
+}
+
+bool root_set::nonnegative_terms(const ex& e) const {
+  auto factor_ok = [&](const ex& f) {
+    if (GiNaC::is_a<GiNaC::symbol>(f)) return is_root(f);
+    if (!GiNaC::is_a<GiNaC::power>(f) || !GiNaC::is_a<GiNaC::numeric>(f.op(1))) return false;
+    GiNaC::numeric const k = GiNaC::ex_to<GiNaC::numeric>(f.op(1));
+    if (!k.is_pos_integer()) return false;
+    if (is_root(f.op(0))) return true;
+    return k.is_even() && GiNaC::is_a<GiNaC::symbol>(f.op(0));
+  };
+  auto term_ok = [&](const ex& term) {
+    if (GiNaC::is_a<GiNaC::numeric>(term)) {
+      GiNaC::numeric const c = GiNaC::ex_to<GiNaC::numeric>(term);
+      return c.is_rational() && !c.is_negative();
+    }
+    if (!GiNaC::is_a<GiNaC::mul>(term)) return factor_ok(term);
+    for (std::size_t k = 0; k < term.nops(); ++k) {
+      const ex& f = term.op(k);
+      if (GiNaC::is_a<GiNaC::numeric>(f)) {
+        GiNaC::numeric const c = GiNaC::ex_to<GiNaC::numeric>(f);
+        if (!c.is_rational() || c.is_negative()) return false;
+      } else if (!factor_ok(f)) {
+        return false;
+      }
+    }
+    return true;
+  };
+  if (!GiNaC::is_a<GiNaC::add>(e)) return term_ok(e);
+  for (std::size_t k = 0; k < e.nops(); ++k)
+    if (!term_ok(e.op(k))) return false;
+  return true;
+}
+
+bool root_set::nonnegative(const ex& e) const {
+  ex const expanded = e.expand();
+  if (nonnegative_terms(expanded)) return true;
+  if (!expanded.info(GiNaC::info_flags::polynomial)) return false;
+  ex const factored = GiNaC::factor(expanded);
+  if (!GiNaC::is_a<GiNaC::mul>(factored)) return false;
+  for (std::size_t k = 0; k < factored.nops(); ++k) {
+    ex const f = factored.op(k);
+    bool const even_power = GiNaC::is_a<GiNaC::power>(f) && GiNaC::is_a<GiNaC::numeric>(f.op(1)) &&
+                            GiNaC::ex_to<GiNaC::numeric>(f.op(1)).is_even();
+    if (!even_power && !nonnegative_terms(f.expand())) return false;
+  }
+  return true;
+}
+
+root_set root_set::substituted(const ex& x, const ex& value) const {
+  root_set out = *this;
+  for (auto& r : out.roots_) r.radicand = GiNaC::normal(r.radicand.subs(x == value));
+  return out;
+}
+
+ex root_set::restore(ex e) const {
+  for (auto it = roots_.rbegin(); it != roots_.rend(); ++it) e = e.subs(it->t == GiNaC::sqrt(it->radicand));
+  return e;
+}
+
+bool root_set::has_roots(const ex& e) const {
+  for (const auto& r : roots_)
+    if (e.has(r.t)) return true;
+  return false;
+}
+
+bool root_set::is_root(const ex& e) const {
+  for (const auto& r : roots_)
+    if (e.is_equal(r.t)) return true;
+  return false;
+}
+
+}  // namespace mathc::proofs

@@ -1,0 +1,59 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// proofs/roots.hpp: square roots in a symbolic residual, made polynomial. Each b^(k/2) becomes t^k for a new symbol
+// t with t^2 = b; powers t^2 are then reduced by pseudo-division, so a root cannot hide a 0. In Math-c a real root
+// is the principal root of a non-negative radicand (a negative one is a domain error), so t >= 0, and that sign is
+// what decides identities such as sqrt(f*g) == sqrt(f)*sqrt(g): a*t + b = 0 follows from a^2*t^2 = b^2 when a*t and
+// -b are provably of one sign. Method and limits: docs/verdicts.md, "Roots".
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <vector>
+
+namespace mathc::proofs {
+
+class root_set : public GiNaC::map_function {
+ public:
+  struct root {
+    GiNaC::symbol t;
+    GiNaC::ex radicand;  ///< a rational function of the inputs and of earlier roots
+  };
+
+  /// `e` with each b^(k/2) replaced by t^k, innermost roots first, reusing a root whose radicand is b (or 1/b).
+  GiNaC::ex operator()(const GiNaC::ex& e) override;
+
+  /// `n` with every t^2 replaced by its radicand: pseudo-remainders by q*t^2 - p, outermost root first. It is 0
+  /// exactly where n is, wherever the radicands' denominators q are not 0 (where the roots are defined).
+  GiNaC::ex reduce(GiNaC::ex n) const;
+
+  /// The numerator of `e` with its roots replaced and reduced: it vanishes where e does, where e is defined.
+  GiNaC::ex reduced_numerator(const GiNaC::ex& e);
+
+  /// Whether the polynomial `n` (in the inputs and the roots) is 0 at every point where the roots are defined:
+  /// it reduces to 0, or a factor a*t + b of it does by the sign rule above.
+  bool vanishes(const GiNaC::ex& n) const;
+
+  /// Whether `e` is >= 0 at every real point where the roots are defined: each term of it (or of each factor of
+  /// it, or each factor taken to an even power) is a positive number times even powers of inputs and any powers
+  /// of roots.
+  bool nonnegative(const GiNaC::ex& e) const;
+
+  /// The same set with `x` replaced by `value` in every radicand.
+  root_set substituted(const GiNaC::ex& x, const GiNaC::ex& value) const;
+
+  /// The roots put back, for display: t becomes sqrt(radicand).
+  GiNaC::ex restore(GiNaC::ex e) const;
+
+  bool has_roots(const GiNaC::ex& e) const;
+  bool is_root(const GiNaC::ex& e) const;
+  const std::vector<root>& roots() const { return roots_; }
+
+ private:
+  GiNaC::ex root_of(const GiNaC::ex& base);
+  bool factor_vanishes(const GiNaC::ex& h) const;
+  bool nonnegative_terms(const GiNaC::ex& e) const;
+
+  std::vector<root> roots_;
+};
+
+}  // namespace mathc::proofs
