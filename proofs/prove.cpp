@@ -204,7 +204,9 @@ proof prove(const identity& id) {
     std::vector<exact_sample> const on = samples_on(id, {f}, check_seed(id), 1, 12);
     std::string const text = recognise(id, f).value_or(print(f));
     if (on.empty()) {
-      out.notes.push_back("not a condition, as no point of it was found where the identity is defined: " + text + " = 0");
+      std::size_t const terms = GiNaC::is_a<GiNaC::add>(f) ? f.nops() : 1;
+      out.notes.push_back("not a condition, as no point of it was found where the identity is defined: " +
+                          (terms > 16 ? "a factor of " + std::to_string(terms) + " terms" : text) + " = 0");
       continue;
     }
     if (!on[0].value.zero) {

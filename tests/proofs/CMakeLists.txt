@@ -3,7 +3,7 @@
 mathc_add_test(mathc_proofs_tests proofs
   LIBRARIES mathc::proofs nlohmann_json::nlohmann_json
   SOURCES report_test.cpp baseline_test.cpp select_test.cpp engine_test.cpp variant_test.cpp
-          classify_test.cpp)
+          classify_test.cpp method_test.cpp soundness_test.cpp)
 target_compile_definitions(mathc_proofs_tests PRIVATE MATHC_CLASSIFY_SUITE="${PROJECT_SOURCE_DIR}/proofs/classify.mcv")
 
 # The JUnit report is also checked by a real XML parser when one is installed (Debian: libxml2-utils).

@@ -1,0 +1,157 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// tests/proofs/method_test.cpp: the prover's methods one at a time, on polynomials whose answers can be checked by
+// hand: definiteness (proofs/definite.hpp), roots and their signs (proofs/roots.hpp), case splits over a condition
+// and exact points on it (proofs/variety.hpp).
+#include "proofs/definite.hpp"
+#include "proofs/roots.hpp"
+#include "proofs/variety.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <random>
+
+using namespace mathc::proofs;
+using GiNaC::ex;
+using GiNaC::pow;
+using GiNaC::symbol;
+
+namespace {
+
+symbol const x("x"), y("y"), z("z"), w("w");
+
+struct form_case {
+  ex f;
+  sign_form form;
+};
+
+}  // namespace
+
+TEST_CASE("definiteness from the terms of a polynomial", "[proofs][definite]") {
+  std::vector<form_case> const cases{
+      {x * x + y * y + 1, sign_form::definite},        // never 0
+      {-x * x - 2 * pow(y, 4) - 3, sign_form::definite},  // its negation: never 0 either
+      {ex(7), sign_form::definite},
+      {ex(-1), sign_form::definite},
+      {x * x + y * y, sign_form::semidefinite},  // 0 only where x = y = 0
+      {-x * x - y * y, sign_form::semidefinite},  // the same with either sign
+      {pow(x, 2) * pow(y, 2) + pow(z, 4), sign_form::semidefinite},
+      {x * x + y * y - 1, sign_form::indefinite},  // the unit circle: a real condition
+      {-x * x - y * y + 1, sign_form::indefinite},
+      {x * x - y * y, sign_form::indefinite},
+      {x * x + y, sign_form::indefinite},
+      {x * x - 2 * x + 2, sign_form::indefinite},  // (x-1)^2 + 1 has no real zero, but its terms do not show it
+      {ex(0), sign_form::indefinite},
+      {x, sign_form::indefinite},
+  };
+  for (const auto& c : cases) {
+    CAPTURE(c.f);
+    CHECK(form_of(c.f) == c.form);
+  }
+}
+
+TEST_CASE("roots: principal roots are non-negative, and that decides identities of roots", "[proofs][roots]") {
+  root_set roots;
+  // sqrt(x^2*y^2 + 1)... kept general: three roots of squares' sums.
+  ex const f = x * x + 1, g = y * y + 1;
+  ex const e = GiNaC::sqrt(f * g) - GiNaC::sqrt(f) * GiNaC::sqrt(g);
+  ex const n = roots.reduced_numerator(e);
+  REQUIRE(roots.roots().size() == 3);
+  CHECK_FALSE(n.is_zero());    // t0 - t1*t2 is not 0 as a polynomial
+  CHECK(roots.vanishes(n));    // but is, as t0 >= 0, t1*t2 >= 0 and t0^2 = t1^2*t2^2
+
+  SECTION("a difference of roots with opposite signs is not 0") {
+    root_set r;
+    ex const m = r.reduced_numerator(GiNaC::sqrt(f * g) + GiNaC::sqrt(f) * GiNaC::sqrt(g));
+    CHECK_FALSE(r.vanishes(m));  // t0 + t1*t2 = 0 only where both are 0, which f, g > 0 never are
+  }
+  SECTION("the squares agreeing is not enough when the signs are unknown") {
+    root_set r;
+    // sqrt(x^2) - x: its square vanishes, but sqrt(x^2) = |x|, which is -x for x < 0.
+    ex const m = r.reduced_numerator(GiNaC::sqrt(x * x) - x);
+    CHECK_FALSE(r.vanishes(m));
+  }
+  SECTION("nonnegative: roots, even powers, positive coefficients, and products of them") {
+    root_set r;
+    ex const t = r.reduced_numerator(GiNaC::sqrt(f));
+    CHECK(r.nonnegative(t));
+    CHECK(r.nonnegative(3 * t * x * x + pow(y, 4)));
+    CHECK(r.nonnegative(pow(x - y, 2) * t));  // a factor squared
+    CHECK_FALSE(r.nonnegative(-t));
+    CHECK_FALSE(r.nonnegative(x * t));
+    CHECK_FALSE(r.nonnegative(x * x - 1));
+  }
+  SECTION("t^2 is reduced to its radicand") {
+    root_set r;
+    ex const m = r.reduced_numerator(pow(GiNaC::sqrt(f), 2) - f);
+    CHECK(m.is_zero());
+  }
+}
+
+TEST_CASE("case splits decide a polynomial on a condition's real zero set", "[proofs][variety]") {
+  root_set const none;
+  SECTION("a product condition is a split: both factors must do") {
+    // x*y = 0: x vanishes on the x = 0 branch only; x*y vanishes on both.
+    CHECK_FALSE(vanishes_on(x, {x * y}, none));
+    CHECK(vanishes_on(x * y * z, {x * y}, none));
+    CHECK(vanishes_on(x * z + y * z, {(x + y) * w}, none) == false);
+    CHECK(vanishes_on((x + y) * w * z, {(x + y) * w}, none));
+  }
+  SECTION("solving for a variable keeps the branch where its coefficient is 0") {
+    // y*x + z = 0 with n = x*y + z: solved x = -z/y, n = 0 there; where y = 0 the condition says z = 0, and n = 0.
+    CHECK(vanishes_on(x * y + z, {y * x + z}, none));
+    // n = x + z/y has numerator x*y + z, but take n = x*y*y + z*y: fine on both branches.
+    CHECK(vanishes_on(x * y * y + z * y, {y * x + z}, none));
+    // n = x*z: on y*x + z = 0 with y = 0, z = 0 and n = 0; with y != 0, x*z = -z^2/y, not 0.
+    CHECK_FALSE(vanishes_on(x * z, {y * x + z}, none));
+    // n = z: where y = 0 the condition forces z = 0, but elsewhere z = -x*y is not 0.
+    CHECK_FALSE(vanishes_on(z, {y * x + z}, none));
+    // n = x: the branch y = z = 0 leaves x free, so x does not vanish on the set, though x*y + z = 0, x = 0 is
+    // a line of it. This is the defect where the solved branch alone said `proved`.
+    CHECK_FALSE(vanishes_on(x, {y * x}, none));
+  }
+  SECTION("a quadratic condition reduces by pseudo-division") {
+    CHECK(vanishes_on(x * x + y * y - 1 + 0 * z, {x * x + y * y - 1}, none));
+    CHECK(vanishes_on(pow(x, 4) - pow(1 - y * y, 2), {x * x + y * y - 1}, none));
+    CHECK_FALSE(vanishes_on(x - 1, {x * x + y * y - 1}, none));
+  }
+  SECTION("several conditions hold together") {
+    CHECK(vanishes_on(x + y, {x - z, y + z}, none));
+    CHECK_FALSE(vanishes_on(x + y, {x - z}, none));
+  }
+  SECTION("a condition without real points leaves nothing to prove") {
+    CHECK(vanishes_on(x, {x * x + y * y + 1}, none));
+  }
+}
+
+TEST_CASE("exact points on a condition", "[proofs][variety]") {
+  std::mt19937_64 rng(7);
+  std::uniform_int_distribution<int> draw(-5, 5);
+  auto random = [&](const ex&) { return ex(draw(rng)); };
+  std::vector<ex> const symbols{x, y, z};
+  SECTION("a linear condition is solved rationally") {
+    for (int k = 0; k < 20; ++k) {
+      auto const p = point_on({2 * x * y + z - 1}, symbols, random);
+      if (!p) continue;
+      CHECK(is_rational_point(*p));
+      CHECK((2 * x * y + z - 1).subs(*p).is_zero());
+    }
+  }
+  SECTION("a quadratic one with an exact root") {
+    int found = 0;
+    for (int k = 0; k < 40; ++k) {
+      auto const p = point_on({x * x + y * y + z * z - 30}, symbols, random);
+      if (!p) continue;
+      ++found;
+      CHECK(GiNaC::normal((x * x + y * y + z * z - 30).subs(*p)).is_zero());
+    }
+    CHECK(found > 0);
+  }
+  SECTION("no point on a constant, nor where the condition has no real solution") {
+    CHECK_FALSE(point_on({ex(1)}, symbols, random));
+    CHECK_FALSE(point_on({x * x + 1}, symbols, random));
+  }
+  SECTION("components: one factor of each condition") {
+    CHECK(components({x * y, z}).size() == 2);
+    CHECK(components({ex(3)}).empty());
+  }
+}

@@ -1,0 +1,133 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// tests/proofs/soundness_test.cpp: verdicts that were once wrong, each with the outcome a careful person checks by
+// hand: no false proof, no condition that restates the identity or lies where it is undefined, no lost condition,
+// no vacuous pass, counterexamples exactly on the condition.
+#include "proofs/runner.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <memory>
+
+using namespace mathc;
+using namespace mathc::proofs;
+
+namespace {
+
+result decide_one(const std::string& body, std::size_t trials = 300) {
+  suite const s = parse_suite(std::make_shared<lang::source_file>(lang::source_file{"t.mcv", "suite t\n" + body}));
+  REQUIRE(s.identities.size() == 1);
+  run_options options;
+  options.trials = trials;
+  return decide(s.identities[0], options);
+}
+
+/// The component values of input `name` in a counterexample, as doubles.
+std::vector<std::complex<double>> input_of(const counterexample& c, const std::string& name) {
+  for (const auto& v : c.inputs)
+    if (v.name == name) return v.components;
+  FAIL("no input " << name);
+  return {};
+}
+
+}  // namespace
+
+TEST_CASE("a solved condition keeps the branch where the coefficient is 0", "[proofs][soundness][given]") {
+  // U(3)*U(2) = 0 is U3 = 0 or U2 = 0; on U2 = 0, U = [0 0 0 1] gives U*x0 - U = [0 0 0 -2].
+  result const r = decide_one("vars U : quat\nholds wrong: U*x0 == U given U(3)*U(2) == 0\n");
+  CHECK(r.got == verdict::refuted);
+  REQUIRE(r.counter);
+  CHECK(r.counter->exact);
+  auto const u = input_of(*r.counter, "U");
+  CHECK(u[3] != 0.0);
+  CHECK(u[2] * u[3] == 0.0);  // exactly on the condition, on the branch U2 = 0
+  SECTION("on the factor that does suffice it is proved") {
+    CHECK(decide_one("vars U : quat\nholds right: U*x0 == U given U(3) == 0\n").got == verdict::proved);
+  }
+}
+
+TEST_CASE("principal roots: identities of norms through sqrt are proved", "[proofs][soundness][roots]") {
+  for (const char* statement : {"sqrt(sumsq(U^V)) == sqrt(sumsq(U))*sqrt(sumsq(V))",
+                                "unitV(U)*unitV(V) == unitV(U*V)",
+                                "unitV(U)^unitV(V)° == unitV(U^V°)"}) {
+    CAPTURE(statement);
+    result const r = decide_one(std::string("vars U V : quat\nholds it: ") + statement + "\n");
+    CHECK(r.got == verdict::proved);
+    CHECK_FALSE(r.condition);
+  }
+  SECTION("a sign error among roots is refuted, never given a condition that restates it") {
+    result const r = decide_one("vars U V : quat\nfails it: sqrt(sumsq(U^V)) == -sqrt(sumsq(U))*sqrt(sumsq(V))\n");
+    CHECK(r.got != verdict::proved);
+    CHECK_FALSE(r.condition);
+  }
+}
+
+TEST_CASE("a factor with a constant term is a condition, not a sum of squares", "[proofs][soundness][condition]") {
+  // U^U° = sumsq(U)*x0, so U^U° == x0 holds exactly on the unit sphere.
+  result const r = decide_one("vars U : quat\nfails unit: U^U° == x0\n");
+  CHECK(r.got == verdict::conditional);
+  CHECK(r.condition == std::optional<std::string>("-1+U0^2+U1^2+U2^2+U3^2"));
+  REQUIRE(r.counter);
+  CHECK(r.counter->exact);
+  SECTION("and given that condition it is proved") {
+    CHECK(decide_one("vars U : quat\nholds unit: U^U° == x0 given sumsq(U) == 1\n").got == verdict::proved);
+  }
+  SECTION("a sum of squares plus a constant is never 0, so never a condition") {
+    result const s = decide_one("vars U : quat\nfails off: (sumsq(U) + 1)*x0 == 0*x0\n");
+    CHECK(s.got == verdict::refuted);
+    CHECK_FALSE(s.condition);
+  }
+}
+
+TEST_CASE("a condition with no real solution is an error, never a pass", "[proofs][soundness][given]") {
+  for (const char* condition : {"0 == 1", "sumsq(U) == -1"}) {
+    CAPTURE(condition);
+    result const r = decide_one(std::string("vars U : quat\nholds vacuous: U == x0 given ") + condition + "\n");
+    CHECK(r.got == verdict::error);
+    CHECK_FALSE(r.ok());
+    REQUIRE(r.message);
+    CHECK_THAT(*r.message, Catch::Contains("no real solution"));
+  }
+}
+
+TEST_CASE("small errors under a condition are refuted exactly on it", "[proofs][soundness][given]") {
+  struct example {
+    const char* body;
+    const char* input;
+  };
+  for (const example& e : {example{"vars B : quat\nholds wrong: B*x0 == 1.000001*B given B(3) == 0\n", "B"},
+                           example{"vars U : quat\nholds wrong: cinv(U)*U == x0 + 1e-12*x0 given U(3) == 0\n", "U"}}) {
+    CAPTURE(e.body);
+    result const r = decide_one(e.body);
+    CHECK(r.got == verdict::refuted);
+    REQUIRE(r.counter);
+    CHECK(r.counter->exact);
+    CHECK(input_of(*r.counter, e.input)[3] == 0.0);
+    bool any_nonzero = false;
+    for (const auto& d : r.counter->difference) any_nonzero = any_nonzero || d != "0";
+    CHECK(any_nonzero);
+  }
+}
+
+TEST_CASE("conditions are sets where the identity is defined and holds", "[proofs][soundness][condition]") {
+  SECTION("a 1e-12 shift has no condition: -sumsq(S) is not one") {
+    result const r = decide_one("vars S V : quat\nfails shift: sumsq(unitV(S)*V) == sumsq(V) + 1e-12\n");
+    CHECK(r.got == verdict::refuted);
+    CHECK_FALSE(r.condition);
+  }
+  SECTION("a factor that vanishes only where the identity is undefined is not a condition") {
+    // |c|^2, c = [T1 T2 T3] x [N1 N2 N3], is 0 only where n = c/|c| is undefined: the residual -|c|^2 is
+    // otherwise never 0 on the reals, whatever its expanded terms look like.
+    result const r = decide_one(
+        "vars T N : quat\nlet c = [0 T(1) T(2) T(3)]^[0 N(1) N(2) N(3)]\nlet n = [c(1) c(2) c(3)]/sqrt(sumsq([c(1) c(2) c(3)]))\n"
+        "fails m: sumsq([c(1) c(2) c(3)])*(sumsq(n) - 2) == 0\n");
+    CHECK(r.got == verdict::refuted);
+    CHECK_FALSE(r.condition);
+  }
+  SECTION("a large factor is kept, and the text says so") {
+    result const r = decide_one("vars U V S : quat\nvars k : real\nfails big: k*(dot(U^V, S) - 1) == 0\n");
+    CHECK(r.got == verdict::conditional);
+    REQUIRE(r.condition_factors.size() == 2);
+    CHECK(r.evidence().find("a factor of 17 terms") != std::string::npos);
+    CHECK(r.condition->size() > 100);  // the JSON report and the baseline carry the whole of it
+  }
+}
