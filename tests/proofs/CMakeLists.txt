@@ -6,6 +6,12 @@ mathc_add_test(mathc_proofs_tests proofs
           classify_test.cpp method_test.cpp soundness_test.cpp)
 target_compile_definitions(mathc_proofs_tests PRIVATE MATHC_CLASSIFY_SUITE="${PROJECT_SOURCE_DIR}/proofs/classify.mcv")
 
+# Mutants of every true identity of proofs/: none may be proved falsely (tests/proofs/mutants.hpp).
+mathc_add_test(mathc_mutation_tests proofs
+  LIBRARIES mathc::proofs
+  SOURCES mutation_test.cpp mutants.cpp)
+target_compile_definitions(mathc_mutation_tests PRIVATE MATHC_SUITES_DIR="${PROJECT_SOURCE_DIR}/proofs")
+
 # The JUnit report is also checked by a real XML parser when one is installed (Debian: libxml2-utils).
 find_program(MATHC_XMLLINT xmllint)
 if(MATHC_XMLLINT)
