@@ -1,10 +1,16 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// cli/cmd_list.cpp: `mathc-verify list [SUITE.mcv ...]`: the suites' identities, `suite.name  expected  statement`.
+// cli/cmd_list.cpp: `mathc-verify list [SUITE.mcv ...]`: the suites' identities, `suite.name  expected  statement`,
+// or as JSON lines, with each side's expansion for a second engine to decide them (`--format json --expand`).
 #include "cli/cli.hpp"
 
+#include "core/error.hpp"
 #include "proofs/select.hpp"
+#include "proofs/sides.hpp"
+#include "symbolic/print.hpp"
+#include "symbolic/symbolic_backend.hpp"
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <functional>
@@ -17,7 +23,45 @@ namespace {
 struct list_settings {
   std::vector<std::string> files;
   std::vector<std::string> filters;
+  std::string format = "text";
+  bool expand = false;
 };
+
+using json = nlohmann::ordered_json;
+
+/// One identity as a JSON object; with `expand`, its sides (and condition's) expanded as `expand --format json`
+/// prints a value, or the reason they could not be.
+json identity_json(const proofs::identity& id, bool expand) {
+  json j{{"suite", id.suite},
+         {"name", id.name},
+         {"expected", proofs::to_string(id.expected)},
+         {"statement", id.statement()},
+         {"mode", to_string(id.mode)}};
+  std::vector<sym::variable> variables;
+  json inputs = json::array();
+  for (const auto& b : id.scope)
+    if (b->from == proofs::binding::source::input) {
+      variables.push_back({b->name, b->kind});
+      inputs.push_back({{"name", b->name}, {"kind", lang::to_string(b->kind)}, {"symbols", sym::symbol_names(variables.back())}});
+    }
+  j["inputs"] = inputs;
+  if (!expand) return j;
+  try {
+    lang::symbolic_backend backend;
+    auto const s = proofs::evaluate_sides(backend, id, [](const proofs::binding& b, std::size_t) {
+      return lang::symbolic_input(b.name, b.kind);
+    });
+    sym::expand_options options;
+    options.variables = variables;
+    auto side = [&](const lang::symbolic_backend::value& v) { return json::parse(sym::to_json(sym::expansion_of(v, options))); };
+    j["lhs"] = side(s.lhs);
+    j["rhs"] = side(s.rhs);
+    j["given"] = s.given_lhs ? json::array({side(*s.given_lhs), side(*s.given_rhs)}) : json(nullptr);
+  } catch (const error& e) {
+    j["error"] = e.what();
+  }
+  return j;
+}
 
 int list_command(const list_settings& s) {
   std::ostream& out = std::cout;
@@ -34,6 +78,10 @@ int list_command(const list_settings& s) {
     std::vector<std::string> names;
     for (const auto* id : all) names.push_back(id->suite + "." + id->name);
     std::vector<std::size_t> const chosen = proofs::select(names, s.filters);
+    if (s.format == "json") {
+      for (std::size_t k : chosen) out << identity_json(*all[k], s.expand).dump() << "\n";
+      return loaded.errors.empty() ? exit_ok : exit_bad_input;
+    }
     std::size_t width = 0;
     for (std::size_t k : chosen) width = std::max(width, names[k].size());
     for (std::size_t k : chosen) {
@@ -59,6 +107,11 @@ std::function<int()> add_list_command(CLI::App& app) {
       ->type_name("GLOB")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  cmd->add_option("--format", s->format, "text, or json: an object per line with the inputs and the mode")
+      ->check(CLI::IsMember({"text", "json"}))
+      ->capture_default_str();
+  cmd->add_flag("--expand", s->expand,
+                "With --format json: each side and the condition expanded, as `expand --format json` prints them");
   cmd->footer("Exit status: 0, or 2 when a suite file does not parse (its diagnostic is printed).");
   return [s] { return list_command(*s); };
 }

@@ -179,6 +179,7 @@ json result_json(const report& rep, const result& r) {
   j["statement"] = r.statement;
   j["evidence"] = r.evidence();
   j["skipped"] = r.skipped;
+  j["condition_factors"] = r.condition_factors;
   if (r.counter) {
     j["first_found"] = inputs_of(r.counter->first_found);
     j["difference"] = r.counter->difference;

@@ -33,3 +33,4 @@ mathc_add_test(mathc_lang_tests lang
 
 add_subdirectory(cli)
 add_subdirectory(proofs)
+add_subdirectory(second_opinion)
