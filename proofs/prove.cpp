@@ -182,7 +182,7 @@ proof prove(const identity& id) {
   if (!conditions.empty()) {
     // Not shown to vanish on the condition: an exact point on it where it does not is a counterexample.
     out.outcome = proof::status::unknown;
-    for (const auto& p : samples_on(id, condition_equations(id), check_seed(id), 1, 30))
+    for (const auto& p : samples_on(id, condition_equations(id), check_seed(id), 4, 30))
       if (!p.value.zero) {
         out.outcome = proof::status::nonzero;
         out.counter = counterexample_at(id, p);

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // proofs/verdict.hpp: what the engine decides about an identity, and the evidence it shows.
-// Definitions: ../shared/spec/INTERFACE.md, "Verdicts".
+// What each verdict means and the evidence that earns it: docs/verdicts.md.
 #pragma once
 
 #include <complex>
@@ -15,11 +15,13 @@ namespace mathc::proofs {
 enum class expectation { holds, fails };
 
 enum class verdict {
-  proved,       ///< the symbolic difference normalises to 0 (where the `given` condition holds)
-  refuted,      ///< a counterexample, shrunk and checked exactly
-  conditional,  ///< refuted in general; a factor of the residual is the condition under which it holds
-  numeric,      ///< no counterexample in the trials, and no symbolic proof within the time limit
-  error,        ///< could not be evaluated: shape mismatch, division by zero everywhere, timeout
+  proved,       ///< a symbolic argument that it holds wherever defined (on the `given` condition's real points),
+                ///< confirmed by exact evaluation at random points
+  refuted,      ///< an exact counterexample (exactly on the `given` condition)
+  conditional,  ///< an exact counterexample, and a root-free factor of the residual where it holds, with a point
+  numeric,      ///< no counterexample, and no proof: the evidence is said in the message
+  error,        ///< nothing can be said: shape mismatch, undefined everywhere, a condition without real points,
+                ///< or a proof that its exact check contradicted
 };
 
 const char* to_string(expectation e);

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // symbolic/residual.hpp: the residual LHS - RHS of an identity, each component in GiNaC's normal form, and the
 // test for an identity that holds everywhere (every component of the residual is 0).
-// Definition: docs/interface.md, "Verdicts" (`proved`).
+// Verdicts built on it: docs/verdicts.md.
 #pragma once
 
 #include "symbolic/quat.hpp"

@@ -3,10 +3,16 @@
 # tests/cli/doc_block.sh DOC STATUS BINARY ARGS...: finds the line `$ mathc-verify ARGS...` in the Markdown file DOC,
 # runs BINARY ARGS... in the directory of the project (DOC's parent's parent), and passes when it exits with STATUS
 # and its standard output is exactly the lines that follow the `$` line up to the closing code fence.
+# With `--line 'ARGS'` instead of ARGS..., the arguments are read from that text as a shell would, quotes and all.
 set -u
 doc=$1 status=$2 binary=$3
 shift 3
-command_line="\$ mathc-verify $*"
+if [ "${1:-}" = --line ]; then
+  line=$2
+  command_line="\$ mathc-verify $line"
+  eval "set -- $line"
+fi
+command_line=${command_line:-"\$ mathc-verify $*"}
 expected=$(awk -v want="$command_line" '
   found && /^```/ { exit }
   found { print }

@@ -59,3 +59,20 @@ foreach(suite_file ${MATHC_SUITES})
   get_filename_component(suite_name ${suite_file} NAME_WE)
   add_test(NAME "suite: ${suite_name}" COMMAND mathc-verify run ${suite_file})
 endforeach()
+
+# docs/verdicts.md's examples, each compared with the output of its command (tests/cli/doc_block.sh).
+function(mathc_verdict_example name status line)
+  add_test(NAME "mathc-verify: docs/verdicts.md: ${name}"
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/doc_block.sh ${PROJECT_SOURCE_DIR}/docs/verdicts.md ${status}
+                   $<TARGET_FILE:mathc-verify> --line ${line})
+endfunction()
+mathc_verdict_example("proved through the signs of roots" 0
+  "prove 'sqrt(sumsq(U^V)) == sqrt(sumsq(U))*sqrt(sumsq(V))' --vars 'U V : quat'")
+mathc_verdict_example("proved on a condition" 0 "prove 'U*x0 == U given U(3) == 0' --vars 'U : quat'")
+mathc_verdict_example("refuted exactly on a condition" 1
+  "prove 'B*x0 == 1.000001*B given B(3) == 0' --vars 'B : quat'")
+mathc_verdict_example("conditional on a sphere" 1 "prove 'U^U° == x0' --vars 'U : quat'")
+mathc_verdict_example("proved given the sphere" 0 "prove 'U^U° == x0 given sumsq(U) == 1' --vars 'U : quat'")
+mathc_verdict_example("numeric where roots are not settled" 0 "prove 'sqrt(k^2) == abs(k)' --vars 'k : real'")
+mathc_verdict_example("a condition without real points is an error" 1
+  "prove 'U == x0 given sumsq(U) == -1' --vars 'U : quat'")

@@ -40,6 +40,14 @@ TEST_CASE("a solved condition keeps the branch where the coefficient is 0", "[pr
   auto const u = input_of(*r.counter, "U");
   CHECK(u[3] != 0.0);
   CHECK(u[2] * u[3] == 0.0);  // exactly on the condition, on the branch U2 = 0
+  SECTION("the prover alone finds the branch, without trials") {
+    result const p = decide_one("vars U : quat\nholds wrong: U*x0 == U given U(3)*U(2) == 0\n", 0);
+    CHECK(p.got == verdict::refuted);
+    REQUIRE(p.counter);
+    auto const v = input_of(*p.counter, "U");
+    CHECK(v[3] != 0.0);
+    CHECK(v[2] == 0.0);
+  }
   SECTION("on the factor that does suffice it is proved") {
     CHECK(decide_one("vars U : quat\nholds right: U*x0 == U given U(3) == 0\n").got == verdict::proved);
   }
