@@ -57,22 +57,9 @@ std::uint64_t check_seed(const identity& id) { return identity_seed(0x5ec0d, id)
 /// inputs are 0).
 std::vector<ex> candidate_factors(const ex& g, const root_set& roots) {
   std::vector<ex> out;
-  ex const f = GiNaC::factor(g);
-  auto consider = [&](ex factor) {
-    if (GiNaC::is_a<GiNaC::power>(factor)) factor = factor.op(0);
-    factor = factor.expand();
-    if (GiNaC::is_a<GiNaC::numeric>(factor) || roots.has_roots(factor)) return;
-    if (!factor.info(GiNaC::info_flags::rational_polynomial)) return;
-    if (form_of(factor) != sign_form::indefinite) return;
-    for (const auto& seen : out)
-      if ((seen - factor).expand().is_zero() || (seen + factor).expand().is_zero()) return;
-    out.push_back(factor);
-  };
-  if (GiNaC::is_a<GiNaC::mul>(f)) {
-    for (std::size_t k = 0; k < f.nops(); ++k) consider(f.op(k));
-  } else {
-    consider(f);
-  }
+  for (const ex& f : irreducible_factors(g))
+    if (!roots.has_roots(f) && f.info(GiNaC::info_flags::rational_polynomial) && form_of(f) == sign_form::indefinite)
+      out.push_back(f);
   return out;
 }
 

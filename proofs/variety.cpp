@@ -12,31 +12,6 @@ using GiNaC::ex;
 
 std::size_t term_count(const ex& e) { return GiNaC::is_a<GiNaC::add>(e) ? e.nops() : 1; }
 
-/// The distinct non-constant bases of the factors of `g` (g itself when it does not factor).
-std::vector<ex> irreducible_factors(const ex& g) {
-  ex factored;
-  try {
-    factored = GiNaC::factor(g);
-  } catch (const std::exception&) {
-    return {g};
-  }
-  std::vector<ex> out;
-  auto take = [&](ex f) {
-    if (GiNaC::is_a<GiNaC::power>(f) && GiNaC::is_a<GiNaC::numeric>(f.op(1))) f = f.op(0);
-    if (GiNaC::is_a<GiNaC::numeric>(f)) return;
-    f = f.expand();
-    for (const auto& seen : out)
-      if ((seen - f).expand().is_zero() || (seen + f).expand().is_zero()) return;
-    out.push_back(f);
-  };
-  if (GiNaC::is_a<GiNaC::mul>(factored)) {
-    for (std::size_t k = 0; k < factored.nops(); ++k) take(factored.op(k));
-  } else {
-    take(factored);
-  }
-  return out;
-}
-
 /// The symbols of `e` that are not roots, in a fixed order (GiNaC's own order changes between processes).
 std::vector<ex> inputs_in(const ex& e, const root_set& roots) {
   std::vector<ex> out;
@@ -125,6 +100,30 @@ class case_split {
 };
 
 }  // namespace
+
+std::vector<ex> irreducible_factors(const ex& g) {
+  ex factored;
+  try {
+    factored = GiNaC::factor(g);
+  } catch (const std::exception&) {
+    return {g};
+  }
+  std::vector<ex> out;
+  auto take = [&](ex f) {
+    if (GiNaC::is_a<GiNaC::power>(f) && GiNaC::is_a<GiNaC::numeric>(f.op(1))) f = f.op(0);
+    if (GiNaC::is_a<GiNaC::numeric>(f)) return;
+    f = f.expand();
+    for (const auto& seen : out)
+      if ((seen - f).expand().is_zero() || (seen + f).expand().is_zero()) return;
+    out.push_back(f);
+  };
+  if (GiNaC::is_a<GiNaC::mul>(factored)) {
+    for (std::size_t k = 0; k < factored.nops(); ++k) take(factored.op(k));
+  } else {
+    take(factored);
+  }
+  return out;
+}
 
 bool vanishes_on(const ex& n, const std::vector<ex>& conditions, const root_set& roots, int budget) {
   return case_split(budget).holds(n, conditions, roots);

@@ -27,6 +27,10 @@ namespace mathc::proofs {
 bool vanishes_on(const GiNaC::ex& n, const std::vector<GiNaC::ex>& conditions, const root_set& roots,
                  int budget = 512);
 
+/// The distinct non-constant factors of the polynomial `g`, each expanded, up to sign (g itself when GiNaC cannot
+/// factor it).
+std::vector<GiNaC::ex> irreducible_factors(const GiNaC::ex& g);
+
 /// The components of the set: one irreducible factor of each condition, for each choice of them (at most `most`);
 /// none when a condition is a non-zero constant.
 std::vector<std::vector<GiNaC::ex>> components(const std::vector<GiNaC::ex>& conditions, std::size_t most = 16);
