@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "proofs/condition.hpp"
 
+#include "proofs/roots.hpp"
 #include "proofs/shrink.hpp"
 #include "proofs/sides.hpp"
 #include "proofs/variety.hpp"
@@ -29,8 +30,24 @@ std::vector<ex> condition_equations(const identity& id) {
   return out;
 }
 
-std::vector<exact_sample> samples_on(const identity& id, const std::vector<ex>& equations, std::uint64_t seed,
+std::vector<exact_sample> samples_on(const identity& id, const std::vector<ex>& given, std::uint64_t seed,
                                      std::size_t count, int attempts) {
+  // An equation with an input outside its roots in which it is linear or quadratic is solved as it is (U = V/|V|);
+  // one without is solved with its roots squared away, a weaker equation, and exact_at keeps the points that are
+  // on the given one.
+  std::vector<ex> equations;
+  for (const ex& g : given) {
+    auto solvable = [&](const ex& s) { return g.is_polynomial(s) && g.degree(s) >= 1 && g.degree(s) <= 2; };
+    std::vector<ex> const symbols = input_symbols(id);
+    if (std::any_of(symbols.begin(), symbols.end(), solvable)) {
+      equations.push_back(g);
+      continue;
+    }
+    root_set roots;
+    std::optional<ex> const polynomial = roots.without_roots(roots.reduced_numerator(g));
+    if (!polynomial) return {};
+    equations.push_back(*polynomial);
+  }
   std::vector<std::vector<ex>> const parts = equations.empty() ? std::vector<std::vector<ex>>{{}} : components(equations);
   std::vector<ex> const symbols = input_symbols(id);
   std::mt19937_64 rng(seed);
@@ -43,9 +60,9 @@ std::vector<exact_sample> samples_on(const identity& id, const std::vector<ex>& 
       int const kind = a % 4;
       int const range = kind == 0 ? 3 : kind == 1 ? 4 : kind == 2 ? 20 : 1000;
       std::uniform_int_distribution<int> draw(-range, range);
-      std::optional<GiNaC::exmap> const p = point_on(part, symbols, [&](const ex&) {
-        return kind == 1 ? ex(GiNaC::numeric(draw(rng), 5)) : ex(draw(rng));
-      });
+      std::optional<GiNaC::exmap> const p = point_on(
+          part, symbols, [&](const ex&) { return kind == 1 ? ex(GiNaC::numeric(draw(rng), 5)) : ex(draw(rng)); },
+          static_cast<unsigned>(rng()));
       if (!p) continue;
       bool const is_rational = is_rational_point(*p);
       if (!is_rational && other.size() >= count) continue;

@@ -8,6 +8,8 @@
 
 #include <ginac/ginac.h>
 
+#include <cmath>
+
 namespace mathc::proofs {
 namespace {
 
@@ -23,17 +25,27 @@ std::string print(const GiNaC::ex& re, const GiNaC::ex& im) {
   return print(re) + (i[0] == '-' ? "" : "+") + i;
 }
 
-/// Whether `e`, free of symbols, is 0: normal() first, then 60 digits against the scale of the sides.
+/// |e| evaluated with `digits` significant digits, or -1 when it does not evaluate to a number.
+double magnitude(const GiNaC::ex& e, int digits) {
+  long const saved = GiNaC::Digits;
+  GiNaC::Digits = digits;
+  GiNaC::ex const x = GiNaC::evalf(GiNaC::abs(e));
+  GiNaC::Digits = saved;
+  return GiNaC::is_a<GiNaC::numeric>(x) ? GiNaC::ex_to<GiNaC::numeric>(x).to_double() : -1;
+}
+
+/// Whether `e`, free of symbols, is 0: normal() first; an exact rational other than 0 is not. Otherwise (roots,
+/// cos(2)) it is not 0 only when it is shown to be: the same clear magnitude at 60 and at 120 digits. The
+/// rounding of a cancellation that is exactly 0 shrinks as digits are added (1e45*(cos(2)^2+sin(2)^2-1) is 1e-15
+/// at 60 digits and 1e-75 at 120); a value that is not 0 stays.
 bool vanishes(const GiNaC::ex& e, double scale) {
   GiNaC::ex const n = GiNaC::normal(e);
   if (n.is_zero()) return true;
   if (GiNaC::is_a<GiNaC::numeric>(n) && GiNaC::ex_to<GiNaC::numeric>(n).is_rational()) return false;
-  long const saved = GiNaC::Digits;
-  GiNaC::Digits = 60;
-  GiNaC::ex const x = GiNaC::evalf(GiNaC::abs(n));
-  GiNaC::Digits = saved;
-  if (!GiNaC::is_a<GiNaC::numeric>(x)) return false;
-  return GiNaC::ex_to<GiNaC::numeric>(x).to_double() <= 1e-40 * (1 + scale);
+  double const coarse = magnitude(n, 60), fine = magnitude(n, 120);
+  if (coarse < 0 || fine < 0) return false;
+  bool const stable = std::abs(coarse - fine) <= 1e-6 * fine;
+  return !(stable && fine > 1e-100 * (1 + scale));
 }
 
 double scale_of(const symbolic_backend::value& a, const symbolic_backend::value& b) {

@@ -23,7 +23,7 @@ struct exact_result {
 };
 
 /// LHS - RHS at `p`, exactly. Square roots of rationals stay exact (GiNaC's sqrt(2)); a difference that does
-/// not normalise to 0 but evaluates below 1e-40 of its scale at 60 digits is taken as 0.
+/// not normalise to 0 is not 0 only when it evaluates to the same clear magnitude at 60 and at 120 digits.
 exact_result exact_at(const identity& id, const point& p);
 
 /// The same at the point where each input component's symbol (lang::symbolic_input's: U0, Ar1, k) has the exact

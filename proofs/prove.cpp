@@ -124,13 +124,19 @@ proof prove(const identity& id) {
   }
 
   root_set roots;
-  std::vector<ex> numerators;  // of each non-zero real and imaginary part, roots reduced
+  std::vector<ex> numerators;    // of each non-zero real and imaginary part, roots reduced
+  std::vector<ex> denominators;  // of every part, of the sides and of the condition: where one is 0, nothing is defined
+  auto fraction = [&](const ex& e) {
+    auto const [n, d] = roots.reduced_fraction(e);
+    denominators.push_back(d);
+    return n;
+  };
   for (std::size_t k = 0; k < s.lhs.size(); ++k) {
     // Roots are replaced before anything is normal()ised: normal() rewrites the radicands inside roots.
     ex const re = s.lhs.elements[k].re - s.rhs.elements[k].re;
     ex const im = s.lhs.elements[k].im - s.rhs.elements[k].im;
     std::string const label = s.lhs.size() == 1 ? "" : "[" + std::to_string(k) + "] = ";
-    ex const n_re = roots.reduced_numerator(re), n_im = roots.reduced_numerator(im);
+    ex const n_re = fraction(re), n_im = fraction(im);
     if (!n_re.is_zero()) numerators.push_back(n_re);
     if (!n_im.is_zero()) numerators.push_back(n_im);
     if (!n_re.is_zero() || !n_im.is_zero()) {
@@ -146,7 +152,7 @@ proof prove(const identity& id) {
     for (std::size_t k = 0; k < s.given_lhs->size(); ++k)
       for (const ex& d : {s.given_lhs->elements[k].re - s.given_rhs->elements[k].re,
                           s.given_lhs->elements[k].im - s.given_rhs->elements[k].im}) {
-        ex const g = roots.reduced_numerator(d);
+        ex const g = fraction(d);
         if (g.is_zero()) continue;
         if (!roots.has_roots(g) && form_of(g) == sign_form::definite) {
           out.message = "the condition has no real solution: " + print(roots.restore(g)) + " is never 0";
@@ -157,7 +163,7 @@ proof prove(const identity& id) {
   }
 
   bool const vanishes = std::all_of(numerators.begin(), numerators.end(), [&](const ex& n) {
-    return conditions.empty() ? roots.vanishes(n) : vanishes_on(n, conditions, roots);
+    return conditions.empty() ? roots.vanishes(n) : vanishes_on(n, conditions, denominators, roots);
   });
   if (vanishes) {
     out.outcome = proof::status::zero;
@@ -169,13 +175,22 @@ proof prove(const identity& id) {
   if (!conditions.empty()) {
     // Not shown to vanish on the condition: an exact point on it where it does not is a counterexample.
     out.outcome = proof::status::unknown;
-    for (const auto& p : samples_on(id, condition_equations(id), check_seed(id), 4, 30))
+    // As many points as the draws give: the ones where it fails may lie on a small piece of the condition.
+    std::vector<exact_sample> const on = samples_on(id, condition_equations(id), check_seed(id), 40, 40);
+    for (const auto& p : on)
       if (!p.value.zero) {
         out.outcome = proof::status::nonzero;
         out.counter = counterexample_at(id, p);
-        break;
+        return out;
       }
-    if (!out.counter) out.notes.push_back("the residual was not shown to vanish where the condition holds");
+    if (on.empty()) {
+      // Neither a proof nor a single point of evidence: a `numeric` would pass on nothing.
+      out.outcome = proof::status::error;
+      out.message = "not proved on the condition, and no real point of it was found where the identity is defined";
+      return out;
+    }
+    out.notes.push_back("the residual was not shown to vanish where the condition holds; it is 0 at " +
+                        plural(on.size(), "exact point") + " on it");
     return out;
   }
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "proofs/roots.hpp"
 
+#include <algorithm>
+
 namespace mathc::proofs {
 
 using GiNaC::ex;
@@ -33,23 +35,27 @@ ex root_set::reduce(ex n) const {
     ex const r = GiNaC::normal(it->radicand);
     ex const q = GiNaC::denom(r);
     n = n.expand();
-    // Where q vanishes the root is undefined; a relation without t^2 would reduce nothing soundly.
-    if (q.is_zero() || n.degree(it->t) < 2) continue;
+    // Where q vanishes the root is undefined; a relation that is not q*t^2 - p with p and q free of t would
+    // reduce nothing soundly (prem takes q for its leading coefficient).
+    if (q.is_zero() || q.has(it->t) || GiNaC::numer(r).has(it->t) || n.degree(it->t) < 2) continue;
     n = GiNaC::prem(n, q * GiNaC::pow(it->t, 2) - GiNaC::numer(r), it->t);
   }
   return n.expand();
 }
 
-ex root_set::reduced_numerator(const ex& e) { return reduce(GiNaC::numer(GiNaC::normal((*this)(e)))); }
+std::pair<ex, ex> root_set::reduced_fraction(const ex& e) {
+  ex const f = GiNaC::normal((*this)(e));
+  return {reduce(GiNaC::numer(f)), GiNaC::denom(f)};
+}
 
-bool root_set::vanishes(const ex& n) const {
+bool root_set::vanishes(const ex& n, std::size_t depth) const {
   ex const r = reduce(n);
   if (r.is_zero()) return true;
-  if (!has_roots(r)) return false;
+  if (!has_roots(r) || depth == 0) return false;
   ex const factored = GiNaC::factor(r);
   auto check = [&](ex f) {
     if (GiNaC::is_a<GiNaC::power>(f)) f = f.op(0);
-    return has_roots(f) && factor_vanishes(f.expand());
+    return has_roots(f) && factor_vanishes(f.expand(), depth - 1);
   };
   if (!GiNaC::is_a<GiNaC::mul>(factored)) return check(factored);
   for (std::size_t k = 0; k < factored.nops(); ++k)
@@ -57,18 +63,20 @@ bool root_set::vanishes(const ex& n) const {
   return false;
 }
 
-// h = a*t + b with a, b free of t. With t >= 0: if a*t and -b have one sign, then a*t = -b follows from
-// (a*t)^2 = b^2, which is a^2*p - b^2*q = 0 for t^2 = p/q, a polynomial free of t decided recursively.
-bool root_set::factor_vanishes(const ex& h) const {
-  for (auto it = roots_.rbegin(); it != roots_.rend(); ++it) {
-    if (!h.is_polynomial(it->t) || h.degree(it->t) != 1) continue;
-    ex const a = h.coeff(it->t, 1), b = h.coeff(it->t, 0);
-    bool const same_sign = (nonnegative(a) && nonnegative(-b)) || (nonnegative(-a) && nonnegative(b));
-    if (!same_sign) continue;
-    ex const r = GiNaC::normal(it->radicand);
-    if (vanishes((GiNaC::pow(a, 2) * GiNaC::numer(r) - GiNaC::pow(b, 2) * GiNaC::denom(r)).expand())) return true;
-  }
-  return false;
+// h = a*t + b with a, b free of t, t the outermost root in h. With t >= 0: if a*t and -b have one sign, then
+// a*t = -b follows from (a*t)^2 = b^2, which is a^2*p - b^2*q = 0 for t^2 = p/q. That polynomial has the roots of
+// a and b (inner to t) and of p/q (inner too) but not t, so the recursion ends: eliminating an inner root first
+// could bring t back through its radicand.
+bool root_set::factor_vanishes(const ex& h, std::size_t depth) const {
+  auto const outermost = std::find_if(roots_.rbegin(), roots_.rend(), [&](const root& r) { return h.has(r.t); });
+  if (outermost == roots_.rend()) return false;
+  const root& it = *outermost;
+  if (!h.is_polynomial(it.t) || h.degree(it.t) != 1) return false;
+  ex const a = h.coeff(it.t, 1), b = h.coeff(it.t, 0);
+  bool const same_sign = (nonnegative(a) && nonnegative(-b)) || (nonnegative(-a) && nonnegative(b));
+  if (!same_sign) return false;
+  ex const r = GiNaC::normal(it.radicand);
+  return vanishes((GiNaC::pow(a, 2) * GiNaC::numer(r) - GiNaC::pow(b, 2) * GiNaC::denom(r)).expand(), depth);
 }
 
 bool root_set::nonnegative_terms(const ex& e) const {
@@ -118,9 +126,25 @@ bool root_set::nonnegative(const ex& e) const {
   return true;
 }
 
-root_set root_set::substituted(const ex& x, const ex& value) const {
+std::optional<ex> root_set::without_roots(ex h) const {
+  h = reduce(h);
+  for (auto it = roots_.rbegin(); it != roots_.rend(); ++it) {
+    if (!h.has(it->t)) continue;
+    if (!h.is_polynomial(it->t) || h.degree(it->t) != 1) return std::nullopt;
+    ex const a = h.coeff(it->t, 1), b = h.coeff(it->t, 0), r = GiNaC::normal(it->radicand);
+    h = reduce((GiNaC::pow(a, 2) * GiNaC::numer(r) - GiNaC::pow(b, 2) * GiNaC::denom(r)).expand());
+  }
+  return h;
+}
+
+std::optional<root_set> root_set::substituted(const ex& x, const ex& value) const {
   root_set out = *this;
-  for (auto& r : out.roots_) r.radicand = GiNaC::normal(r.radicand.subs(x == value));
+  bool const value_has_roots = has_roots(value);
+  for (auto& r : out.roots_) {
+    if (!r.radicand.has(x)) continue;
+    if (value_has_roots) return std::nullopt;
+    r.radicand = GiNaC::normal(r.radicand.subs(x == value));
+  }
   return out;
 }
 

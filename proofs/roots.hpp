@@ -8,6 +8,8 @@
 
 #include <ginac/ginac.h>
 
+#include <optional>
+#include <utility>
 #include <vector>
 
 namespace mathc::proofs {
@@ -27,19 +29,28 @@ class root_set : public GiNaC::map_function {
   GiNaC::ex reduce(GiNaC::ex n) const;
 
   /// The numerator of `e` with its roots replaced and reduced: it vanishes where e does, where e is defined.
-  GiNaC::ex reduced_numerator(const GiNaC::ex& e);
+  GiNaC::ex reduced_numerator(const GiNaC::ex& e) { return reduced_fraction(e).first; }
+  /// That numerator and the denominator it is over (roots replaced, not reduced): where the denominator is 0, e is
+  /// not defined.
+  std::pair<GiNaC::ex, GiNaC::ex> reduced_fraction(const GiNaC::ex& e);
 
   /// Whether the polynomial `n` (in the inputs and the roots) is 0 at every point where the roots are defined:
   /// it reduces to 0, or a factor a*t + b of it does by the sign rule above.
-  bool vanishes(const GiNaC::ex& n) const;
+  bool vanishes(const GiNaC::ex& n) const { return vanishes(n, roots_.size() + 1); }
 
   /// Whether `e` is >= 0 at every real point where the roots are defined: each term of it (or of each factor of
   /// it, or each factor taken to an even power) is a positive number times even powers of inputs and any powers
   /// of roots.
   bool nonnegative(const GiNaC::ex& e) const;
 
-  /// The same set with `x` replaced by `value` in every radicand.
-  root_set substituted(const GiNaC::ex& x, const GiNaC::ex& value) const;
+  /// A polynomial free of roots that vanishes wherever `h` does: for h = a*t + b, t the outermost root, the square
+  /// a^2*p - b^2*q (t^2 = p/q), and so on until no root is left. Its zeros may be more than h's (where a*t = b);
+  /// nullopt when h is not linear in its outermost root.
+  std::optional<GiNaC::ex> without_roots(GiNaC::ex h) const;
+
+  /// The same set with `x` replaced by `value` in every radicand; nullopt when `value` has a root in it and a
+  /// radicand has x: a radicand would then hold roots of its own, and t^2 = radicand would no longer say what t is.
+  std::optional<root_set> substituted(const GiNaC::ex& x, const GiNaC::ex& value) const;
 
   /// The roots put back, for display: t becomes sqrt(radicand).
   GiNaC::ex restore(GiNaC::ex e) const;
@@ -50,7 +61,8 @@ class root_set : public GiNaC::map_function {
 
  private:
   GiNaC::ex root_of(const GiNaC::ex& base);
-  bool factor_vanishes(const GiNaC::ex& h) const;
+  bool vanishes(const GiNaC::ex& n, std::size_t depth) const;
+  bool factor_vanishes(const GiNaC::ex& h, std::size_t depth) const;
   bool nonnegative_terms(const GiNaC::ex& e) const;
 
   std::vector<root> roots_;

@@ -121,8 +121,9 @@ class condition_solver {
     }
     GiNaC::ex const g = GiNaC::numer(GiNaC::normal(s.given_lhs->elements[0].re - s.given_rhs->elements[0].re)).expand();
     for (std::size_t k = symbols_.size(); k-- > 0;) {
+      if (!g.is_polynomial(symbols_[k].symbol)) continue;  // degree() throws on a root of the symbol
       int const degree = g.degree(symbols_[k].symbol);
-      if (degree < 1 || degree > 2 || !g.is_polynomial(symbols_[k].symbol)) continue;
+      if (degree < 1 || degree > 2) continue;
       solvable_.push_back({k, {g.coeff(symbols_[k].symbol, 0), g.coeff(symbols_[k].symbol, 1),
                                degree == 2 ? g.coeff(symbols_[k].symbol, 2) : GiNaC::ex(0)}});
     }

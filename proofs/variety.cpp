@@ -2,6 +2,7 @@
 #include "proofs/variety.hpp"
 
 #include "proofs/definite.hpp"
+#include "symbolic/format.hpp"
 
 #include <algorithm>
 
@@ -25,27 +26,30 @@ std::vector<ex> inputs_in(const ex& e, const root_set& roots) {
   return out;
 }
 
-/// The input to eliminate from h: linear with a constant coefficient, else linear with the smallest coefficient,
-/// else of the lowest degree. Nullopt when h has no input in which it is a polynomial.
-std::optional<ex> pivot(const ex& h, const root_set& roots) {
-  std::optional<ex> best;
-  std::pair<int, std::size_t> best_rank{0, 0};
+/// The inputs h can be solved for or reduced by, best first: linear with a constant coefficient, then linear with
+/// the smallest coefficient, then of the lowest degree. Only inputs in which h is a polynomial.
+std::vector<ex> pivots(const ex& h, const root_set& roots) {
+  std::vector<std::pair<std::pair<int, std::size_t>, ex>> ranked;
   for (const ex& x : inputs_in(h, roots)) {
     if (!h.is_polynomial(x)) continue;
     int const d = h.degree(x);
     if (d < 1) continue;
     ex const lead = h.coeff(x, d);
-    std::pair<int, std::size_t> const rank{d == 1 && GiNaC::is_a<GiNaC::numeric>(lead) ? 0 : d, term_count(lead)};
-    if (!best || rank < best_rank) best = x, best_rank = rank;
+    ranked.push_back({{d == 1 && GiNaC::is_a<GiNaC::numeric>(lead) ? 0 : d, term_count(lead)}, x});
   }
-  return best;
+  std::stable_sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<ex> out;
+  for (const auto& r : ranked) out.push_back(r.second);
+  return out;
 }
 
 class case_split {
  public:
   explicit case_split(int budget) : budget_(budget) {}
 
-  bool holds(ex n, const std::vector<ex>& conditions, const root_set& roots) {
+  /// `nonzero`: polynomials known not to vanish on the set (the denominators of the sides and the condition: where
+  /// one of them is 0, nothing is defined).
+  bool holds(ex n, const std::vector<ex>& conditions, const std::vector<ex>& nonzero, const root_set& roots) {
     if (--budget_ < 0) return false;
     n = roots.reduce(n);
     if (roots.vanishes(n)) return true;
@@ -60,44 +64,72 @@ class case_split {
     std::stable_sort(g.begin(), g.end(), [](const ex& a, const ex& b) { return term_count(a) < term_count(b); });
 
     std::vector<ex> const factors = irreducible_factors(g[0]);
+    auto excluded = [&](const ex& f) {
+      return std::any_of(nonzero.begin(), nonzero.end(), [&](const ex& z) {
+        return GiNaC::is_a<GiNaC::numeric>(GiNaC::normal(f / z));
+      });
+    };
     if (factors.size() > 1) {
       for (const ex& f : factors) {
+        if (excluded(f)) continue;  // where f = 0 nothing is defined
         std::vector<ex> branch = g;
         branch[0] = f;
-        if (!holds(n, branch, roots)) return false;
+        if (!holds(n, branch, nonzero, roots)) return false;
       }
       return true;
     }
     ex const h = factors.empty() ? g[0] : factors[0];
+    if (excluded(h)) return true;
     std::vector<ex> const rest(g.begin() + 1, g.end());
-    std::optional<ex> const x = pivot(h, roots);
-    if (!x) return false;
-    int const d = h.degree(*x);
-    ex const lead = h.coeff(*x, d);
-
-    if (d == 1) {
-      // Where lead != 0: x = -c0/lead. Denominators are powers of lead, so numerators keep the zeros.
-      ex const solution = -h.coeff(*x, 0) / lead;
-      auto at = [&](const ex& e) { return GiNaC::numer(GiNaC::normal(e.subs(*x == solution))).expand(); };
-      std::vector<ex> solved;
-      for (const ex& e : rest) solved.push_back(at(e));
-      if (!holds(at(n), solved, roots.substituted(*x, solution))) return false;
-    } else {
-      // Where lead != 0: lead^k*n = q*h + r, so n = 0 on h = 0 exactly where r = 0.
-      ex const r = n.is_polynomial(*x) && n.degree(*x) >= d ? GiNaC::prem(n, h, *x).expand() : n;
-      if (!roots.vanishes(r) && (rest.empty() || !holds(r, rest, roots))) return false;
+    std::vector<ex> const candidates = pivots(h, roots);
+    if (candidates.empty() && roots.has_roots(h)) {
+      // Only roots to solve for: their square, whose zeros include h's, is a weaker condition, so what holds on
+      // it holds on h = 0.
+      std::optional<ex> const squared = roots.without_roots(h);
+      if (!squared || squared->is_equal(h)) return false;
+      std::vector<ex> weaker = g;
+      weaker[0] = *squared;
+      return holds(n, weaker, nonzero, roots);
     }
-    if (GiNaC::is_a<GiNaC::numeric>(lead)) return true;
-    // Where lead = 0: h = 0 becomes lead = 0 and h - lead*x^d = 0, each with fewer terms than h.
-    std::vector<ex> degenerate = rest;
-    degenerate.push_back(lead);
-    degenerate.push_back((h - lead * GiNaC::pow(*x, d)).expand());
-    return holds(n, degenerate, roots);
+    for (const ex& x : candidates) {
+      int const d = h.degree(x);
+      ex const lead = h.coeff(x, d);
+      if (d == 1) {
+        // Where lead != 0: x = -c0/lead. Denominators are powers of lead, so numerators keep the zeros.
+        ex const solution = -h.coeff(x, 0) / lead;
+        std::optional<root_set> const solved_roots = roots.substituted(x, solution);
+        if (!solved_roots) continue;  // x is under a root and its solution has one: another input, if any
+        auto at = [&](const ex& e) { return GiNaC::numer(GiNaC::normal(e.subs(x == solution))).expand(); };
+        std::vector<ex> solved, solved_nonzero;
+        for (const ex& e : rest) solved.push_back(at(e));
+        for (const ex& z : nonzero)
+          for (const ex& f : irreducible_factors(at(z))) solved_nonzero.push_back(f);
+        if (!holds(at(n), solved, solved_nonzero, *solved_roots)) return false;
+      } else {
+        // Where lead != 0: lead^k*n = q*h + r, so n = 0 on h = 0 exactly where r = 0.
+        ex const r = n.is_polynomial(x) && n.degree(x) >= d ? GiNaC::prem(n, h, x).expand() : n;
+        if (!roots.vanishes(r) && (rest.empty() || !holds(r, rest, nonzero, roots))) return false;
+      }
+      if (GiNaC::is_a<GiNaC::numeric>(lead)) return true;
+      // Where lead = 0: h = 0 becomes lead = 0 and h - lead*x^d = 0, each with fewer terms than h.
+      std::vector<ex> degenerate = rest;
+      degenerate.push_back(lead);
+      degenerate.push_back((h - lead * GiNaC::pow(x, d)).expand());
+      return holds(n, degenerate, nonzero, roots);
+    }
+    return false;
   }
 
  private:
   int budget_;
 };
+
+/// The value of an expression free of symbols, at 30 digits; nullopt when it is not a real number.
+std::optional<double> value_of(const ex& e) {
+  ex const v = GiNaC::evalf(e);
+  if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real()) return std::nullopt;
+  return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+}
 
 }  // namespace
 
@@ -122,11 +154,18 @@ std::vector<ex> irreducible_factors(const ex& g) {
   } else {
     take(factored);
   }
+  // GiNaC orders factors by hashes that change from one process to the next: by their text, so that the case
+  // splits and the points drawn, and with them the reports, are the same in every run.
+  std::sort(out.begin(), out.end(), [](const ex& a, const ex& b) { return sym::format_stable(a) < sym::format_stable(b); });
   return out;
 }
 
-bool vanishes_on(const ex& n, const std::vector<ex>& conditions, const root_set& roots, int budget) {
-  return case_split(budget).holds(n, conditions, roots);
+bool vanishes_on(const ex& n, const std::vector<ex>& conditions, const std::vector<ex>& nonzero, const root_set& roots,
+                 int budget) {
+  std::vector<ex> factors;
+  for (const ex& z : nonzero)
+    for (const ex& f : irreducible_factors(z.expand())) factors.push_back(f);
+  return case_split(budget).holds(n, conditions, factors, roots);
 }
 
 std::vector<std::vector<ex>> components(const std::vector<ex>& conditions, std::size_t most) {
@@ -148,32 +187,44 @@ std::vector<std::vector<ex>> components(const std::vector<ex>& conditions, std::
 }
 
 std::optional<GiNaC::exmap> point_on(const std::vector<ex>& conditions, const std::vector<ex>& symbols,
-                                     const std::function<ex(const ex&)>& draw) {
+                                     const std::function<ex(const ex&)>& draw, unsigned pick) {
   GiNaC::exmap point;
   root_set const none;
   auto assigned = [&](const ex& s) { return point.count(s) > 0; };
   for (const ex& c : conditions) {
-    ex const e = GiNaC::numer(GiNaC::normal(c.subs(point))).expand();
+    pick = pick * 1103515245u + 12345u;  // each condition its own choices
+    ex e = GiNaC::numer(GiNaC::normal(c.subs(point))).expand();
     if (e.is_zero()) continue;
     if (GiNaC::is_a<GiNaC::numeric>(e)) return std::nullopt;
+    // With the earlier solutions in, it may factor (2*U0*a*b + a^2*b^2): one factor, as `pick` says, so that
+    // each branch is reached.
+    if (std::vector<ex> const factors = irreducible_factors(e); factors.size() > 1)
+      e = factors[(pick >> 8) % factors.size()];
+    // An unassigned input in which e is linear, else quadratic; which of them, as `pick` says, so that points
+    // where the first one's coefficient is 0 are drawn too.
     std::optional<ex> x;
     for (int wanted : {1, 2}) {
+      std::vector<ex> candidates;
       for (const ex& s : inputs_in(e, none))
-        if (!x && !assigned(s) && e.is_polynomial(s) && e.degree(s) == wanted) x = s;
+        if (!assigned(s) && e.is_polynomial(s) && e.degree(s) == wanted) candidates.push_back(s);
+      if (!x && !candidates.empty()) x = candidates[(pick >> 4) % candidates.size()];
     }
     if (!x) return std::nullopt;
     for (const ex& s : inputs_in(e, none))
       if (!s.is_equal(*x) && !assigned(s)) point[s] = draw(s);
     ex const univariate = e.subs(point).expand();
     ex const a = univariate.coeff(*x, 2), b = univariate.coeff(*x, 1), c0 = univariate.coeff(*x, 0);
-    if (!GiNaC::is_a<GiNaC::numeric>(a) || !GiNaC::is_a<GiNaC::numeric>(b) || !GiNaC::is_a<GiNaC::numeric>(c0))
-      return std::nullopt;
-    if (!a.is_zero()) {
-      GiNaC::numeric const disc = GiNaC::ex_to<GiNaC::numeric>(b * b - 4 * a * c0);
-      if (disc.is_negative()) return std::nullopt;
-      point[*x] = (-b + GiNaC::sqrt(GiNaC::ex(disc))) / (2 * a);  // ex: sqrt of a numeric is a float
-    } else if (!b.is_zero()) {
-      point[*x] = -c0 / b;
+    // The coefficients are numbers, exact ones such as sqrt(5) among them when an earlier solution had a root.
+    std::optional<double> const va = value_of(a), vb = value_of(b), vc = value_of(c0);
+    if (!va || !vb || !vc) return std::nullopt;
+    ex const disc = (b * b - 4 * a * c0).expand();
+    std::optional<double> const vd = value_of(disc);
+    if (!GiNaC::normal(a).is_zero() && vd && *vd >= 0) {
+      // Either root, as `pick` says.
+      ex const root = GiNaC::sqrt(disc);
+      point[*x] = GiNaC::normal((-b + ((pick >> 16) % 2 ? -root : root)) / (2 * a));
+    } else if (GiNaC::normal(a).is_zero() && !GiNaC::normal(b).is_zero()) {
+      point[*x] = GiNaC::normal(-c0 / b);
     } else {
       return std::nullopt;
     }

@@ -23,9 +23,10 @@ namespace mathc::proofs {
 /// h = c1*x + c0, is solved for x where c1 != 0 (x = -c0/c1 substituted everywhere) and split again where c1 = 0
 /// (then c1 = 0 and c0 = 0 are the conditions). A factor of degree d >= 2 in every input, h = a*x^d + ..., reduces
 /// n by pseudo-division where a != 0 and is split again where a = 0. A condition with no real zero (a definite one,
-/// proofs/definite.hpp) leaves nothing to prove.
-bool vanishes_on(const GiNaC::ex& n, const std::vector<GiNaC::ex>& conditions, const root_set& roots,
-                 int budget = 512);
+/// proofs/definite.hpp) leaves nothing to prove, and so does one whose factor is a polynomial of `nonzero`: the
+/// denominators of the sides and of the condition, where nothing is defined.
+bool vanishes_on(const GiNaC::ex& n, const std::vector<GiNaC::ex>& conditions, const std::vector<GiNaC::ex>& nonzero,
+                 const root_set& roots, int budget = 512);
 
 /// The distinct non-constant factors of the polynomial `g`, each expanded, up to sign (g itself when GiNaC cannot
 /// factor it).
@@ -36,11 +37,12 @@ std::vector<GiNaC::ex> irreducible_factors(const GiNaC::ex& g);
 std::vector<std::vector<GiNaC::ex>> components(const std::vector<GiNaC::ex>& conditions, std::size_t most = 16);
 
 /// An exact real point of the set: every symbol of `symbols` the value `draw(symbol)` gives it (a random integer,
-/// a trial's value) but one per condition, solved for exactly (a linear one rationally, a quadratic one with the
-/// exact square root). Nullopt when there is no real solution there, or a condition has roots or is of a higher
-/// degree in each symbol.
+/// a trial's value) but one per condition, solved for exactly (a linear one rationally, a quadratic one with an
+/// exact square root). `pick` chooses among the symbols a condition could be solved for, and the sign of the root,
+/// so that different picks reach different parts of the set. Nullopt when there is no real solution there, or a
+/// condition is of a higher degree in each symbol.
 std::optional<GiNaC::exmap> point_on(const std::vector<GiNaC::ex>& conditions, const std::vector<GiNaC::ex>& symbols,
-                                     const std::function<GiNaC::ex(const GiNaC::ex&)>& draw);
+                                     const std::function<GiNaC::ex(const GiNaC::ex&)>& draw, unsigned pick = 0);
 
 /// Whether every value of `p` is rational.
 bool is_rational_point(const GiNaC::exmap& p);

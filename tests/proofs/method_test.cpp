@@ -80,6 +80,22 @@ TEST_CASE("roots: principal roots are non-negative, and that decides identities 
     CHECK_FALSE(r.nonnegative(x * t));
     CHECK_FALSE(r.nonnegative(x * x - 1));
   }
+  SECTION("a solution with a root is not put into that root's radicand") {
+    root_set r;
+    ex const t = r.reduced_numerator(GiNaC::sqrt(x * x + 1));
+    CHECK(r.substituted(x, t - 1) == std::nullopt);  // sqrt((t-1)^2 + 1) would not say what t is
+    CHECK(r.substituted(y, t - 1));                  // y is under no root
+    REQUIRE(r.substituted(x, y + 1));
+    CHECK(GiNaC::normal(r.substituted(x, y + 1)->roots()[0].radicand - (pow(y + 1, 2) + 1)).is_zero());
+  }
+  SECTION("roots squared away: a weaker condition, free of roots") {
+    root_set r;
+    // k - sqrt(k) - 2 = 0 squares to k = (k - 2)^2, whose zeros 1 and 4 include the one solution, 4.
+    ex const n = r.reduced_numerator(x - GiNaC::sqrt(x) - 2);
+    auto const squared = r.without_roots(n);
+    REQUIRE(squared);
+    CHECK(GiNaC::normal(*squared / ((x - 1) * (x - 4))).info(GiNaC::info_flags::rational));
+  }
   SECTION("t^2 is reduced to its radicand") {
     root_set r;
     ex const m = r.reduced_numerator(pow(GiNaC::sqrt(f), 2) - f);
@@ -91,35 +107,40 @@ TEST_CASE("case splits decide a polynomial on a condition's real zero set", "[pr
   root_set const none;
   SECTION("a product condition is a split: both factors must do") {
     // x*y = 0: x vanishes on the x = 0 branch only; x*y vanishes on both.
-    CHECK_FALSE(vanishes_on(x, {x * y}, none));
-    CHECK(vanishes_on(x * y * z, {x * y}, none));
-    CHECK(vanishes_on(x * z + y * z, {(x + y) * w}, none) == false);
-    CHECK(vanishes_on((x + y) * w * z, {(x + y) * w}, none));
+    CHECK_FALSE(vanishes_on(x, {x * y}, {}, none));
+    CHECK(vanishes_on(x * y * z, {x * y}, {}, none));
+    CHECK(vanishes_on(x * z + y * z, {(x + y) * w}, {}, none) == false);
+    CHECK(vanishes_on((x + y) * w * z, {(x + y) * w}, {}, none));
   }
   SECTION("solving for a variable keeps the branch where its coefficient is 0") {
     // y*x + z = 0 with n = x*y + z: solved x = -z/y, n = 0 there; where y = 0 the condition says z = 0, and n = 0.
-    CHECK(vanishes_on(x * y + z, {y * x + z}, none));
+    CHECK(vanishes_on(x * y + z, {y * x + z}, {}, none));
     // n = x + z/y has numerator x*y + z, but take n = x*y*y + z*y: fine on both branches.
-    CHECK(vanishes_on(x * y * y + z * y, {y * x + z}, none));
+    CHECK(vanishes_on(x * y * y + z * y, {y * x + z}, {}, none));
     // n = x*z: on y*x + z = 0 with y = 0, z = 0 and n = 0; with y != 0, x*z = -z^2/y, not 0.
-    CHECK_FALSE(vanishes_on(x * z, {y * x + z}, none));
+    CHECK_FALSE(vanishes_on(x * z, {y * x + z}, {}, none));
     // n = z: where y = 0 the condition forces z = 0, but elsewhere z = -x*y is not 0.
-    CHECK_FALSE(vanishes_on(z, {y * x + z}, none));
+    CHECK_FALSE(vanishes_on(z, {y * x + z}, {}, none));
     // n = x: the branch y = z = 0 leaves x free, so x does not vanish on the set, though x*y + z = 0, x = 0 is
     // a line of it. This is the defect where the solved branch alone said `proved`.
-    CHECK_FALSE(vanishes_on(x, {y * x}, none));
+    CHECK_FALSE(vanishes_on(x, {y * x}, {}, none));
   }
   SECTION("a quadratic condition reduces by pseudo-division") {
-    CHECK(vanishes_on(x * x + y * y - 1 + 0 * z, {x * x + y * y - 1}, none));
-    CHECK(vanishes_on(pow(x, 4) - pow(1 - y * y, 2), {x * x + y * y - 1}, none));
-    CHECK_FALSE(vanishes_on(x - 1, {x * x + y * y - 1}, none));
+    CHECK(vanishes_on(x * x + y * y - 1 + 0 * z, {x * x + y * y - 1}, {}, none));
+    CHECK(vanishes_on(pow(x, 4) - pow(1 - y * y, 2), {x * x + y * y - 1}, {}, none));
+    CHECK_FALSE(vanishes_on(x - 1, {x * x + y * y - 1}, {}, none));
   }
   SECTION("several conditions hold together") {
-    CHECK(vanishes_on(x + y, {x - z, y + z}, none));
-    CHECK_FALSE(vanishes_on(x + y, {x - z}, none));
+    CHECK(vanishes_on(x + y, {x - z, y + z}, {}, none));
+    CHECK_FALSE(vanishes_on(x + y, {x - z}, {}, none));
+  }
+  SECTION("where a denominator vanishes, nothing is defined: that branch is left out") {
+    CHECK(vanishes_on(x, {x * y}, {y}, none));
+    CHECK(vanishes_on(x, {y * x + z}, {y}, none) == false);  // y != 0 leaves x = -z/y, not 0
+    CHECK(vanishes_on(x * y + z, {y * x + z}, {2 * y}, none));
   }
   SECTION("a condition without real points leaves nothing to prove") {
-    CHECK(vanishes_on(x, {x * x + y * y + 1}, none));
+    CHECK(vanishes_on(x, {x * x + y * y + 1}, {}, none));
   }
 }
 

@@ -139,3 +139,50 @@ TEST_CASE("conditions are sets where the identity is defined and holds", "[proof
     CHECK(r.condition->size() > 100);  // the JSON report and the baseline carry the whole of it
   }
 }
+
+TEST_CASE("roots under a solved condition: no false proof, no false refutation", "[proofs][soundness][roots]") {
+  struct example {
+    const char* vars;
+    const char* statement;
+  };
+  // Each is false on a piece of its condition that the solved branches miss (b = 0, k >= 0): once proved when a
+  // solution with a root in it was put into that root's own radicand.
+  for (const example& e : {
+           example{"k a b : real", "2*a*k^2 - a^2*b*sqrt(k^2) == 0 given [k-sqrt(k^2)+a*b 0 0 0] == [0 0 0 0]"},
+           example{"k a b w : real", "2*a*k^2 - a^2*b*sqrt(k^2) == 0 given k - sqrt(k^2) + a*b + w*i == 0"},
+           example{"U : quat\nvars a b : real",
+                   "2*a*U(0)^2 == a^2*b*sqrt(sumsq(U)) given [U(1) U(2) U(3) U(0)+a*b] == [0 0 0 sqrt(sumsq(U))]"},
+           example{"k y w : real", "sqrt(k^2)*(2*k + y) == 0 given k - sqrt(k^2) + y + w*i == 0"},
+           example{"U V : quat", "sumsq(V) == 0 given U == unitV(V)"},
+           example{"k y w : real", "k^2 == 5 given k - sqrt(k^2+y) + w*i == 0"},
+           example{"k w : real", "k == 1 given k - sqrt(k) - 2 + w*i == 0"},
+       }) {
+    CAPTURE(e.statement);
+    result const r = decide_one(std::string("vars ") + e.vars + "\nholds wrong: " + e.statement + "\n");
+    CHECK(r.got == verdict::refuted);
+    REQUIRE(r.counter);
+    CHECK(r.counter->exact);
+  }
+  SECTION("true ones through roots in the condition") {
+    CHECK(decide_one("vars U V : quat\nholds unit: sumsq(U) == 1 given U == unitV(V)\n").got == verdict::proved);
+    CHECK(decide_one("vars k : real\nholds four: k == 4 given sqrt(k) == 2\n").got == verdict::proved);
+  }
+  SECTION("a nested root whose square brings itself back ends, and is refuted where it is false") {
+    // sqrt(k - 2*sqrt(k) + 1) is |sqrt(k) - 1|: at k = 0 the sides are 1 and -1.
+    CHECK(decide_one("vars k : real\nholds nested: sqrt(k - 2*sqrt(k) + 1) == sqrt(k) - 1\n").got == verdict::refuted);
+  }
+  SECTION("where heronf has no triangle, the identity is undefined, not refuted") {
+    result const r = decide_one("vars k : real\nholds area: heronf(sqrt(k),1,1) == sqrt(sqrt((k*(4-k))^2))/4\n");
+    CHECK(r.got != verdict::refuted);
+  }
+  SECTION("a difference that is 0 but not normal()ised to it is not a counterexample") {
+    result const r = decide_one("vars k : real\nholds pythagoras: (cos(k)^2 + sin(k)^2 - 1)*1e45 == 0\n");
+    CHECK(r.got != verdict::refuted);
+    CHECK(r.got != verdict::conditional);
+  }
+  SECTION("no evidence at all is an error, not a pass") {
+    result const r = decide_one("vars k : real\nholds cubic: k^2 == 2 given k^3 == 2\n");
+    CHECK(r.got == verdict::error);
+    CHECK_FALSE(r.ok());
+  }
+}
