@@ -6,6 +6,7 @@
 #include "core/lang/builtins.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <string>
 
@@ -14,30 +15,37 @@ namespace {
 
 struct degree {
   std::size_t num = 0, den = 0;
+  bool scalar = true;  ///< a 1x1 value: then `^` is a power, not the Hamilton product
 };
 
 using bound = std::optional<degree>;
 
 bound sum(bound a, bound b) {
   if (!a || !b) return std::nullopt;
-  return degree{std::max(a->num + b->den, b->num + a->den), a->den + b->den};
+  return degree{std::max(a->num + b->den, b->num + a->den), a->den + b->den, a->scalar && b->scalar};
 }
 
 bound product(bound a, bound b) {
   if (!a || !b) return std::nullopt;
-  return degree{a->num + b->num, a->den + b->den};
+  return degree{a->num + b->num, a->den + b->den, a->scalar && b->scalar};
 }
 
 bound reciprocal(bound a) {
   if (!a) return std::nullopt;
-  return degree{a->den, a->num};
+  return degree{a->den, a->num, a->scalar};
+}
+
+bound as_quaternion(bound a) {
+  if (a) a->scalar = false;
+  return a;
 }
 
 class degree_reader {
  public:
   explicit degree_reader(const identity& id) {
     for (const auto& b : id.scope)
-      names_[b->name] = b->from == binding::source::input ? bound(degree{1, 0}) : read(*b->value);
+      names_[b->name] = b->from == binding::source::input ? bound(degree{1, 0, lang::components(b->kind) == 1})
+                                                          : read(*b->value);
   }
 
   bound read(const lang::expr& e) {
@@ -49,7 +57,7 @@ class degree_reader {
   bound read(const lang::name& n) {
     auto const it = names_.find(n.id);
     if (it != names_.end()) return it->second;
-    return degree{0, 0};  // a constant: pi, x0, i
+    return degree{0, 0, n.id != "x0"};  // a constant: pi, x0, i
   }
   bound read(const lang::unary& u) { return read(*u.operand); }
   bound read(const lang::conjugate& c) { return read(*c.operand); }
@@ -57,9 +65,10 @@ class degree_reader {
 
   bound read(const lang::matrix& m) {
     bound out = degree{0, 0};
+    std::size_t items = 0;
     for (const auto& row : m.rows)
-      for (const auto& item : row) out = sum(out, read(*item));  // a common denominator for all elements
-    return out;
+      for (const auto& item : row) out = sum(out, read(*item)), ++items;  // a common denominator for all elements
+    return items == 1 ? out : as_quaternion(out);
   }
 
   bound read(const lang::binary& b) {
@@ -67,25 +76,37 @@ class degree_reader {
     switch (b.op) {
       case lang::binary_op::add:
       case lang::binary_op::subtract:
-      case lang::binary_op::concat:
       case lang::binary_op::equal: return sum(lhs, rhs);
+      case lang::binary_op::concat: return as_quaternion(sum(lhs, rhs));
       case lang::binary_op::multiply: return product(lhs, rhs);
       case lang::binary_op::divide: return product(lhs, reciprocal(rhs));
       case lang::binary_op::power: {
-        // A scalar power with a constant integer exponent; between quaternions `^` is a product.
-        if (const auto* n = std::get_if<lang::number>(&b.rhs->node); n && !n->imaginary && rhs && rhs->num == 0) {
-          double const k = n->value;
-          if (!lhs || k != static_cast<long>(k) || k < 0 || k > 64) return std::nullopt;
-          return degree{lhs->num * static_cast<std::size_t>(k), lhs->den * static_cast<std::size_t>(k)};
+        if (!lhs || !rhs) return std::nullopt;
+        if (!lhs->scalar && !rhs->scalar) return product(lhs, rhs);  // the Hamilton product
+        // A scalar power: bounded only for a constant integer exponent, written as a number (or its negation).
+        std::optional<double> k;
+        if (const auto* n = std::get_if<lang::number>(&b.rhs->node); n && !n->imaginary) k = n->value;
+        if (const auto* u = std::get_if<lang::unary>(&b.rhs->node); u && u->op == lang::unary_op::negate)
+          if (const auto* n = std::get_if<lang::number>(&u->operand->node); n && !n->imaginary) k = -n->value;
+        if (!k || *k != static_cast<long>(*k) || std::abs(*k) > 64 || !lhs->scalar) {
+          if (lhs->num == 0 && lhs->den == 0 && rhs->num == 0 && rhs->den == 0) return degree{0, 0, lhs->scalar};
+          return std::nullopt;  // k^y, k^0.5: not rational in the inputs
         }
-        return product(lhs, rhs);
+        auto const n = static_cast<std::size_t>(std::abs(*k));
+        degree const d{lhs->num * n, lhs->den * n, true};
+        return *k < 0 ? reciprocal(d) : bound(d);
       }
     }
     return std::nullopt;
   }
 
   bound read(const lang::call& c) {
-    if (auto it = names_.find(c.callee); it != names_.end()) return it->second;  // an index
+    if (auto it = names_.find(c.callee); it != names_.end()) {  // an index: one element, or several for a range
+      bool const one = c.args.size() == 1 && !std::holds_alternative<lang::range>(c.args[0]->node);
+      bound d = it->second;
+      if (d) d->scalar = one;
+      return d;
+    }
     auto const f = lang::find_builtin(c.callee);
     if (!f || c.args.empty()) return std::nullopt;
     bound const x = read(*c.args[0]);
@@ -93,9 +114,18 @@ class degree_reader {
       case lang::builtin::cconj:
       case lang::builtin::real:
       case lang::builtin::imag: return x;
-      case lang::builtin::sumsq:
-      case lang::builtin::det: return product(x, x);
-      case lang::builtin::dot: return c.args.size() == 2 ? product(x, read(*c.args[1])) : std::nullopt;
+      case lang::builtin::sumsq: {
+        bound d = product(x, x);
+        if (d) d->scalar = true;
+        return d;
+      }
+      case lang::builtin::det: return as_quaternion(product(x, x));
+      case lang::builtin::dot: {
+        if (c.args.size() != 2) return std::nullopt;
+        bound d = product(x, read(*c.args[1]));
+        if (d) d->scalar = true;
+        return d;
+      }
       case lang::builtin::qinv:
       case lang::builtin::cinv: {
         // U°/sumsq(U) for a real quaternion. The complex ones are qinv(det(A))^(Ai° - i*Ar°) (default) and

@@ -222,6 +222,10 @@ TEST_CASE("degree bounds for the Schwartz-Zippel lemma", "[proofs][degree]") {
   CHECK(bound("holds a: qinv(U)^U == x0\n") == 6u);  // U°/sumsq(U) bounded as in every mode
   CHECK_FALSE(bound("holds a: unitV(U) == U\n"));      // not rational
   CHECK_FALSE(bound("holds a: sqrt(k) == k\n"));
+  CHECK(bound("holds a: k^-2 == k\n") == 3u);  // 1/k^2 - k = (1 - k^3)/k^2
+  CHECK(bound("holds a: U(1)^2 == k\n") == 2u);  // an element is a scalar: ^ is a power
+  CHECK_FALSE(bound("holds a: k^U(1) == k\n"));  // a symbolic exponent: not rational
+  CHECK_FALSE(bound("holds a: k^0.5 == k\n"));
 }
 
 TEST_CASE("suite syntax errors carry their place", "[proofs][suite]") {
