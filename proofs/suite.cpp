@@ -229,7 +229,7 @@ class suite_parser {
     (void)at;
   }
 
-  /// identity: ('holds' | 'fails') NAME ':' EXPR '==' EXPR ['given' EXPR '==' EXPR]
+  /// identity: ('holds' | 'fails') NAME ':' EXPR '==' EXPR ['given' EXPR '==' EXPR {'and' EXPR '==' EXPR}]
   void identity_line(suite& out, line_reader& in, const std::string& directive, lang::source_span at,
                      std::size_t end) {
     identity id;
@@ -245,15 +245,34 @@ class suite_parser {
     lang::source_span const given_at = in.here();
     if (in.word() == "given") {
       std::tie(id.given_lhs, id.given_rhs) = equation(in, "a condition 'P == Q' after 'given'");
+      // `P == Q and R == S` is the one condition [P <-> R] == [Q <-> S]: each element of each side must agree.
+      while (true) {
+        lang::source_span const and_at = in.here();
+        if (in.word() != "and") {
+          in.seek(and_at.offset);
+          break;
+        }
+        auto [lhs, rhs] = equation(in, "a condition 'R == S' after 'and'");
+        id.given_lhs = joined(std::move(id.given_lhs), std::move(lhs));
+        id.given_rhs = joined(std::move(id.given_rhs), std::move(rhs));
+      }
     } else {
       in.seek(given_at.offset);
     }
-    if (!in.at_end()) in.fail("'given' or end of line");
+    if (!in.at_end()) in.fail(id.given_lhs ? "'and' or end of line" : "'given' or end of line");
     id.mode = mode_;
     id.scope = scope_;
     id.file = file_;
     id.span = {at.offset, end - at.offset};
     out.identities.push_back(std::move(id));
+  }
+
+  /// `a <-> b`, spanning both.
+  static lang::expr_ptr joined(lang::expr_ptr a, lang::expr_ptr b) {
+    auto e = std::make_unique<lang::expr>();
+    e->span = merge(a->span, b->span);
+    e->node = lang::binary{lang::binary_op::concat, std::move(a), std::move(b)};
+    return e;
   }
 
   std::pair<lang::expr_ptr, lang::expr_ptr> equation(line_reader& in, const std::string& what) {

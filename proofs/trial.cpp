@@ -106,8 +106,9 @@ std::vector<component_ref> component_symbols(const identity& id) {
   return out;
 }
 
-/// Meets a scalar real condition g = 0 by solving it, at each point, for one component in which it is linear
-/// or quadratic, with the others as drawn.
+/// Meets a condition's equations g1 = 0, g2 = 0, ... (the real and imaginary parts of each element of P - Q) by
+/// solving them in turn, at each point, each for one component in which it is linear or quadratic and that no
+/// earlier one was solved for, with the other components as drawn or as solved.
 class condition_solver {
  public:
   explicit condition_solver(const identity& id) : symbols_(component_symbols(id)) {
@@ -115,19 +116,25 @@ class condition_solver {
     auto const s = evaluate_sides(backend, id, [](const binding& b, std::size_t) {
       return lang::symbolic_input(b.name, b.kind);
     });
-    if (!s.given_lhs->is_scalar() || !GiNaC::is_zero(GiNaC::normal(s.given_lhs->elements[0].im - s.given_rhs->elements[0].im))) {
-      note_ = "the condition is not a real scalar equation, so the trials could not be drawn on it";
-      return;
-    }
-    GiNaC::ex const g = GiNaC::numer(GiNaC::normal(s.given_lhs->elements[0].re - s.given_rhs->elements[0].re)).expand();
-    for (std::size_t k = symbols_.size(); k-- > 0;) {
-      if (!g.is_polynomial(symbols_[k].symbol)) continue;  // degree() throws on a root of the symbol
-      int const degree = g.degree(symbols_[k].symbol);
-      if (degree < 1 || degree > 2) continue;
-      solvable_.push_back({k, {g.coeff(symbols_[k].symbol, 0), g.coeff(symbols_[k].symbol, 1),
-                               degree == 2 ? g.coeff(symbols_[k].symbol, 2) : GiNaC::ex(0)}});
-    }
-    if (solvable_.empty()) note_ = "the condition could not be solved for any input component, so the trials could not be drawn on it";
+    for (std::size_t e = 0; e < s.given_lhs->size(); ++e)
+      for (const GiNaC::ex& d : {s.given_lhs->elements[e].re - s.given_rhs->elements[e].re,
+                                 s.given_lhs->elements[e].im - s.given_rhs->elements[e].im}) {
+        GiNaC::ex const g = GiNaC::numer(GiNaC::normal(d)).expand();
+        if (g.is_zero()) continue;
+        std::vector<solvable> ways;
+        for (std::size_t k = symbols_.size(); k-- > 0;) {
+          if (!g.is_polynomial(symbols_[k].symbol)) continue;  // degree() throws on a root of the symbol
+          int const degree = g.degree(symbols_[k].symbol);
+          if (degree < 1 || degree > 2) continue;
+          ways.push_back({k, {g.coeff(symbols_[k].symbol, 0), g.coeff(symbols_[k].symbol, 1),
+                              degree == 2 ? g.coeff(symbols_[k].symbol, 2) : GiNaC::ex(0)}});
+        }
+        if (ways.empty()) {
+          note_ = "the condition could not be solved for any input component, so the trials could not be drawn on it";
+          return;
+        }
+        equations_.push_back(std::move(ways));
+      }
   }
 
   const std::string& note() const { return note_; }
@@ -135,37 +142,19 @@ class condition_solver {
 
   /// Moves `p` onto the condition; false when no component gives a real solution there.
   bool satisfy(point& p) const {
-    for (const auto& s : solvable_) {
-      GiNaC::exmap values;
-      for (std::size_t k = 0; k < symbols_.size(); ++k) {
-        if (k == s.symbol) continue;
-        const auto& r = symbols_[k];
-        complex const z = p[r.input].components[r.component];
-        values[r.symbol] = GiNaC::numeric(r.imaginary ? z.imag() : z.real());
+    std::vector<bool> solved(symbols_.size(), false);
+    for (const auto& ways : equations_) {
+      bool done = false;
+      for (const auto& s : ways) {
+        if (solved[s.symbol]) continue;  // it would undo an earlier equation
+        if (solve(s, p)) {
+          solved[s.symbol] = done = true;
+          break;
+        }
       }
-      auto value_of = [&](const GiNaC::ex& e) {
-        GiNaC::ex const x = GiNaC::evalf(e.subs(values));
-        return GiNaC::is_a<GiNaC::numeric>(x) ? GiNaC::ex_to<GiNaC::numeric>(x).to_double() : std::nan("");
-      };
-      double const c0 = value_of(s.coefficients[0]), c1 = value_of(s.coefficients[1]),
-                   c2 = value_of(s.coefficients[2]);
-      double x;
-      if (c2 != 0) {
-        double const disc = c1 * c1 - 4 * c2 * c0;
-        if (!(disc >= 0)) continue;
-        x = (-c1 + std::sqrt(disc)) / (2 * c2);
-      } else if (c1 != 0) {
-        x = -c0 / c1;
-      } else {
-        continue;
-      }
-      if (!std::isfinite(x)) continue;
-      const auto& r = symbols_[s.symbol];
-      complex& z = p[r.input].components[r.component];
-      z = r.imaginary ? complex(z.real(), x) : complex(x, z.imag());
-      return true;
+      if (!done) return false;
     }
-    return false;
+    return true;
   }
 
  private:
@@ -173,8 +162,40 @@ class condition_solver {
     std::size_t symbol;
     std::array<GiNaC::ex, 3> coefficients;  ///< of x^0, x^1, x^2
   };
+
+  /// Sets the component of `s` so that its equation holds at `p`, the other components as they are there.
+  bool solve(const solvable& s, point& p) const {
+    GiNaC::exmap values;
+    for (std::size_t k = 0; k < symbols_.size(); ++k) {
+      if (k == s.symbol) continue;
+      const auto& r = symbols_[k];
+      complex const z = p[r.input].components[r.component];
+      values[r.symbol] = GiNaC::numeric(r.imaginary ? z.imag() : z.real());
+    }
+    auto value_of = [&](const GiNaC::ex& e) {
+      GiNaC::ex const x = GiNaC::evalf(e.subs(values));
+      return GiNaC::is_a<GiNaC::numeric>(x) ? GiNaC::ex_to<GiNaC::numeric>(x).to_double() : std::nan("");
+    };
+    double const c0 = value_of(s.coefficients[0]), c1 = value_of(s.coefficients[1]), c2 = value_of(s.coefficients[2]);
+    double x;
+    if (c2 != 0) {
+      double const disc = c1 * c1 - 4 * c2 * c0;
+      if (!(disc >= 0)) return false;
+      x = (-c1 + std::sqrt(disc)) / (2 * c2);
+    } else if (c1 != 0) {
+      x = -c0 / c1;
+    } else {
+      return false;
+    }
+    if (!std::isfinite(x)) return false;
+    const auto& r = symbols_[s.symbol];
+    complex& z = p[r.input].components[r.component];
+    z = r.imaginary ? complex(z.real(), x) : complex(x, z.imag());
+    return true;
+  }
+
   std::vector<component_ref> symbols_;
-  std::vector<solvable> solvable_;
+  std::vector<std::vector<solvable>> equations_;
   std::string note_;
 };
 

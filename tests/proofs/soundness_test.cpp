@@ -186,3 +186,21 @@ TEST_CASE("roots under a solved condition: no false proof, no false refutation",
     CHECK_FALSE(r.ok());
   }
 }
+
+TEST_CASE("several conditions: `given P == Q and R == S`", "[proofs][soundness][given]") {
+  result const both = decide_one("vars U V : quat\nholds eq: U == V given U(0) == V(0) and [U(1) U(2) U(3)] == [V(1) V(2) V(3)]\n");
+  CHECK(both.got == verdict::proved);
+  CHECK(both.trials == 300);  // each trial solved onto both equations
+  // Two of the four components agreeing does not make the quaternions equal: refuted exactly on both equations.
+  result const two = decide_one("vars U V : quat\nholds eq: U == V given U(0) == V(0) and U(1) == V(1)\n");
+  CHECK(two.got == verdict::refuted);
+  REQUIRE(two.counter);
+  auto const u = input_of(*two.counter, "U"), v = input_of(*two.counter, "V");
+  CHECK(u[0] == v[0]);
+  CHECK(u[1] == v[1]);
+  SECTION("a missing condition after 'and' is a syntax error at its place") {
+    CHECK_THROWS_AS(parse_suite(std::make_shared<lang::source_file>(
+                        lang::source_file{"t.mcv", "suite t\nvars U : quat\nholds a: U == U given U(0) == 0 and\n"})),
+                    lang::parse_error);
+  }
+}
