@@ -29,11 +29,25 @@ int even_term_sign(const ex& term) {
   return sign;
 }
 
+/// a*x^2 + b*x + c in a single symbol x with b^2 < 4*a*c: no real zero, whatever its terms look like.
+bool is_quadratic_without_real_zero(const ex& e) {
+  GiNaC::exset symbols;
+  for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
+    if (GiNaC::is_a<GiNaC::symbol>(*it)) symbols.insert(*it);
+  if (symbols.size() != 1) return false;
+  ex const x = *symbols.begin();
+  if (!e.is_polynomial(x) || e.degree(x) != 2) return false;
+  ex const disc = GiNaC::pow(e.coeff(x, 1), 2) - 4 * e.coeff(x, 2) * e.coeff(x, 0);
+  return GiNaC::is_a<GiNaC::numeric>(disc) && GiNaC::ex_to<GiNaC::numeric>(disc).is_rational() &&
+         GiNaC::ex_to<GiNaC::numeric>(disc).is_negative();
+}
+
 }  // namespace
 
 sign_form form_of(const ex& f) {
   ex const e = f.expand();
   if (GiNaC::is_a<GiNaC::numeric>(e)) return e.is_zero() ? sign_form::indefinite : sign_form::definite;
+  if (is_quadratic_without_real_zero(e)) return sign_form::definite;
   int sign = 0;  // of the non-constant terms, all alike
   GiNaC::numeric constant = 0;
   auto take = [&](const ex& term) {

@@ -39,7 +39,10 @@ TEST_CASE("definiteness from the terms of a polynomial", "[proofs][definite]") {
       {-x * x - y * y + 1, sign_form::indefinite},
       {x * x - y * y, sign_form::indefinite},
       {x * x + y, sign_form::indefinite},
-      {x * x - 2 * x + 2, sign_form::indefinite},  // (x-1)^2 + 1 has no real zero, but its terms do not show it
+      {x * x - 2 * x + 2, sign_form::definite},  // (x-1)^2 + 1: a quadratic with a negative discriminant
+      {x * x + x + 1, sign_form::definite},
+      {x * x - 2 * x + 1, sign_form::indefinite},  // (x-1)^2: a double zero
+      {x * x - 2 * x * y + 2 * y * y + 1, sign_form::indefinite},  // (x-y)^2 + y^2 + 1, but its terms do not show it
       {ex(0), sign_form::indefinite},
       {x, sign_form::indefinite},
   };
