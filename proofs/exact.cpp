@@ -4,11 +4,11 @@
 #include "core/lang/diagnostic.hpp"
 #include "proofs/sides.hpp"
 #include "symbolic/format.hpp"
+#include "symbolic/residual.hpp"
 #include "symbolic/symbolic_backend.hpp"
 
 #include <ginac/ginac.h>
 
-#include <cmath>
 
 namespace mathc::proofs {
 namespace {
@@ -25,37 +25,11 @@ std::string print(const GiNaC::ex& re, const GiNaC::ex& im) {
   return print(re) + (i[0] == '-' ? "" : "+") + i;
 }
 
-/// |e| evaluated with `digits` significant digits, or -1 when it does not evaluate to a number.
-double magnitude(const GiNaC::ex& e, int digits) {
-  long const saved = GiNaC::Digits;
-  GiNaC::Digits = digits;
-  GiNaC::ex const x = GiNaC::evalf(GiNaC::abs(e));
-  GiNaC::Digits = saved;
-  return GiNaC::is_a<GiNaC::numeric>(x) ? GiNaC::ex_to<GiNaC::numeric>(x).to_double() : -1;
-}
-
-/// Whether `e`, free of symbols, is 0: normal() first; an exact rational other than 0 is not. Otherwise (roots,
-/// cos(2)) it is not 0 only when it is shown to be: the same clear magnitude at 60 and at 120 digits. The
-/// rounding of a cancellation that is exactly 0 shrinks as digits are added (1e45*(cos(2)^2+sin(2)^2-1) is 1e-15
-/// at 60 digits and 1e-75 at 120); a value that is not 0 stays.
-bool vanishes(const GiNaC::ex& e, double scale) {
-  GiNaC::ex const n = GiNaC::normal(e);
-  if (n.is_zero()) return true;
-  if (GiNaC::is_a<GiNaC::numeric>(n) && GiNaC::ex_to<GiNaC::numeric>(n).is_rational()) return false;
-  double const coarse = magnitude(n, 60), fine = magnitude(n, 120);
-  if (coarse < 0 || fine < 0) return false;
-  bool const stable = std::abs(coarse - fine) <= 1e-6 * fine;
-  return !(stable && fine > 1e-100 * (1 + scale));
-}
-
-double scale_of(const symbolic_backend::value& a, const symbolic_backend::value& b) {
-  double scale = 0;
-  for (const auto* side : {&a, &b})
-    for (const auto& e : side->elements) {
-      GiNaC::ex const x = GiNaC::evalf(GiNaC::abs(e.re) + GiNaC::abs(e.im));
-      if (GiNaC::is_a<GiNaC::numeric>(x)) scale = std::max(scale, GiNaC::ex_to<GiNaC::numeric>(x).to_double());
-    }
-  return scale;
+/// Whether `e`, free of symbols, is 0: it is not only when that is shown, exactly or by a stable value at 60 and
+/// 120 digits (sym::sign_of). The rounding of a cancellation that is exactly 0 shrinks as digits are added.
+bool vanishes(const GiNaC::ex& e) {
+  std::optional<int> const s = sym::sign_of(e);
+  return !s || *s == 0;
 }
 
 template <class Input>
@@ -71,21 +45,18 @@ exact_result evaluate_exactly(const identity& id, Input input) {
   } catch (const domain_error& e) {
     return {false, false, false, {}, e.what()};
   }
-  double const scale = scale_of(s.lhs, s.rhs);
   out.zero = true;
   for (std::size_t k = 0; k < s.lhs.size(); ++k) {
     GiNaC::ex const re = GiNaC::normal(s.lhs.elements[k].re - s.rhs.elements[k].re);
     GiNaC::ex const im = GiNaC::normal(s.lhs.elements[k].im - s.rhs.elements[k].im);
-    bool const zero = vanishes(re, scale) && vanishes(im, scale);
+    bool const zero = vanishes(re) && vanishes(im);
     out.zero = out.zero && zero;
     out.difference.push_back(zero ? "0" : print(re, im));
   }
   if (s.given_lhs) {
-    double const given_scale = scale_of(*s.given_lhs, *s.given_rhs);
     for (std::size_t k = 0; k < s.given_lhs->size(); ++k)
-      out.on_condition = out.on_condition &&
-                         vanishes(s.given_lhs->elements[k].re - s.given_rhs->elements[k].re, given_scale) &&
-                         vanishes(s.given_lhs->elements[k].im - s.given_rhs->elements[k].im, given_scale);
+      out.on_condition = out.on_condition && vanishes(s.given_lhs->elements[k].re - s.given_rhs->elements[k].re) &&
+                         vanishes(s.given_lhs->elements[k].im - s.given_rhs->elements[k].im);
   }
   return out;
 }

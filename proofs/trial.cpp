@@ -181,7 +181,9 @@ class condition_solver {
     if (c2 != 0) {
       double const disc = c1 * c1 - 4 * c2 * c0;
       if (!(disc >= 0)) return false;
-      x = (-c1 + std::sqrt(disc)) / (2 * c2);
+      // Each root in turn, so that both branches of the condition are tried (a^2 = 2: a = sqrt(2) and -sqrt(2)).
+      double const root = (flip_ = !flip_) ? std::sqrt(disc) : -std::sqrt(disc);
+      x = (-c1 + root) / (2 * c2);
     } else if (c1 != 0) {
       x = -c0 / c1;
     } else {
@@ -197,6 +199,7 @@ class condition_solver {
   std::vector<component_ref> symbols_;
   std::vector<std::vector<solvable>> equations_;
   std::string note_;
+  mutable bool flip_ = false;  ///< which root of a quadratic the next solution takes
 };
 
 /// `|d|` over every element of lane t.

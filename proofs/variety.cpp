@@ -3,6 +3,7 @@
 
 #include "proofs/definite.hpp"
 #include "symbolic/format.hpp"
+#include "symbolic/residual.hpp"
 
 #include <algorithm>
 
@@ -124,13 +125,6 @@ class case_split {
   int budget_;
 };
 
-/// The value of an expression free of symbols, at 30 digits; nullopt when it is not a real number.
-std::optional<double> value_of(const ex& e) {
-  ex const v = GiNaC::evalf(e);
-  if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real()) return std::nullopt;
-  return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
-}
-
 }  // namespace
 
 std::vector<ex> irreducible_factors(const ex& g) {
@@ -214,16 +208,17 @@ std::optional<GiNaC::exmap> point_on(const std::vector<ex>& conditions, const st
       if (!s.is_equal(*x) && !assigned(s)) point[s] = draw(s);
     ex const univariate = e.subs(point).expand();
     ex const a = univariate.coeff(*x, 2), b = univariate.coeff(*x, 1), c0 = univariate.coeff(*x, 0);
-    // The coefficients are numbers, exact ones such as sqrt(5) among them when an earlier solution had a root.
-    std::optional<double> const va = value_of(a), vb = value_of(b), vc = value_of(c0);
-    if (!va || !vb || !vc) return std::nullopt;
-    ex const disc = (b * b - 4 * a * c0).expand();
-    std::optional<double> const vd = value_of(disc);
-    if (!GiNaC::normal(a).is_zero() && vd && *vd >= 0) {
-      // Either root, as `pick` says.
-      ex const root = GiNaC::sqrt(disc);
+    // The coefficients are real numbers, exact ones such as sqrt(5) among them when an earlier solution had a
+    // root; their signs are decided exactly (sym::sign_of), so a point is never complex.
+    std::optional<int> const sa = sym::sign_of(a), sb = sym::sign_of(b), sc = sym::sign_of(c0);
+    if (!sa || !sb || !sc) return std::nullopt;
+    if (*sa != 0) {
+      ex const disc = (b * b - 4 * a * c0).expand();
+      std::optional<int> const sd = sym::sign_of(disc);
+      if (!sd || *sd < 0) return std::nullopt;
+      ex const root = GiNaC::sqrt(disc);  // either root, as `pick` says
       point[*x] = GiNaC::normal((-b + ((pick >> 16) % 2 ? -root : root)) / (2 * a));
-    } else if (GiNaC::normal(a).is_zero() && !GiNaC::normal(b).is_zero()) {
+    } else if (*sb != 0) {
       point[*x] = GiNaC::normal(-c0 / b);
     } else {
       return std::nullopt;

@@ -59,21 +59,9 @@ GiNaC::ex heronf(const GiNaC::ex& a, const GiNaC::ex& b, const GiNaC::ex& c) {
     throw domain_error("heronf: sides " + format_number(a) + ", " + format_number(b) + ", " + format_number(c) +
                        " form no triangle");
   };
-  if (GiNaC::is_a<GiNaC::numeric>(radicand)) {
-    if (GiNaC::ex_to<GiNaC::numeric>(radicand).is_real() && GiNaC::ex_to<GiNaC::numeric>(radicand).is_negative())
-      no_triangle();
-  } else {
-    // Sides with roots in them (sqrt(977), 1, 1): decided at 60 digits, beyond the rounding of the cancellation
-    // in a degenerate triangle, whose area is 0, not an error. A radicand with symbols in it is not a number there.
-    long const saved = GiNaC::Digits;
-    GiNaC::Digits = 60;
-    GiNaC::ex const value = GiNaC::evalf(radicand), size = GiNaC::evalf(GiNaC::pow(a * a + b * b + c * c, 2));
-    GiNaC::Digits = saved;
-    if (GiNaC::is_a<GiNaC::numeric>(value) && GiNaC::is_a<GiNaC::numeric>(size) &&
-        GiNaC::ex_to<GiNaC::numeric>(value).is_real() &&
-        GiNaC::ex_to<GiNaC::numeric>(value).to_double() < -1e-40 * (1 + GiNaC::ex_to<GiNaC::numeric>(size).to_double()))
-      no_triangle();
-  }
+  // Decided exactly, or at 60 and 120 digits for sides with roots in them (sqrt(977), 1, 1): a degenerate triangle,
+  // whose radicand is 0 up to the rounding of a cancellation, has an area of 0, not an error.
+  if (sign_of(radicand) == -1) no_triangle();
   return GiNaC::sqrt(radicand);
 }
 

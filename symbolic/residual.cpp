@@ -45,10 +45,43 @@ bool is_nonzero_somewhere(const GiNaC::ex& x) {
   }
 }
 
+/// e as a number at `digits` significant digits, or nullopt when it is not a real number.
+std::optional<GiNaC::numeric> value_at(const GiNaC::ex& e, int digits) {
+  long const saved = GiNaC::Digits;
+  GiNaC::Digits = digits;
+  GiNaC::ex const v = GiNaC::evalf(e);
+  GiNaC::Digits = saved;
+  if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real()) return std::nullopt;
+  return GiNaC::ex_to<GiNaC::numeric>(v);
+}
+
+bool has_symbols(const GiNaC::ex& e) {
+  GiNaC::exset symbols;
+  collect_symbols(e, symbols);
+  return !symbols.empty();
+}
+
 }  // namespace
+
+std::optional<int> sign_of(const GiNaC::ex& x) {
+  if (has_symbols(x)) return std::nullopt;
+  GiNaC::ex const n = GiNaC::normal(x);
+  if (n.is_zero()) return 0;
+  if (GiNaC::is_a<GiNaC::numeric>(n) && GiNaC::ex_to<GiNaC::numeric>(n).is_rational())
+    return GiNaC::ex_to<GiNaC::numeric>(n).is_negative() ? -1 : 1;
+  auto const coarse = value_at(n, 60), fine = value_at(n, 120);
+  if (!coarse || !fine || fine->is_zero()) return std::nullopt;
+  // Compared in CLN's floats: a value such as 1e-400 does not underflow to 0 there.
+  if (GiNaC::abs(*coarse - *fine) > GiNaC::numeric(1, 1000000) * GiNaC::abs(*fine)) return std::nullopt;
+  return fine->is_negative() ? -1 : 1;
+}
 
 bool is_zero(const GiNaC::ex& x) {
   if (GiNaC::is_a<GiNaC::numeric>(x)) return x.is_zero();
+  if (!has_symbols(x)) {
+    std::optional<int> const s = sign_of(x);
+    return !s || *s == 0;
+  }
   if (is_nonzero_somewhere(x)) return false;
   return GiNaC::normal(x).is_zero();
 }

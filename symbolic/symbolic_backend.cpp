@@ -150,8 +150,9 @@ element symbolic_backend::power(const element& a, const element& b, bool complex
     ex const& base = a.re;
     ex const& exponent = b.re;
     auto const base_value = real_constant(base), exponent_value = real_constant(exponent);
-    if (base_value && *base_value == 0 && exponent_value && *exponent_value < 0) throw domain_error("division by zero");
-    if (base_value && *base_value < 0 && !is_integer(exponent)) {
+    std::optional<int> const base_sign = sym::sign_of(base);  // exact: -1e-400 is negative, not -0.0
+    if (base_value && sym::is_zero(base) && exponent_value && *exponent_value < 0) throw domain_error("division by zero");
+    if (base_value && base_sign == -1 && !is_integer(exponent)) {
       if (!complex_kind)
         throw domain_error("^: " + num::format_number(*base_value) + "^" +
                            (exponent_value ? num::format_number(*exponent_value) : sym::format_number(exponent)) +
@@ -191,23 +192,24 @@ element symbolic_backend::abs(const element& a) const {
 }
 
 element symbolic_backend::sqrt(const element& a, bool complex_kind) const {
+  // Signs of constants are decided exactly (sym::sign_of), never from a double: -1e-400 is negative.
   auto const re = real_constant(a.re);
   if (!complex_kind) {
-    if (re && *re < 0)
-      throw domain_error("sqrt: " + num::format_number(*re) +
+    if (sym::sign_of(a.re) == -1)
+      throw domain_error("sqrt: " + (re ? num::format_number(*re) : sym::format_number(a.re)) +
                          " is negative (a complex argument gives the complex root)");
     return real_element(GiNaC::sqrt(a.re));
   }
   auto const im = real_constant(a.im);
   if (!re || !im) throw error("sqrt: the complex root of a symbolic value is not supported symbolically");
-  if (a.im.is_zero()) {
-    if (*re >= 0) return real_element(GiNaC::sqrt(a.re));
+  if (sym::is_zero(a.im)) {
+    if (sym::sign_of(a.re) != -1) return real_element(GiNaC::sqrt(a.re));
     return {0, GiNaC::sqrt(-a.re)};
   }
   // The principal root of re + i im: sqrt((|z| + re)/2) + i sign(im) sqrt((|z| - re)/2).
   ex const magnitude = GiNaC::sqrt(a.re * a.re + a.im * a.im);
   ex const root_im = GiNaC::sqrt((magnitude - a.re) / 2);
-  return {GiNaC::sqrt((magnitude + a.re) / 2), *im < 0 ? ex(-root_im) : root_im};
+  return {GiNaC::sqrt((magnitude + a.re) / 2), sym::sign_of(a.im) == -1 ? ex(-root_im) : root_im};
 }
 
 element symbolic_backend::cos(const element& a) const {

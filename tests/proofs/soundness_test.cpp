@@ -204,3 +204,34 @@ TEST_CASE("several conditions: `given P == Q and R == S`", "[proofs][soundness][
                     lang::parse_error);
   }
 }
+
+TEST_CASE("exact values decide signs and zeros exactly, not in doubles", "[proofs][soundness][exact]") {
+  struct example {
+    const char* vars;
+    const char* statement;
+  };
+  // Each is true wherever it is defined; each was refuted at a point where rounding decided a sign or a zero:
+  // -1e-400 taken for -0.0 under a root, a negative heronf radicand within a tolerance, a condition "met" by a
+  // component of 39.6 beside one of 1e120, a discriminant of about -3 read as positive, sqrt(8)/2 - sqrt(2)
+  // not seen to be a zero denominator.
+  for (const example& e : {
+           example{"k : real", "sqrt(k - 1e-200*1e-200)*1e200 == sqrt(sqrt((k - 1e-200*1e-200)^2))*1e200"},
+           example{"k : real", "heronf(sqrt(k),1,1) == sqrt(sqrt((k*(4-k))^2))/4 given (k-1)*(k - 4 - 1e-50) == 0"},
+           example{"k : real", "k == 1 given [(k-1)*(sqrt(k) + 2*sqrt(2)) 1e120] == [0 1e120]"},
+           example{"a b c : real", "c == 0 given [a^2 c*(b^2 - 1e20*a + 1.414213562373095e20 + 4880 + 0.2)] == [2 0]"},
+           example{"a b c : real", "(a^2-2)/(a - sqrt(2)) == a + sqrt(2) + c given [a^2 c*(sqrt(b^2)+1)] == [2 0]"},
+       }) {
+    CAPTURE(e.statement);
+    result const r = decide_one(std::string("vars ") + e.vars + "\nholds true_one: " + e.statement + "\n");
+    CHECK(r.got != verdict::refuted);
+    CHECK(r.got != verdict::conditional);
+  }
+  SECTION("a factor that is 0 only where a denominator is, is not a condition") {
+    result const r = decide_one("vars a b : real\nfails m: (a^2-2)*b/(a-sqrt(2))/(a+sqrt(2)) == 0\n");
+    CHECK(r.got == verdict::conditional);
+    CHECK(r.condition == std::optional<std::string>("b"));
+  }
+  SECTION("a small difference that is exactly not 0 is a counterexample") {
+    CHECK(decide_one("vars k : real\nfails m: k*1e200 + sqrt(2) == k*1e200\n").got == verdict::refuted);
+  }
+}
