@@ -30,9 +30,10 @@ bound product(bound a, bound b) {
   return degree{a->num + b->num, a->den + b->den, a->scalar && b->scalar};
 }
 
+// 1/(p/q) = q/p, and for a complex p = q*conj(p)/|p|^2: a numerator of degree den + num over one of 2*num.
 bound reciprocal(bound a) {
   if (!a) return std::nullopt;
-  return degree{a->den, a->num, a->scalar};
+  return degree{a->den + a->num, 2 * a->num, a->scalar};
 }
 
 bound as_quaternion(bound a) {
@@ -119,7 +120,9 @@ class degree_reader {
         if (d) d->scalar = true;
         return d;
       }
-      case lang::builtin::det: return as_quaternion(product(x, x));
+      case lang::builtin::det:
+        // A complex quaternion's det has degree 2 in it; a matrix's, its size times that: no bound is read here.
+        return std::nullopt;
       case lang::builtin::dot: {
         if (c.args.size() != 2) return std::nullopt;
         bound d = product(x, read(*c.args[1]));

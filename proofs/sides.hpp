@@ -41,6 +41,17 @@ sides<Backend> evaluate_sides(Backend& backend, const identity& id, Input input)
   };
   same_shape(out.lhs, out.rhs, "the identity's sides");
   if (out.given_lhs) same_shape(*out.given_lhs, *out.given_rhs, "the condition's sides");
+  // `P == Q and R == S`: each equation's sides, not only the joined ones, must have one shape.
+  const lang::expr* p = id.given_lhs.get();
+  const lang::expr* q = id.given_rhs.get();
+  for (std::size_t k = 1; k < id.given_parts; ++k) {
+    const auto& pj = std::get<lang::binary>(p->node);
+    const auto& qj = std::get<lang::binary>(q->node);
+    same_shape(eval.evaluate(*pj.rhs), eval.evaluate(*qj.rhs), "the sides of a condition after 'and'");
+    p = pj.lhs.get();
+    q = qj.lhs.get();
+  }
+  if (id.given_parts > 1) same_shape(eval.evaluate(*p), eval.evaluate(*q), "the sides of the condition's first equation");
   return out;
 }
 

@@ -245,6 +245,7 @@ class suite_parser {
     lang::source_span const given_at = in.here();
     if (in.word() == "given") {
       std::tie(id.given_lhs, id.given_rhs) = equation(in, "a condition 'P == Q' after 'given'");
+      id.given_parts = 1;
       // `P == Q and R == S` is the one condition [P <-> R] == [Q <-> S]: each element of each side must agree.
       while (true) {
         lang::source_span const and_at = in.here();
@@ -255,6 +256,7 @@ class suite_parser {
         auto [lhs, rhs] = equation(in, "a condition 'R == S' after 'and'");
         id.given_lhs = joined(std::move(id.given_lhs), std::move(lhs));
         id.given_rhs = joined(std::move(id.given_rhs), std::move(rhs));
+        ++id.given_parts;
       }
     } else {
       in.seek(given_at.offset);

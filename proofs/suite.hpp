@@ -41,6 +41,8 @@ struct identity {
   expectation expected = expectation::holds;
   lang::expr_ptr lhs, rhs;
   lang::expr_ptr given_lhs, given_rhs;  ///< both null without `given`
+  /// The equations of `given P == Q and R == S ...`: given_lhs is then P <-> R <-> ..., given_rhs Q <-> S <-> ...
+  std::size_t given_parts = 0;
   quat_mode mode = quat_mode::standard;
   bindings scope;  ///< in declaration order, as visible at the identity's line
   /// The user functions and rebindings its sides see: the suite's `load`s, then `run --load` and `--variant`.

@@ -134,6 +134,7 @@ class condition_solver {
           return;
         }
         equations_.push_back(std::move(ways));
+        polynomials_.push_back(g);
       }
   }
 
@@ -154,6 +155,10 @@ class condition_solver {
       }
       if (!done) return false;
     }
+    // A later solution may have moved a component an earlier equation depends on: each is checked at the end.
+    if (equations_.size() > 1)
+      for (const auto& g : polynomials_)
+        if (!nearly_zero(g, p)) return false;
     return true;
   }
 
@@ -196,8 +201,27 @@ class condition_solver {
     return true;
   }
 
+  /// Whether g is 0 at `p` up to rounding: below 1e-9 of the sum of its terms' magnitudes there.
+  bool nearly_zero(const GiNaC::ex& g, const point& p) const {
+    GiNaC::exmap values;
+    for (const auto& r : symbols_) {
+      complex const z = p[r.input].components[r.component];
+      values[r.symbol] = GiNaC::numeric(r.imaginary ? z.imag() : z.real());
+    }
+    double value = 0, scale = 0;
+    for (std::size_t k = 0; k < (GiNaC::is_a<GiNaC::add>(g) ? g.nops() : 1); ++k) {
+      GiNaC::ex const x = GiNaC::evalf((GiNaC::is_a<GiNaC::add>(g) ? g.op(k) : g).subs(values));
+      if (!GiNaC::is_a<GiNaC::numeric>(x)) return false;
+      double const t = GiNaC::ex_to<GiNaC::numeric>(x).to_double();
+      value += t;
+      scale += std::abs(t);
+    }
+    return std::abs(value) <= 1e-9 * (1 + scale);
+  }
+
   std::vector<component_ref> symbols_;
   std::vector<std::vector<solvable>> equations_;
+  std::vector<GiNaC::ex> polynomials_;  ///< the equations themselves, g = 0
   std::string note_;
   mutable bool flip_ = false;  ///< which root of a quadratic the next solution takes
 };

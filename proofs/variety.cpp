@@ -182,50 +182,63 @@ std::vector<std::vector<ex>> components(const std::vector<ex>& conditions, std::
 
 std::optional<GiNaC::exmap> point_on(const std::vector<ex>& conditions, const std::vector<ex>& symbols,
                                      const std::function<ex(const ex&)>& draw, unsigned pick) {
-  GiNaC::exmap point;
+  // Each condition, with the earlier ones' solutions put in, is solved for one more symbol, a*x^2 + b*x + c = 0
+  // with a, b, c in the symbols not solved yet; then those are drawn and the solutions evaluated, last first.
+  struct step {
+    ex x, a, b, c, solution;
+    bool other_root;
+  };
+  std::vector<step> steps;
   root_set const none;
-  auto assigned = [&](const ex& s) { return point.count(s) > 0; };
-  for (const ex& c : conditions) {
+  auto solved = [&](const ex& s) {
+    return std::any_of(steps.begin(), steps.end(), [&](const step& t) { return t.x.is_equal(s); });
+  };
+  for (const ex& condition : conditions) {
     pick = pick * 1103515245u + 12345u;  // each condition its own choices
-    ex e = GiNaC::numer(GiNaC::normal(c.subs(point))).expand();
+    ex e = condition;
+    for (const step& t : steps) e = e.subs(t.x == t.solution);
+    e = GiNaC::numer(GiNaC::normal(e)).expand();
     if (e.is_zero()) continue;
     if (GiNaC::is_a<GiNaC::numeric>(e)) return std::nullopt;
-    // With the earlier solutions in, it may factor (2*U0*a*b + a^2*b^2): one factor, as `pick` says, so that
-    // each branch is reached.
+    // It may factor (2*U0*a*b + a^2*b^2): one factor, as `pick` says, so that each branch is reached.
     if (std::vector<ex> const factors = irreducible_factors(e); factors.size() > 1)
       e = factors[(pick >> 8) % factors.size()];
-    // An unassigned input in which e is linear, else quadratic; which of them, as `pick` says, so that points
-    // where the first one's coefficient is 0 are drawn too.
+    // A symbol in which e is linear, else quadratic; which of them, as `pick` says, so that points where the first
+    // one's coefficient is 0 are drawn too.
     std::optional<ex> x;
     for (int wanted : {1, 2}) {
       std::vector<ex> candidates;
       for (const ex& s : inputs_in(e, none))
-        if (!assigned(s) && e.is_polynomial(s) && e.degree(s) == wanted) candidates.push_back(s);
+        if (!solved(s) && e.is_polynomial(s) && e.degree(s) == wanted) candidates.push_back(s);
       if (!x && !candidates.empty()) x = candidates[(pick >> 4) % candidates.size()];
     }
     if (!x) return std::nullopt;
-    for (const ex& s : inputs_in(e, none))
-      if (!s.is_equal(*x) && !assigned(s)) point[s] = draw(s);
-    ex const univariate = e.subs(point).expand();
-    ex const a = univariate.coeff(*x, 2), b = univariate.coeff(*x, 1), c0 = univariate.coeff(*x, 0);
-    // The coefficients are real numbers, exact ones such as sqrt(5) among them when an earlier solution had a
-    // root; their signs are decided exactly (sym::sign_of), so a point is never complex.
-    std::optional<int> const sa = sym::sign_of(a), sb = sym::sign_of(b), sc = sym::sign_of(c0);
+    step t{*x, e.coeff(*x, 2), e.coeff(*x, 1), e.coeff(*x, 0), 0, ((pick >> 16) % 2) != 0};
+    ex const root = GiNaC::sqrt(t.b * t.b - 4 * t.a * t.c);
+    t.solution = t.a.is_zero() ? -t.c / t.b : (-t.b + (t.other_root ? -root : root)) / (2 * t.a);
+    steps.push_back(t);
+  }
+  GiNaC::exmap point;
+  for (const ex& s : symbols)
+    if (!solved(s)) point[s] = draw(s);
+  for (auto it = steps.rbegin(); it != steps.rend(); ++it) {
+    ex const a = it->a.subs(point), b = it->b.subs(point), c = it->c.subs(point);
+    // The coefficients are real numbers now, exact ones such as sqrt(5) among them; their signs are decided
+    // exactly (sym::sign_of), so a point is never complex.
+    std::optional<int> const sa = sym::sign_of(a), sb = sym::sign_of(b), sc = sym::sign_of(c);
     if (!sa || !sb || !sc) return std::nullopt;
     if (*sa != 0) {
-      ex const disc = (b * b - 4 * a * c0).expand();
+      ex const disc = (b * b - 4 * a * c).expand();
       std::optional<int> const sd = sym::sign_of(disc);
       if (!sd || *sd < 0) return std::nullopt;
-      ex const root = GiNaC::sqrt(disc);  // either root, as `pick` says
-      point[*x] = GiNaC::normal((-b + ((pick >> 16) % 2 ? -root : root)) / (2 * a));
-    } else if (*sb != 0) {
-      point[*x] = GiNaC::normal(-c0 / b);
+      ex const root = GiNaC::sqrt(disc);
+      point[it->x] = GiNaC::normal((-b + (it->other_root ? -root : root)) / (2 * a));
+    } else if (*sb != 0 && it->a.is_zero()) {
+      point[it->x] = GiNaC::normal(-c / b);
     } else {
-      return std::nullopt;
+      return std::nullopt;  // the drawn values make the equation degenerate; another draw will do
     }
   }
-  for (const ex& s : symbols)
-    if (!assigned(s)) point[s] = draw(s);
   return point;
 }
 

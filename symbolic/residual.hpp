@@ -23,6 +23,11 @@ cquat residual(const cquat& lhs, const cquat& rhs);
 /// digits 1e45*(cos(2)^2+sin(2)^2-1) is about 1e-15, at 120 about 1e-75), and when x is not a real number.
 std::optional<int> sign_of(const GiNaC::ex& x);
 
+/// True when `x` is 0 and that is shown: identically (is_zero) when it has symbols, sign_of(x) == 0 when it has
+/// none. Where is_zero takes an undecided constant for 0 (to refuse a division), this takes it for not 0 (to keep
+/// the general formula, which holds either way).
+bool is_exactly_zero(const GiNaC::ex& x);
+
 /// True when every component normal()s to 0: the value is identically zero. A component that is a number other
 /// than 0 at one rational point is decided there, without normal(). A component free of symbols is 0 unless
 /// sign_of() shows it is not, so that an unsimplified radical such as sqrt(8)/2 - sqrt(2) divides by zero.

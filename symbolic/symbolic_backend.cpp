@@ -136,9 +136,9 @@ element symbolic_backend::multiply(const element& a, const element& b) const {
 }
 
 element symbolic_backend::divide(const element& a, const element& b) const {
-  bool const im_zero = sym::is_zero(b.im);
-  if (im_zero && sym::is_zero(b.re)) throw domain_error("division by zero");
-  if (im_zero) return {a.re / b.re, a.im / b.re};
+  // A constant not shown to be non-zero counts as 0 for the refusal, and as possibly non-zero for the formula.
+  if (sym::is_zero(b.im) && sym::is_zero(b.re)) throw domain_error("division by zero");
+  if (sym::is_exactly_zero(b.im)) return {a.re / b.re, a.im / b.re};
   // (ar + i ai) / (br + i bi) = ((ar br + ai bi) + i (ai br - ar bi)) / (br^2 + bi^2)
   ex const magnitude2 = b.re * b.re + b.im * b.im;
   return {(a.re * b.re + a.im * b.im) / magnitude2, (a.im * b.re - a.re * b.im) / magnitude2};
@@ -152,6 +152,8 @@ element symbolic_backend::power(const element& a, const element& b, bool complex
     auto const base_value = real_constant(base), exponent_value = real_constant(exponent);
     std::optional<int> const base_sign = sym::sign_of(base);  // exact: -1e-400 is negative, not -0.0
     if (base_value && sym::is_zero(base) && exponent_value && *exponent_value < 0) throw domain_error("division by zero");
+    if (base_value && !base_sign && !is_integer(exponent))
+      throw domain_error("^: the sign of " + sym::format_number(base) + " cannot be decided");
     if (base_value && base_sign == -1 && !is_integer(exponent)) {
       if (!complex_kind)
         throw domain_error("^: " + num::format_number(*base_value) + "^" +
@@ -195,21 +197,27 @@ element symbolic_backend::sqrt(const element& a, bool complex_kind) const {
   // Signs of constants are decided exactly (sym::sign_of), never from a double: -1e-400 is negative.
   auto const re = real_constant(a.re);
   if (!complex_kind) {
-    if (sym::sign_of(a.re) == -1)
+    std::optional<int> const sign = sym::sign_of(a.re);
+    if (sign == -1)
       throw domain_error("sqrt: " + (re ? num::format_number(*re) : sym::format_number(a.re)) +
                          " is negative (a complex argument gives the complex root)");
+    if (re && !sign) throw domain_error("sqrt: the sign of " + sym::format_number(a.re) + " cannot be decided");
     return real_element(GiNaC::sqrt(a.re));
   }
   auto const im = real_constant(a.im);
   if (!re || !im) throw error("sqrt: the complex root of a symbolic value is not supported symbolically");
-  if (sym::is_zero(a.im)) {
-    if (sym::sign_of(a.re) != -1) return real_element(GiNaC::sqrt(a.re));
+  std::optional<int> const re_sign = sym::sign_of(a.re), im_sign = sym::sign_of(a.im);
+  if (!re_sign || !im_sign)
+    throw domain_error("sqrt: the signs of " + sym::format_number(a.re) + " and " + sym::format_number(a.im) +
+                       " cannot be decided");
+  if (*im_sign == 0) {
+    if (*re_sign >= 0) return real_element(GiNaC::sqrt(a.re));
     return {0, GiNaC::sqrt(-a.re)};
   }
   // The principal root of re + i im: sqrt((|z| + re)/2) + i sign(im) sqrt((|z| - re)/2).
   ex const magnitude = GiNaC::sqrt(a.re * a.re + a.im * a.im);
   ex const root_im = GiNaC::sqrt((magnitude - a.re) / 2);
-  return {GiNaC::sqrt((magnitude + a.re) / 2), sym::sign_of(a.im) == -1 ? ex(-root_im) : root_im};
+  return {GiNaC::sqrt((magnitude + a.re) / 2), *im_sign < 0 ? ex(-root_im) : root_im};
 }
 
 element symbolic_backend::cos(const element& a) const {

@@ -235,3 +235,31 @@ TEST_CASE("exact values decide signs and zeros exactly, not in doubles", "[proof
     CHECK(decide_one("vars k : real\nfails m: k*1e200 + sqrt(2) == k*1e200\n").got == verdict::refuted);
   }
 }
+
+TEST_CASE("constants of undecided sign: no value is made up", "[proofs][soundness][exact]") {
+  // y = (sqrt(2)-1)^200, written twice: 2*(3-2*sqrt(2))^100 - (sqrt(2)-1)^200 is y too, but normal() expands it
+  // into terms near 1e76 whose difference 60 digits cannot see. Its imaginary part once counted as 0.
+  std::string const y2 = "(2*(3-2*sqrt(2))^100 - (sqrt(2)-1)^200)";
+  for (const std::string& statement :
+       {"k*sqrt(1 + " + y2 + "*1i)^2 == k*(1 + (sqrt(2)-1)^200*1i)",
+        "k/(1 + " + y2 + "*1i) * (1 + (sqrt(2)-1)^200*1i) == k",
+        std::string("k/(1 + (sqrt(2)-1)^400) == k/(1 + (sqrt(2)-1)^400)")}) {
+    CAPTURE(statement);
+    result const r = decide_one("vars k : real\nholds true_one: " + statement + "\n");
+    CHECK((r.got == verdict::proved || r.got == verdict::numeric));
+  }
+  SECTION("a negative radicand of either spelling is undefined") {
+    result const r = decide_one("vars k : real\nholds m: k*sqrt((sqrt(2)-1)^200 - 2*(3-2*sqrt(2))^100)^2 == -k*(sqrt(2)-1)^200\n");
+    CHECK(r.got == verdict::error);
+  }
+  SECTION("the sides of each equation after 'and' must have one shape") {
+    result const r = decide_one("vars U : quat\nholds m: U(1) == 1 given U == 0 and 1 == [1 1 1 1]\n");
+    CHECK(r.got == verdict::error);
+    REQUIRE(r.message);
+    CHECK_THAT(*r.message, Catch::Contains("shape"));
+  }
+  SECTION("trials on several equations stay on all of them") {
+    result const r = decide_one("vars U : quat\nholds m: U(0) == 2 given U(0) == U(1) and U(0) + U(1) == 4\n");
+    CHECK(r.got == verdict::proved);
+  }
+}
