@@ -71,36 +71,44 @@ std::string joined(const std::vector<std::string>& parts) {
 
 std::string plural(std::size_t n, const char* word) { return std::to_string(n) + " " + word + (n == 1 ? "" : "s"); }
 
-/// The second opinion on a proof: LHS - RHS exactly at random integer points (on each component of the
-/// condition's equations, when there are any). A point where it is not 0 means an unsound step: an error.
-void check_exactly(const identity& id, const std::vector<ex>& equations, proof& out) {
-  std::vector<exact_sample> const points =
-      equations.empty() ? samples(id, check_seed(id), 3, 30) : samples_on(id, equations, check_seed(id), 2, 30);
-  for (const auto& s : points) {
-    if (s.value.zero) continue;
+/// The second check applied to a proof: an unsound step is an error; a `given` without a real point where the
+/// identity is defined proves nothing.
+void apply_check(const identity& id, bool on_condition, proof& out) {
+  exact_check const c = check_exactly(id, on_condition);
+  if (c.counter) {
     out.outcome = proof::status::error;
-    out.counter = counterexample_at(id, s);
+    out.counter = c.counter;
+    std::string difference;
+    for (const auto& d : c.counter->difference) difference += (difference.empty() ? "" : ", ") + d;
     out.message = "internal error: the symbolic proof says LHS - RHS = 0, but at " +
-                  format_inputs(out.counter->inputs) + " it is exactly [" + joined(s.value.difference) +
+                  format_inputs(c.counter->inputs) + " it is exactly [" + difference +
                   "]; a step of the prover is unsound: please report it";
-    return;
+  } else if (c.points == 0 && on_condition) {
+    out.outcome = proof::status::error;
+    out.message = "no real point of the condition was found where the identity is defined; a condition without "
+                  "one proves nothing";
+  } else if (c.points == 0) {
+    out.outcome = proof::status::unknown;
+    out.notes.push_back("the symbolic proof could not be checked: no integer point was found where it is defined");
+  } else {
+    out.notes.push_back("checked exactly at " + plural(c.points, "random point") + (on_condition ? " on the condition" : ""));
   }
-  if (points.empty()) {
-    if (!equations.empty()) {
-      out.outcome = proof::status::error;
-      out.message = "no real point of the condition was found where the identity is defined; a condition without "
-                    "one proves nothing";
-    } else {
-      out.outcome = proof::status::unknown;
-      out.notes.push_back("the symbolic proof could not be checked: no integer point was found where it is defined");
-    }
-    return;
-  }
-  out.notes.push_back("checked exactly at " + plural(points.size(), "random point") +
-                      (equations.empty() ? "" : " on the condition"));
 }
 
 }  // namespace
+
+exact_check check_exactly(const identity& id, bool on_condition) {
+  std::vector<exact_sample> const points = on_condition ? samples_on(id, condition_equations(id), check_seed(id), 2, 30)
+                                                        : samples(id, check_seed(id), 3, 30);
+  exact_check out;
+  out.points = points.size();
+  for (const auto& s : points)
+    if (!s.value.zero) {
+      out.counter = counterexample_at(id, s);
+      break;
+    }
+  return out;
+}
 
 std::optional<std::string> proof::condition() const {
   if (condition_factors.empty()) return std::nullopt;
@@ -168,7 +176,7 @@ proof prove(const identity& id) {
   if (vanishes) {
     out.outcome = proof::status::zero;
     out.residual.clear();
-    check_exactly(id, conditions.empty() ? std::vector<ex>{} : condition_equations(id), out);
+    apply_check(id, !conditions.empty(), out);
     return out;
   }
 

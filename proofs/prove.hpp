@@ -39,6 +39,14 @@ struct proof {
 
 proof prove(const identity& id);
 
+/// The second check of a proof: LHS - RHS evaluated exactly at 3 random integer points where the identity is
+/// defined, or with `on_condition` at 2 exact points of each component of its `given` condition.
+struct exact_check {
+  std::size_t points = 0;                 ///< where it was evaluated
+  std::optional<counterexample> counter;  ///< the first point where it is not 0
+};
+exact_check check_exactly(const identity& id, bool on_condition);
+
 /// As JSON text, for the child process that runs a proof to send it to its parent.
 std::string serialize(const proof& p);
 /// !!! Text that is not a serialized proof is a mathc::error.

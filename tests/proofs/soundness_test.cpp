@@ -2,6 +2,7 @@
 // tests/proofs/soundness_test.cpp: verdicts that were once wrong, each with the outcome a careful person checks by
 // hand: no false proof, no condition that restates the identity or lies where it is undefined, no lost condition,
 // no vacuous pass, counterexamples exactly on the condition.
+#include "proofs/prove.hpp"
 #include "proofs/runner.hpp"
 
 #include <catch2/catch.hpp>
@@ -262,4 +263,23 @@ TEST_CASE("constants of undecided sign: no value is made up", "[proofs][soundnes
     result const r = decide_one("vars U : quat\nholds m: U(0) == 2 given U(0) == U(1) and U(0) + U(1) == 4\n");
     CHECK(r.got == verdict::proved);
   }
+}
+
+TEST_CASE("the second check finds what a false proof would hide", "[proofs][soundness][check]") {
+  auto identity_of = [](const std::string& body) {
+    return parse_suite(std::make_shared<lang::source_file>(lang::source_file{"t.mcv", "suite t\n" + body}));
+  };
+  suite const true_one = identity_of("vars U V : quat\nholds t: U*V == (x0*V)^(U*x0)\n");
+  exact_check const t = check_exactly(true_one.identities[0], false);
+  CHECK(t.points == 3);
+  CHECK_FALSE(t.counter);
+  // Were either of these ever proved, the check would turn the proof into an error naming this point.
+  suite const false_one = identity_of("vars U : quat\nholds f: U*x0 == U + 1e-12*x0\n");
+  exact_check const f = check_exactly(false_one.identities[0], false);
+  REQUIRE(f.counter);
+  CHECK(f.counter->exact);
+  suite const off_branch = identity_of("vars U : quat\nholds g: U*x0 == U given U(3)*U(2) == 0\n");
+  exact_check const g = check_exactly(off_branch.identities[0], true);
+  REQUIRE(g.counter);  // on the branch U2 = 0 that a solved U3 = 0/U2 misses
+  CHECK(input_of(*g.counter, "U")[2] == 0.0);
 }
