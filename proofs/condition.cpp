@@ -35,10 +35,10 @@ std::vector<exact_sample> samples_on(const identity& id, const std::vector<ex>& 
   // An equation with an input outside its roots in which it is linear or quadratic is solved as it is (U = V/|V|);
   // one without is solved with its roots squared away, a weaker equation, and exact_at keeps the points that are
   // on the given one.
+  std::vector<ex> const symbols = input_symbols(id);
   std::vector<ex> equations;
   for (const ex& g : given) {
     auto solvable = [&](const ex& s) { return g.is_polynomial(s) && g.degree(s) >= 1 && g.degree(s) <= 2; };
-    std::vector<ex> const symbols = input_symbols(id);
     if (std::any_of(symbols.begin(), symbols.end(), solvable)) {
       equations.push_back(g);
       continue;
@@ -49,7 +49,6 @@ std::vector<exact_sample> samples_on(const identity& id, const std::vector<ex>& 
     equations.push_back(*polynomial);
   }
   std::vector<std::vector<ex>> const parts = equations.empty() ? std::vector<std::vector<ex>>{{}} : components(equations);
-  std::vector<ex> const symbols = input_symbols(id);
   std::mt19937_64 rng(seed);
   std::vector<exact_sample> out;
   for (const auto& part : parts) {

@@ -78,10 +78,8 @@ void apply_check(const identity& id, bool on_condition, proof& out) {
   if (c.counter) {
     out.outcome = proof::status::error;
     out.counter = c.counter;
-    std::string difference;
-    for (const auto& d : c.counter->difference) difference += (difference.empty() ? "" : ", ") + d;
     out.message = "internal error: the symbolic proof says LHS - RHS = 0, but at " +
-                  format_inputs(c.counter->inputs) + " it is exactly [" + difference +
+                  format_inputs(c.counter->inputs) + " it is exactly [" + joined(c.counter->difference) +
                   "]; a step of the prover is unsound: please report it";
   } else if (c.points == 0 && on_condition) {
     out.outcome = proof::status::error;
