@@ -4,6 +4,7 @@
 #include "cli/algebra.hpp"
 
 #include "cli/cli.hpp"
+#include "cli/option_checks.hpp"
 
 #include "proofs/classify.hpp"
 #include "proofs/report.hpp"
@@ -17,6 +18,7 @@
 #include <functional>
 #include <iostream>
 #include <memory>
+#include <thread>
 
 namespace mathc::cli {
 namespace {
@@ -26,7 +28,7 @@ struct classify_settings {
   std::string format = "text";
   std::size_t trials = 1000;
   std::string seed = std::to_string(proofs::default_seed);
-  double timeout = 10;
+  limit_settings bounds;
   int jobs = 1;
   bool transpose = false;
 };
@@ -56,8 +58,9 @@ int classify_command(const classify_settings& s) {
     proofs::run_options options;
     options.trials = s.trials;
     options.seed = proofs::parse_seed(s.seed);
-    options.timeout = s.timeout;
-    options.jobs = s.jobs;
+    options.timeout = s.bounds.timeout;
+    options.max_memory = s.bounds.limits().max_memory;
+    options.jobs = s.jobs > 0 ? s.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 
     proofs::loaded_suites const loaded = proofs::load_suites({suite_path(s.file)});
     if (!loaded.errors.empty()) {
@@ -93,13 +96,15 @@ std::function<int()> add_classify_command(CLI::App& app) {
       ->check(CLI::IsMember({"text", "md", "markdown", "json"}))
       ->capture_default_str();
   cmd->add_flag("--transpose", s->transpose, "Swap rows and columns of the text or Markdown table");
-  cmd->add_option("--trials", s->trials, "Random numeric trials per identity")->capture_default_str();
+  cmd->add_option("--trials", s->trials, "Random numeric trials per identity")
+      ->check(count_check(max_trials))
+      ->capture_default_str();
   cmd->add_option("--seed", s->seed, "Seed of the random inputs; 'random' takes one from the clock")
       ->capture_default_str();
-  cmd->add_option("--timeout", s->timeout, "Seconds for each symbolic proof")
-      ->check(CLI::PositiveNumber)
+  add_limit_options(*cmd, s->bounds, "all the work on one identity");
+  cmd->add_option("--jobs,-j", s->jobs, "Identities decided at once (0: one per core)")
+      ->check(count_check(max_jobs))
       ->capture_default_str();
-  cmd->add_option("--jobs,-j", s->jobs, "Identities decided at once")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->footer(
       "Each identity of the suite is named ROW.PROPERTY (cb.associative, hamilton.composition): a row per product\n"
       "(the CB product, the Hamilton product, complex quaternions in default and in dual mode), a column per\n"

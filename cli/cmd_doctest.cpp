@@ -3,9 +3,8 @@
 #include "cli/cli.hpp"
 
 #include "cli/doctest.hpp"
+#include "core/lang/source.hpp"
 
-#include <fstream>
-#include <iterator>
 #include <ostream>
 #include <sstream>
 
@@ -28,12 +27,13 @@ std::string indent(const std::string& text, const std::string& pad) {
 int doctest(const std::vector<std::string>& files, std::ostream& out, std::ostream& err) {
   std::size_t passed = 0, failed = 0;
   for (const auto& path : files) {
-    std::ifstream in(path);
-    if (!in) {
-      err << path << ": error: cannot read the file\n";
+    std::string text;
+    try {
+      text = lang::read_source(path).text;
+    } catch (const lang::read_error& e) {
+      err << e.rendered();
       return exit_bad_input;
     }
-    std::string const text(std::istreambuf_iterator<char>(in), {});
     doctest_report const report = run_doctest(text);
     for (const auto& f : report.failures) {
       out << path << ":" << f.line << ": mismatch in >>> " << f.statement << "\n"

@@ -3,6 +3,7 @@
 // by the engine `run` uses and reported the same way.
 #include "cli/cli.hpp"
 #include "cli/input_options.hpp"
+#include "cli/option_checks.hpp"
 
 #include "core/lang/diagnostic.hpp"
 #include "proofs/report.hpp"
@@ -27,7 +28,7 @@ struct prove_settings {
   std::string mode = "default";
   std::size_t trials = 1000;
   std::string seed = std::to_string(proofs::default_seed);
-  double timeout = 10;
+  limit_settings bounds;
   std::string format = "text";
   std::string replay;
 };
@@ -39,7 +40,8 @@ int prove_command(const prove_settings& s) {
     proofs::run_options options;
     options.trials = s.trials;
     options.seed = proofs::parse_seed(s.seed);
-    options.timeout = s.timeout;
+    options.timeout = s.bounds.timeout;
+    options.max_memory = s.bounds.limits().max_memory;
     if (!s.replay.empty()) options.replay = s.replay;
     quat_mode const mode = s.mode == "dual" ? quat_mode::dual : quat_mode::standard;
     auto const format = *proofs::parse_report_format(s.format);
@@ -83,12 +85,10 @@ std::function<int()> add_prove_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("prove", "Decide one identity with the engine of `run`, and report it the same way");
   cmd->add_option("identity", s->statement, "The identity, 'LHS == RHS' or 'LHS == RHS given P == Q'")->required();
   add_input_options(*cmd, s->vars, s->mode);
-  cmd->add_option("--trials", s->trials, "Random numeric trials")->capture_default_str();
+  cmd->add_option("--trials", s->trials, "Random numeric trials")->check(count_check(max_trials))->capture_default_str();
   cmd->add_option("--seed", s->seed, "Seed of the random inputs; 'random' takes one from the clock")
       ->capture_default_str();
-  cmd->add_option("--timeout", s->timeout, "Seconds for the symbolic proof")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+  add_limit_options(*cmd, s->bounds, "all the work on the identity: trials, exact checks, proof");
   cmd->add_option("--format", s->format, "Report format")
       ->check(CLI::IsMember({"text", "json", "junit"}))
       ->capture_default_str();

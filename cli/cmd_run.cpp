@@ -13,6 +13,7 @@
 
 #include <unistd.h>
 
+#include <cstring>
 #include <functional>
 #include <iostream>
 #include <map>
@@ -73,10 +74,16 @@ int run_command(const run_settings& s) {
     proofs::progress_meter meter(err, chosen_names, ::isatty(STDERR_FILENO) == 1);
     proofs::report rep;
     rep.seed = options.seed;
-    rep.results = proofs::run(chosen, options, [&](std::size_t done, std::size_t total) { meter.update(done, total); });
+    int stopped_by = 0;
+    try {
+      rep.results = proofs::run(chosen, options, [&](std::size_t done, std::size_t total) { meter.update(done, total); });
+    } catch (const proofs::interrupted& e) {
+      stopped_by = e.signal();
+      rep.results = e.decided();
+    }
     meter.finish();
     rep.file_errors = loaded.errors;
-    if (before) {
+    if (before && !stopped_by) {
       bool const whole = s.filters.empty() && part.count == 1;
       rep.baseline = proofs::baseline_comparison{s.baseline, proofs::compare(*before, rep.results, whole)};
     }
@@ -92,6 +99,12 @@ int run_command(const run_settings& s) {
     };
     proofs::write_report(out, rep, format, format == proofs::report_format::text && proofs::stdout_wants_colour());
     out << std::flush;
+    if (stopped_by) {
+      // What was decided is reported; a partial run writes no baseline.
+      err << "mathc-verify run: interrupted by SIG" << ::sigabbrev_np(stopped_by) << ": " << rep.results.size() << " of "
+          << chosen.size() << " identities decided, the report above is partial\n";
+      return signal_status(stopped_by);
+    }
 
     if (!s.write_baseline.empty()) {
       if (!loaded.errors.empty()) {
@@ -123,7 +136,9 @@ int run_command(const run_settings& s) {
 void add_engine_options(CLI::App& cmd, engine_settings& s) {
   cmd.add_option("suites", s.files, "Suite files (.mcv); every proofs/*.mcv when none is named")
       ->check(CLI::ExistingFile);
-  cmd.add_option("--trials", s.trials, "Random numeric trials per identity")->capture_default_str();
+  cmd.add_option("--trials", s.trials, "Random numeric trials per identity")
+      ->check(count_check(max_trials))
+      ->capture_default_str();
   cmd.add_option("--seed", s.seed, "Seed of the random inputs, printed in every report; 'random' takes one from the clock")
       ->capture_default_str();
   cmd.add_option("--filter", s.filters, "Decide only the identities whose suite.name matches GLOB (repeatable)")
@@ -131,11 +146,9 @@ void add_engine_options(CLI::App& cmd, engine_settings& s) {
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   cmd.add_option("--jobs,-j", s.jobs, "Identities decided at once (0: one per core); results do not depend on it")
-      ->check(CLI::Range(0, 4096))
+      ->check(count_check(max_jobs))
       ->capture_default_str();
-  cmd.add_option("--timeout", s.timeout, "Seconds for each identity's symbolic proof")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+  add_limit_options(cmd, s.bounds, "all the work on one identity: trials, exact checks, proof");
   cmd.add_option("--load", s.loads, "Bring in the function definitions of FILE (repeatable)")
       ->type_name("FILE")
       ->expected(1)
@@ -147,7 +160,8 @@ proofs::run_options engine_options(const engine_settings& s) {
   proofs::run_options options;
   options.trials = s.trials;
   options.seed = proofs::parse_seed(s.seed);
-  options.timeout = s.timeout;
+  options.timeout = s.bounds.timeout;
+  options.max_memory = s.bounds.limits().max_memory;
   options.jobs = s.jobs > 0 ? s.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   return options;
 }

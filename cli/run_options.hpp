@@ -3,6 +3,7 @@
 // timeout), `--load`, and reading the suites with the loaded functions and a variant in force.
 #pragma once
 
+#include "cli/option_checks.hpp"
 #include "core/lang/definitions.hpp"
 #include "proofs/runner.hpp"
 #include "proofs/select.hpp"
@@ -21,7 +22,7 @@ struct engine_settings {
   std::string seed = std::to_string(proofs::default_seed);
   std::vector<std::string> filters;
   int jobs = 1;
-  double timeout = 10;
+  limit_settings bounds;
   std::vector<std::string> loads;  ///< `--load FILE.m`, repeatable
 };
 

@@ -2,6 +2,8 @@
 // proofs/baseline.cpp: writing, reading and comparing baseline files.
 #include "proofs/baseline.hpp"
 
+#include "core/lang/source.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <fcntl.h>
@@ -13,8 +15,6 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
-#include <iterator>
 #include <set>
 #include <string_view>
 
@@ -239,13 +239,17 @@ void write_baseline(const std::string& path, const std::vector<result>& results,
 }
 
 baseline read_baseline(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw baseline_error("cannot read baseline " + path + ": " + std::strerror(errno));
-  std::string const text(std::istreambuf_iterator<char>(in), {});
+  std::string text;
+  try {
+    text = lang::read_source(path).text;
+  } catch (const lang::read_error& e) {
+    throw baseline_error("cannot read baseline " + path + ": " + e.what());
+  }
   json doc;
   try {
     doc = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
+    // parse_error, and out_of_range for a number like 1e999999 that no double holds.
     throw baseline_error("baseline " + path + " is not JSON: " + e.what());
   }
   auto fail = [&](const std::string& why) { return baseline_error("baseline " + path + " is not a baseline: " + why); };

@@ -13,7 +13,6 @@
 #include "symbolic/symbolic_backend.hpp"
 
 #include <ginac/ginac.h>
-#include <nlohmann/json.hpp>
 
 #include <algorithm>
 
@@ -227,72 +226,6 @@ proof prove(const identity& id) {
   }
   std::sort(out.condition_factors.begin(), out.condition_factors.end());  // GiNaC's factor order varies by process
   return out;
-}
-
-namespace {
-
-using json = nlohmann::json;
-
-json to_json(const std::vector<input_value>& inputs) {
-  json out = json::array();
-  for (const auto& v : inputs) {
-    json components = json::array();
-    for (auto z : v.components) components.push_back({z.real(), z.imag()});
-    out.push_back({{"name", v.name}, {"complex", v.complex}, {"components", components}, {"exact", v.exact}});
-  }
-  return out;
-}
-
-std::vector<input_value> inputs_from(const json& j) {
-  std::vector<input_value> out;
-  for (const auto& v : j) {
-    input_value in{v.at("name").get<std::string>(), v.at("complex").get<bool>(), {}, {}};
-    for (const auto& z : v.at("components")) in.components.emplace_back(z.at(0).get<double>(), z.at(1).get<double>());
-    in.exact = v.at("exact").get<std::vector<std::string>>();
-    out.push_back(std::move(in));
-  }
-  return out;
-}
-
-}  // namespace
-
-std::string serialize(const proof& p) {
-  json j{{"outcome", static_cast<int>(p.outcome)},
-         {"residual", p.residual},
-         {"condition_factors", p.condition_factors},
-         {"message", p.message},
-         {"notes", p.notes}};
-  if (p.counter)
-    j["counter"] = {{"inputs", to_json(p.counter->inputs)},
-                    {"first_found", to_json(p.counter->first_found)},
-                    {"difference", p.counter->difference},
-                    {"exact", p.counter->exact},
-                    {"replay", p.counter->replay}};
-  return j.dump();
-}
-
-proof deserialize(const std::string& text) {
-  if (text.empty()) throw error("the proof's process sent nothing back");
-  try {
-    json const j = json::parse(text);
-    proof p;
-    int const outcome = j.at("outcome").get<int>();
-    if (outcome < 0 || outcome > static_cast<int>(proof::status::error)) throw error("unknown outcome");
-    p.outcome = static_cast<proof::status>(outcome);
-    p.residual = j.at("residual").get<std::vector<std::string>>();
-    p.condition_factors = j.at("condition_factors").get<std::vector<std::string>>();
-    p.message = j.at("message").get<std::string>();
-    p.notes = j.at("notes").get<std::vector<std::string>>();
-    if (j.contains("counter")) {
-      const json& c = j.at("counter");
-      p.counter = counterexample{inputs_from(c.at("inputs")), inputs_from(c.at("first_found")),
-                                 c.at("difference").get<std::vector<std::string>>(), c.at("exact").get<bool>(),
-                                 c.at("replay").get<std::string>()};
-    }
-    return p;
-  } catch (const json::exception& e) {
-    throw error(std::string("the proof's process sent back something that is not a proof: ") + e.what());
-  }
 }
 
 }  // namespace mathc::proofs

@@ -47,9 +47,4 @@ struct exact_check {
 };
 exact_check check_exactly(const identity& id, bool on_condition);
 
-/// As JSON text, for the child process that runs a proof to send it to its parent.
-std::string serialize(const proof& p);
-/// !!! Text that is not a serialized proof is a mathc::error.
-proof deserialize(const std::string& text);
-
 }  // namespace mathc::proofs

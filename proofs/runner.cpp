@@ -12,15 +12,17 @@
 #include "proofs/shrink.hpp"
 #include "proofs/sides.hpp"
 #include "proofs/trial.hpp"
+#include "proofs/wire.hpp"
+#include "proofs/worker.hpp"
 
 #include <poll.h>
 #include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <csignal>
+#include <new>
 #include <random>
 #include <set>
 
@@ -153,7 +155,7 @@ std::string schwartz_zippel_note(const identity& id, const random_evaluation& e)
 
 std::string plural(std::size_t n, const char* word) { return std::to_string(n) + " " + word + (n == 1 ? "" : "s"); }
 
-/// The verdict from the two kinds of evidence; `pr` is empty when the proof timed out (or, replaying, was not
+/// The verdict from the two kinds of evidence; `pr` is empty when the proof did not finish (or, replaying, was not
 /// run).
 result combine(const identity& id, const run_options& options, numeric_evidence ev, const std::optional<proof>& pr,
                double seconds) {
@@ -176,12 +178,11 @@ result combine(const identity& id, const run_options& options, numeric_evidence 
     r.got = refuted_numerically ? verdict::refuted : r.trials ? verdict::numeric : verdict::error;
     if (!refuted_numerically && r.trials) notes.insert(notes.begin(), "holds at the replayed inputs");
   } else if (!pr) {
-    notes.insert(notes.begin(), "timed out after " + num::format_number(options.timeout) + " s");
+    // The proof did not finish (the caller says why): exact values at random points are the second opinion.
     if (!refuted_numerically && !id.given_lhs) {
-      // The second opinion where the expansion was too large: exact values at random points.
       random_evaluation const e = evaluate_randomly(id, identity_seed(options.seed, id) + 2, 1000, 8);
       if (e.counter) ev.counter = e.counter;
-      else if (e.points) notes.insert(notes.begin() + 1, schwartz_zippel_note(id, e));
+      else if (e.points) notes.insert(notes.begin(), schwartz_zippel_note(id, e));
     }
     r.got = ev.counter ? verdict::refuted : r.trials ? verdict::numeric : verdict::error;
   } else if (pr->outcome == proof::status::error) {
@@ -242,125 +243,123 @@ result failed(const identity& id, const std::string& why, double seconds) {
   return r;
 }
 
-/// A proof running in a child process.
-struct child {
-  std::size_t index;
-  pid_t pid;
-  int fd;
-  std::string output;
-  clock_type::time_point start;
-  numeric_evidence evidence;
-  double numeric_seconds;
-};
-
-child start_proof(const identity& id, std::size_t index, numeric_evidence ev, double numeric_seconds) {
-  int fds[2];
-  if (pipe(fds) != 0) throw error("cannot create a pipe for the proof's process");
-  pid_t const pid = fork();
-  if (pid < 0) throw error("cannot start a process for the proof");
-  if (pid == 0) {
-    close(fds[0]);
-    std::string text;
-    try {
-      text = serialize(prove(id));
-    } catch (const std::exception& e) {
-      proof p;
-      p.message = e.what();
-      text = serialize(p);
-    }
-    for (std::size_t done = 0; done < text.size();) {
-      ssize_t const n = write(fds[1], text.data() + done, text.size() - done);
-      if (n <= 0) break;
-      done += static_cast<std::size_t>(n);
-    }
-    _exit(0);
-  }
-  close(fds[1]);
-  return {index, pid, fds[0], {}, clock_type::now(), std::move(ev), numeric_seconds};
-}
-
-}  // namespace
-
-result decide(const identity& id, const run_options& options) {
+/// The verdict of `id`, with a provisional one sent first: what the trials (and, without `given`, exact random
+/// points) say if the proof does not finish. A worker runs it; decide() runs it here.
+result decide_stages(const identity& id, const run_options& options, const std::function<void(const result&)>& provisional) {
   auto const start = clock_type::now();
   try {
     numeric_evidence ev = gather(id, options);
-    std::optional<proof> pr;
-    if (!options.replay) pr = prove(id);
+    if (options.replay) return combine(id, options, std::move(ev), std::nullopt, seconds_since(start));
+    if (provisional) provisional(combine(id, options, ev, std::nullopt, seconds_since(start)));
+    proof const pr = prove(id);
     return combine(id, options, std::move(ev), pr, seconds_since(start));
+  } catch (const std::bad_alloc&) {
+    throw;  // the worker reports it as the memory limit
   } catch (const std::exception& e) {
     return failed(id, e.what(), seconds_since(start));
   }
 }
 
+/// SIGINT and SIGTERM while run() works: the signal is noted, and the loop stops the workers and returns.
+volatile std::sig_atomic_t stop_signal = 0;
+extern "C" void note_signal(int signal) { stop_signal = signal; }
+
+/// Installs note_signal for SIGINT and SIGTERM for as long as it lives.
+class signal_watch {
+ public:
+  signal_watch() {
+    stop_signal = 0;
+    struct sigaction action {};
+    action.sa_handler = note_signal;
+    sigemptyset(&action.sa_mask);
+    ::sigaction(SIGINT, &action, &old_int_);
+    ::sigaction(SIGTERM, &action, &old_term_);
+  }
+  ~signal_watch() {
+    ::sigaction(SIGINT, &old_int_, nullptr);
+    ::sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  signal_watch(const signal_watch&) = delete;
+  signal_watch& operator=(const signal_watch&) = delete;
+
+ private:
+  struct sigaction old_int_ {}, old_term_ {};
+};
+
+/// An identity being decided in a worker.
+struct running {
+  std::size_t index;
+  worker process;
+};
+
+/// The result a finished worker leaves: its final message, else its provisional one with the reason the work
+/// stopped in front of its message, else an error saying why.
+result collect(const identity& id, running& r) {
+  worker_end const end = r.process.finish();
+  double const seconds = r.process.elapsed();
+  const std::vector<std::string>& messages = r.process.messages();
+  std::optional<result> last;
+  bool final = false;
+  try {
+    for (const auto& m : messages) {
+      final = m[0] == 'F';
+      last = deserialize(m.substr(1));
+    }
+  } catch (const std::exception& e) {
+    return failed(id, e.what(), seconds);
+  }
+  if (end == worker_end::finished && last && final) return *last;
+  std::string why = r.process.describe(end == worker_end::finished ? worker_end::died : end);
+  if (!last) return failed(id, end == worker_end::timed_out ? why + " before its trials ended" : why, seconds);
+  last->message = why + (last->message ? "; " + *last->message : "");
+  last->seconds = seconds;
+  return *last;
+}
+
+}  // namespace
+
+result decide(const identity& id, const run_options& options) { return decide_stages(id, options, {}); }
+
 std::vector<result> run(const std::vector<const identity*>& ids, const run_options& options,
                         const std::function<void(std::size_t, std::size_t)>& progress) {
+  signal_watch const watch;
   std::vector<std::optional<result>> results(ids.size());
-  std::vector<child> running;
+  std::vector<running> busy;
   std::size_t next = 0, done = 0;
   int const jobs = std::max(1, options.jobs);
-  auto finish = [&](std::size_t index, result r) {
-    results[index] = std::move(r);
-    ++done;
-    if (progress) progress(done, ids.size());
-  };
+  limits const bounds{options.timeout, options.max_memory};
 
-  while (done < ids.size()) {
-    while (next < ids.size() && static_cast<int>(running.size()) < jobs) {
+  while (done < ids.size() && !stop_signal) {
+    while (next < ids.size() && static_cast<int>(busy.size()) < jobs) {
       std::size_t const index = next++;
       const identity& id = *ids[index];
-      auto const start = clock_type::now();
-      try {
-        numeric_evidence ev = gather(id, options);
-        if (options.replay) {
-          finish(index, combine(id, options, std::move(ev), std::nullopt, seconds_since(start)));
-          continue;
-        }
-        running.push_back(start_proof(id, index, std::move(ev), seconds_since(start)));
-      } catch (const std::exception& e) {
-        finish(index, failed(id, e.what(), seconds_since(start)));
-      }
+      busy.push_back({index, worker([&](const worker::sender& send) {
+                        result const r = decide_stages(id, options, [&](const result& p) { send("P" + serialize(p)); });
+                        send("F" + serialize(r));
+                      }, bounds)});
     }
-    if (running.empty()) continue;
-
     std::vector<pollfd> fds;
-    for (const auto& c : running) fds.push_back({c.fd, POLLIN, 0});
-    poll(fds.data(), fds.size(), 20);
-    for (std::size_t k = 0; k < running.size();) {
-      child& c = running[k];
-      bool closed = false;
-      if (fds[k].revents & (POLLIN | POLLHUP | POLLERR)) {
-        char buffer[4096];
-        ssize_t const n = read(c.fd, buffer, sizeof buffer);
-        if (n > 0) c.output.append(buffer, static_cast<std::size_t>(n));
-        else closed = true;
-      }
-      double const elapsed = seconds_since(c.start);
-      bool const timed_out = !closed && elapsed > options.timeout;
-      if (!closed && !timed_out) {
+    for (const auto& b : busy) fds.push_back({b.process.fd(), POLLIN, 0});
+    ::poll(fds.data(), fds.size(), 50);  // a signal cuts it short
+    for (std::size_t k = 0; k < busy.size();) {
+      running& b = busy[k];
+      bool const ended = (fds[k].revents & (POLLIN | POLLHUP | POLLERR)) && b.process.read_some();
+      if (!ended && !b.process.expired()) {
         ++k;
         continue;
       }
-      if (timed_out) kill(c.pid, SIGKILL);
-      close(c.fd);
-      waitpid(c.pid, nullptr, 0);
-      const identity& id = *ids[c.index];
-      std::optional<proof> pr;
-      if (!timed_out) {
-        try {
-          pr = deserialize(c.output);
-        } catch (const std::exception& e) {
-          pr = proof{};
-          pr->message = std::string("the proof's process failed: ") + e.what();
-        }
-      }
-      finish(c.index, combine(id, options, std::move(c.evidence), pr, c.numeric_seconds + elapsed));
+      results[b.index] = collect(*ids[b.index], b);
+      ++done;
+      if (progress) progress(done, ids.size());
       fds.erase(fds.begin() + static_cast<std::ptrdiff_t>(k));
-      running.erase(running.begin() + static_cast<std::ptrdiff_t>(k));
+      busy.erase(busy.begin() + static_cast<std::ptrdiff_t>(k));
     }
   }
+  busy.clear();  // kills and reaps the workers still running
   std::vector<result> out;
-  for (auto& r : results) out.push_back(std::move(*r));
+  for (auto& r : results)
+    if (r) out.push_back(std::move(*r));
+  if (stop_signal) throw interrupted(stop_signal, std::move(out));
   return out;
 }
 

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -18,7 +19,8 @@ namespace mathc::proofs {
 struct run_options {
   std::size_t trials = 1000;
   std::uint64_t seed = 0;  ///< every run prints it; each identity's inputs derive from it and its name
-  double timeout = 10;     ///< seconds per identity for the symbolic proof
+  double timeout = 10;     ///< seconds for everything done for one identity: trials, exact checks, proof
+  std::uint64_t max_memory = std::uint64_t{2} << 30;  ///< bytes of address space for each identity's worker
   int jobs = 1;            ///< identities decided at once; results do not depend on it
   std::optional<std::string> replay;  ///< a counterexample token: check these inputs only, no search
 };
@@ -26,9 +28,24 @@ struct run_options {
 /// Decides one identity in this process, without a time limit.
 result decide(const identity& id, const run_options& options);
 
-/// Decides each identity, `options.jobs` at a time, each symbolic proof in a child process stopped after
-/// `options.timeout` seconds. `progress(done, total)` is called as results come in. Results are in the
-/// order of `ids`.
+/// run() stopped by SIGINT or SIGTERM: the workers are stopped, and the results decided so far kept.
+class interrupted : public std::runtime_error {
+ public:
+  interrupted(int signal, std::vector<result> decided)
+      : std::runtime_error("interrupted"), signal_(signal), decided_(std::move(decided)) {}
+  int signal() const { return signal_; }
+  /// In the order of the identities given to run(), those that were not decided left out.
+  const std::vector<result>& decided() const { return decided_; }
+
+ private:
+  int signal_;
+  std::vector<result> decided_;
+};
+
+/// Decides each identity, `options.jobs` at a time, each in a worker process (proofs/worker.hpp) stopped after
+/// `options.timeout` seconds or `options.max_memory` bytes; what the trials found still decides one whose proof
+/// did not finish. `progress(done, total)` is called as results come in. Results are in the order of `ids`.
+/// SIGINT or SIGTERM meanwhile stops the workers and throws `interrupted`.
 std::vector<result> run(const std::vector<const identity*>& ids, const run_options& options,
                         const std::function<void(std::size_t, std::size_t)>& progress = {});
 

@@ -10,8 +10,6 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <limits>
 #include <random>
 
@@ -110,13 +108,13 @@ std::vector<std::string> suite_files(const std::vector<std::string>& named, cons
 loaded_suites load_suites(const std::vector<std::string>& paths) {
   loaded_suites out;
   for (const auto& path : paths) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in || std::filesystem::is_directory(path)) {
-      out.errors.push_back({path, "cannot read the file", path + ": error: cannot read the file\n"});
+    std::shared_ptr<lang::source_file> file;
+    try {
+      file = std::make_shared<lang::source_file>(lang::read_source(path));
+    } catch (const lang::read_error& e) {
+      out.errors.push_back({path, e.what(), e.rendered()});
       continue;
     }
-    auto const file = std::make_shared<lang::source_file>(
-        lang::source_file{path, std::string(std::istreambuf_iterator<char>(in), {})});
     try {
       suite s = parse_suite(file);
       auto const same = std::find_if(out.suites.begin(), out.suites.end(), [&](const suite& t) { return t.name == s.name; });

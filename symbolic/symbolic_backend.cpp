@@ -30,6 +30,30 @@ using quat4 = symbolic_backend::quat4;
 /// Above this, `z^n` of a complex z is refused: its exact rational coefficients would grow without bound.
 long const max_complex_exponent = 4096;
 
+/// Exact powers are refused above these sizes rather than computed until memory runs out: a rational result of
+/// more than max_exact_bits bits (`2^1e300`), or a power above max_symbolic_exponent of anything else.
+double const max_exact_bits = double(1 << 24);
+long const max_symbolic_exponent = 1 << 16;
+
+/// Throws when `base^exponent` is an integer power too large to compute exactly.
+void check_power_size(const ex& base, const ex& exponent) {
+  if (!GiNaC::is_a<GiNaC::numeric>(exponent) || !GiNaC::ex_to<GiNaC::numeric>(exponent).is_integer()) return;
+  GiNaC::numeric const n = GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(exponent));
+  if (GiNaC::is_a<GiNaC::numeric>(base) && GiNaC::ex_to<GiNaC::numeric>(base).is_rational()) {
+    GiNaC::numeric const b = GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(base));
+    if (b.is_zero() || b == 1) return;
+    double const bits = std::max(b.numer().int_length(), b.denom().int_length());
+    if (n.to_double() * bits <= max_exact_bits) return;
+    auto brief = [](const ex& x) {  // 1e+300, not its 301 digits
+      std::string const exact = sym::format_number(x);
+      return exact.size() <= 20 ? exact : num::format_number(GiNaC::ex_to<GiNaC::numeric>(x).to_double());
+    };
+    throw error("^: " + brief(base) + "^" + brief(exponent) + " has more than 2^24 bits, too many to compute exactly");
+  }
+  if (n > max_symbolic_exponent)
+    throw error("^: a power above " + std::to_string(max_symbolic_exponent) + " is too large to expand exactly");
+}
+
 /// The shortest decimal that reads back as `x` (%.{p}e for the least p that round-trips), as an exact rational.
 ex shortest_decimal(double x) {
   if (!std::isfinite(x)) return sym::from_numeric(x);  // throws: no exact value
@@ -160,10 +184,14 @@ element symbolic_backend::power(const element& a, const element& b, bool complex
                            (exponent_value ? num::format_number(*exponent_value) : sym::format_number(exponent)) +
                            " has no real value (a complex operand gives the complex one)");
       // The principal value: (-r)^y = r^y (cos(pi y) + i sin(pi y)).
+      check_power_size(-base, exponent);
       ex const magnitude = GiNaC::pow(-base, exponent);
       return {magnitude * GiNaC::cos(GiNaC::Pi * exponent), magnitude * GiNaC::sin(GiNaC::Pi * exponent)};
     }
-    if (!complex_kind || base_value || is_integer(exponent)) return real_element(GiNaC::pow(base, exponent));
+    if (!complex_kind || base_value || is_integer(exponent)) {
+      check_power_size(base, exponent);
+      return real_element(GiNaC::pow(base, exponent));
+    }
   }
   if (!b.im.is_zero() || !is_integer(b.re))
     throw error("^: non-integer power of a complex value is not supported symbolically");

@@ -5,9 +5,6 @@
 #include "core/lang/diagnostic.hpp"
 #include "core/lang/parser.hpp"
 
-#include <filesystem>
-#include <fstream>
-#include <iterator>
 
 namespace mathc::lang {
 
@@ -48,11 +45,12 @@ std::string position(const source_file& file, source_span span) {
 }
 
 std::shared_ptr<const definitions> load_definitions(const std::string& path, definitions_kind kind) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in || std::filesystem::is_directory(path))
-    throw definitions_error("cannot read the file", path + ": error: cannot read the file\n");
-  auto const file =
-      std::make_shared<const source_file>(source_file{path, std::string(std::istreambuf_iterator<char>(in), {})});
+  std::shared_ptr<const source_file> file;
+  try {
+    file = std::make_shared<const source_file>(read_source(path));
+  } catch (const read_error& e) {
+    throw definitions_error(e.what(), e.rendered());
+  }
   try {
     return std::make_shared<const definitions>(parse_definitions(file, kind));
   } catch (const located_error& e) {

@@ -3,9 +3,13 @@
 // are computed from the offset when a message is rendered (core/lang/diagnostic.hpp).
 #pragma once
 
+#include "core/error.hpp"
+
 #include <cstddef>
+#include <iosfwd>
 #include <string>
 #include <string_view>
+#include <utility>
 
 namespace mathc::lang {
 
@@ -33,5 +37,28 @@ struct location {
 
 /// Where `offset` falls in `text`.
 location locate(std::string_view text, std::size_t offset);
+
+/// A file or stream that cannot be read whole: missing, a directory, unreadable, or larger than the input limit.
+class read_error : public error {
+ public:
+  read_error(std::string name, const std::string& message) : error(message), name_(std::move(name)) {}
+  const std::string& name() const { return name_; }
+  /// "NAME: error: MESSAGE\n", as every located message starts.
+  std::string rendered() const { return name_ + ": error: " + what() + "\n"; }
+
+ private:
+  std::string name_;
+};
+
+/// The most bytes one suite, definitions file, Markdown page or standard input may hold (default 16 MiB), so that
+/// `run /dev/zero` stops with a message instead of reading until memory runs out. `--max-input` sets it.
+std::size_t input_limit();
+void set_input_limit(std::size_t bytes);
+
+/// The whole of `path` (at most input_limit() bytes), named by its path; a read_error saying why not.
+source_file read_source(const std::string& path);
+
+/// The whole of `in` (at most input_limit() bytes), named `name`; a read_error when it is longer or fails.
+source_file read_source(std::istream& in, const std::string& name);
 
 }  // namespace mathc::lang

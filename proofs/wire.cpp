@@ -1,0 +1,103 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// proofs/wire.cpp: results to JSON and back, with nlohmann-json.
+#include "proofs/wire.hpp"
+
+#include "core/error.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdlib>
+
+namespace mathc::proofs {
+namespace {
+
+using json = nlohmann::json;
+
+// JSON has no NaN or infinity; those travel as text.
+json number(double x) { return std::isfinite(x) ? json(x) : json(std::to_string(x)); }
+double number_from(const json& j) {
+  return j.is_string() ? std::strtod(j.get<std::string>().c_str(), nullptr) : j.get<double>();
+}
+
+json inputs_json(const std::vector<input_value>& inputs) {
+  json out = json::array();
+  for (const auto& v : inputs) {
+    json components = json::array();
+    for (auto z : v.components) components.push_back({number(z.real()), number(z.imag())});
+    out.push_back({{"name", v.name}, {"complex", v.complex}, {"components", components}, {"exact", v.exact}});
+  }
+  return out;
+}
+
+std::vector<input_value> inputs_from(const json& j) {
+  std::vector<input_value> out;
+  for (const auto& v : j) {
+    input_value in{v.at("name").get<std::string>(), v.at("complex").get<bool>(), {}, {}};
+    for (const auto& z : v.at("components")) in.components.emplace_back(number_from(z.at(0)), number_from(z.at(1)));
+    in.exact = v.at("exact").get<std::vector<std::string>>();
+    out.push_back(std::move(in));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string serialize(const result& r) {
+  json j{{"suite", r.suite},
+         {"name", r.name},
+         {"statement", r.statement},
+         {"expected", static_cast<int>(r.expected)},
+         {"got", static_cast<int>(r.got)},
+         {"trials", r.trials},
+         {"skipped", r.skipped},
+         {"max_error", number(r.max_error)},
+         {"seconds", number(r.seconds)},
+         {"residual", r.residual},
+         {"condition_factors", r.condition_factors}};
+  if (r.condition) j["condition"] = *r.condition;
+  if (r.message) j["message"] = *r.message;
+  if (r.counter)
+    j["counter"] = {{"inputs", inputs_json(r.counter->inputs)},
+                    {"first_found", inputs_json(r.counter->first_found)},
+                    {"difference", r.counter->difference},
+                    {"exact", r.counter->exact},
+                    {"replay", r.counter->replay}};
+  // Invalid UTF-8 in a name or message is replaced rather than thrown on: the message must always get through.
+  return j.dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
+result deserialize(const std::string& text) {
+  try {
+    json const j = json::parse(text);
+    result r;
+    r.suite = j.at("suite").get<std::string>();
+    r.name = j.at("name").get<std::string>();
+    r.statement = j.at("statement").get<std::string>();
+    int const expected = j.at("expected").get<int>(), got = j.at("got").get<int>();
+    if (expected < 0 || expected > static_cast<int>(expectation::fails) || got < 0 ||
+        got > static_cast<int>(verdict::error))
+      throw error("unknown verdict");
+    r.expected = static_cast<expectation>(expected);
+    r.got = static_cast<verdict>(got);
+    r.trials = j.at("trials").get<std::size_t>();
+    r.skipped = j.at("skipped").get<std::size_t>();
+    r.max_error = number_from(j.at("max_error"));
+    r.seconds = number_from(j.at("seconds"));
+    r.residual = j.at("residual").get<std::vector<std::string>>();
+    r.condition_factors = j.at("condition_factors").get<std::vector<std::string>>();
+    if (j.contains("condition")) r.condition = j.at("condition").get<std::string>();
+    if (j.contains("message")) r.message = j.at("message").get<std::string>();
+    if (j.contains("counter")) {
+      const json& c = j.at("counter");
+      r.counter = counterexample{inputs_from(c.at("inputs")), inputs_from(c.at("first_found")),
+                                 c.at("difference").get<std::vector<std::string>>(), c.at("exact").get<bool>(),
+                                 c.at("replay").get<std::string>()};
+    }
+    return r;
+  } catch (const json::exception& e) {
+    throw error(std::string("a worker sent back something that is not a result: ") + e.what());
+  }
+}
+
+}  // namespace mathc::proofs

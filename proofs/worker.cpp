@@ -1,0 +1,261 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// proofs/worker.cpp: fork, limits, and a line protocol. Each line the child writes starts with its kind: 'm' a
+// message of the work, 'f' what the work threw, 'o' that memory ran out.
+#include "proofs/worker.hpp"
+
+#include "core/error.hpp"
+
+#include <cln/malloc.h>
+
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <new>
+
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define MATHC_ADDRESS_SANITIZER 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__)
+#define MATHC_ADDRESS_SANITIZER 1
+#endif
+
+namespace mathc::proofs {
+namespace {
+
+void write_all(int fd, const std::string& text) {
+  for (std::size_t done = 0; done < text.size();) {
+    ssize_t const n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return;  // the parent is gone or stopped listening: nothing more to say
+    done += static_cast<std::size_t>(n);
+  }
+}
+
+/// CLN's own allocator would report a failed allocation as its own exception; as std::bad_alloc it is recognised
+/// as memory running out wherever it happens.
+void* throwing_malloc(std::size_t size) {
+  if (void* p = std::malloc(size)) return p;
+  throw std::bad_alloc();
+}
+
+/// What the child does between fork and the work: tie its life to the parent's, let go of the terminal's
+/// standard input and output, and take the limits.
+void become_worker(pid_t parent, const limits& l) {
+  ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (::getppid() != parent) _exit(1);  // the parent died before the line above
+  ::signal(SIGINT, SIG_DFL);
+  ::signal(SIGTERM, SIG_DFL);
+  ::signal(SIGPIPE, SIG_IGN);
+  int const null = ::open("/dev/null", O_RDWR | O_CLOEXEC);
+  if (null >= 0) {
+    ::dup2(null, STDIN_FILENO);
+    ::dup2(null, STDOUT_FILENO);  // a worker left running must not keep `run | tee` waiting
+  }
+#ifndef MATHC_ADDRESS_SANITIZER
+  // AddressSanitizer reserves terabytes of address space for its shadow memory; under it there is no limit.
+  rlimit const memory{l.max_memory, l.max_memory};
+  ::setrlimit(RLIMIT_AS, &memory);
+#else
+  (void)l;
+#endif
+  cln::malloc_hook = throwing_malloc;
+}
+
+}  // namespace
+
+std::string format_bytes(std::uint64_t bytes) {
+  for (auto [unit, shift] : {std::pair{"GiB", 30}, std::pair{"MiB", 20}, std::pair{"KiB", 10}}) {
+    std::uint64_t const size = std::uint64_t{1} << shift;
+    if (bytes >= size && bytes % size == 0) return std::to_string(bytes / size) + " " + unit;
+  }
+  return std::to_string(bytes) + " bytes";
+}
+
+worker::worker(const job& work, const limits& l) : limits_(l), start_(std::chrono::steady_clock::now()) {
+  int fds[2];
+  if (::pipe2(fds, O_CLOEXEC) != 0) throw error(std::string("cannot create a pipe for a worker: ") + std::strerror(errno));
+  pid_t const parent = ::getpid();
+  pid_ = ::fork();
+  if (pid_ < 0) {
+    int const e = errno;
+    ::close(fds[0]);
+    ::close(fds[1]);
+    throw error(std::string("cannot start a worker process: ") + std::strerror(e));
+  }
+  if (pid_ == 0) {
+    ::close(fds[0]);
+    int const out = fds[1];
+    become_worker(parent, l);
+    try {
+      work([out](const std::string& message) { write_all(out, "m" + message + "\n"); });
+    } catch (const std::bad_alloc&) {
+      write_all(out, "o\n");
+    } catch (const std::exception& e) {
+      std::string what = e.what();
+      for (char& c : what)
+        if (c == '\n') c = ' ';
+      write_all(out, "f" + what + "\n");
+    } catch (...) {
+      write_all(out, "fan exception that is not a std::exception\n");
+    }
+    _exit(0);  // no destructors, no atexit handlers: they belong to the parent
+  }
+  ::close(fds[1]);
+  fd_ = fds[0];
+}
+
+worker::worker(worker&& other) noexcept
+    : pid_(other.pid_),
+      fd_(other.fd_),
+      limits_(other.limits_),
+      start_(other.start_),
+      pending_(std::move(other.pending_)),
+      messages_(std::move(other.messages_)),
+      message_(std::move(other.message_)),
+      closed_(other.closed_) {
+  other.pid_ = -1;
+  other.fd_ = -1;
+}
+
+worker& worker::operator=(worker&& other) {
+  if (this == &other) return *this;
+  if (pid_ > 0 || fd_ >= 0) finish();
+  pid_ = other.pid_;
+  fd_ = other.fd_;
+  limits_ = other.limits_;
+  start_ = other.start_;
+  pending_ = std::move(other.pending_);
+  messages_ = std::move(other.messages_);
+  message_ = std::move(other.message_);
+  closed_ = other.closed_;
+  other.pid_ = -1;
+  other.fd_ = -1;
+  return *this;
+}
+
+worker::~worker() {
+  if (pid_ > 0 || fd_ >= 0) finish();
+}
+
+bool worker::read_some() {
+  if (closed_) return true;
+  char buffer[1 << 14];
+  ssize_t const n = ::read(fd_, buffer, sizeof buffer);
+  if (n < 0 && (errno == EINTR || errno == EAGAIN)) return false;
+  if (n <= 0) {
+    closed_ = true;
+    return true;
+  }
+  pending_.append(buffer, static_cast<std::size_t>(n));
+  for (std::size_t end; (end = pending_.find('\n')) != std::string::npos;) {
+    messages_.push_back(pending_.substr(0, end));
+    pending_.erase(0, end + 1);
+  }
+  return false;
+}
+
+double worker::elapsed() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
+
+worker_end worker::finish() {
+  bool const killed = !closed_ && pid_ > 0;
+  if (killed) ::kill(pid_, SIGKILL);
+  int status = 0;
+  if (pid_ > 0) {
+    while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+    }
+  }
+  if (fd_ >= 0) ::close(fd_);
+  pid_ = -1;
+  fd_ = -1;
+
+  // The kinds of line: the work's messages are kept, without their mark.
+  worker_end end = worker_end::died;
+  std::vector<std::string> work_messages;
+  for (const auto& line : messages_) {
+    if (line.empty()) continue;
+    if (line[0] == 'm') work_messages.push_back(line.substr(1));
+    else if (line[0] == 'o') end = worker_end::out_of_memory;
+    else if (line[0] == 'f') {
+      end = worker_end::failed;
+      message_ = line.substr(1);
+    }
+  }
+  messages_ = std::move(work_messages);
+  if (killed) return worker_end::timed_out;
+  if (end != worker_end::died) return end;
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return worker_end::finished;
+  if (WIFSIGNALED(status)) {
+    message_ = std::string("signal ") + std::to_string(WTERMSIG(status)) + " (" + ::strsignal(WTERMSIG(status)) + ")";
+  } else {
+    message_ = "exit status " + std::to_string(WEXITSTATUS(status));
+  }
+  return worker_end::died;
+}
+
+std::string worker::describe(worker_end end) const {
+  switch (end) {
+    case worker_end::finished: return "finished";
+    case worker_end::failed: return message_;
+    case worker_end::timed_out: {
+      char text[64];
+      std::snprintf(text, sizeof text, "timed out after %g s", limits_.timeout);
+      return text;
+    }
+    case worker_end::out_of_memory:
+      return "exceeded the memory limit of " + format_bytes(limits_.max_memory) + " (--max-memory)";
+    case worker_end::died: return "its process died: " + message_;
+  }
+  return "";
+}
+
+std::string run_limited(const std::function<std::string()>& work, const limits& l) {
+  worker w([&](const worker::sender& send) {
+    std::string text = work();
+    // One message per line: the text's newlines travel escaped.
+    std::string line;
+    for (char c : text) {
+      if (c == '\n') line += "\\n";
+      else if (c == '\\') line += "\\\\";
+      else line += c;
+    }
+    send(line);
+  }, l);
+  for (;;) {
+    pollfd p{w.fd(), POLLIN, 0};
+    double const left = l.timeout - w.elapsed();
+    if (left <= 0) break;
+    int const ready = ::poll(&p, 1, static_cast<int>(std::ceil(std::min(left, 1.0) * 1000)));
+    if (ready > 0 && w.read_some()) break;
+  }
+  worker_end const end = w.finish();
+  if (end != worker_end::finished || w.messages().empty()) {
+    if (end == worker_end::failed) throw error(w.message());
+    throw error(w.describe(end == worker_end::finished ? worker_end::died : end));
+  }
+  std::string out;
+  const std::string& line = w.messages().back();
+  for (std::size_t k = 0; k < line.size(); ++k) {
+    if (line[k] == '\\' && k + 1 < line.size()) {
+      out += line[k + 1] == 'n' ? '\n' : line[k + 1];
+      ++k;
+    } else {
+      out += line[k];
+    }
+  }
+  return out;
+}
+
+}  // namespace mathc::proofs

@@ -1,0 +1,76 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// proofs/worker.hpp: work in a child process under a time and a memory limit. The child dies with its parent
+// (PR_SET_PDEATHSIG), never holds the parent's standard output, and sends its messages back as lines through a
+// pipe; any exception it throws becomes a message, never a `terminate`.
+#pragma once
+
+#include <sys/types.h>
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace mathc::proofs {
+
+struct limits {
+  double timeout = 10;                             ///< seconds of wall time
+  std::uint64_t max_memory = std::uint64_t{2} << 30;  ///< bytes of address space (RLIMIT_AS)
+};
+
+/// "2 GiB", "512 MiB", "65536 bytes".
+std::string format_bytes(std::uint64_t bytes);
+
+/// Why a worker ended.
+enum class worker_end {
+  finished,       ///< its work returned
+  failed,         ///< its work threw: `message` says what
+  timed_out,      ///< past limits::timeout, and killed
+  out_of_memory,  ///< an allocation failed under limits::max_memory
+  died,           ///< killed by a signal, or exited without saying why
+};
+
+/// A child process doing one piece of work. Killed and reaped on destruction if it is still running.
+class worker {
+ public:
+  /// Sends one message (a line: it must not contain '\n') to the parent.
+  using sender = std::function<void(const std::string&)>;
+  using job = std::function<void(const sender&)>;
+
+  worker(const job& work, const limits& l);
+  worker(worker&& other) noexcept;
+  worker& operator=(worker&& other);
+  worker(const worker&) = delete;
+  ~worker();
+
+  int fd() const { return fd_; }
+  /// Reads what the pipe holds; true once the child has closed it (it ended).
+  bool read_some();
+  /// The complete messages received so far, in order.
+  const std::vector<std::string>& messages() const { return messages_; }
+  double elapsed() const;
+  bool expired() const { return elapsed() > limits_.timeout; }
+  /// Kills the child if it still runs, reaps it, and says how it ended. Call once.
+  worker_end finish();
+  /// What the work threw, for worker_end::failed; how it died, for worker_end::died.
+  const std::string& message() const { return message_; }
+  /// "timed out after 10 s", "exceeded the memory limit of 2 GiB (--max-memory)", "its process died: ...".
+  std::string describe(worker_end end) const;
+
+ private:
+  pid_t pid_ = -1;
+  int fd_ = -1;
+  limits limits_;
+  std::chrono::steady_clock::time_point start_;
+  std::string pending_;
+  std::vector<std::string> messages_;
+  std::string message_;
+  bool closed_ = false;
+};
+
+/// Runs `work` in a worker under `l` and returns the text it returns; a mathc::error naming the limit it broke, or
+/// carrying the message of what it threw. For `expand`, `matrix` and the like.
+std::string run_limited(const std::function<std::string()>& work, const limits& l);
+
+}  // namespace mathc::proofs
