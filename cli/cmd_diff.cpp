@@ -137,6 +137,8 @@ int diff_command(const diff_settings& s) {
     return broken ? exit_unexpected_verdict : exit_ok;
   } catch (const lang::definitions_error& e) {
     err << e.rendered();
+  } catch (const lang::read_error& e) {
+    err << e.rendered();
   } catch (const error& e) {
     err << "mathc-verify diff: error: " << e.what() << "\n";
   }

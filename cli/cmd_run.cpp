@@ -121,6 +121,8 @@ int run_command(const run_settings& s) {
     return all_ok && !regressed ? exit_ok : exit_unexpected_verdict;
   } catch (const lang::definitions_error& e) {
     err << e.rendered();
+  } catch (const lang::read_error& e) {
+    err << e.rendered();
   } catch (const proofs::baseline_error& e) {
     err << "mathc-verify run: error: " << e.what() << "\n";
   } catch (const proofs::selection_error& e) {

@@ -4,6 +4,7 @@
 #include "core/error.hpp"
 #include "core/format.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -14,6 +15,22 @@ double sumsq(const cquat& a) { return a.squaredNorm(); }
 
 double dot(const quat& u, const quat& v) { return u.dot(v); }
 complex dot(const cquat& a, const cquat& b) { return a.dot(b); }  // Eigen's dot conjugates its left side, too
+
+namespace {
+
+double binary_scale_of(double largest) {
+  if (largest == 0 || !std::isfinite(largest)) return largest;
+  return std::ldexp(1.0, std::ilogb(largest) + 1);
+}
+
+}  // namespace
+
+double binary_scale(const quat& u) { return binary_scale_of(u.cwiseAbs().maxCoeff()); }
+double binary_scale(const cquat& a) {
+  double largest = 0;
+  for (Eigen::Index k = 0; k < a.size(); ++k) largest = std::max({largest, std::abs(a[k].real()), std::abs(a[k].imag())});
+  return binary_scale_of(largest);
+}
 
 namespace {
 
@@ -34,15 +51,17 @@ complex unit_v(complex z) {
 }
 
 quat unit_v(const quat& u) {
-  double const n = u.norm();
-  if (n == 0) throw_zero(format_quat(u));
-  return u / n;
+  double const s = binary_scale(u);
+  if (s == 0) throw_zero(format_quat(u));
+  quat const v = u / s;
+  return v / v.norm();
 }
 
 cquat unit_v(const cquat& a) {
-  double const n = a.norm();
-  if (n == 0) throw_zero(format_quat(a));
-  return a / n;
+  double const s = binary_scale(a);
+  if (s == 0) throw_zero(format_quat(a));
+  cquat const b = a / s;
+  return b / b.norm();
 }
 
 double heronf(double a, double b, double c) {

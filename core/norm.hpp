@@ -15,6 +15,12 @@ double sumsq(const cquat& a);
 double dot(const quat& u, const quat& v);
 complex dot(const cquat& a, const cquat& b);
 
+/// The power of two nearest above the largest magnitude of `u`'s elements, 0 for 0. Dividing by it is exact and
+/// brings the elements into [0.5, 1], so a norm or an inverse computed after it neither overflows nor underflows
+/// anywhere in the range of double (`qinv([1e155 0 0 0])`, `qinv([1e-200 0 0 0])`).
+double binary_scale(const quat& u);
+double binary_scale(const cquat& a);
+
 /// `unitV(x)`: x scaled to magnitude 1. A zero argument is a domain_error.
 double unit_v(double x);
 complex unit_v(complex z);

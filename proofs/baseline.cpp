@@ -8,6 +8,7 @@
 
 #include <fcntl.h>
 #include <sys/stat.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -15,6 +16,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <set>
 #include <string_view>
 
@@ -205,6 +207,26 @@ std::string baseline_change::describe() const {
   return out;
 }
 
+namespace {
+
+/// Removes the `PATH.tmp.PID` files of writers that no longer run.
+void remove_stale_temporaries(const std::string& path) {
+  namespace fs = std::filesystem;
+  fs::path const target(path);
+  std::string const prefix = target.filename().string() + ".tmp.";
+  std::error_code ec;
+  fs::path const dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    std::string const name = entry.path().filename().string();
+    if (name.rfind(prefix, 0) != 0) continue;
+    std::string const pid = name.substr(prefix.size());
+    if (pid.empty() || pid.find_first_not_of("0123456789") != std::string::npos || pid.size() > 9) continue;
+    if (::kill(static_cast<pid_t>(std::stol(pid)), 0) != 0 && errno == ESRCH) fs::remove(entry.path(), ec);
+  }
+}
+
+}  // namespace
+
 void write_baseline(const std::string& path, const std::vector<result>& results, std::uint64_t seed) {
   json identities = json::object();
   for (const auto& r : results) {
@@ -216,25 +238,37 @@ void write_baseline(const std::string& path, const std::vector<result>& results,
   json const doc{{"format", format_tag}, {"version", format_version}, {"seed", seed}, {"identities", identities}};
   std::string const text = doc.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
 
-  // The temporary sits beside the target, so the rename stays on one file system and is atomic; the pid keeps
-  // two runs writing the same baseline from sharing a temporary.
+  // The file is made unnamed (O_TMPFILE) beside the target, so a run killed while writing leaves nothing behind;
+  // it gets a name only for the instant before the rename, which is atomic on one file system. The pid keeps two
+  // runs writing the same baseline apart, and lets a later run remove a name a killed one left.
+  remove_stale_temporaries(path);
   std::string const temporary = path + ".tmp." + std::to_string(::getpid());
-  int const fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
-  if (fd < 0) throw baseline_error("cannot write baseline " + path + ": " + std::strerror(errno));
+  auto fail = [&](int e) { return baseline_error("cannot write baseline " + path + ": " + std::strerror(e)); };
+  std::string const dir = std::filesystem::path(path).parent_path().string();
+  int fd = ::open(dir.empty() ? "." : dir.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0666);
+  bool const unnamed = fd >= 0;
+  if (!unnamed) fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd < 0) throw fail(errno);
   bool written = write_all(fd, text) && ::fsync(fd) == 0;
   int failure = errno;
+  if (written && unnamed) {
+    std::string const self = "/proc/self/fd/" + std::to_string(fd);
+    ::unlink(temporary.c_str());
+    written = ::linkat(AT_FDCWD, self.c_str(), AT_FDCWD, temporary.c_str(), AT_SYMLINK_FOLLOW) == 0;
+    failure = errno;
+  }
   if (::close(fd) != 0 && written) {
     written = false;
     failure = errno;
   }
   if (!written) {
     ::unlink(temporary.c_str());
-    throw baseline_error("cannot write baseline " + path + ": " + std::strerror(failure));
+    throw fail(failure);
   }
   if (std::rename(temporary.c_str(), path.c_str()) != 0) {
     int const e = errno;
     ::unlink(temporary.c_str());
-    throw baseline_error("cannot write baseline " + path + ": " + std::strerror(e));
+    throw fail(e);
   }
 }
 

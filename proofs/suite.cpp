@@ -220,10 +220,8 @@ class suite_parser {
     std::shared_ptr<const lang::definitions> loaded;
     try {
       loaded = lang::load_definitions(full.string(), lang::definitions_kind::functions);
-    } catch (const lang::definitions_error& e) {
-      if (std::string(e.what()) == "cannot read the file")
-        throw lang::parse_error("cannot read '" + full.string() + "'", path_at);
-      throw;
+    } catch (const lang::read_error& e) {
+      throw lang::parse_error("cannot read '" + full.string() + "': " + e.what(), path_at);
     }
     functions_ = lang::merge(functions_, loaded);
     (void)at;

@@ -45,12 +45,7 @@ std::string position(const source_file& file, source_span span) {
 }
 
 std::shared_ptr<const definitions> load_definitions(const std::string& path, definitions_kind kind) {
-  std::shared_ptr<const source_file> file;
-  try {
-    file = std::make_shared<const source_file>(read_source(path));
-  } catch (const read_error& e) {
-    throw definitions_error(e.what(), e.rendered());
-  }
+  auto const file = std::make_shared<const source_file>(read_source(path));
   try {
     return std::make_shared<const definitions>(parse_definitions(file, kind));
   } catch (const located_error& e) {

@@ -87,7 +87,7 @@ enum class definitions_kind { functions, variant };
 /// Parses a definitions file; a syntax error is a parse_error with its span in `file`.
 definitions parse_definitions(std::shared_ptr<const source_file> file, definitions_kind kind);
 
-/// Reads and parses the file at `path`; errors are definitions_error.
+/// Reads and parses the file at `path`; a lang::read_error when it cannot be read, else errors are definitions_error.
 std::shared_ptr<const definitions> load_definitions(const std::string& path, definitions_kind kind);
 
 /// Everything of `a` and of `b` (either may be null). A function defined in both (not the same definition read

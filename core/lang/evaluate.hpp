@@ -31,11 +31,13 @@
 #include <array>
 #include <cmath>
 #include <complex>
+#include <cstdio>
 #include <initializer_list>
 #include <map>
 #include <memory>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -60,8 +62,20 @@ using printout = std::vector<std::pair<std::string, Value>>;
 /// Counted over every call, since one evaluator runs them all: nested calls cannot exhaust the stack either.
 inline constexpr int max_evaluation_depth = 2000;
 
+/// No value has more elements than this; a larger index is out of range whatever it indexes.
+inline constexpr double max_index = 1e15;
+
 /// Calls of user functions and rebindings nested deeper than this are an error.
 inline constexpr int max_call_depth = 200;
+
+/// Whether a Backend checks every value it makes with `check_result(value)`, which throws mathc::error on one
+/// it refuses (the numeric backend in a session, on overflow); the innermost node then names the place.
+template <class Backend, class = void>
+struct has_result_check : std::false_type {};
+template <class Backend>
+struct has_result_check<Backend, std::void_t<decltype(std::declval<const Backend&>().check_result(
+                                     std::declval<const basic_value<typename Backend::element>&>()))>>
+    : std::true_type {};
 
 template <class Backend>
 class evaluator {
@@ -88,6 +102,7 @@ class evaluator {
     }
     try {
       value v = std::visit([&](const auto& node) { return eval(node, e.span); }, e.node);
+      if constexpr (has_result_check<Backend>::value) backend_.check_result(v);
       --depth_;
       return v;
     } catch (const located_error&) {
@@ -614,6 +629,12 @@ class evaluator {
     auto const k = v.is_scalar() ? backend_.as_constant(v.elements[0]) : std::nullopt;
     if (!k || k->imag() != 0 || std::floor(k->real()) != k->real())
       throw eval_error("an index must be an integer constant, got a " + shape_of(v) + " value", e.span);
+    if (std::abs(k->real()) > max_index) {
+      // Checked before the conversion to long, which is undefined out of its range.
+      char text[32];
+      std::snprintf(text, sizeof text, "%g", k->real());
+      throw eval_error(std::string("index ") + text + " is out of range", e.span);
+    }
     return static_cast<long>(k->real());
   }
 

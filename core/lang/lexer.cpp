@@ -4,6 +4,7 @@
 
 #include <charconv>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 namespace mathc::lang {
@@ -178,13 +179,16 @@ void lexer::lex_number(token& t) {
   double value = 0;
   auto const result = std::from_chars(digits.data(), digits.data() + digits.size(), value);
   if (result.ec == std::errc::result_out_of_range) {
-    // Too small is 0, as strtod and Octave have it; too large has no value.
-    if (digits.find("e-") != std::string::npos || digits.find("E-") != std::string::npos) {
-      t.value = 0;
+    // A subnormal keeps the value strtod gives it; a number too small for even that would silently become 0, and
+    // one too large has no value.
+    bool const tiny = digits.find("e-") != std::string::npos || digits.find("E-") != std::string::npos;
+    double const near = std::strtod(digits.c_str(), nullptr);
+    if (tiny && near != 0) {
+      t.value = near;
       return;
     }
     t.kind = token_kind::invalid;
-    t.problem = "number out of range";
+    t.problem = tiny ? "number below the range of double, so it would be 0" : "number out of range";
     return;
   }
   t.value = value;

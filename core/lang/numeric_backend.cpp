@@ -162,6 +162,14 @@ std::vector<numeric_backend::element> numeric_backend::inverse(const value& squa
   return out;
 }
 
+void numeric_backend::check_result(const value& v) const {
+  if (!finite_only_) return;
+  for (const auto& e : v.elements)
+    for (Eigen::Index t = 0; t < e.size(); ++t)
+      if (!std::isfinite(e(t).real()) || !std::isfinite(e(t).imag()))
+        throw error("overflow: a value beyond the range of double (about 1.8e308)");
+}
+
 numeric_backend::element numeric_backend::determinant(const value& square) const {
   return per_lane_scalar(lanes_, [&](Eigen::Index t) { return lane(square, t).determinant(); });
 }

@@ -59,6 +59,12 @@ class numeric_backend {
   std::vector<element> inverse(const value& square) const;
   element determinant(const value& square) const;
 
+  /// With finite_only(true) a value with an infinite or NaN element is an error, "overflow": a session's inputs
+  /// are finite literals, so such a value is never an answer. Trials leave it off, as a side that is not finite
+  /// is an input to skip there.
+  void set_finite_only(bool on) { finite_only_ = on; }
+  void check_result(const value& v) const;
+
   /// Lane `t` of a value as a matrix, for printing and for the verdict engine.
   Eigen::MatrixXcd lane(const value& v, Eigen::Index t) const;
   /// A value whose every lane is `m`.
@@ -66,6 +72,7 @@ class numeric_backend {
 
  private:
   Eigen::Index lanes_;
+  bool finite_only_ = false;
 };
 
 }  // namespace mathc::lang

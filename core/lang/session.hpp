@@ -25,7 +25,12 @@ class session {
   const scope<numeric_backend::value>& variables() const { return scope_; }
 
  private:
-  numeric_backend backend_{1};
+  numeric_backend backend_ = finite_backend();
+  static numeric_backend finite_backend() {
+    numeric_backend b(1);
+    b.set_finite_only(true);
+    return b;
+  }
   scope<numeric_backend::value> scope_;
 };
 
