@@ -3,6 +3,7 @@
 // (cli/cmd_expand.cpp, cli/cmd_matrix.cpp, cli/cmd_classify.cpp), and the symbolic evaluation they share.
 #pragma once
 
+#include "proofs/worker.hpp"
 #include "symbolic/print.hpp"
 #include "symbolic/symbolic_backend.hpp"
 
@@ -39,5 +40,11 @@ struct symbolic_result {
 std::optional<symbolic_result> evaluate_symbolically(const std::string& command, const std::string& text,
                                                      const std::string& vars, const std::string& mode,
                                                      std::ostream& err);
+
+/// Runs `body(out, err)` in a worker under `bounds` (`expand` and `matrix` may expand without end): its standard
+/// output is printed here, its errors go to standard error as it makes them. Returns its exit status, or 2 with
+/// "mathc-verify COMMAND: error: timed out after 10 s" (or the memory limit) when it broke a limit.
+int run_bounded(const std::string& command, const proofs::limits& bounds,
+                const std::function<int(std::ostream& out, std::ostream& err)>& body);
 
 }  // namespace mathc::cli

@@ -6,6 +6,7 @@
 
 #include "cli/cli.hpp"
 #include "cli/input_options.hpp"
+#include "cli/option_checks.hpp"
 
 #include "core/lang/diagnostic.hpp"
 #include "core/lang/evaluate.hpp"
@@ -20,6 +21,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <sstream>
 
 namespace mathc::cli {
 
@@ -77,6 +79,27 @@ std::optional<symbolic_result> evaluate_symbolically(const std::string& command,
   return out;
 }
 
+int run_bounded(const std::string& command, const proofs::limits& bounds,
+                const std::function<int(std::ostream& out, std::ostream& err)>& body) {
+  std::string text;
+  try {
+    text = proofs::run_limited(
+        [&] {
+          std::ostringstream out;
+          int const status = body(out, std::cerr);
+          std::cerr << std::flush;
+          return std::to_string(status) + " " + out.str();
+        },
+        bounds);
+  } catch (const error& e) {
+    std::cerr << "mathc-verify " << command << ": error: " << e.what() << "\n";
+    return exit_bad_input;
+  }
+  std::size_t const space = text.find(' ');
+  std::cout << text.substr(space + 1) << std::flush;
+  return std::stoi(text.substr(0, space));
+}
+
 namespace {
 
 struct expand_settings {
@@ -86,11 +109,10 @@ struct expand_settings {
   std::string format = "text";
   std::string collect;
   bool factor = false;
+  limit_settings bounds;
 };
 
-int expand_command(const expand_settings& s) {
-  std::ostream& out = std::cout;
-  std::ostream& err = std::cerr;
+int expand_command(const expand_settings& s, std::ostream& out, std::ostream& err) {
   auto const evaluated = evaluate_symbolically("expand", s.expression, s.vars, s.mode, err);
   if (!evaluated) return exit_bad_input;
   try {
@@ -103,7 +125,6 @@ int expand_command(const expand_settings& s) {
     else if (s.format == "json") out << sym::to_json(e);
     else if (s.format == "c") out << sym::to_c(e);
     else out << sym::to_text(e);
-    out << std::flush;
     return exit_ok;
   } catch (const error& e) {
     err << "mathc-verify expand: error: " << e.what() << "\n";
@@ -124,6 +145,7 @@ std::function<int()> add_expand_command(CLI::App& app) {
   auto* collect = cmd->add_option("--collect", s->collect, "Group the terms by the components of this input")
                       ->type_name("NAME");
   cmd->add_flag("--factor", s->factor, "Factor each component (and the common denominator)")->excludes(collect);
+  add_limit_options(*cmd, s->bounds, "the expansion");
   cmd->footer(
       "An input U : quat is [U0 U1 U2 U3], A : cquat is [Ar0+i*Ai0 ...], z : complex is zr+i*zi, k : real is k.\n"
       "Terms are in a fixed order (by degree, then by the inputs' components in declaration order), so two runs\n"
@@ -131,7 +153,9 @@ std::function<int()> add_expand_command(CLI::App& app) {
       "(re) and imaginary (im) parts.\n"
       "Example: mathc-verify expand 'U*V' --vars 'U V : quat'\n"
       "         mathc-verify expand 'qinv(U)' --vars 'U : quat' --format latex");
-  return [s] { return expand_command(*s); };
+  return [s] {
+    return run_bounded("expand", s->bounds.limits(), [&](std::ostream& out, std::ostream& err) { return expand_command(*s, out, err); });
+  };
 }
 
 std::function<std::optional<int>()> add_algebra_commands(CLI::App& app) {

@@ -5,6 +5,7 @@
 
 #include "cli/cli.hpp"
 #include "cli/input_options.hpp"
+#include "cli/option_checks.hpp"
 
 #include "symbolic/matrix.hpp"
 
@@ -26,11 +27,10 @@ struct matrix_settings {
   std::string vars;
   std::string mode = "default";
   std::string format = "text";
+  limit_settings bounds;
 };
 
-int matrix_command(const matrix_settings& s) {
-  std::ostream& out = std::cout;
-  std::ostream& err = std::cerr;
+int matrix_command(const matrix_settings& s, std::ostream& out, std::ostream& err) {
   auto const evaluated = evaluate_symbolically("matrix", s.expression, s.vars, s.mode, err);
   if (!evaluated) return exit_bad_input;
   const auto& vars = evaluated->variables;
@@ -45,7 +45,6 @@ int matrix_command(const matrix_settings& s) {
     if (s.format == "latex") out << sym::to_latex(m, vars);
     else if (s.format == "json") out << sym::to_json(m, vars);
     else out << sym::to_text(m, vars);
-    out << std::flush;
     return exit_ok;
   } catch (const error& e) {
     err << "mathc-verify matrix: error: " << e.what() << "\n";
@@ -64,6 +63,7 @@ std::function<int()> add_matrix_command(CLI::App& app) {
   cmd->add_option("--format", s->format, "text (a table), latex (a bmatrix) or json")
       ->check(CLI::IsMember({"text", "latex", "json"}))
       ->capture_default_str();
+  add_limit_options(*cmd, s->bounds, "the computation");
   cmd->footer(
       "A row per component of the result, a column per component of V: M(r,c) is the derivative of component r\n"
       "by component c. For a complex result or V the real and imaginary parts are stacked (re[0..3], im[0..3];\n"
@@ -71,7 +71,9 @@ std::function<int()> add_matrix_command(CLI::App& app) {
       "error (exit status 2) that says which component and why.\n"
       "Example: mathc-verify matrix 'U*V' --wrt V --vars 'U V : quat'   (left multiplication by U)\n"
       "         mathc-verify matrix 'x0*V' --wrt V --vars 'V : quat'    (diag(1, -1, -1, 1))");
-  return [s] { return matrix_command(*s); };
+  return [s] {
+    return run_bounded("matrix", s->bounds.limits(), [&](std::ostream& out, std::ostream& err) { return matrix_command(*s, out, err); });
+  };
 }
 
 }  // namespace mathc::cli

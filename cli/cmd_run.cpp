@@ -186,21 +186,7 @@ std::shared_ptr<const lang::definitions> engine_definitions(const engine_setting
 
 proofs::loaded_suites load_engine_suites(const engine_settings& s,
                                          const std::shared_ptr<const lang::definitions>& extra) {
-  proofs::loaded_suites loaded = proofs::load_suites(proofs::suite_files(s.files, proofs_dirs()));
-  if (!extra) return loaded;
-  proofs::loaded_suites out;
-  out.errors = loaded.errors;
-  for (std::size_t k = 0; k < loaded.suites.size(); ++k) {
-    try {
-      proofs::add_definitions(loaded.suites[k], extra);
-    } catch (const lang::definitions_error& e) {
-      out.errors.push_back({loaded.paths[k], e.what(), e.rendered()});
-      continue;
-    }
-    out.suites.push_back(std::move(loaded.suites[k]));
-    out.paths.push_back(loaded.paths[k]);
-  }
-  return out;
+  return proofs::load_suites(proofs::suite_files(s.files, proofs_dirs()), extra);
 }
 
 std::function<int()> add_run_command(CLI::App& app) {

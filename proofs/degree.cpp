@@ -72,8 +72,16 @@ class degree_reader {
     return items == 1 ? out : as_quaternion(out);
   }
 
-  bound read(const lang::binary& b) {
-    bound const lhs = read(*b.lhs), rhs = read(*b.rhs);
+  /// A left-deep chain along its spine by a loop, as the evaluator walks it: it is as deep as it is long.
+  bound read(const lang::binary& top) {
+    std::vector<const lang::binary*> spine{&top};
+    while (const auto* b = std::get_if<lang::binary>(&spine.back()->lhs->node)) spine.push_back(b);
+    bound acc = read(*spine.back()->lhs);
+    for (std::size_t k = spine.size(); k-- > 0;) acc = apply(*spine[k], acc, read(*spine[k]->rhs));
+    return acc;
+  }
+
+  bound apply(const lang::binary& b, const bound& lhs, const bound& rhs) {
     switch (b.op) {
       case lang::binary_op::add:
       case lang::binary_op::subtract:

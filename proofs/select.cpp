@@ -105,7 +105,7 @@ std::vector<std::string> suite_files(const std::vector<std::string>& named, cons
                         ": name them, or run from the project's directory");
 }
 
-loaded_suites load_suites(const std::vector<std::string>& paths) {
+loaded_suites load_suites(const std::vector<std::string>& paths, const std::shared_ptr<const lang::definitions>& extra) {
   loaded_suites out;
   for (const auto& path : paths) {
     std::shared_ptr<lang::source_file> file;
@@ -117,6 +117,8 @@ loaded_suites load_suites(const std::vector<std::string>& paths) {
     }
     try {
       suite s = parse_suite(file);
+      add_definitions(s, extra);
+      for (const auto& id : s.identities) check_names(id);
       auto const same = std::find_if(out.suites.begin(), out.suites.end(), [&](const suite& t) { return t.name == s.name; });
       if (same != out.suites.end()) {
         std::string const message = "suite '" + s.name + "' is also defined in " +

@@ -51,14 +51,17 @@ std::vector<std::size_t> select(const std::vector<std::string>& qualified, const
 /// holds one, sorted by name. Throws selection_error when none of `dirs` holds a suite.
 std::vector<std::string> suite_files(const std::vector<std::string>& named, const std::vector<std::string>& dirs);
 
-/// Suites read from files. A file that cannot be read, does not parse (nor a file it loads), or repeats another
-/// file's suite name is a file_error with its rendered diagnostic, and contributes no identity.
+/// Suites read from files, with `extra` (may be null: `--load` and `--variant`) in force for each identity. A
+/// file that cannot be read, does not parse (nor a file it loads), names what nothing defines (check_names),
+/// clashes with `extra`, or repeats another file's suite name is a file_error with its rendered diagnostic, and
+/// contributes no identity.
 struct loaded_suites {
   std::vector<suite> suites;
   std::vector<std::string> paths;  ///< paths[k] is the file of suites[k]
   std::vector<file_error> errors;
 };
-loaded_suites load_suites(const std::vector<std::string>& paths);
+loaded_suites load_suites(const std::vector<std::string>& paths,
+                          const std::shared_ptr<const lang::definitions>& extra = nullptr);
 
 /// Every identity of `suites`, in file order, then line order.
 std::vector<const identity*> identities_of(const std::vector<suite>& suites);

@@ -8,6 +8,7 @@
 #include "core/lang/parser.hpp"
 
 #include <algorithm>
+#include <type_traits>
 #include <cctype>
 #include <filesystem>
 #include <set>
@@ -344,6 +345,58 @@ void add_definitions(suite& s, const std::shared_ptr<const lang::definitions>& e
   }
 }
 
+namespace {
+
+/// Throws a parse_error at the first name in `e` that nothing defines: not a binding of `id`, a constant, a
+/// built-in or one of its functions. A built-in named without arguments is one too.
+void check_names_in(const identity& id, const lang::expr& e) {
+  auto const bound = [&](const std::string& n) {
+    return std::any_of(id.scope.begin(), id.scope.end(), [&](const auto& b) { return b->name == n; });
+  };
+  auto const user = [&](const std::string& n) { return id.functions && id.functions->functions.count(n) > 0; };
+  std::vector<const lang::expr*> work{&e};  // no recursion: a chain is as deep as it is long
+  while (!work.empty()) {
+    const lang::expr* x = work.back();
+    work.pop_back();
+    std::visit(
+        [&](const auto& node) {
+          using T = std::decay_t<decltype(node)>;
+          if constexpr (std::is_same_v<T, lang::name>) {
+            if (bound(node.id) || lang::find_constant(node.id) || user(node.id)) return;
+            if (lang::find_builtin(node.id))
+              throw lang::parse_error("'" + node.id + "' is a function: call it with arguments", x->span);
+            throw lang::parse_error("undefined name '" + node.id + "'", x->span);
+          } else if constexpr (std::is_same_v<T, lang::unary> || std::is_same_v<T, lang::conjugate>) {
+            work.push_back(node.operand.get());
+          } else if constexpr (std::is_same_v<T, lang::binary>) {
+            work.push_back(node.rhs.get());
+            work.push_back(node.lhs.get());
+          } else if constexpr (std::is_same_v<T, lang::call>) {
+            if (!bound(node.callee) && !lang::find_builtin(node.callee) && !user(node.callee) &&
+                !lang::find_constant(node.callee))
+              throw lang::parse_error("undefined function '" + node.callee + "'", node.callee_span);
+            for (auto a = node.args.rbegin(); a != node.args.rend(); ++a) work.push_back(a->get());
+          } else if constexpr (std::is_same_v<T, lang::range>) {
+            work.push_back(node.last.get());
+            work.push_back(node.first.get());
+          } else if constexpr (std::is_same_v<T, lang::matrix>) {
+            for (auto row = node.rows.rbegin(); row != node.rows.rend(); ++row)
+              for (auto item = row->rbegin(); item != row->rend(); ++item) work.push_back(item->get());
+          }
+        },
+        x->node);
+  }
+}
+
+}  // namespace
+
+void check_names(const identity& id) {
+  for (const auto& b : id.scope)
+    if (b->value) check_names_in(id, *b->value);
+  for (const lang::expr* e : {id.lhs.get(), id.rhs.get(), id.given_lhs.get(), id.given_rhs.get()})
+    if (e) check_names_in(id, *e);
+}
+
 suite single_identity(const std::string& statement, const std::string& vars, quat_mode mode) {
   // The same parser reads a suite made of the command line's pieces: one `vars` line per `;`-separated group.
   std::string text = "suite prove\n";
@@ -361,7 +414,9 @@ suite single_identity(const std::string& statement, const std::string& vars, qua
   text += "holds identity: " + statement + "\n";
   auto const file = std::make_shared<lang::source_file>(lang::source_file{"<prove>", text});
   try {
-    return parse_suite(file);
+    suite s = parse_suite(file);
+    for (const auto& id : s.identities) check_names(id);
+    return s;
   } catch (const lang::parse_error& e) {
     throw suite_error(e, file);
   }

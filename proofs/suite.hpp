@@ -78,6 +78,11 @@ suite parse_suite(std::shared_ptr<const lang::source_file> file);
 /// `load`s; a clash is a lang::definitions_error.
 void add_definitions(suite& s, const std::shared_ptr<const lang::definitions>& extra);
 
+/// A parse_error at the first name in `id`'s sides, condition or `let` values that nothing defines, with the
+/// functions it sees now: the suite runner calls it once `--load` and `--variant` are added, so that an
+/// undefined name is reported with its place before anything runs, not as an `error` verdict.
+void check_names(const identity& id);
+
 /// A one-identity suite for `mathc-verify prove 'LHS == RHS' --vars 'U V : quat; k : real'`; its syntax errors
 /// are suite_error, in the suite text built from the arguments (`<prove>`).
 suite single_identity(const std::string& statement, const std::string& vars, quat_mode mode);

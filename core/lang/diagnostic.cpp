@@ -11,6 +11,23 @@ namespace {
 
 bool is_continuation(char c) { return (static_cast<unsigned char>(c) & 0xC0) == 0x80; }
 
+/// A source line longer than this many code points is shown as an excerpt around the caret.
+constexpr std::size_t max_shown = 100;
+constexpr std::size_t shown_before = 40;
+
+/// `at` moved by `count` code points (backwards when `count` is negative), staying within [begin, end].
+std::size_t step(std::string_view text, std::size_t at, long count, std::size_t begin, std::size_t end) {
+  for (; count < 0 && at > begin; ++count) {
+    --at;
+    while (at > begin && is_continuation(text[at])) --at;
+  }
+  for (; count > 0 && at < end; --count) {
+    ++at;
+    while (at < end && is_continuation(text[at])) ++at;
+  }
+  return at;
+}
+
 }  // namespace
 
 std::string render(const source_file& file, source_span span, const std::string& message) {
@@ -30,17 +47,39 @@ std::string render(const source_file& file, source_span span, const std::string&
 
   std::string out = file.name + ":" + std::to_string(where.line) + ":" + std::to_string(where.column) +
                     ": error: " + message + "\n";
-  out += line;
+  // A long line (a generated identity, a megabyte of input) is cut to an excerpt around the place, marked `...`.
+  std::size_t const full_end = line_begin + line.size();
+  std::size_t shown_begin = line_begin, shown_end = full_end;
+  if (step(text, line_begin, static_cast<long>(max_shown), line_begin, full_end) < full_end) {
+    shown_begin = step(text, offset, -static_cast<long>(shown_before), line_begin, full_end);
+    shown_end = step(text, shown_begin, static_cast<long>(max_shown), line_begin, full_end);
+  }
+  std::string_view const excerpt = text.substr(shown_begin, shown_end - shown_begin);
+  std::string const lead = shown_begin > line_begin ? "..." : "";
+  out += lead;
+  // Bytes that are not UTF-8 are shown as U+FFFD, one column each as the caret line counts them.
+  for (std::size_t k = 0; k < excerpt.size();) {
+    std::size_t const n = utf8_length(excerpt, k);
+    if (n == 0) {
+      if (!is_continuation(excerpt[k])) out += "\xEF\xBF\xBD";
+      ++k;
+    } else {
+      out.append(excerpt.substr(k, n));
+      k += n;
+    }
+  }
+  if (shown_end < full_end) out += "...";
   out += '\n';
+  out += std::string(lead.size(), ' ');
   // One caret-line character per code point; tabs are kept so that the caret lines up with the source.
-  for (std::size_t i = line_begin; i < offset; ++i) {
+  for (std::size_t i = shown_begin; i < offset; ++i) {
     if (text[i] == '\t')
       out += '\t';
     else if (!is_continuation(text[i]))
       out += ' ';
   }
   out += '^';
-  std::size_t const underline_end = std::min(span_end, line_begin + line.size());
+  std::size_t const underline_end = std::min(span_end, shown_end);
   for (std::size_t i = offset + 1; i < underline_end; ++i)
     if (!is_continuation(text[i])) out += '~';
   out += '\n';

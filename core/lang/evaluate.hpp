@@ -101,19 +101,14 @@ class evaluator {
                        e.span);
     }
     try {
-      value v = std::visit([&](const auto& node) { return eval(node, e.span); }, e.node);
-      if constexpr (has_result_check<Backend>::value) backend_.check_result(v);
+      value v = std::holds_alternative<binary>(e.node) ? evaluate_chain(e) : located(e.span, [&] {
+        return std::visit([&](const auto& node) { return eval(node, e.span); }, e.node);
+      });
       --depth_;
       return v;
     } catch (const located_error&) {
       depth_ = 0;
       throw;
-    } catch (const domain_error& err) {
-      depth_ = 0;
-      throw eval_error(err.what(), e.span, true);
-    } catch (const error& err) {
-      depth_ = 0;
-      throw eval_error(err.what(), e.span);  // the innermost node names the place
     }
   }
 
@@ -380,10 +375,44 @@ class evaluator {
 
   value eval(const range&, source_span) { throw error("a range a:b is only allowed as an index, as in q(1:3)"); }
 
-  value eval(const binary& b, source_span span) {
-    if (b.op == binary_op::equal) throw error("'==' states an identity: decide it with mathc-verify prove");
-    value const lhs = evaluate(*b.lhs);
-    value const rhs = evaluate(*b.rhs);
+  /// `f()`, checked by the backend, with a mathc::error thrown by it located at `span`: the innermost node names
+  /// the place.
+  template <class F>
+  value located(source_span span, F f) {
+    try {
+      value v = f();
+      if constexpr (has_result_check<Backend>::value) backend_.check_result(v);
+      return v;
+    } catch (const located_error&) {
+      throw;
+    } catch (const domain_error& err) {
+      throw eval_error(err.what(), span, true);
+    } catch (const error& err) {
+      throw eval_error(err.what(), span);
+    }
+  }
+
+  /// A left-deep chain `a + b - c*d + ...` is as deep as it is long, so its spine is walked by a loop, not by
+  /// recursion: a chain of any length evaluates. The order is recursion's: the leftmost operand, then each right
+  /// operand as its operator is applied.
+  value evaluate_chain(const expr& top) {
+    std::vector<const expr*> spine{&top};
+    while (const auto* b = std::get_if<binary>(&spine.back()->node)) spine.push_back(b->lhs.get());
+    value acc = evaluate(*spine.back());
+    for (std::size_t k = spine.size() - 1; k-- > 0;) {
+      const binary& b = std::get<binary>(spine[k]->node);
+      acc = located(spine[k]->span, [&] {
+        if (b.op == binary_op::equal) throw error("'==' states an identity: decide it with mathc-verify prove");
+        value const rhs = evaluate(*b.rhs);
+        return apply(b, acc, rhs, spine[k]->span);
+      });
+    }
+    return acc;
+  }
+
+  value eval(const binary&, source_span) { throw error("a chain is evaluated by evaluate_chain"); }
+
+  value apply(const binary& b, const value& lhs, const value& rhs, source_span span) {
     switch (b.op) {
       case binary_op::add: return elementwise(lhs, rhs, "+", [&](auto& x, auto& y) { return backend_.add(x, y); });
       case binary_op::subtract:

@@ -2,6 +2,7 @@
 // core/lang/lexer.cpp: the Math-c lexer, one character of lookahead except in numbers and `<->`.
 #include "core/lang/lexer.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <cstdlib>
@@ -23,6 +24,27 @@ bool is_comment(std::string_view text, std::size_t at) {
   return c == '%' || c == '#' || (c == '/' && at + 1 < text.size() && text[at + 1] == '/');
 }
 
+/// A token's text in a message: quoted, control characters and bytes that are not UTF-8 escaped, and cut after
+/// 40 bytes so that a token of a megabyte does not fill the terminal.
+std::string quoted(std::string_view text) {
+  std::size_t const shown = std::min<std::size_t>(text.size(), 40);
+  std::string out = "'";
+  for (std::size_t k = 0; k < shown;) {
+    auto const u = static_cast<unsigned char>(text[k]);
+    std::size_t const n = utf8_length(text, k);
+    if (n == 0 || u < 0x20 || u == 0x7F) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02x", u);
+      out += buf;
+      ++k;
+    } else {
+      out.append(text.substr(k, n));
+      k += n;
+    }
+  }
+  return out + (shown < text.size() ? "'..." : "'");
+}
+
 }  // namespace
 
 bool is_degree_sign(std::string_view text, std::size_t at) {
@@ -39,19 +61,7 @@ std::string describe(const token& t, std::string_view text) {
     default:
       break;
   }
-  std::string out = "'";
-  for (char c : text.substr(t.span.offset, t.span.length)) {
-    auto const u = static_cast<unsigned char>(c);
-    if (u < 0x20 || u == 0x7F) {
-      // A control character would garble the message line: spell it as an escape.
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\x%02x", u);
-      out += buf;
-    } else {
-      out += c;
-    }
-  }
-  return out + "'";
+  return quoted(text.substr(t.span.offset, t.span.length));
 }
 
 std::size_t lexer::char_length(std::size_t at) const {
@@ -65,7 +75,7 @@ bool lexer::is_identifier_char(std::size_t at, bool digits) const {
   if (at >= text_.size()) return false;
   char const c = text_[at];
   if (is_ascii_letter(c) || (digits && is_digit(c))) return true;
-  return static_cast<unsigned char>(c) >= 0x80 && !is_degree_sign(text_, at);
+  return static_cast<unsigned char>(c) >= 0x80 && utf8_length(text_, at) > 0 && !is_degree_sign(text_, at);
 }
 
 bool lexer::skip_blanks() {
@@ -99,7 +109,10 @@ token lexer::next() {
     pos_ += length;
   };
   char const c = text_[pos_];
-  if (is_digit(c) || (c == '.' && pos_ + 1 < text_.size() && is_digit(text_[pos_ + 1]))) {
+  if (utf8_length(text_, pos_) == 0) {
+    single(token_kind::invalid, 1);
+    t.problem = "invalid UTF-8";
+  } else if (is_digit(c) || (c == '.' && pos_ + 1 < text_.size() && is_digit(text_[pos_ + 1]))) {
     lex_number(t);
   } else if (is_identifier_char(pos_, false)) {
     t.kind = token_kind::identifier;

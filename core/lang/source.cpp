@@ -20,6 +20,23 @@ source_span merge(source_span a, source_span b) {
   return {begin, end - begin};
 }
 
+std::size_t utf8_length(std::string_view text, std::size_t at) {
+  auto const is_continuation = [](char c) { return (static_cast<unsigned char>(c) & 0xC0) == 0x80; };
+  auto const byte = [&](std::size_t k) { return static_cast<unsigned char>(text[at + k]); };
+  unsigned const lead = byte(0);
+  if (lead < 0x80) return 1;
+  std::size_t const n = lead >= 0xF0 ? 4 : lead >= 0xE0 ? 3 : lead >= 0xC0 ? 2 : 0;
+  if (n == 0 || lead > 0xF4 || lead == 0xC0 || lead == 0xC1 || at + n > text.size()) return 0;
+  unsigned code = lead & (0x7F >> n);
+  for (std::size_t k = 1; k < n; ++k) {
+    if (!is_continuation(text[at + k])) return 0;
+    code = (code << 6) | (byte(k) & 0x3F);
+  }
+  static constexpr unsigned least[] = {0, 0, 0x80, 0x800, 0x10000};
+  if (code < least[n] || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return 0;
+  return n;
+}
+
 location locate(std::string_view text, std::size_t offset) {
   offset = std::min(offset, text.size());
   location where;

@@ -35,6 +35,10 @@ struct location {
   std::size_t column = 1;
 };
 
+/// The length of the well-formed UTF-8 sequence at `at` (1 for ASCII), or 0 when the bytes there are not one:
+/// a stray continuation byte, a truncated sequence, an overlong form, a surrogate or a value above U+10FFFF.
+std::size_t utf8_length(std::string_view text, std::size_t at);
+
 /// Where `offset` falls in `text`.
 location locate(std::string_view text, std::size_t offset);
 

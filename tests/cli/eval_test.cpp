@@ -81,9 +81,12 @@ TEST_CASE("deeply nested input is an error, not a stack overflow", "[cli][eval][
   auto const parens = run_eval(std::string(10000, '(') + "1" + std::string(10000, ')'));
   CHECK(parens.status == mathc::cli::exit_bad_input);
 
+}
+
+TEST_CASE("a flat chain of any length evaluates", "[cli][eval]") {
   std::string chain = "1";
-  for (int k = 0; k < 100000; ++k) chain += "+1";
+  for (int k = 0; k < 200000; ++k) chain += k % 2 ? "+1" : "-1+2";
   auto const sum = run_eval(chain);
-  CHECK(sum.status == mathc::cli::exit_bad_input);
-  CHECK_THAT(sum.err, Catch::Contains("nested too deeply"));
+  CHECK(sum.status == mathc::cli::exit_ok);
+  CHECK(sum.out == "ans = 200001\n");
 }

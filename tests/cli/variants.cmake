@@ -34,7 +34,7 @@ mathc_cli_test("run --load brings in functions" 0 "^2 identities: 2 ok, 0 unexpe
   run ${inputs}/uses_functions.mcv --load ${inputs}/functions.m --trials 200)
 mathc_cli_test("a suite's load brings in functions" 0 "^2 identities: 2 ok, 0 unexpected, 0 errors; seed 20261213$"
   run ${inputs}/loads_functions.mcv --trials 200)
-mathc_cli_test("run without its functions reports the undefined function" 1 "undefined function 'cbflip'"
+mathc_cli_test("run without its functions reports the undefined function" 2 "uses_functions.mcv:5:20: error: undefined function 'cbflip'"
   run ${inputs}/uses_functions.mcv --trials 20)
 
 # Bad input: file:line:col, exit 2.

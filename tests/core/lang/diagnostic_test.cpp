@@ -253,13 +253,19 @@ TEST_CASE("parse errors of programs, rendered", "[core][lang][diagnostic][parser
        "<eval>:3:6: error: expected an expression, got ']'\n"
        "\t\tθ\t(]\n"
        "\t\t \t ^\n"},
-      // Nesting beyond max_nesting stops at the token where it was exceeded.
+      // Nesting beyond max_nesting stops at the token where it was exceeded. The line is longer than 100 code
+      // points, so it is shown from 40 before the caret, marked by `...`.
       {"x = " + std::string(300, '(') + "1",
        "<eval>:1:261: error: expression nested too deeply (more than 256 levels)\n"
-       "x = " + std::string(300, '(') + "1\n" + std::string(260, ' ') + "^\n"},
+       "..." + std::string(84, '(') + "1\n" + std::string(43, ' ') + "^\n"},
       {"x = " + std::string(300, '[') + "1",
        "<eval>:1:261: error: expression nested too deeply (more than 256 levels)\n"
-       "x = " + std::string(300, '[') + "1\n" + std::string(260, ' ') + "^\n"},
+       "..." + std::string(84, '[') + "1\n" + std::string(43, ' ') + "^\n"},
+      // Cut at both ends, the caret 40 code points in; θ is one code point of two bytes.
+      {"x = " + std::string(150, '1') + "+@+" + [] { std::string t; for (int k = 0; k < 150; ++k) t += "θ"; return t; }(),
+       "<eval>:1:156: error: unexpected character '@'\n"
+       "..." + std::string(39, '1') + "+@+" + [] { std::string t; for (int k = 0; k < 58; ++k) t += "θ"; return t; }() +
+           "...\n" + std::string(43, ' ') + "^\n"},
   };
   for (const auto& c : table) {
     INFO("source: " << c.source);
