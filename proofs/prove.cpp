@@ -10,6 +10,7 @@
 #include "proofs/sides.hpp"
 #include "proofs/variety.hpp"
 #include "symbolic/format.hpp"
+#include "symbolic/print.hpp"
 #include "symbolic/symbolic_backend.hpp"
 
 #include <ginac/ginac.h>
@@ -128,6 +129,9 @@ proof prove(const identity& id) {
     return out;
   }
 
+  std::vector<sym::variable> inputs;  // the term order of the residual's text
+  for (const auto& b : id.scope)
+    if (b->from == binding::source::input) inputs.push_back({b->name, b->kind});
   root_set roots;
   std::vector<ex> numerators;    // of each non-zero real and imaginary part, roots reduced
   std::vector<ex> denominators;  // of every part, of the sides and of the condition: where one is 0, nothing is defined
@@ -146,8 +150,8 @@ proof prove(const identity& id) {
     if (!n_im.is_zero()) numerators.push_back(n_im);
     if (!n_re.is_zero() || !n_im.is_zero()) {
       std::string text = label;
-      if (!n_re.is_zero()) text += print(GiNaC::normal(re));
-      if (!n_im.is_zero()) text += (n_re.is_zero() ? "" : " + ") + std::string("i*(") + print(GiNaC::normal(im)) + ")";
+      if (!n_re.is_zero()) text += sym::print_fraction(re, inputs);
+      if (!n_im.is_zero()) text += (n_re.is_zero() ? "" : " + ") + std::string("i*(") + sym::print_fraction(im, inputs) + ")";
       out.residual.push_back(text);
     }
   }

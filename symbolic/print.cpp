@@ -582,6 +582,20 @@ expansion expansion_of(const lang::symbolic_backend::value& v, const expand_opti
   return out;
 }
 
+std::string print_fraction(const ex& x, const std::vector<variable>& variables) {
+  lang::symbolic_backend::value v;
+  v.elements.push_back({x, 0});
+  expand_options options;
+  options.variables = variables;
+  expansion const e = expansion_of(v, options);
+  printer const p = make_printer(e, print_style::text);
+  std::string const num = p.str(e.re[0]);
+  if (e.denominator.is_equal(1) || e.re[0].is_zero()) return num;
+  bool const sum = is_a<GiNaC::add>(e.re[0]);
+  std::string const den = p.str(e.denominator);
+  return (sum ? "(" + num + ")" : num) + "/" + (is_a<GiNaC::add>(e.denominator) || is_a<GiNaC::mul>(e.denominator) ? "(" + den + ")" : den);
+}
+
 std::string to_text(const expansion& e) {
   printer const p = make_printer(e, print_style::text);
   std::string out;
