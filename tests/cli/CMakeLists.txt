@@ -43,3 +43,9 @@ mathc_add_test(mathc_cli_tests cli
   LIBRARIES mathc::cli
   SOURCES eval_test.cpp doctest_test.cpp)
 include(variants.cmake)
+
+# The edges where the command once aborted, hung, left workers behind or printed a wrong number (hardening.sh).
+foreach(case aborts options signals limits numerics reproducible static)
+  add_test(NAME "mathc-verify: hardening: ${case}"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hardening.sh $<TARGET_FILE:mathc-verify> ${case})
+endforeach()

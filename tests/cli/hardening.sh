@@ -1,0 +1,218 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-2.0-or-later
+# tests/cli/hardening.sh BINARY CASE: the edges where the command once aborted, hung, left processes behind or
+# printed a wrong number, each run through the real binary. A case passes when every check in it holds; each
+# failed check prints what it ran and what came back.
+set -u
+bin=$1
+case_name=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work" || exit 1
+failures=0
+
+# check STATUS PATTERN COMMAND...: COMMAND exits with STATUS and its output (stdout and stderr) matches PATTERN.
+check() {
+  local status=$1 pattern=$2
+  shift 2
+  local output got
+  output=$(timeout 120 "$@" 2>&1 </dev/null)
+  got=$?
+  if [ "$got" != "$status" ] || ! printf '%s\n' "$output" | grep -Eq -- "$pattern"; then
+    echo "FAILED: $* (exit $got, expected $status; pattern: $pattern)"
+    printf '%s\n' "$output" | head -c 2000
+    echo
+    failures=$((failures + 1))
+  fi
+}
+
+# refute PATTERN COMMAND...: the output of COMMAND does not match PATTERN.
+refute() {
+  local pattern=$1
+  shift
+  local output
+  output=$(timeout 120 "$@" 2>&1 </dev/null)
+  if printf '%s\n' "$output" | grep -Eq -- "$pattern"; then
+    echo "FAILED: $* printed what it must not: $pattern"
+    printf '%s\n' "$output" | head -c 2000
+    failures=$((failures + 1))
+  fi
+}
+
+fail() {
+  echo "FAILED: $*"
+  failures=$((failures + 1))
+}
+
+# The processes whose command line holds this run's work directory: workers left behind.
+leftovers() { pgrep -f -- "$work" | grep -v "^$$\$" || true; }
+
+cat >quick.mcv <<'EOF'
+suite quick
+vars U V : quat
+holds conj_product: (U^V)° == V°^U°
+holds x0_left: x0*V == [V(0) -V(1) -V(2) V(3)]
+EOF
+
+case $case_name in
+aborts)
+  # Defect 1: every failure to read is a message and exit 2, never `terminate` (exit 134).
+  check 2 "cannot read baseline .*: cannot read the file: Is a directory" "$bin" run quick.mcv --baseline "$work"
+  printf '{"format": "mathc-verify-baseline", "version": 1, "identities": {"a": 1e999999}}' >huge.json
+  check 2 "baseline huge.json is not JSON: .*number overflow" "$bin" run quick.mcv --baseline huge.json
+  printf '{"format": "mathc-verify-baseline", "version": 1, "seed": 1e400, "identities": {}}' >seed.json
+  check 2 "baseline seed.json is not JSON" "$bin" run quick.mcv --baseline seed.json
+  check 2 "/dev/zero: error: larger than the input limit of 16777216 bytes" "$bin" run /dev/zero
+  check 2 "/dev/zero: error: larger than the input limit" "$bin" run quick.mcv --load /dev/zero
+  check 2 "/dev/zero: error: larger than the input limit" "$bin" doctest /dev/zero
+  check 2 "<stdin>: error: larger than the input limit of 65536 bytes" bash -c "'$bin' --max-input 64K eval </dev/zero"
+  check 2 "larger than the input limit of 1024 bytes" "$bin" run quick.mcv --max-input 1K --load /dev/zero
+  check 2 "expected a size above 0" "$bin" --max-input 0 eval 1
+  refute "terminate called|Aborted" "$bin" run quick.mcv --baseline "$work"
+  ;;
+options)
+  # Defect 2: a bad number is refused with a plain message, never taken as 2^64-5, as no limit, or printed
+  # as a 309-digit range.
+  for cmd in run classify; do
+    check 2 "--trials: expected a whole number from 0 to 1000000000000, got '-5'" "$bin" $cmd --trials -5
+  done
+  check 2 "--trials: expected a whole number" "$bin" prove 'U == U' --vars 'U : quat' --trials -5
+  for t in nan inf -1 0 1e999 abc; do
+    check 2 "--timeout: expected a number of seconds above 0, got '$t'" "$bin" run quick.mcv --timeout "$t"
+    check 2 "--timeout: expected a number of seconds above 0" "$bin" expand 'U*V' --vars 'U V : quat' --timeout "$t"
+  done
+  check 2 "--jobs: expected a whole number from 0 to 4096, got '-1'" "$bin" run quick.mcv -j -1
+  check 2 "--max-memory: expected a size above 0 such as 65536, 512M or 2G, got '2T'" "$bin" run quick.mcv --max-memory 2T
+  refute "[0-9]{40}" "$bin" classify -j -1
+  # 0 jobs is one per core everywhere.
+  check 0 "2 identities: 2 ok" "$bin" run quick.mcv -j 0
+  check 0 "identities: [0-9]+ ok, 0 unexpected, 0 errors" "$bin" classify -j 0 --trials 50
+  ;;
+signals)
+  # Defect 3: SIGINT and SIGTERM stop the workers, report what was decided, exit 130 and 143; nothing is left
+  # running, so `run | cat` ends.
+  cat >slow.mcv <<'EOF'
+suite slow
+vars A B C D E F G H I J : quat
+holds quick: A^B == A^B
+holds rebracketed: A^B^C^D^E^F^G^H^I^J == A^(B^(C^(D^(E^(F^(G^(H^(I^J))))))))
+holds later: A == A
+EOF
+  for sig in INT TERM; do
+    "$bin" run "$work/slow.mcv" --timeout 100 >out.txt 2>err.txt &
+    pid=$!
+    sleep 2
+    kill -$sig $pid
+    wait $pid
+    status=$?
+    [ "$sig" = INT ] && expected=130 || expected=143
+    [ "$status" = "$expected" ] || fail "SIG$sig: exit status $status, expected $expected"
+    grep -q "slow.quick  *proved" out.txt || fail "SIG$sig: the decided identity is not reported: $(cat out.txt)"
+    grep -q "1 identities: 1 ok" out.txt || fail "SIG$sig: no partial summary: $(cat out.txt)"
+    grep -q "interrupted by SIG$sig: 1 of 3 identities decided" err.txt || fail "SIG$sig: $(cat err.txt)"
+    sleep 0.5
+    [ -z "$(leftovers)" ] || fail "SIG$sig: workers left running: $(leftovers)"
+  done
+  # kill -9 of the runner: its workers die with it, and `| cat` ends.
+  start=$(date +%s)
+  ( "$bin" run "$work/slow.mcv" --timeout 100 | cat >/dev/null ) &
+  pipeline=$!
+  sleep 2
+  pkill -9 -o -f -- "run $work/slow.mcv" || true
+  wait $pipeline
+  (( $(date +%s) - start < 20 )) || fail "run | cat did not end after kill -9"
+  sleep 0.5
+  [ -z "$(leftovers)" ] || fail "kill -9: workers left running: $(leftovers)"
+  # kill -9 while the baseline is written: the old baseline or the new one, never a temporary left behind.
+  "$bin" run quick.mcv --write-baseline base.json >/dev/null || fail "cannot write a baseline"
+  for k in $(seq 30); do
+    "$bin" run quick.mcv --trials 10 --write-baseline base.json >/dev/null 2>&1 &
+    pid=$!
+    sleep "0.0$((RANDOM % 10))"
+    kill -9 $pid 2>/dev/null
+    wait $pid 2>/dev/null
+  done
+  "$bin" run quick.mcv --trials 10 --write-baseline base.json >/dev/null || fail "the last baseline write"
+  python3 -c "import json; json.load(open('base.json'))" 2>/dev/null || /usr/bin/python3 -c "import json; json.load(open('base.json'))" ||
+    fail "base.json is not JSON after kill -9"
+  ls base.json.tmp.* >/dev/null 2>&1 && fail "temporaries left: $(ls base.json.tmp.*)"
+  sleep 0.5
+  [ -z "$(leftovers)" ] || fail "baseline: workers left running: $(leftovers)"
+  ;;
+limits)
+  # Defect 4: --timeout bounds everything done for an identity, expand and matrix included; exact arithmetic
+  # refuses what it cannot finish; memory has a limit of its own.
+  start=$(date +%s)
+  check 1 "prove.identity  error  \^: 2\^1e\+300 has more than 2\^24 bits, too many to compute exactly" \
+    "$bin" prove '2^1e300 == 2' --timeout 1
+  squarings=k
+  for k in $(seq 18); do squarings="($squarings)^2"; done
+  check 1 "timed out after 1 s" "$bin" prove "$squarings == k" --vars 'k : real' --timeout 1
+  check 2 "<expand>:1:1: error: \^: 1e\+300\^1e\+300 has more than 2\^24 bits" "$bin" expand '1e300^1e300'
+  check 2 "mathc-verify expand: error: timed out after 1 s" \
+    "$bin" expand '(U^V^U^V^U^V)^(U^V^U^V^U^V)^(U^V^U^V^U^V)' --vars 'U V : quat' --factor --timeout 1
+  check 2 "mathc-verify expand: error: exceeded the memory limit of 100 MiB \(--max-memory\)" \
+    "$bin" expand '(a+b+c+d)^200' --vars 'a b c d : real' --max-memory 100M
+  # The proof runs out of memory; the trials and exact random points still decide, and say so.
+  big='(a+b+c+d)^200 == (a+b+c+d)^199*a + (a+b+c+d)^199*(b+c+d)'
+  check 0 "prove.identity  numeric .*exceeded the memory limit of 100 MiB \(--max-memory\); holds at 8 exact random points" \
+    "$bin" prove "$big" --vars 'a b c d : real' --max-memory 100M --trials 10
+  refute "bad_alloc" "$bin" prove "$big" --vars 'a b c d : real' --max-memory 100M --trials 10
+  check 2 "mathc-verify matrix: error: timed out after 1 s" \
+    "$bin" matrix '(U^V^U^V^U^V)^(U^V^U^V^U^V)^(U^V^U^V^U^V)^W' --wrt W --vars 'U V W : quat' --timeout 1
+  (( $(date +%s) - start < 60 )) || fail "the limits took $(( $(date +%s) - start )) s"
+  ;;
+numerics)
+  # Defect 5: no undefined conversion, no silent 0 or inf, inverses across the whole range of double.
+  check 2 "<eval>:1:16: error: index 1e\+300 is out of range" "$bin" eval 'q=[1 2 3 4]; q(1e300)'
+  check 2 "<eval>:1:18: error: index 1e\+300 is out of range" "$bin" eval 'q=[1 2 3 4]; q(0:1e300)'
+  check 0 "^ans = \[1e-155 0 0 0\]$" "$bin" eval 'qinv([1e155 0 0 0])'
+  check 0 "^ans = \[1e\+200 0 0 0\]$" "$bin" eval 'qinv([1e-200 0 0 0])'
+  check 0 "^ans = \[5e\+199 -5e\+199 0 0\]$" "$bin" eval 'qinv([1e-200 1e-200 0 0])'
+  check 0 "^ans = \[1e-200 0 0 0\]$" "$bin" eval 'cinv([1e200 0 0 0])'
+  check 0 "^ans = \[1 0 0 0\]$" "$bin" eval 'unitV([1e200 0 0 0])'
+  check 0 "^ans = \[0.707107 0 0 0.707107\]$" "$bin" eval 'unitV([1e-200 0 0 1e-200])'
+  # Powers of two scale exactly: a complex quaternion's inverse far below 1 is the same inverse, scaled.
+  check 0 "^ans = \[0 0 0 0\]$" "$bin" eval 'q = [1+1i 2 3-2i 4]; qinv(2^-700*q)*2^-700 - qinv(q)'
+  check 0 "^ans = \[0 0 0 0\]$" "$bin" eval 'QuaternionMode(1); q = [1+1i 2 3-2i 4]; qinv(2^600*q)*2^600 - qinv(q)'
+  check 2 "<eval>:1:11: error: overflow: a value beyond the range of double" "$bin" eval '[1 2 3 4]*(1e308*10)'
+  check 2 "<eval>:1:10: error: overflow" "$bin" eval 'x=1e200; x*x - x*x'
+  check 2 "<eval>:1:1: error: overflow" "$bin" eval '2^100000'
+  check 2 "<eval>:1:1: error: number below the range of double, so it would be 0 '1e-400'" "$bin" eval '1e-400'
+  check 0 "^ans = 1e-310$" "$bin" eval '1e-310'
+  refute "nan|inf" "$bin" eval '[1 2 3 4]*(1e308*10)'
+  ;;
+reproducible)
+  # Defect 6: the same seed gives byte-identical JSON apart from timings, at any --jobs.
+  strip() { sed -E 's/"seconds": ?[0-9.e+-]+/"seconds": 0/g' "$1"; }
+  "$bin" run --jobs 1 --format json >a.json
+  "$bin" run --jobs 2 --format json >b.json
+  "$bin" run --jobs 2 --format json >c.json
+  [ -s a.json ] || fail "no report"
+  cmp -s <(strip a.json) <(strip b.json) || fail "--jobs 1 and --jobs 2 differ: $(diff <(strip a.json) <(strip b.json) | head -5)"
+  cmp -s <(strip b.json) <(strip c.json) || fail "two runs differ: $(diff <(strip b.json) <(strip c.json) | head -5)"
+  ;;
+static)
+  # Defect 7: an undefined name is found before anything runs, with its place; chains of any length; a long
+  # line is shown as an excerpt.
+  printf 'suite t\nvars U : quat\nholds a: U == W\n' >undeclared.mcv
+  check 2 "undeclared.mcv:3:15: error: undefined name 'W'" "$bin" run undeclared.mcv
+  printf 'suite t\nvars U : quat\nholds a: U == frob(U)\n' >unknown.mcv
+  check 2 "unknown.mcv:3:15: error: undefined function 'frob'" "$bin" run unknown.mcv
+  check 2 "<prove>:[0-9]+:[0-9]+: error: undefined name 'W'" "$bin" prove 'U == W' --vars 'U : quat'
+  { printf 'suite chain\nvars k : real\nholds long: '
+    for k in $(seq 5000); do printf 'k+'; done
+    printf '0 == 5000*k\n'; } >chain.mcv
+  check 0 "chain.long  proved" "$bin" run chain.mcv
+  { printf 'x = ['; for k in $(seq 300000); do printf '1 '; done; printf ')\n'; } >long.m
+  check 2 "^\.\.\.1 1 1 1.* \)$" bash -c "'$bin' eval <long.m"
+  [ "$(bash -c "'$bin' eval <long.m" 2>&1 | wc -c)" -lt 400 ] || fail "a long line is echoed whole"
+  printf 'ab\xff = 3\n' >bad_utf8.m
+  check 2 "<stdin>:1:3: error: invalid UTF-8 '\\\\xff'" bash -c "'$bin' eval <bad_utf8.m"
+  ;;
+*)
+  echo "unknown case $case_name"
+  exit 2
+  ;;
+esac
+exit $((failures > 0))
