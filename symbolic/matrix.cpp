@@ -49,12 +49,13 @@ linear_map matrix_of(const lang::symbolic_backend::value& v, const variable& wrt
   for (const auto& s : symbols) at_zero[s] = 0;
   for (std::size_t r = 0; r < parts.size(); ++r) {
     ex const p = parts[r].expand();
-    ex constant;
-    try {
-      constant = GiNaC::normal(p.subs(at_zero));
-    } catch (const std::exception&) {  // a pole at V = 0: GiNaC's "division by zero"
+    // Substituted into the normal form's numerator and denominator, which are polynomials: a pole at V = 0 is a
+    // zero denominator, found without GiNaC throwing "division by zero" (which leaks what it was building).
+    ex const nd = GiNaC::normal(p).numer_denom();
+    ex const den_at_zero = nd.op(1).subs(at_zero).expand();
+    if (den_at_zero.is_zero())
       throw not_linear(prefix + m.row_labels[r] + " has no value where " + wrt.name + " = 0");
-    }
+    ex const constant = GiNaC::normal(nd.op(0).subs(at_zero) / den_at_zero);
     if (!constant.is_zero())
       throw not_linear(prefix + m.row_labels[r] + " is " + print(constant, print_style::text, {}) + " where " +
                        wrt.name + " = 0, not 0");

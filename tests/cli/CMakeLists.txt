@@ -16,7 +16,7 @@ endfunction()
 
 mathc_cli_test("docs run as doctests" 0 "doctest: [0-9]+ passed, 0 failed"
   doctest ${PROJECT_SOURCE_DIR}/docs/algebra.md ${PROJECT_SOURCE_DIR}/docs/readings.md
-  ${PROJECT_SOURCE_DIR}/docs/language.md)
+  ${PROJECT_SOURCE_DIR}/docs/language.md ${PROJECT_SOURCE_DIR}/docs/limits.md)
 mathc_cli_test("eval prints as Math-c" 0 "^θ = \\[0.866025 -0.19625 0.28035 0.3645\\]$"
   eval "θ = cos(30*pi/180) <-> sin(30*pi/180)*[-0.3925 0.5607 0.7290]")
 mathc_cli_test("eval reads standard input" 0 "^ans = \\[3.09838 0.698263 4.53328 5.55112e-17\\]$"
