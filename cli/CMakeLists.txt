@@ -12,6 +12,7 @@ target_link_libraries(mathc_cli PUBLIC mathc::core mathc::proofs PRIVATE CLI11::
 # `run` and `list` fall back on the suites of the source tree when the current directory has no proofs/.
 target_compile_definitions(mathc_cli PRIVATE MATHC_PROOFS_DIR="${PROJECT_SOURCE_DIR}/proofs")
 mathc_setup_target(mathc_cli)
+mathc_precompile(mathc_cli <ginac/ginac.h> <Eigen/Core> <CLI/CLI.hpp>)
 
 add_executable(mathc-verify main.cpp)
 target_link_libraries(mathc-verify PRIVATE mathc::cli)

@@ -302,6 +302,7 @@ result collect(const identity& id, running& r) {
   bool final = false;
   try {
     for (const auto& m : messages) {
+      if (m.empty()) continue;
       final = m[0] == 'F';
       last = deserialize(m.substr(1));
     }

@@ -29,6 +29,9 @@
 #if defined(__SANITIZE_ADDRESS__)
 #define MATHC_ADDRESS_SANITIZER 1
 #endif
+#ifdef MATHC_ADDRESS_SANITIZER
+#include <sanitizer/lsan_interface.h>
+#endif
 
 namespace mathc::proofs {
 namespace {
@@ -109,6 +112,9 @@ worker::worker(const job& work, const limits& l) : limits_(l), start_(std::chron
     } catch (...) {
       write_all(out, "fan exception that is not a std::exception\n");
     }
+#ifdef MATHC_ADDRESS_SANITIZER
+    __lsan_do_leak_check();  // _exit skips the check at exit, and the work's leaks would go unseen
+#endif
     _exit(0);  // no destructors, no atexit handlers: they belong to the parent
   }
   ::close(fds[1]);
@@ -196,7 +202,10 @@ worker_end worker::finish() {
   messages_ = std::move(work_messages);
   if (killed) return worker_end::timed_out;
   if (end != worker_end::died) return end;
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return worker_end::finished;
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
+    message_ = "it ended without its result";
+    return worker_end::finished;
+  }
   if (WIFSIGNALED(status)) {
     message_ = std::string("signal ") + std::to_string(WTERMSIG(status)) + " (" + ::strsignal(WTERMSIG(status)) + ")";
   } else {
