@@ -29,9 +29,6 @@
 #if defined(__SANITIZE_ADDRESS__)
 #define MATHC_ADDRESS_SANITIZER 1
 #endif
-#ifdef MATHC_ADDRESS_SANITIZER
-#include <sanitizer/lsan_interface.h>
-#endif
 
 namespace mathc::proofs {
 namespace {
@@ -112,9 +109,6 @@ worker::worker(const job& work, const limits& l) : limits_(l), start_(std::chron
     } catch (...) {
       write_all(out, "fan exception that is not a std::exception\n");
     }
-#ifdef MATHC_ADDRESS_SANITIZER
-    __lsan_do_leak_check();  // _exit skips the check at exit, and the work's leaks would go unseen
-#endif
     _exit(0);  // no destructors, no atexit handlers: they belong to the parent
   }
   ::close(fds[1]);

@@ -45,7 +45,12 @@ mathc_add_test(mathc_cli_tests cli
 include(variants.cmake)
 
 # The edges where the command once aborted, hung, left workers behind or printed a wrong number (hardening.sh).
+# Under AddressSanitizer a worker has no memory limit (its shadow memory needs terabytes of address space).
+set(memory_limit enforced)
+if(MATHC_SANITIZE)
+  set(memory_limit unenforced)
+endif()
 foreach(case aborts options signals limits numerics reproducible static)
   add_test(NAME "mathc-verify: hardening: ${case}"
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hardening.sh $<TARGET_FILE:mathc-verify> ${case})
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hardening.sh $<TARGET_FILE:mathc-verify> ${case} ${memory_limit})
 endforeach()

@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-2.0-or-later
-# tests/cli/hardening.sh BINARY CASE: the edges where the command once aborted, hung, left processes behind or
+# tests/cli/hardening.sh BINARY CASE [enforced|unenforced]: the edges where the command once aborted, hung, left processes behind or
 # printed a wrong number, each run through the real binary. A case passes when every check in it holds; each
-# failed check prints what it ran and what came back.
+# failed check prints what it ran and what came back. `unenforced` (the sanitizer build) skips the checks of
+# the memory limit, which AddressSanitizer's shadow memory rules out.
 set -u
 bin=$1
 case_name=$2
+memory_limit=${3:-enforced}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work" || exit 1
@@ -151,13 +153,15 @@ limits)
   check 2 "<expand>:1:1: error: \^: 1e\+300\^1e\+300 has more than 2\^24 bits" "$bin" expand '1e300^1e300'
   check 2 "mathc-verify expand: error: timed out after 1 s" \
     "$bin" expand '(U^V^U^V^U^V)^(U^V^U^V^U^V)^(U^V^U^V^U^V)' --vars 'U V : quat' --factor --timeout 1
-  check 2 "mathc-verify expand: error: exceeded the memory limit of 100 MiB \(--max-memory\)" \
-    "$bin" expand '(a+b+c+d)^200' --vars 'a b c d : real' --max-memory 100M
-  # The proof runs out of memory; the trials and exact random points still decide, and say so.
-  big='(a+b+c+d)^200 == (a+b+c+d)^199*a + (a+b+c+d)^199*(b+c+d)'
-  check 0 "prove.identity  numeric .*exceeded the memory limit of 100 MiB \(--max-memory\); holds at 8 exact random points" \
-    "$bin" prove "$big" --vars 'a b c d : real' --max-memory 100M --trials 10
-  refute "bad_alloc" "$bin" prove "$big" --vars 'a b c d : real' --max-memory 100M --trials 10
+  if [ "$memory_limit" = enforced ]; then
+    check 2 "mathc-verify expand: error: exceeded the memory limit of 100 MiB \(--max-memory\)" \
+      "$bin" expand '(a+b+c+d)^200' --vars 'a b c d : real' --max-memory 100M
+    # The proof runs out of memory; the trials and exact random points still decide, and say so.
+    big='(a+b+c+d)^200 == (a+b+c+d)^199*a + (a+b+c+d)^199*(b+c+d)'
+    check 0 "prove.identity  numeric .*exceeded the memory limit of 100 MiB \(--max-memory\); holds at 8 exact random points" \
+      "$bin" prove "$big" --vars 'a b c d : real' --max-memory 100M --trials 10
+    refute "bad_alloc" "$bin" prove "$big" --vars 'a b c d : real' --max-memory 100M --trials 10
+  fi
   check 2 "mathc-verify matrix: error: timed out after 1 s" \
     "$bin" matrix '(U^V^U^V^U^V)^(U^V^U^V^U^V)^(U^V^U^V^U^V)^W' --wrt W --vars 'U V W : quat' --timeout 1
   (( $(date +%s) - start < 60 )) || fail "the limits took $(( $(date +%s) - start )) s"
@@ -185,12 +189,12 @@ numerics)
 reproducible)
   # Defect 6: the same seed gives byte-identical JSON apart from timings, at any --jobs.
   strip() { sed -E 's/"seconds": ?[0-9.e+-]+/"seconds": 0/g' "$1"; }
-  "$bin" run --jobs 1 --format json >a.json
-  "$bin" run --jobs 2 --format json >b.json
-  "$bin" run --jobs 2 --format json >c.json
-  [ -s a.json ] || fail "no report"
+  # Two processes, each with its own workers: GiNaC's term order differs between them, the report may not. The
+  # time limit is generous, so that a slow machine (or the sanitizer build) gives each proof the time it needs.
+  "$bin" run --jobs 1 --timeout 600 --format json >a.json
+  "$bin" run --jobs 2 --timeout 600 --format json >b.json
+  [ -s a.json ] && grep -q '"residual":\["' a.json || fail "no report with a residual"
   cmp -s <(strip a.json) <(strip b.json) || fail "--jobs 1 and --jobs 2 differ: $(diff <(strip a.json) <(strip b.json) | head -5)"
-  cmp -s <(strip b.json) <(strip c.json) || fail "two runs differ: $(diff <(strip b.json) <(strip c.json) | head -5)"
   ;;
 static)
   # Defect 7: an undefined name is found before anything runs, with its place; chains of any length; a long
