@@ -35,9 +35,11 @@ long const max_complex_exponent = 4096;
 double const max_exact_bits = double(1 << 24);
 long const max_symbolic_exponent = 1 << 16;
 
-/// Throws when `base^exponent` is an integer power too large to compute exactly.
+/// Throws when `base^exponent` is a power too large to compute exactly. A rational exponent counts as well as an
+/// integer one: GiNaC computes 2^(p/q) through the integer power 2^floor(p/q), found by the fuzzer as
+/// `2^255555555555.5`.
 void check_power_size(const ex& base, const ex& exponent) {
-  if (!GiNaC::is_a<GiNaC::numeric>(exponent) || !GiNaC::ex_to<GiNaC::numeric>(exponent).is_integer()) return;
+  if (!GiNaC::is_a<GiNaC::numeric>(exponent) || !GiNaC::ex_to<GiNaC::numeric>(exponent).is_rational()) return;
   GiNaC::numeric const n = GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(exponent));
   if (GiNaC::is_a<GiNaC::numeric>(base) && GiNaC::ex_to<GiNaC::numeric>(base).is_rational()) {
     GiNaC::numeric const b = GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(base));
@@ -50,7 +52,7 @@ void check_power_size(const ex& base, const ex& exponent) {
     };
     throw error("^: " + brief(base) + "^" + brief(exponent) + " has more than 2^24 bits, too many to compute exactly");
   }
-  if (n > max_symbolic_exponent)
+  if (n.is_integer() && n > max_symbolic_exponent)
     throw error("^: a power above " + std::to_string(max_symbolic_exponent) + " is too large to expand exactly");
 }
 

@@ -151,6 +151,8 @@ limits)
   for k in $(seq 18); do squarings="($squarings)^2"; done
   check 1 "timed out after 1 s" "$bin" prove "$squarings == k" --vars 'k : real' --timeout 1
   check 2 "<expand>:1:1: error: \^: 1e\+300\^1e\+300 has more than 2\^24 bits" "$bin" expand '1e300^1e300'
+  # Found by the fuzzer: a non-integer exponent goes through the integer power below it.
+  check 2 "<expand>:1:2: error: \^: 2\^2.55556e\+11 has more than 2\^24 bits" "$bin" expand '-2^255555555555.55555555555'
   check 2 "mathc-verify expand: error: timed out after 1 s" \
     "$bin" expand '(U^V^U^V^U^V)^(U^V^U^V^U^V)^(U^V^U^V^U^V)' --vars 'U V : quat' --factor --timeout 1
   if [ "$memory_limit" = enforced ]; then
