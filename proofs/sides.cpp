@@ -7,33 +7,7 @@ namespace mathc::proofs {
 namespace {
 
 void collect_names(const lang::expr& e, std::set<std::string>& out) {
-  std::vector<const lang::expr*> work{&e};  // no recursion: a suite's expressions can be long chains
-  while (!work.empty()) {
-    const lang::expr* x = work.back();
-    work.pop_back();
-    std::visit(
-        [&](const auto& node) {
-          using T = std::decay_t<decltype(node)>;
-          if constexpr (std::is_same_v<T, lang::name>) {
-            out.insert(node.id);
-          } else if constexpr (std::is_same_v<T, lang::unary> || std::is_same_v<T, lang::conjugate>) {
-            work.push_back(node.operand.get());
-          } else if constexpr (std::is_same_v<T, lang::binary>) {
-            work.push_back(node.lhs.get());
-            work.push_back(node.rhs.get());
-          } else if constexpr (std::is_same_v<T, lang::call>) {
-            out.insert(node.callee);
-            for (const auto& a : node.args) work.push_back(a.get());
-          } else if constexpr (std::is_same_v<T, lang::range>) {
-            work.push_back(node.first.get());
-            work.push_back(node.last.get());
-          } else if constexpr (std::is_same_v<T, lang::matrix>) {
-            for (const auto& row : node.rows)
-              for (const auto& item : row) work.push_back(item.get());
-          }
-        },
-        x->node);
-  }
+  for_each_name(e, [&](const std::string& name, lang::source_span, bool) { out.insert(name); });
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include "core/lang/parser.hpp"
 
 #include <algorithm>
+#include <functional>
 #include <type_traits>
 #include <cctype>
 #include <filesystem>
@@ -345,15 +346,7 @@ void add_definitions(suite& s, const std::shared_ptr<const lang::definitions>& e
   }
 }
 
-namespace {
-
-/// Throws a parse_error at the first name in `e` that nothing defines: not a binding of `id`, a constant, a
-/// built-in or one of its functions. A built-in named without arguments is one too.
-void check_names_in(const identity& id, const lang::expr& e) {
-  auto const bound = [&](const std::string& n) {
-    return std::any_of(id.scope.begin(), id.scope.end(), [&](const auto& b) { return b->name == n; });
-  };
-  auto const user = [&](const std::string& n) { return id.functions && id.functions->functions.count(n) > 0; };
+void for_each_name(const lang::expr& e, const std::function<void(const std::string&, lang::source_span, bool)>& visit) {
   std::vector<const lang::expr*> work{&e};  // no recursion: a chain is as deep as it is long
   while (!work.empty()) {
     const lang::expr* x = work.back();
@@ -362,19 +355,14 @@ void check_names_in(const identity& id, const lang::expr& e) {
         [&](const auto& node) {
           using T = std::decay_t<decltype(node)>;
           if constexpr (std::is_same_v<T, lang::name>) {
-            if (bound(node.id) || lang::find_constant(node.id) || user(node.id)) return;
-            if (lang::find_builtin(node.id))
-              throw lang::parse_error("'" + node.id + "' is a function: call it with arguments", x->span);
-            throw lang::parse_error("undefined name '" + node.id + "'", x->span);
+            visit(node.id, x->span, false);
           } else if constexpr (std::is_same_v<T, lang::unary> || std::is_same_v<T, lang::conjugate>) {
             work.push_back(node.operand.get());
           } else if constexpr (std::is_same_v<T, lang::binary>) {
             work.push_back(node.rhs.get());
             work.push_back(node.lhs.get());
           } else if constexpr (std::is_same_v<T, lang::call>) {
-            if (!bound(node.callee) && !lang::find_builtin(node.callee) && !user(node.callee) &&
-                !lang::find_constant(node.callee))
-              throw lang::parse_error("undefined function '" + node.callee + "'", node.callee_span);
+            visit(node.callee, node.callee_span, true);
             for (auto a = node.args.rbegin(); a != node.args.rend(); ++a) work.push_back(a->get());
           } else if constexpr (std::is_same_v<T, lang::range>) {
             work.push_back(node.last.get());
@@ -386,6 +374,27 @@ void check_names_in(const identity& id, const lang::expr& e) {
         },
         x->node);
   }
+}
+
+namespace {
+
+/// Throws a parse_error at the first name in `e` that nothing defines: not a binding of `id`, a constant, a
+/// built-in or one of its functions. A built-in named without arguments is one too.
+void check_names_in(const identity& id, const lang::expr& e) {
+  auto const bound = [&](const std::string& n) {
+    return std::any_of(id.scope.begin(), id.scope.end(), [&](const auto& b) { return b->name == n; });
+  };
+  auto const user = [&](const std::string& n) { return id.functions && id.functions->functions.count(n) > 0; };
+  for_each_name(e, [&](const std::string& n, lang::source_span span, bool called) {
+    if (bound(n) || lang::find_constant(n) || user(n)) return;
+    if (called) {
+      if (!lang::find_builtin(n)) throw lang::parse_error("undefined function '" + n + "'", span);
+    } else if (lang::find_builtin(n)) {
+      throw lang::parse_error("'" + n + "' is a function: call it with arguments", span);
+    } else {
+      throw lang::parse_error("undefined name '" + n + "'", span);
+    }
+  });
 }
 
 }  // namespace

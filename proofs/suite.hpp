@@ -18,6 +18,7 @@
 #include "core/mode.hpp"
 #include "proofs/verdict.hpp"
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -77,6 +78,11 @@ suite parse_suite(std::shared_ptr<const lang::source_file> file);
 /// Puts `extra` (functions from `--load`, a variant) in force for every identity of `s`, after the suite's own
 /// `load`s; a clash is a lang::definitions_error.
 void add_definitions(suite& s, const std::shared_ptr<const lang::definitions>& extra);
+
+/// Calls `visit(name, span, called)` for each name in `e`, in reading order: a variable, constant or function
+/// named bare (`called` false), or a callee (true). A loop, not recursion: a chain is as deep as it is long.
+void for_each_name(const lang::expr& e,
+                   const std::function<void(const std::string&, lang::source_span, bool)>& visit);
 
 /// A parse_error at the first name in `id`'s sides, condition or `let` values that nothing defines, with the
 /// functions it sees now: the suite runner calls it once `--load` and `--variant` are added, so that an
