@@ -4,6 +4,7 @@
 #include "cli/cli.hpp"
 #include "cli/run_options.hpp"
 
+#include "proofs/baseline.hpp"
 #include "proofs/report.hpp"
 
 #include <CLI/CLI.hpp>
@@ -29,7 +30,7 @@ struct diff_settings : engine_settings {
 struct change {
   const proofs::result* before;
   const proofs::result* after;
-  bool changed() const { return before->got != after->got || before->condition != after->condition; }
+  bool changed() const { return before->got != after->got || !proofs::same_condition(before->condition, after->condition); }
   /// It held under the standard algebra (proved, or numeric) and does not under the variant.
   bool broken() const {
     return proofs::meets(before->got, proofs::expectation::holds) &&
@@ -40,7 +41,7 @@ struct change {
 /// `proved`, or `conditional when U3 = 0`.
 std::string state(const proofs::result& r) {
   std::string out = proofs::to_string(r.got);
-  if (r.condition) out += " when " + *r.condition + " = 0";
+  if (r.condition) out += " when " + proofs::shown_condition(r);
   return out;
 }
 

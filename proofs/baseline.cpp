@@ -4,6 +4,7 @@
 
 #include "core/lang/source.hpp"
 
+#include <ginac/ginac.h>
 #include <nlohmann/json.hpp>
 
 #include <fcntl.h>
@@ -54,121 +55,23 @@ bool write_all(int fd, const std::string& text) {
   return true;
 }
 
-/// The reader of canonical_condition():
-///   sum:     term (('+' | '-') term)*
-///   term:    power (('*' | '/') power)*
-///   power:   unary ('^' power)?
-///   unary:   '-' unary | primary
-///   primary: NUMBER | NAME ['(' sum (',' sum)* ')'] | '(' sum ')'
-/// Each rule returns its canonical text; a sum's terms and a product's factors are sorted.
-class condition_reader {
- public:
-  explicit condition_reader(const std::string& text) {
-    for (char c : text)
-      if (c != ' ' && c != '\t' && c != '\n') s_ += c;
-  }
-  std::optional<std::string> read() {
-    std::string out = sum();
-    if (failed_ || i_ != s_.size()) return std::nullopt;
-    return out;
-  }
-  const std::string& compact() const { return s_; }
-
- private:
-  char peek() const { return i_ < s_.size() ? s_[i_] : '\0'; }
-
-  std::string sum() {
-    std::vector<std::string> terms;
-    bool negative = false;
-    if (peek() == '+' || peek() == '-') negative = s_[i_++] == '-';
-    while (true) {
-      std::string t = term();
-      terms.push_back((negative ? "-" : "+") + t);
-      if (peek() != '+' && peek() != '-') break;
-      negative = s_[i_++] == '-';
-    }
-    std::sort(terms.begin(), terms.end(), [](const std::string& a, const std::string& b) {
-      return a.substr(1) != b.substr(1) ? a.substr(1) < b.substr(1) : a < b;
-    });
-    std::string out;
-    for (const auto& t : terms) out += (out.empty() && t[0] == '+') ? t.substr(1) : t;
-    return terms.size() > 1 ? "(" + out + ")" : out;
-  }
-  std::string term() {
-    std::vector<std::string> factors{power()};
-    while (peek() == '*' || peek() == '/') {
-      bool const divide = s_[i_++] == '/';
-      factors.push_back((divide ? "/" : "") + power());
-    }
-    std::sort(factors.begin(), factors.end());
-    std::string out;
-    for (const auto& f : factors) out += out.empty() ? (f[0] == '/' ? "1" + f : f) : (f[0] == '/' ? f : "*" + f);
-    return out;
-  }
-  std::string power() {
-    std::string base = unary();
-    if (peek() != '^') return base;
-    ++i_;
-    return base + "^" + power();
-  }
-  std::string unary() {
-    if (peek() == '-') {
-      ++i_;
-      return "(-" + unary() + ")";
-    }
-    return primary();
-  }
-  std::string primary() {
-    std::size_t const start = i_;
-    auto const c = static_cast<unsigned char>(peek());
-    if (std::isdigit(c) || c == '.') {
-      while (std::isdigit(static_cast<unsigned char>(peek())) || peek() == '.') ++i_;
-      return s_.substr(start, i_ - start);
-    }
-    if (std::isalpha(c) || c == '_') {
-      while (std::isalnum(static_cast<unsigned char>(peek())) || peek() == '_') ++i_;
-      std::string name = s_.substr(start, i_ - start);
-      if (peek() != '(') return name;
-      ++i_;
-      name += "(" + sum();  // arguments keep their order
-      while (peek() == ',') {
-        ++i_;
-        name += "," + sum();
-      }
-      if (peek() != ')') failed_ = true;
-      ++i_;
-      return name + ")";
-    }
-    if (c == '(') {
-      ++i_;
-      std::string inner = sum();
-      if (peek() != ')') failed_ = true;
-      ++i_;
-      return inner;
-    }
-    failed_ = true;
-    i_ = s_.size();
-    return {};
-  }
-
-  std::string s_;
-  std::size_t i_ = 0;
-  bool failed_ = false;
-};
-
-bool same_condition(const std::optional<std::string>& a, const std::optional<std::string>& b) {
-  if (!a || !b) return !a && !b;
-  return *a == *b || canonical_condition(*a) == canonical_condition(*b);
-}
-
 std::string condition_text(const std::optional<std::string>& c) { return c ? *c : std::string("(none)"); }
 
 }  // namespace
 
-std::string canonical_condition(const std::string& condition) {
-  condition_reader reader(condition);
-  auto const read = reader.read();
-  return read ? *read : reader.compact();
+bool same_condition(const std::optional<std::string>& a, const std::optional<std::string>& b) {
+  if (!a || !b) return !a && !b;
+  if (*a == *b) return true;
+  // One reader for both, so that a name is one symbol in the two.
+  GiNaC::parser reader;
+  try {
+    GiNaC::ex const p = reader(*a), q = reader(*b);
+    if (p.is_zero() || q.is_zero()) return false;
+    // f = 0 and c*f = 0 are one condition.
+    return GiNaC::is_a<GiNaC::numeric>(GiNaC::normal(p / q));
+  } catch (const std::exception&) {
+    return false;  // not a condition this version prints (an older baseline's): only the same text is the same
+  }
 }
 
 std::string qualified_name(const result& r) { return r.suite + "." + r.name; }

@@ -69,11 +69,10 @@ std::string qualified_name(const result& r);
 /// The entry a result records.
 baseline_entry entry_of(const result& r);
 
-/// A condition's polynomial in one spelling whatever the order of its terms and factors, so that
-/// `W0 * (V3*W3+V1*W1)` and `(W1*V1+W3*V3) * W0` compare equal: GiNaC's printed order is not the same from one
-/// process to the next. Sums and products are sorted, spaces dropped; text it cannot read is returned without its
-/// spaces.
-std::string canonical_condition(const std::string& condition);
+/// Whether two conditions, as the JSON report and the baseline print them, are one: read as polynomials, one is a
+/// constant multiple of the other (`V3 - U3` and `2*U3 - 2*V3`). Text that does not read as a polynomial is the
+/// same only when it is the same text.
+bool same_condition(const std::optional<std::string>& a, const std::optional<std::string>& b);
 
 /// Writes every result's verdict and condition to `path`. The file is written as `path.tmp.<pid>` and renamed
 /// onto `path`, so a reader sees the old file or the whole new one, never a part. Throws baseline_error.
@@ -83,7 +82,7 @@ void write_baseline(const std::string& path, const std::vector<result>& results,
 baseline read_baseline(const std::string& path);
 
 /// The changes from `before` to `results`, in the order of `results`, then the removed identities by name.
-/// Conditions are compared by canonical_condition().
+/// Conditions are compared by same_condition().
 /// `report_removed` false leaves out identities absent from `results`, for a run that selected only some
 /// (`--filter`, `--shard`).
 std::vector<baseline_change> compare(const baseline& before, const std::vector<result>& results,

@@ -3,7 +3,7 @@
 
 #include "core/lang/diagnostic.hpp"
 #include "proofs/sides.hpp"
-#include "symbolic/format.hpp"
+#include "symbolic/print.hpp"
 #include "symbolic/residual.hpp"
 #include "symbolic/symbolic_backend.hpp"
 
@@ -15,7 +15,8 @@ namespace {
 
 using lang::symbolic_backend;
 
-std::string print(const GiNaC::ex& e) { return sym::format_stable(e); }
+/// A number free of symbols, as `expand` prints it.
+std::string print(const GiNaC::ex& e) { return sym::print(e, sym::print_style::text, {}); }
 
 /// `re`, `im*i`, or `re+im*i`.
 std::string print(const GiNaC::ex& re, const GiNaC::ex& im) {

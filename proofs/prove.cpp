@@ -9,7 +9,6 @@
 #include "proofs/roots.hpp"
 #include "proofs/sides.hpp"
 #include "proofs/variety.hpp"
-#include "symbolic/format.hpp"
 #include "symbolic/print.hpp"
 #include "symbolic/symbolic_backend.hpp"
 
@@ -22,8 +21,6 @@ namespace {
 
 using GiNaC::ex;
 using lang::symbolic_backend;
-
-std::string print(const ex& e) { return sym::format_stable(e); }
 
 /// `sumsq(X) - sumsq(Y)` when `f` is that, up to sign, for two of the identity's quaternion inputs.
 std::optional<std::string> recognise(const identity& id, const ex& f) {
@@ -111,10 +108,8 @@ exact_check check_exactly(const identity& id, bool on_condition) {
 std::optional<std::string> proof::condition() const {
   if (condition_factors.empty()) return std::nullopt;
   std::string text;
-  for (const auto& f : condition_factors) {
-    bool const sum = condition_factors.size() > 1 && f.find_first_of("+-", 1) != std::string::npos;
-    text += (text.empty() ? "" : " * ") + (sum ? "(" + f + ")" : f);
-  }
+  for (const auto& f : condition_factors)
+    text += (text.empty() ? "" : " * ") + (condition_factors.size() > 1 && f.terms > 1 ? "(" + f.text + ")" : f.text);
   return text;
 }
 
@@ -129,9 +124,7 @@ proof prove(const identity& id) {
     return out;
   }
 
-  std::vector<sym::variable> inputs;  // the term order of the residual's text
-  for (const auto& b : id.scope)
-    if (b->from == binding::source::input) inputs.push_back({b->name, b->kind});
+  std::vector<sym::variable> const inputs = variables_of(id);  // the term order of every text printed
   root_set roots;
   std::vector<ex> numerators;    // of each non-zero real and imaginary part, roots reduced
   std::vector<ex> denominators;  // of every part, of the sides and of the condition: where one is 0, nothing is defined
@@ -164,7 +157,8 @@ proof prove(const identity& id) {
         ex const g = fraction(d);
         if (g.is_zero()) continue;
         if (!roots.has_roots(g) && form_of(g) == sign_form::definite) {
-          out.message = "the condition has no real solution: " + print(roots.restore(g)) + " is never 0";
+          out.message = "the condition has no real solution: " +
+                        sym::print(roots.restore(g), sym::print_style::text, inputs) + " is never 0";
           return out;
         }
         conditions.push_back(g);
@@ -213,11 +207,16 @@ proof prove(const identity& id) {
     // Every component's numerator is a multiple of f, so the identity holds where f = 0 and it is defined; a
     // point of that kind shows the set is not empty, nor only where the identity is undefined.
     std::vector<exact_sample> const on = samples_on(id, {f}, check_seed(id), 1, 12);
-    std::string const text = recognise(id, f).value_or(print(f));
+    // f = 0 and -f = 0 are one condition: the one that prints with a leading plus.
+    std::string printed = sym::print(f, sym::print_style::text, inputs);
+    if (printed[0] == '-') printed = sym::print(-f, sym::print_style::text, inputs);
+    condition_factor const factor{printed,
+                                  GiNaC::is_a<GiNaC::add>(f) ? f.nops() : 1, recognise(id, f).value_or("")};
+    std::string const text = factor.reading.empty() ? factor.text : factor.reading;
     if (on.empty()) {
-      std::size_t const terms = GiNaC::is_a<GiNaC::add>(f) ? f.nops() : 1;
       out.notes.push_back("not a condition, as no point of it was found where the identity is defined: " +
-                          (terms > 16 ? "a factor of " + std::to_string(terms) + " terms" : text) + " = 0");
+                          (factor.terms > 16 ? "a factor of " + std::to_string(factor.terms) + " terms" : text) +
+                          " = 0");
       continue;
     }
     if (!on[0].value.zero) {
@@ -226,9 +225,11 @@ proof prove(const identity& id) {
                     joined(on[0].value.difference) + "]; please report it";
       return out;
     }
-    out.condition_factors.push_back(text);
+    out.condition_factors.push_back(factor);
   }
-  std::sort(out.condition_factors.begin(), out.condition_factors.end());  // GiNaC's factor order varies by process
+  // GiNaC's factor order varies by process; the texts do not.
+  std::sort(out.condition_factors.begin(), out.condition_factors.end(),
+            [](const condition_factor& a, const condition_factor& b) { return a.text < b.text; });
   return out;
 }
 

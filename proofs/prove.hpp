@@ -28,7 +28,7 @@ struct proof {
   };
   status outcome = status::error;
   std::vector<std::string> residual;           ///< non-zero components of LHS - RHS, `[3] = -2*U3`
-  std::vector<std::string> condition_factors;  ///< the factors of the condition, each in full: `U3`, `sumsq(A1) - sumsq(A2)`
+  std::vector<condition_factor> condition_factors;  ///< the factors of the condition, each in full
   std::optional<counterexample> counter;       ///< exact; with `given`, on the condition
   std::string message;                         ///< why, for error
   std::vector<std::string> notes;              ///< the evidence: the second check, factors not taken as conditions

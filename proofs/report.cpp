@@ -179,7 +179,10 @@ json result_json(const report& rep, const result& r) {
   j["statement"] = r.statement;
   j["evidence"] = r.evidence();
   j["skipped"] = r.skipped;
-  j["condition_factors"] = r.condition_factors;
+  j["condition_factors"] = json::array();
+  for (const auto& f : r.condition_factors)
+    j["condition_factors"].push_back(
+        {{"text", f.text}, {"terms", f.terms}, {"reading", f.reading.empty() ? json(nullptr) : json(f.reading)}});
   if (r.counter) {
     j["first_found"] = inputs_of(r.counter->first_found);
     j["difference"] = r.counter->difference;

@@ -6,6 +6,7 @@
 #include "core/error.hpp"
 #include "core/lang/evaluate.hpp"
 #include "proofs/suite.hpp"
+#include "symbolic/print.hpp"
 
 #include <optional>
 #include <string>
@@ -52,6 +53,14 @@ sides<Backend> evaluate_sides(Backend& backend, const identity& id, Input input)
     q = qj.lhs.get();
   }
   if (id.given_parts > 1) same_shape(eval.evaluate(*p), eval.evaluate(*q), "the sides of the condition's first equation");
+  return out;
+}
+
+/// The inputs of `id` in declaration order: every expression printed about it orders its terms by them.
+inline std::vector<sym::variable> variables_of(const identity& id) {
+  std::vector<sym::variable> out;
+  for (const auto& b : id.scope)
+    if (b->from == binding::source::input) out.push_back({b->name, b->kind});
   return out;
 }
 

@@ -2,7 +2,7 @@
 #include "proofs/variety.hpp"
 
 #include "proofs/definite.hpp"
-#include "symbolic/format.hpp"
+#include "symbolic/print.hpp"
 #include "symbolic/residual.hpp"
 
 #include <algorithm>
@@ -150,7 +150,8 @@ std::vector<ex> irreducible_factors(const ex& g) {
   }
   // GiNaC orders factors by hashes that change from one process to the next: by their text, so that the case
   // splits and the points drawn, and with them the reports, are the same in every run.
-  std::sort(out.begin(), out.end(), [](const ex& a, const ex& b) { return sym::format_stable(a) < sym::format_stable(b); });
+  auto text = [](const ex& e) { return sym::print(e, sym::print_style::text, {}); };
+  std::sort(out.begin(), out.end(), [&](const ex& a, const ex& b) { return text(a) < text(b); });
   return out;
 }
 

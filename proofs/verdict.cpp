@@ -91,42 +91,31 @@ std::string plural(std::size_t n, const char* word) {
   return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
 }
 
-/// The terms of a printed polynomial: its signs outside brackets, after the first character.
-std::size_t term_count(const std::string& text) {
-  std::size_t n = 1;
-  int depth = 0;
-  for (std::size_t k = 0; k < text.size(); ++k) {
-    char const c = text[k];
-    depth += c == '(' ? 1 : c == ')' ? -1 : 0;
-    if (depth == 0 && k > 0 && (c == '+' || c == '-') && text[k - 1] != '^' && text[k - 1] != '*') ++n;
-  }
-  return n;
-}
-
 /// The condition as the text report shows it: a factor of more than this many terms is named, not printed (the
 /// JSON report and the baseline carry it whole).
 constexpr std::size_t shown_terms = 16;
 
+}  // namespace
+
 std::string shown_condition(const result& r) {
-  if (r.condition_factors.empty()) return r.condition ? *r.condition : std::string("?");
+  if (r.condition_factors.empty()) return (r.condition ? *r.condition : std::string("?")) + " = 0";
   std::string out;
   std::vector<std::string> hidden;
   for (const auto& f : r.condition_factors) {
-    std::size_t const terms = term_count(f);
-    std::string piece = r.condition_factors.size() > 1 && terms > 1 ? "(" + f + ")" : f;
-    if (terms > shown_terms) {
+    std::string const& text = f.reading.empty() ? f.text : f.reading;
+    bool const sum = f.reading.empty() ? f.terms > 1 : text.find_first_of("+-") != std::string::npos;
+    std::string piece = r.condition_factors.size() > 1 && sum ? "(" + text + ")" : text;
+    if (f.reading.empty() && f.terms > shown_terms) {
       piece = "F" + std::to_string(hidden.size() + 1);
-      hidden.push_back(piece + " a factor of " + std::to_string(terms) + " terms");
+      hidden.push_back(piece + " a factor of " + std::to_string(f.terms) + " terms");
     }
     out += (out.empty() ? "" : " * ") + piece;
   }
-  if (hidden.empty()) return out;
+  if (hidden.empty()) return out + " = 0";
   std::string where;
   for (const auto& h : hidden) where += (where.empty() ? "" : ", ") + h;
   return out + " = 0, with " + where + " (the JSON report has the whole condition)";
 }
-
-}  // namespace
 
 std::string evidence_detail(const result& r) {
   std::string out;
@@ -146,8 +135,7 @@ std::string evidence_detail(const result& r) {
       }
       break;
     case verdict::conditional: {
-      std::string const c = shown_condition(r);
-      out = "holds when " + c + (c.find('=') == std::string::npos ? " = 0" : "");
+      out = "holds when " + shown_condition(r);
       break;
     }
     case verdict::numeric:

@@ -48,6 +48,17 @@ struct counterexample {
   std::string replay;                   ///< a token for `--replay` that goes straight to the shrunk inputs
 };
 
+/// One factor of a condition, where LHS - RHS vanishes.
+struct condition_factor {
+  std::string text;     ///< the polynomial in full, as `expand` prints it: `U0^2+U1^2-V0^2-V1^2`
+  std::size_t terms = 1;
+  std::string reading;  ///< the same in Math-c where it is a difference of norms, `sumsq(U) - sumsq(V)`; else empty
+
+  friend bool operator==(const condition_factor& a, const condition_factor& b) {
+    return a.text == b.text && a.terms == b.terms && a.reading == b.reading;
+  }
+};
+
 struct result {
   std::string suite, name;
   std::string statement;  ///< the identity as written, `U*V == (x0*V)^(U*x0)`
@@ -59,13 +70,17 @@ struct result {
   double seconds = 0;
   std::optional<counterexample> counter;
   std::vector<std::string> residual;  ///< non-zero components of the symbolic LHS - RHS
-  std::optional<std::string> condition;      ///< the factors joined by ` * `, in full
-  std::vector<std::string> condition_factors;  ///< each factor in full; the text report shortens long ones
+  std::optional<std::string> condition;            ///< the factors' texts joined by ` * `
+  std::vector<condition_factor> condition_factors;  ///< the text report shows readings and shortens long ones
   std::optional<std::string> message;  ///< an error's reason, or a note (unproved, could not satisfy `given`)
 
   bool ok() const { return meets(got, expected); }
   /// One line of evidence: `proved`, `refuted: U=[0 0 0 1] gives [...]`, `conditional: holds when U3 = 0`.
   std::string evidence() const;
 };
+
+/// `U3 * (U1-U2) = 0`: a conditional's condition as the text reports show it, each factor as its reading where
+/// it has one, a factor of more than 16 terms named (`F1`) rather than printed.
+std::string shown_condition(const result& r);
 
 }  // namespace mathc::proofs

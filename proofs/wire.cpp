@@ -30,6 +30,12 @@ json inputs_json(const std::vector<input_value>& inputs) {
   return out;
 }
 
+json factors_json(const std::vector<condition_factor>& factors) {
+  json out = json::array();
+  for (const auto& f : factors) out.push_back({{"text", f.text}, {"terms", f.terms}, {"reading", f.reading}});
+  return out;
+}
+
 std::vector<input_value> inputs_from(const json& j) {
   std::vector<input_value> out;
   for (const auto& v : j) {
@@ -54,7 +60,7 @@ std::string serialize(const result& r) {
          {"max_error", number(r.max_error)},
          {"seconds", number(r.seconds)},
          {"residual", r.residual},
-         {"condition_factors", r.condition_factors}};
+         {"condition_factors", factors_json(r.condition_factors)}};
   if (r.condition) j["condition"] = *r.condition;
   if (r.message) j["message"] = *r.message;
   if (r.counter)
@@ -85,7 +91,9 @@ result deserialize(const std::string& text) {
     r.max_error = number_from(j.at("max_error"));
     r.seconds = number_from(j.at("seconds"));
     r.residual = j.at("residual").get<std::vector<std::string>>();
-    r.condition_factors = j.at("condition_factors").get<std::vector<std::string>>();
+    for (const json& f : j.at("condition_factors"))
+      r.condition_factors.push_back(
+          {f.at("text").get<std::string>(), f.at("terms").get<std::size_t>(), f.at("reading").get<std::string>()});
     if (j.contains("condition")) r.condition = j.at("condition").get<std::string>();
     if (j.contains("message")) r.message = j.at("message").get<std::string>();
     if (j.contains("counter")) {

@@ -13,11 +13,6 @@ namespace mathc::sym {
 /// The expression in GiNaC's own syntax (`^` for powers, `I` for the imaginary unit), as `expand` prints it.
 std::string format_number(const GiNaC::ex& x);
 
-/// The expression in GiNaC's syntax, in an order that does not depend on GiNaC's: terms and factors sorted by
-/// their text (a term's sign aside), numeric coefficients first. GiNaC orders them by hashes that change from
-/// one process to the next, so reports and baselines print with this.
-std::string format_stable(const GiNaC::ex& x);
-
 /// `re+im*I`, as GiNaC prints the expression re + I*im: `Ar0+I*Ai0`, `I`, `1`.
 std::string format_number(const complex& z);
 

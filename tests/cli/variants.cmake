@@ -21,7 +21,7 @@ mathc_cli_test("diff --format json" 0
 mathc_cli_test("diff --all shows unchanged identities" 0 "^inverse.qinv_left +proved -> proved$"
   diff --variant ${variants}/cinv_prose.variant ${suites}/inverse.mcv --trials 200 --all)
 mathc_cli_test("diff: the dual qinv with conjugates breaks the two-sided inverse" 1
-  "^cquat.dual_qinv_left +proved -> conditional when -1\\+Ar0\\^2\\+Ar1\\^2\\+Ar2\\^2\\+Ar3\\^2 = 0  BROKEN \\(held before\\)$"
+  "^cquat.dual_qinv_left +proved -> conditional when Ar0\\^2\\+Ar1\\^2\\+Ar2\\^2\\+Ar3\\^2-1 = 0  BROKEN \\(held before\\)$"
   diff --variant ${variants}/dual_qinv_conjugate.variant ${suites}/cquat.mcv --trials 200)
 mathc_cli_test("diff: the default qinv as printed breaks the complex IK" 1
   "^ik.complex_solution_1 +proved -> refuted  BROKEN \\(held before\\)$"

@@ -242,17 +242,26 @@ TEST_CASE("changes against a baseline, and which are regressions", "[proofs][bas
 
 TEST_CASE("conditions compare by their polynomial, not GiNaC's term order", "[proofs][baseline][condition]") {
   // Symptom: two runs printed the same factor as `U3 * V0` and `V0 * U3`, and the baseline called it changed.
-  using proofs::canonical_condition;
-  CHECK(canonical_condition("U3 * V0") == canonical_condition("V0 * U3"));
-  CHECK(canonical_condition("W0 * (V3*W3+W1*V1+V2*W2)") == canonical_condition("(V2*W2+V1*W1+W3*V3) * W0"));
-  CHECK(canonical_condition("-A2 + sumsq(A1)") == canonical_condition("sumsq(A1) - A2"));
-  CHECK(canonical_condition("x^2 - 1") == canonical_condition("-1+x^2"));
-  CHECK(canonical_condition("U3") == "U3");
-  CHECK(canonical_condition("U3 - V3") != canonical_condition("V3 - U3"));
-  CHECK(canonical_condition("a/b") != canonical_condition("b/a"));
-  CHECK(canonical_condition("f(a, b)") != canonical_condition("f(b, a)"));
-  CHECK(canonical_condition("a ^ 2") != canonical_condition("2 ^ a"));
-  CHECK(canonical_condition("not ) a condition") == "not)acondition");
+  auto same = [](const char* a, const char* b) {
+    return proofs::same_condition(std::string(a), std::string(b));
+  };
+  CHECK(same("U3 * V0", "V0 * U3"));
+  CHECK(same("W0 * (V3*W3+W1*V1+V2*W2)", "(V2*W2+V1*W1+W3*V3) * W0"));
+  CHECK(same("x^2 - 1", "-1+x^2"));
+  CHECK(same("(x-1) * (x+1)", "x^2-1"));
+  // A condition says where a polynomial is 0: its sign and scale do not change where.
+  CHECK(same("U3 - V3", "V3 - U3"));
+  CHECK(same("U3 - V3", "2*U3 - 2*V3"));
+  CHECK_FALSE(same("U3 - V3", "U3 + V3"));
+  CHECK_FALSE(same("U3", "U3^2"));
+  CHECK_FALSE(same("a/b", "b/a"));
+  CHECK_FALSE(same("a ^ 2", "2 ^ a"));
+  CHECK_FALSE(same("U3", "0"));
+  // Text that is not a polynomial is only the same as itself.
+  CHECK(same("not ) a condition", "not ) a condition"));
+  CHECK_FALSE(same("not ) a condition", "not ) a  condition"));
+  CHECK(proofs::same_condition(std::nullopt, std::nullopt));
+  CHECK_FALSE(proofs::same_condition(std::string("U3"), std::nullopt));
 
   proofs::baseline before;
   auto results = test::sample_results();

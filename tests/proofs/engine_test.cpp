@@ -91,7 +91,12 @@ TEST_CASE("a condition is the factor whose vanishing makes it hold", "[proofs][e
         "fails b1: X^(A2°^C1 + A1°^C2) == B1\n");
     CHECK(s.got == verdict::conditional);
     REQUIRE(s.condition);
-    CHECK(*s.condition == "sumsq(A1) - sumsq(A2)");
+    // The condition in full, as `expand` prints the polynomial; the reading is for the text report.
+    CHECK(*s.condition == "A10^2+A11^2+A12^2+A13^2-A20^2-A21^2-A22^2-A23^2");
+    REQUIRE(s.condition_factors.size() == 1);
+    CHECK(s.condition_factors[0].terms == 8);
+    CHECK(s.condition_factors[0].reading == "sumsq(A1) - sumsq(A2)");
+    CHECK(shown_condition(s) == "sumsq(A1) - sumsq(A2) = 0");
   }
 }
 

@@ -91,11 +91,6 @@ TEST_CASE("evidence is one line per verdict", "[proofs][verdict][evidence]") {
     r.message.reset();
     CHECK(r.evidence() == "error: unknown reason");
   }
-  SECTION("a condition that is already an equation is not given '= 0'") {
-    auto r = find(results, "formula");
-    r.condition = "sumsq(A1) == sumsq(A2)";
-    CHECK(r.evidence() == "conditional: holds when sumsq(A1) == sumsq(A2)");
-  }
 }
 
 TEST_CASE("the summary counts ok, unexpected and errors apart", "[proofs][report]") {

@@ -74,7 +74,7 @@ TEST_CASE("a factor with a constant term is a condition, not a sum of squares", 
   // U^U° = sumsq(U)*x0, so U^U° == x0 holds exactly on the unit sphere.
   result const r = decide_one("vars U : quat\nfails unit: U^U° == x0\n");
   CHECK(r.got == verdict::conditional);
-  CHECK(r.condition == std::optional<std::string>("-1+U0^2+U1^2+U2^2+U3^2"));
+  CHECK(r.condition == std::optional<std::string>("U0^2+U1^2+U2^2+U3^2-1"));
   REQUIRE(r.counter);
   CHECK(r.counter->exact);
   SECTION("and given that condition it is proved") {

@@ -146,7 +146,7 @@ TEST_CASE("a variant's rebindings are in force for trials, exact checks and proo
     // An inverse only on the unit sphere of Ar: the condition is that sphere (a constant term, not definite).
     result const r = decide_named(s, "dual_qinv_left");
     CHECK(r.got == verdict::conditional);
-    CHECK(r.condition == std::optional<std::string>("-1+Ar0^2+Ar1^2+Ar2^2+Ar3^2"));
+    CHECK(r.condition == std::optional<std::string>("Ar0^2+Ar1^2+Ar2^2+Ar3^2-1"));
   }
   SECTION("a function of a variant clashing with a suite's is an error") {
     suite s = make_suite("s.mcv", "suite s\nvars U : quat\nholds t: U == U\n");

@@ -24,7 +24,6 @@ Usage: sympy_decide.py [--flip] MATHC_VERIFY SUITE.mcv...
 
 import json
 import random
-import re
 import subprocess
 import sys
 
@@ -188,20 +187,9 @@ def condition_equations(entry, parse):
     return out
 
 
-def condition_factor(text, entry, parse):
-    """A condition factor as the engine prints it (`U3`, `sumsq(A1) - sumsq(A2)`, `sumsq(real(A))`)."""
-    def norm(match):
-        part, name = match.group(1), match.group(2)
-        v = next(v for v in entry["inputs"] if v["name"] == name)
-        symbols = v["symbols"]
-        if part == "real":
-            symbols = symbols[:len(symbols) // 2]
-        elif part == "imag":
-            symbols = symbols[len(symbols) // 2:]
-        return "(" + "+".join(s + "^2" for s in symbols) + ")"
-
-    text = re.sub(r"sumsq\((?:(real|imag)\()?(\w+)\)?\)", norm, text)
-    return parse(text)
+def condition_factor(factor, parse):
+    """A condition factor as the engine reports it: the polynomial in full, in the inputs' symbols."""
+    return parse(factor["text"])
 
 
 def decide(entry, result, rng):
@@ -275,7 +263,7 @@ def decide(entry, result, rng):
             if any(abs(g) > ZERO * 1e10 for g in on):
                 return f"DISAGREE: {verdict}, but its counterexample is not on the condition"
         if verdict == "conditional":
-            factors = [condition_factor(f, entry, parse) for f in result.get("condition_factors", [])]
+            factors = [condition_factor(f, parse) for f in result.get("condition_factors", [])]
             for f in factors:
                 found = d.points([f], rng, 3)
                 if found is None:
