@@ -53,7 +53,7 @@ nlohmann::ordered_json state_json(const proofs::result& r) {
 }
 
 void print_errors(std::ostream& err, const proofs::loaded_suites& loaded) {
-  for (const auto& e : loaded.errors) err << e.rendered;
+  for (const auto& e : loaded.errors) err << lang::render(e.diagnostic);
 }
 
 int diff_command(const diff_settings& s) {

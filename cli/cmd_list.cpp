@@ -72,7 +72,7 @@ int list_command(const list_settings& s) {
     dirs.push_back(MATHC_PROOFS_DIR);
 #endif
     proofs::loaded_suites const loaded = proofs::load_suites(proofs::suite_files(s.files, dirs));
-    for (const auto& e : loaded.errors) err << e.rendered;
+    for (const auto& e : loaded.errors) err << lang::render(e.diagnostic);
 
     std::vector<const proofs::identity*> const all = proofs::identities_of(loaded.suites);
     std::vector<std::string> names;

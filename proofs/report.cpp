@@ -92,6 +92,27 @@ std::string paint(const std::string& text, const char* code, bool colour) {
   return colour ? code + text + ansi::reset : text;
 }
 
+/// The source line and caret of a rendered diagnostic, without its first line (the evidence says the place and
+/// the message).
+std::string source_excerpt(const lang::diagnostic& d) {
+  std::string const all = lang::render(d);
+  std::size_t const first = all.find('\n');
+  return first == std::string::npos ? std::string() : all.substr(first + 1);
+}
+
+/// Each line of `text` after `prefix`.
+std::string indented(const std::string& text, const std::string& prefix) {
+  std::string out;
+  std::size_t at = 0;
+  while (at < text.size()) {
+    std::size_t const end = text.find('\n', at);
+    std::size_t const stop = end == std::string::npos ? text.size() : end;
+    out += prefix + text.substr(at, stop - at) + "\n";
+    at = stop + 1;
+  }
+  return out;
+}
+
 std::string pad(std::string text, std::size_t width) {
   if (text.size() < width) text.append(width - text.size(), ' ');
   return text;
@@ -141,6 +162,13 @@ json inputs_of(const std::vector<input_value>& inputs) {
 
 json optional_string(const std::optional<std::string>& s) { return s ? json(*s) : json(nullptr); }
 
+/// `{"file": "s.mcv", "line": 3, "column": 7}`, or null for a diagnostic with no place in a source.
+json location_json(const lang::diagnostic& d) {
+  if (!d.file) return nullptr;
+  lang::location const l = d.where();
+  return json{{"file", d.file->name}, {"line", l.line}, {"column", l.column}};
+}
+
 json entry_json(const std::optional<baseline_entry>& e) {
   if (!e) return nullptr;
   return json{{"expected", to_string(e->expected)}, {"verdict", to_string(e->got)}, {"ok", e->ok},
@@ -179,6 +207,8 @@ json result_json(const report& rep, const result& r) {
   j["statement"] = r.statement;
   j["evidence"] = r.evidence();
   j["skipped"] = r.skipped;
+  j["location"] = r.diagnostic ? location_json(*r.diagnostic) : json(nullptr);
+  j["diagnostic"] = r.diagnostic ? json(lang::render(*r.diagnostic)) : json(nullptr);
   j["condition_factors"] = json::array();
   for (const auto& f : r.condition_factors)
     j["condition_factors"].push_back(
@@ -211,6 +241,7 @@ std::string seconds_attr(double s) {
 /// The text of a testcase: the evidence, then the first-found inputs and the replay command.
 std::string case_text(const report& rep, const result& r) {
   std::string text = r.evidence();
+  if (r.diagnostic) text += "\n" + source_excerpt(*r.diagnostic);
   if (r.counter && r.got != verdict::refuted) text += "\ncounterexample: " + format_counterexample(*r.counter);
   if (r.counter && !r.counter->first_found.empty()) {
     std::string const found = format_inputs(r.counter->first_found);
@@ -240,6 +271,7 @@ void write_text(std::ostream& out, const report& rep, bool colour) {
     if (!r.ok()) line += "  " + paint(std::string("UNEXPECTED (expected ") + to_string(r.expected) + ")", ansi::bold_red, colour);
     while (!line.empty() && line.back() == ' ') line.pop_back();
     out << line << "\n";
+    if (r.diagnostic) out << indented(source_excerpt(*r.diagnostic), "    ");
     // A conditional's evidence is its condition; its counterexample, where the condition fails, goes below.
     if (r.counter && r.got != verdict::refuted) out << "    counterexample: " << format_counterexample(*r.counter) << "\n";
     if (r.counter && !r.counter->first_found.empty()) {
@@ -278,7 +310,8 @@ void write_json(std::ostream& out, const report& rep) {
   doc["seed"] = rep.seed;
   json files = json::array();
   for (const auto& f : rep.file_errors)
-    files.push_back(json{{"file", f.file}, {"message", f.message}, {"diagnostic", f.rendered}});
+    files.push_back(json{{"file", f.file}, {"message", f.diagnostic.message}, {"location", location_json(f.diagnostic)},
+                         {"diagnostic", lang::render(f.diagnostic)}});
   doc["file_errors"] = std::move(files);
   if (rep.baseline) {
     json changes = json::array();
@@ -361,7 +394,8 @@ void write_junit(std::ostream& out, const report& rep) {
     out << "  <testsuite name=\"" << xml_escape(f.file, true)
         << "\" tests=\"1\" failures=\"0\" errors=\"1\" skipped=\"0\" time=\"0.000\">\n"
         << "    <testcase classname=\"" << xml_escape(f.file, true) << "\" name=\"parse\" time=\"0.000\">\n"
-        << "      <error message=\"" << xml_escape(f.message, true) << "\" type=\"parse\">" << xml_escape(f.rendered)
+        << "      <error message=\"" << xml_escape(f.diagnostic.message, true) << "\" type=\"parse\">"
+        << xml_escape(lang::render(f.diagnostic))
         << "</error>\n"
         << "    </testcase>\n"
         << "  </testsuite>\n";

@@ -3,6 +3,7 @@
 // ../shared/spec/INTERFACE.md "JSON report" shows it) and for CI systems (JUnit XML).
 #pragma once
 
+#include "core/lang/diagnostic.hpp"
 #include "proofs/baseline.hpp"
 #include "proofs/verdict.hpp"
 
@@ -19,9 +20,8 @@ namespace mathc::proofs {
 
 /// A suite file that could not be read or parsed. None of its identities ran, so none is reported as passed.
 struct file_error {
-  std::string file;      ///< the path as given
-  std::string message;   ///< the bare message
-  std::string rendered;  ///< `file:line:col: error: message`, the source line and a caret; ends in a newline
+  std::string file;  ///< the path as given
+  lang::diagnostic diagnostic;
 };
 
 /// Everything a report shows.

@@ -255,6 +255,10 @@ result decide_stages(const identity& id, const run_options& options, const std::
     return combine(id, options, std::move(ev), pr, seconds_since(start));
   } catch (const std::bad_alloc&) {
     throw;  // the worker reports it as the memory limit
+  } catch (const lang::located_error& e) {
+    result r = failed(id, e.what(), seconds_since(start));
+    r.diagnostic = lang::diagnostic_of(id.file, e);
+    return r;
   } catch (const std::exception& e) {
     return failed(id, e.what(), seconds_since(start));
   }
@@ -305,6 +309,7 @@ result collect(const identity& id, running& r) {
       if (m.empty()) continue;
       final = m[0] == 'F';
       last = deserialize(m.substr(1));
+      if (last->diagnostic) last->diagnostic->file = id.file;
     }
   } catch (const std::exception& e) {
     return failed(id, e.what(), seconds);

@@ -112,7 +112,7 @@ loaded_suites load_suites(const std::vector<std::string>& paths, const std::shar
     try {
       file = std::make_shared<lang::source_file>(lang::read_source(path));
     } catch (const lang::read_error& e) {
-      out.errors.push_back({path, e.what(), e.rendered()});
+      out.errors.push_back({path, {e.what(), nullptr, {}, e.name()}});
       continue;
     }
     try {
@@ -123,17 +123,17 @@ loaded_suites load_suites(const std::vector<std::string>& paths, const std::shar
       if (same != out.suites.end()) {
         std::string const message = "suite '" + s.name + "' is also defined in " +
                                     out.paths[static_cast<std::size_t>(same - out.suites.begin())];
-        out.errors.push_back({path, message, path + ": error: " + message + "\n"});
+        out.errors.push_back({path, {message, nullptr, {}, path}});
         continue;
       }
       out.suites.push_back(std::move(s));
       out.paths.push_back(path);
     } catch (const lang::located_error& e) {
-      out.errors.push_back({path, e.what(), lang::render(*file, e)});
+      out.errors.push_back({path, lang::diagnostic_of(file, e)});
     } catch (const lang::definitions_error& e) {
-      out.errors.push_back({path, e.what(), e.rendered()});
+      out.errors.push_back({path, e.where()});
     } catch (const error& e) {
-      out.errors.push_back({path, e.what(), path + ": error: " + e.what() + "\n"});
+      out.errors.push_back({path, {e.what(), nullptr, {}, path}});
     }
   }
   return out;

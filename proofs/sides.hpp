@@ -36,23 +36,27 @@ sides<Backend> evaluate_sides(Backend& backend, const identity& id, Input input)
     out.given_lhs = eval.evaluate(*id.given_lhs);
     out.given_rhs = eval.evaluate(*id.given_rhs);
   }
-  auto same_shape = [](const auto& a, const auto& b, const char* what) {
+  // A mismatch is reported at the two sides it is between.
+  auto same_shape = [](const auto& a, const auto& b, const char* what, const lang::expr& p, const lang::expr& q) {
     if (a.rows != b.rows || a.cols != b.cols)
-      throw error(std::string(what) + " have different shapes: " + lang::shape_of(a) + " and " + lang::shape_of(b));
+      throw lang::eval_error(std::string(what) + " have different shapes: " + lang::shape_of(a) + " and " +
+                                 lang::shape_of(b),
+                             merge(p.span, q.span));
   };
-  same_shape(out.lhs, out.rhs, "the identity's sides");
-  if (out.given_lhs) same_shape(*out.given_lhs, *out.given_rhs, "the condition's sides");
+  same_shape(out.lhs, out.rhs, "the identity's sides", *id.lhs, *id.rhs);
+  if (out.given_lhs) same_shape(*out.given_lhs, *out.given_rhs, "the condition's sides", *id.given_lhs, *id.given_rhs);
   // `P == Q and R == S`: each equation's sides, not only the joined ones, must have one shape.
   const lang::expr* p = id.given_lhs.get();
   const lang::expr* q = id.given_rhs.get();
   for (std::size_t k = 1; k < id.given_parts; ++k) {
     const auto& pj = std::get<lang::binary>(p->node);
     const auto& qj = std::get<lang::binary>(q->node);
-    same_shape(eval.evaluate(*pj.rhs), eval.evaluate(*qj.rhs), "the sides of a condition after 'and'");
+    same_shape(eval.evaluate(*pj.rhs), eval.evaluate(*qj.rhs), "the sides of a condition after 'and'", *pj.rhs, *qj.rhs);
     p = pj.lhs.get();
     q = qj.lhs.get();
   }
-  if (id.given_parts > 1) same_shape(eval.evaluate(*p), eval.evaluate(*q), "the sides of the condition's first equation");
+  if (id.given_parts > 1)
+    same_shape(eval.evaluate(*p), eval.evaluate(*q), "the sides of the condition's first equation", *p, *q);
   return out;
 }
 

@@ -143,6 +143,7 @@ std::string evidence_detail(const result& r) {
       break;
     case verdict::error:
       out = r.message ? *r.message : std::string("unknown reason");
+      if (r.diagnostic && r.diagnostic->file) out = r.diagnostic->place() + ": " + out;
       break;
   }
   // The runner's message says how many trials were skipped and why (proofs/runner.cpp); `skipped` is not

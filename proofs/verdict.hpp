@@ -3,6 +3,8 @@
 // What each verdict means and the evidence that earns it: docs/verdicts.md.
 #pragma once
 
+#include "core/lang/diagnostic.hpp"
+
 #include <complex>
 #include <optional>
 #include <string>
@@ -73,6 +75,8 @@ struct result {
   std::optional<std::string> condition;            ///< the factors' texts joined by ` * `
   std::vector<condition_factor> condition_factors;  ///< the text report shows readings and shortens long ones
   std::optional<std::string> message;  ///< an error's reason, or a note (unproved, could not satisfy `given`)
+  /// For an error at a node of the identity (a shape mismatch, an undefined call): the message at its place.
+  std::optional<lang::diagnostic> diagnostic;
 
   bool ok() const { return meets(got, expected); }
   /// One line of evidence: `proved`, `refuted: U=[0 0 0 1] gives [...]`, `conditional: holds when U3 = 0`.

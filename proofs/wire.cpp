@@ -63,6 +63,10 @@ std::string serialize(const result& r) {
          {"condition_factors", factors_json(r.condition_factors)}};
   if (r.condition) j["condition"] = *r.condition;
   if (r.message) j["message"] = *r.message;
+  // The place only: the receiver has the identity, and with it the file.
+  if (r.diagnostic)
+    j["diagnostic"] = {{"message", r.diagnostic->message}, {"offset", r.diagnostic->span.offset},
+                       {"length", r.diagnostic->span.length}};
   if (r.counter)
     j["counter"] = {{"inputs", inputs_json(r.counter->inputs)},
                     {"first_found", inputs_json(r.counter->first_found)},
@@ -96,6 +100,11 @@ result deserialize(const std::string& text) {
           {f.at("text").get<std::string>(), f.at("terms").get<std::size_t>(), f.at("reading").get<std::string>()});
     if (j.contains("condition")) r.condition = j.at("condition").get<std::string>();
     if (j.contains("message")) r.message = j.at("message").get<std::string>();
+    if (j.contains("diagnostic")) {
+      const json& d = j.at("diagnostic");
+      r.diagnostic = lang::diagnostic{d.at("message").get<std::string>(), nullptr,
+                                      {d.at("offset").get<std::size_t>(), d.at("length").get<std::size_t>()}, {}};
+    }
     if (j.contains("counter")) {
       const json& c = j.at("counter");
       r.counter = counterexample{inputs_from(c.at("inputs")), inputs_from(c.at("first_found")),

@@ -49,7 +49,7 @@ std::shared_ptr<const definitions> load_definitions(const std::string& path, def
   try {
     return std::make_shared<const definitions>(parse_definitions(file, kind));
   } catch (const located_error& e) {
-    throw definitions_error(e.what(), render(*file, e));
+    throw definitions_error(diagnostic_of(file, e));
   }
 }
 
@@ -58,14 +58,12 @@ std::shared_ptr<const definitions> merge(const std::shared_ptr<const definitions
   if (!b) return a;
   if (!a) return b;
   auto out = std::make_shared<definitions>(*a);
-  auto fail = [](const source_file* file, source_span span, const std::string& message) {
-    if (!file) throw definitions_error(message, "error: " + message + "\n");
-    throw definitions_error(message, render(*file, span, message));
+  auto fail = [](const std::shared_ptr<const source_file>& file, source_span span, const std::string& message) {
+    throw definitions_error(diagnostic{message, file, span, {}});
   };
   if (!b->variant.empty()) {
     if (!out->variant.empty() && out->variant != b->variant)
-      throw definitions_error("two variants in force, '" + out->variant + "' and '" + b->variant + "'",
-                              "error: two variants in force, '" + out->variant + "' and '" + b->variant + "'\n");
+      throw definitions_error(diagnostic{"two variants in force, '" + out->variant + "' and '" + b->variant + "'", {}, {}, {}});
     out->variant = b->variant;
   }
   for (const auto& [name, f] : b->functions) {
@@ -80,7 +78,7 @@ std::shared_ptr<const definitions> merge(const std::shared_ptr<const definitions
                       first.span.offset == f->span.offset && first.file->text == f->file->text;
     if (same) continue;
     std::string const where = first.file ? first.file->name + ":" + position(*first.file, first.span) : "?";
-    fail(f->file.get(), f->name_span, "redefining '" + name + "' (first defined at " + where + ")");
+    fail(f->file, f->name_span, "redefining '" + name + "' (first defined at " + where + ")");
   }
   for (const auto& r : b->rebindings) {
     bool duplicate = false;
@@ -91,7 +89,7 @@ std::shared_ptr<const definitions> merge(const std::shared_ptr<const definitions
         break;
       }
       std::string const where = q->file ? q->file->name + ":" + position(*q->file, q->span) : "?";
-      fail(r->file.get(), r->span, "rebinding '" + r->spelling + "' twice (first at " + where + ")");
+      fail(r->file, r->span, "rebinding '" + r->spelling + "' twice (first at " + where + ")");
     }
     if (!duplicate) out->rebindings.push_back(r);
   }

@@ -9,6 +9,7 @@
 #include "core/lang/ast.hpp"
 #include "core/lang/builtins.hpp"
 #include "core/lang/input.hpp"
+#include "core/lang/diagnostic.hpp"
 #include "core/lang/source.hpp"
 #include "core/mode.hpp"
 
@@ -68,16 +69,16 @@ bool has_kind(std::size_t rows, std::size_t cols, bool complex, input_kind kind)
 std::shared_ptr<const definitions> with_function(const std::shared_ptr<const definitions>& d,
                                                  std::shared_ptr<const function_definition> f);
 
-/// A file of definitions that could not be read, parsed or combined. `what()` is the bare message, `rendered()`
-/// the full diagnostic: `file:line:col: error: message`, the source line and a caret, ending in a newline.
+/// A file of definitions that could not be read, parsed or combined. `what()` is the bare message, `where()` the
+/// diagnostic, with the place when there is one.
 class definitions_error : public error {
  public:
-  definitions_error(const std::string& message, std::string rendered)
-      : error(message), rendered_(std::move(rendered)) {}
-  const std::string& rendered() const { return rendered_; }
+  explicit definitions_error(diagnostic d) : error(d.message), where_(std::move(d)) {}
+  const diagnostic& where() const { return where_; }
+  std::string rendered() const { return render(where_); }
 
  private:
-  std::string rendered_;
+  diagnostic where_;
 };
 
 /// What a definitions file may hold: only function definitions (and comments), or a variant: a

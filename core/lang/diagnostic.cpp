@@ -86,4 +86,17 @@ std::string render(const source_file& file, source_span span, const std::string&
   return out;
 }
 
+std::string diagnostic::place() const {
+  if (!file) return name;
+  location const l = where();
+  return file->name + ":" + std::to_string(l.line) + ":" + std::to_string(l.column);
+}
+
+location diagnostic::where() const { return file ? locate(file->text, span.offset) : location{0, 0}; }
+
+std::string render(const diagnostic& d) {
+  if (d.file) return render(*d.file, d.span, d.message);
+  return (d.name.empty() ? "" : d.name + ": ") + "error: " + d.message + "\n";
+}
+
 }  // namespace mathc::lang

@@ -8,9 +8,25 @@
 #include "core/error.hpp"
 #include "core/lang/source.hpp"
 
+#include <memory>
 #include <string>
 
 namespace mathc::lang {
+
+/// A message and what it is about: a span of a source, or only a name (a path that could not be read), or
+/// nothing. Every error that reaches a user travels as one, and is rendered (render(diagnostic)) only where it is
+/// written out: text, JSON and JUnit reports show the same place.
+struct diagnostic {
+  std::string message;                      ///< the bare message, lowercase, no place
+  std::shared_ptr<const source_file> file;  ///< the source the span points into; null when there is none
+  source_span span;
+  std::string name;  ///< without a file, what the message is about (`proofs/x.mcv`); may be empty
+
+  /// `file:line:col`, `name`, or empty.
+  std::string place() const;
+  /// The 1-based line and column of the span; {0, 0} without a file.
+  location where() const;
+};
 
 /// An error with a place in the source. `what()` is the bare message; render() adds the place.
 class located_error : public error {
@@ -52,5 +68,13 @@ class call_error : public eval_error {
 /// the rest of the span on that line; tabs in the line are copied so the caret aligns. Ends with a newline.
 std::string render(const source_file& file, source_span span, const std::string& message);
 inline std::string render(const source_file& file, const located_error& e) { return render(file, e.span(), e.what()); }
+
+/// With a file, as above; else `name: error: message` or `error: message`, ending with a newline.
+std::string render(const diagnostic& d);
+
+/// `e` in `file` as a diagnostic.
+inline diagnostic diagnostic_of(std::shared_ptr<const source_file> file, const located_error& e) {
+  return diagnostic{e.what(), std::move(file), e.span(), {}};
+}
 
 }  // namespace mathc::lang

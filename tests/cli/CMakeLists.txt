@@ -54,3 +54,9 @@ foreach(case aborts options signals limits numerics reproducible static)
   add_test(NAME "mathc-verify: hardening: ${case}"
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hardening.sh $<TARGET_FILE:mathc-verify> ${case} ${memory_limit})
 endforeach()
+
+# The promises of the layout (docs/architecture.md): one printer, diagnostics with their place, the layers.
+foreach(case printer located layers)
+  add_test(NAME "mathc-verify: architecture: ${case}"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/architecture.sh $<TARGET_FILE:mathc-verify> ${PROJECT_SOURCE_DIR} ${case})
+endforeach()

@@ -145,7 +145,7 @@ limits)
   # Defect 4: --timeout bounds everything done for an identity, expand and matrix included; exact arithmetic
   # refuses what it cannot finish; memory has a limit of its own.
   start=$(date +%s)
-  check 1 "prove.identity  error  \^: 2\^1e\+300 has more than 2\^24 bits, too many to compute exactly" \
+  check 1 "prove.identity  error  <prove>:3:17: \^: 2\^1e\+300 has more than 2\^24 bits, too many to compute exactly" \
     "$bin" prove '2^1e300 == 2' --timeout 1
   squarings=k
   for k in $(seq 18); do squarings="($squarings)^2"; done

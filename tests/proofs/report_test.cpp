@@ -49,6 +49,12 @@ std::vector<std::string> lines_of(const std::string& text) {
 
 }  // namespace
 
+/// `proofs/bad.mcv:3:9: error: expected ':'`, at the `U` of its third line.
+lang::diagnostic bad_suite_diagnostic() {
+  auto file = std::make_shared<const lang::source_file>(lang::source_file{"proofs/bad.mcv", "suite bad\n\nholds a U == U\n"});
+  return {"expected ':'", file, {19, 1}, {}};
+}
+
 TEST_CASE("verdicts meet expectations as INTERFACE.md states", "[proofs][verdict]") {
   CHECK(proofs::meets(verdict::proved, expectation::holds));
   CHECK(proofs::meets(verdict::numeric, expectation::holds));
@@ -186,7 +192,7 @@ TEST_CASE("the text report has a line per identity and a summary with the seed",
   }
   SECTION("a suite file that did not parse is named in the summary") {
     auto broken = rep;
-    broken.file_errors.push_back({"proofs/bad.mcv", "expected ':'", "proofs/bad.mcv:3:9: error: expected ':'\n"});
+    broken.file_errors.push_back({"proofs/bad.mcv", bad_suite_diagnostic()});
     auto const last = lines_of(text_of(broken, false)).back();
     CHECK(last == "7 identities: 5 ok, 1 unexpected, 1 errors (1 unproved); 1 suite file not run: proofs/bad.mcv; "
                   "seed 20261213");
@@ -368,7 +374,7 @@ TEST_CASE("the JUnit report is XML with a testcase per identity", "[proofs][repo
   }
   SECTION("a suite file that did not parse is an error testcase") {
     auto broken = rep;
-    broken.file_errors.push_back({"proofs/bad.mcv", "expected ':'", "proofs/bad.mcv:3:9: error: expected ':'\n"});
+    broken.file_errors.push_back({"proofs/bad.mcv", bad_suite_diagnostic()});
     std::ostringstream again;
     proofs::write_junit(again, broken);
     auto const reread = test::parse_xml(again.str());
@@ -376,6 +382,7 @@ TEST_CASE("the JUnit report is XML with a testcase per identity", "[proofs][repo
     auto const* last = reread->all("testsuite").back();
     CHECK(last->attr("name") == "proofs/bad.mcv");
     CHECK(last->first("testcase")->first("error")->attr("message") == "expected ':'");
+    CHECK(last->first("testcase")->first("error")->text.rfind("proofs/bad.mcv:3:9: error: expected ':'\nholds a U == U\n", 0) == 0);
   }
   SECTION("a regression against a baseline is a failure") {
     auto compared = rep;

@@ -106,9 +106,9 @@ TEST_CASE("a bad load names the file, line and column", "[proofs][variant][load]
   write(dir / "bad3.m", "// again\nfunction y = f(x)\n  y = x;\nend\n");
   loaded_suites const loaded = load_suites({missing, bad, clash});
   REQUIRE(loaded.errors.size() == 3);
-  CHECK(loaded.errors[0].rendered.rfind(missing + ":2:6: error: cannot read '" + (dir / "nowhere.m").string() + "'", 0) == 0);
-  CHECK(loaded.errors[1].rendered.rfind((dir / "bad.m").string() + ":2:10: error: expected an expression, got ';'", 0) == 0);
-  CHECK(loaded.errors[2].rendered.rfind((dir / "bad3.m").string() + ":2:14: error: redefining 'f' (first defined at " +
+  CHECK(lang::render(loaded.errors[0].diagnostic).rfind(missing + ":2:6: error: cannot read '" + (dir / "nowhere.m").string() + "'", 0) == 0);
+  CHECK(lang::render(loaded.errors[1].diagnostic).rfind((dir / "bad.m").string() + ":2:10: error: expected an expression, got ';'", 0) == 0);
+  CHECK(lang::render(loaded.errors[2].diagnostic).rfind((dir / "bad3.m").string() + ":2:14: error: redefining 'f' (first defined at " +
                                             (dir / "bad2.m").string() + ":1:1)",
                                         0) == 0);
 }

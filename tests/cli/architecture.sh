@@ -1,0 +1,94 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-2.0-or-later
+# tests/cli/architecture.sh BINARY SOURCE_DIR CASE: the promises of the layout, checked through the real binary
+# and the source tree (docs/architecture.md).
+#   printer  a condition that `prove` reports and the `expand` text of the same polynomial are byte-identical
+#   located  an error at a node of a suite identity carries file:line:col into the text, JSON and JUnit reports
+#   layers   no header of a lower layer includes one of a higher (lang < core < symbolic < proofs < cli), and no
+#            JSON is written by hand outside nlohmann-json
+set -u
+bin=$(realpath "$1") src=$2 case=$3
+failures=0
+fail() {
+  echo "FAILED: $*"
+  failures=$((failures + 1))
+}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+json_field() {  # json_field PYTHON-EXPRESSION-OF-d < JSON
+  python3 -c "import json, sys; d = json.load(sys.stdin); print($1)"
+}
+
+case $case in
+printer)
+  # Two factors, one of several symbols; the JSON report carries each in full.
+  vars='U : quat; k : real'
+  statement='(k^2 - 1)*(sumsq(U) - 2*U(0)*k)*U == 0*U'
+  factors=$("$bin" prove --vars "$vars" "$statement" --format json |
+            json_field "'\n'.join(f['text'] for f in d['results'][0]['condition_factors'])")
+  # Each factor, written in Math-c, expanded: the condition is in the inputs' component symbols.
+  expected=$(for f in 'k + 1' 'k - 1' 'sumsq(U) - 2*U(0)*k'; do "$bin" expand --vars "$vars" "$f" | sed 's/^\[0\] = //'; done)
+  [ "$(printf '%s\n' "$factors" | sort)" = "$(printf '%s\n' "$expected" | sort)" ] ||
+    fail "prove printed the factors [$factors], expand prints the same polynomials as [$expected]"
+  # The condition of the text report is the same text (no factor has a Math-c reading here).
+  condition=$("$bin" prove --vars "$vars" "$statement" --format json | json_field "d['results'][0]['condition']")
+  text=$("$bin" prove --vars "$vars" "$statement")
+  case $text in
+  *"holds when $condition = 0"*) ;;
+  *) fail "the text report does not show the condition '$condition': $text" ;;
+  esac
+  ;;
+located)
+  printf 'suite t\nvars U : quat\nholds shape: U*[1 2 3] == U\n' >"$work/t.mcv"
+  cd "$work" || exit 1
+  text=$("$bin" run t.mcv)
+  case $text in
+  *"t.shape  error  t.mcv:3:14: * between 1x4 and 1x3"*) ;;
+  *) fail "text report without the place: $text" ;;
+  esac
+  case $text in
+  *"    holds shape: U*[1 2 3] == U"*"                 ^~~~~~~~~"*) ;;
+  *) fail "text report without the source line and caret: $text" ;;
+  esac
+  where=$("$bin" run t.mcv --format json | json_field "d['results'][0]['location']")
+  [ "$where" = "{'file': 't.mcv', 'line': 3, 'column': 14}" ] || fail "JSON location: $where"
+  junit=$("$bin" run t.mcv --format junit)
+  case $junit in
+  *"<error message=\"* between 1x4 and 1x3"*"t.mcv:3:14: "*"holds shape: U*[1 2 3] == U"*) ;;
+  *) fail "JUnit error without the place: $junit" ;;
+  esac
+  ;;
+layers)
+  cd "$src" || exit 1
+  rank() {
+    case $1 in
+    core/lang/*) echo 0 ;;
+    core/*) echo 1 ;;
+    symbolic/*) echo 2 ;;
+    proofs/*) echo 3 ;;
+    cli/*) echo 4 ;;
+    *) echo 9 ;;
+    esac
+  }
+  for file in core/lang/*.[ch]pp core/*.[ch]pp symbolic/*.[ch]pp proofs/*.[ch]pp cli/*.[ch]pp; do
+    own=$(rank "$file")
+    while IFS= read -r included; do
+      [ -n "$included" ] || continue
+      [ "$(rank "$included")" -le "$own" ] || fail "$file (layer $own) includes $included (layer $(rank "$included"))"
+    done < <(sed -n 's/^#include "\([^"]*\)".*/\1/p' "$file")
+  done
+  # The language library builds without Eigen: nothing in it includes Eigen or GiNaC.
+  if grep -l '#include <\(Eigen\|ginac\|cln\)' core/lang/*.[ch]pp; then fail "core/lang includes Eigen, GiNaC or CLN"; fi
+  # JSON is written by nlohmann-json only: no source builds a JSON object or escapes a string for one by hand.
+  if grep -n '"{\\"\|\\\\u00\|R"({' core/*.[ch]pp core/lang/*.[ch]pp symbolic/*.[ch]pp proofs/*.[ch]pp cli/*.[ch]pp; then
+    fail "JSON written by hand (above)"
+  fi
+  ;;
+*)
+  echo "architecture.sh: unknown case '$case'"
+  exit 2
+  ;;
+esac
+[ "$failures" = 0 ] && echo "architecture: $case: all checks passed"
+[ "$failures" = 0 ]
