@@ -34,7 +34,7 @@ struct symbolic_result {
 };
 
 /// Parses `text` as one expression (source name `<COMMAND>`) and `vars` as a suite's declarations (`vars` and
-/// `let` groups separated by `;`), and evaluates the expression with each input its symbols (INTERFACE.md,
+/// `let` groups separated by `;`), and evaluates the expression with each input its symbols (docs/suites.md,
 /// "Symbols") in `mode` ("default" or "dual"). Errors are written to `err`, rendered with their place in the
 /// expression where they have one (`<expand>:1:5: error: ...` and a caret); nullopt then.
 std::optional<symbolic_result> evaluate_symbolically(const std::string& command, const std::string& text,

@@ -8,7 +8,7 @@
 
 namespace mathc::cli {
 
-/// Exit statuses, as INTERFACE.md states them.
+/// Exit statuses, as docs/limits.md states them.
 inline constexpr int exit_ok = 0;
 inline constexpr int exit_unexpected_verdict = 1;  ///< a verdict, or a doctest output, is not the expected one
 inline constexpr int exit_bad_input = 2;           ///< bad usage, a file that does not parse, an evaluation error

@@ -3,7 +3,7 @@
 #include "cli/cli.hpp"
 
 #include "core/lang/diagnostic.hpp"
-#include "core/lang/session.hpp"
+#include "core/session.hpp"
 
 #include <ostream>
 

@@ -5,6 +5,7 @@
 #include "cli/algebra.hpp"
 
 #include "cli/cli.hpp"
+#include "cli/json_output.hpp"
 #include "cli/input_options.hpp"
 #include "cli/option_checks.hpp"
 
@@ -38,7 +39,7 @@ std::optional<symbolic_result> evaluate_symbolically(const std::string& command,
     return std::nullopt;
   }
 
-  quat_mode const m = mode == "dual" ? quat_mode::dual : quat_mode::standard;
+  quat_mode const m = parse_mode(mode).value_or(quat_mode::standard);
   proofs::suite declared;
   try {
     // The declarations are read by the suite parser, so they follow a suite's `vars` and `let` rules exactly.
@@ -122,7 +123,7 @@ int expand_command(const expand_settings& s, std::ostream& out, std::ostream& er
     options.factor = s.factor;
     sym::expansion const e = sym::expansion_of(evaluated->value, options);
     if (s.format == "latex") out << sym::to_latex(e);
-    else if (s.format == "json") out << sym::to_json(e);
+    else if (s.format == "json") out << expansion_json(e).dump() << "\n";
     else if (s.format == "c") out << sym::to_c(e);
     else out << sym::to_text(e);
     return exit_ok;

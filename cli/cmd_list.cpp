@@ -2,8 +2,9 @@
 // cli/cmd_list.cpp: `mathc-verify list [SUITE.mcv ...]`: the suites' identities, `suite.name  expected  statement`,
 // or as JSON lines, with each side's expansion for a second engine to decide them (`--format json --expand`).
 #include "cli/cli.hpp"
+#include "cli/json_output.hpp"
 
-#include "core/error.hpp"
+#include "core/lang/error.hpp"
 #include "proofs/select.hpp"
 #include "proofs/sides.hpp"
 #include "symbolic/print.hpp"
@@ -53,7 +54,7 @@ json identity_json(const proofs::identity& id, bool expand) {
     });
     sym::expand_options options;
     options.variables = variables;
-    auto side = [&](const lang::symbolic_backend::value& v) { return json::parse(sym::to_json(sym::expansion_of(v, options))); };
+    auto side = [&](const lang::symbolic_backend::value& v) { return cli::expansion_json(sym::expansion_of(v, options)); };
     j["lhs"] = side(s.lhs);
     j["rhs"] = side(s.rhs);
     j["given"] = s.given_lhs ? json::array({side(*s.given_lhs), side(*s.given_rhs)}) : json(nullptr);

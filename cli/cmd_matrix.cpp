@@ -4,6 +4,7 @@
 #include "cli/algebra.hpp"
 
 #include "cli/cli.hpp"
+#include "cli/json_output.hpp"
 #include "cli/input_options.hpp"
 #include "cli/option_checks.hpp"
 
@@ -43,7 +44,7 @@ int matrix_command(const matrix_settings& s, std::ostream& out, std::ostream& er
   try {
     sym::linear_map const m = sym::matrix_of(evaluated->value, *wrt, s.expression);
     if (s.format == "latex") out << sym::to_latex(m, vars);
-    else if (s.format == "json") out << sym::to_json(m, vars);
+    else if (s.format == "json") out << matrix_json(m, vars).dump() << "\n";
     else out << sym::to_text(m, vars);
     return exit_ok;
   } catch (const error& e) {

@@ -43,7 +43,7 @@ int prove_command(const prove_settings& s) {
     options.timeout = s.bounds.timeout;
     options.max_memory = s.bounds.limits().max_memory;
     if (!s.replay.empty()) options.replay = s.replay;
-    quat_mode const mode = s.mode == "dual" ? quat_mode::dual : quat_mode::standard;
+    quat_mode const mode = *parse_mode(s.mode);  // --mode is checked against the two names
     auto const format = *proofs::parse_report_format(s.format);
 
     std::vector<proofs::suite> one;

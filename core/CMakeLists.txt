@@ -1,12 +1,19 @@
 # SPDX-License-Identifier: GPL-2.0-or-later
-# mathc::core: the numeric algebra (Eigen) and, later, the Math-c front end.
+# mathc::lang, the Math-c language: sources and diagnostics, lexer, parser, syntax tree, the built-in table,
+# definitions and the evaluator template. No Eigen, no GiNaC: both backends build on it.
+add_library(mathc_lang
+  lang/source.cpp lang/diagnostic.cpp lang/lexer.cpp lang/ast.cpp lang/parser.cpp lang/builtins.cpp
+  lang/definitions.cpp lang/mode.cpp)
+add_library(mathc::lang ALIAS mathc_lang)
+target_include_directories(mathc_lang PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+mathc_setup_target(mathc_lang)
+
+# mathc::core: the numeric algebra (Eigen), the numeric backend of the language and the numeric session.
 add_library(mathc_core
-  quat.cpp mode.cpp format.cpp hamilton.cpp cb.cpp norm.cpp inverse.cpp det.cpp
-  lang/builtins.cpp lang/numeric_backend.cpp lang/print.cpp lang/session.cpp)
+  quat.cpp format.cpp hamilton.cpp cb.cpp norm.cpp inverse.cpp det.cpp
+  numeric_backend.cpp numeric_input.cpp print.cpp session.cpp)
 add_library(mathc::core ALIAS mathc_core)
 target_include_directories(mathc_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-target_link_libraries(mathc_core PUBLIC Eigen3::Eigen)
+target_link_libraries(mathc_core PUBLIC mathc::lang Eigen3::Eigen)
 mathc_setup_target(mathc_core)
 mathc_precompile(mathc_core <Eigen/Core> <string> <vector> <map>)
-target_sources(mathc_core PRIVATE lang/source.cpp lang/diagnostic.cpp lang/lexer.cpp lang/ast.cpp lang/parser.cpp
-  lang/numeric_input.cpp lang/definitions.cpp)

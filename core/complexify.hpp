@@ -3,7 +3,7 @@
 // Twin: symbolic/complexify.hpp. Definition: docs/algebra.md, "Complex quaternions and QuaternionMode".
 #pragma once
 
-#include "core/mode.hpp"
+#include "core/lang/mode.hpp"
 #include "core/quat.hpp"
 
 namespace mathc::num {

@@ -3,7 +3,7 @@
 // Twin: symbolic/hamilton.hpp. Definition: docs/algebra.md, "U ^ V: the quaternion (Hamilton) product".
 #pragma once
 
-#include "core/mode.hpp"
+#include "core/lang/mode.hpp"
 #include "core/quat.hpp"
 
 namespace mathc::num {

@@ -2,7 +2,7 @@
 #include "core/inverse.hpp"
 
 #include "core/det.hpp"
-#include "core/error.hpp"
+#include "core/lang/error.hpp"
 #include "core/format.hpp"
 #include "core/hamilton.hpp"
 #include "core/norm.hpp"

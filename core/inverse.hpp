@@ -3,7 +3,7 @@
 // Twin: symbolic/inverse.hpp. Definition: docs/algebra.md, "qinv" and "cinv"; readings 2, 3 and 5 of docs/readings.md.
 #pragma once
 
-#include "core/mode.hpp"
+#include "core/lang/mode.hpp"
 #include "core/quat.hpp"
 
 namespace mathc::num {

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "core/norm.hpp"
 
-#include "core/error.hpp"
+#include "core/lang/error.hpp"
 #include "core/format.hpp"
 
 #include <algorithm>

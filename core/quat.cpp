@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "core/quat.hpp"
 
-#include "core/error.hpp"
+#include "core/lang/error.hpp"
 
 #include <string>
 

@@ -7,7 +7,7 @@
 //    "identities": {"cb.transform": {"expected": "holds", "verdict": "proved", "ok": true, "condition": null}}}
 #pragma once
 
-#include "core/error.hpp"
+#include "core/lang/error.hpp"
 #include "proofs/verdict.hpp"
 
 #include <cstdint>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "proofs/prove.hpp"
 
-#include "core/error.hpp"
+#include "core/lang/error.hpp"
 #include "core/lang/diagnostic.hpp"
 #include "proofs/condition.hpp"
 #include "proofs/definite.hpp"

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // proofs/report.hpp: a run's results written for people (text, coloured on a terminal), for scripts (JSON, as
-// ../shared/spec/INTERFACE.md "JSON report" shows it) and for CI systems (JUnit XML).
+// docs/reports.md describes it) and for CI systems (JUnit XML).
 #pragma once
 
 #include "core/lang/diagnostic.hpp"
@@ -59,7 +59,7 @@ bool stdout_wants_colour();
 /// ok, yellow unproved, red unexpected) when `colour`.
 void write_text(std::ostream& out, const report& r, bool colour);
 
-/// The JSON report: `{"results": [...], "summary": {...}}` with every field INTERFACE.md documents, in its order,
+/// The JSON report: `{"results": [...], "summary": {...}}` with the fields docs/reports.md lists, in its order,
 /// then the additions `seed`, `file_errors` and (with a baseline) `baseline`.
 void write_json(std::ostream& out, const report& r);
 

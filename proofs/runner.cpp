@@ -3,7 +3,7 @@
 // process, so a runaway expansion is stopped after the time limit without stopping the run.
 #include "proofs/runner.hpp"
 
-#include "core/error.hpp"
+#include "core/lang/error.hpp"
 #include "core/format.hpp"
 #include "proofs/condition.hpp"
 #include "proofs/degree.hpp"

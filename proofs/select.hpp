@@ -3,7 +3,7 @@
 // `--shard I/N`, `--seed S`.
 #pragma once
 
-#include "core/error.hpp"
+#include "core/lang/error.hpp"
 #include "proofs/report.hpp"
 #include "proofs/suite.hpp"
 

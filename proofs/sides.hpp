@@ -3,7 +3,7 @@
 // first, in declaration order, in the identity's mode.
 #pragma once
 
-#include "core/error.hpp"
+#include "core/lang/error.hpp"
 #include "core/lang/evaluate.hpp"
 #include "proofs/suite.hpp"
 #include "symbolic/print.hpp"

@@ -93,7 +93,7 @@ class line_reader {
   std::size_t pos_, end_;
 };
 
-/// The names a variable's symbols take (INTERFACE.md, "Symbols").
+/// The names a variable's symbols take (docs/suites.md, "Symbols").
 std::vector<std::string> symbol_names(const std::string& name, lang::input_kind kind) {
   switch (kind) {
     case lang::input_kind::real: return {name};
@@ -203,8 +203,7 @@ class suite_parser {
   void mode(line_reader& in) {
     lang::source_span const at = in.here();
     std::string const m = in.word();
-    if (m == "default") mode_ = quat_mode::standard;
-    else if (m == "dual") mode_ = quat_mode::dual;
+    if (auto const parsed = parse_mode(m)) mode_ = *parsed;
     else throw lang::parse_error("expected 'default' or 'dual', got " + (m.empty() ? in.got() : "'" + m + "'"), at);
     in.expect_end();
   }

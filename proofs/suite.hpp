@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// proofs/suite.hpp: identity suites (`proofs/*.mcv`), parsed. Syntax: ../shared/spec/INTERFACE.md, "Suite files".
+// proofs/suite.hpp: identity suites (`proofs/*.mcv`), parsed. Syntax: docs/suites.md.
 //
 //   suite cb                                  the suite's name, first
 //   vars U V S : quat                         inputs; kinds real, complex, quat, cquat
@@ -15,7 +15,7 @@
 #include "core/lang/diagnostic.hpp"
 #include "core/lang/input.hpp"
 #include "core/lang/source.hpp"
-#include "core/mode.hpp"
+#include "core/lang/mode.hpp"
 #include "proofs/verdict.hpp"
 
 #include <functional>

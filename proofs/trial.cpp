@@ -2,10 +2,10 @@
 // proofs/trial.cpp: drawing inputs, evaluating a batch of them in one walk, and meeting a `given` condition.
 #include "proofs/trial.hpp"
 
-#include "core/error.hpp"
+#include "core/lang/error.hpp"
 #include "core/lang/diagnostic.hpp"
-#include "core/lang/numeric_backend.hpp"
-#include "core/lang/numeric_input.hpp"
+#include "core/numeric_backend.hpp"
+#include "core/numeric_input.hpp"
 #include "proofs/sides.hpp"
 #include "symbolic/symbolic_backend.hpp"
 

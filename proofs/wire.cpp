@@ -2,7 +2,7 @@
 // proofs/wire.cpp: results to JSON and back, with nlohmann-json.
 #include "proofs/wire.hpp"
 
-#include "core/error.hpp"
+#include "core/lang/error.hpp"
 
 #include <nlohmann/json.hpp>
 

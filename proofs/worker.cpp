@@ -3,7 +3,7 @@
 // message of the work, 'f' what the work threw, 'o' that memory ran out.
 #include "proofs/worker.hpp"
 
-#include "core/error.hpp"
+#include "core/lang/error.hpp"
 
 #include <cln/malloc.h>
 

@@ -3,7 +3,7 @@
 // Twin: core/cb.hpp. Definition: docs/algebra.md, "U * V: the CB product".
 #pragma once
 
-#include "core/mode.hpp"
+#include "core/lang/mode.hpp"
 #include "symbolic/quat.hpp"
 
 namespace mathc::sym {

@@ -3,7 +3,7 @@
 // Twin: core/complexify.hpp. Definition: docs/algebra.md, "Complex quaternions and QuaternionMode".
 #pragma once
 
-#include "core/mode.hpp"
+#include "core/lang/mode.hpp"
 #include "symbolic/quat.hpp"
 
 namespace mathc::sym {

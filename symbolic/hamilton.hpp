@@ -3,7 +3,7 @@
 // Twin: core/hamilton.hpp. Definition: docs/algebra.md, "U ^ V: the quaternion (Hamilton) product".
 #pragma once
 
-#include "core/mode.hpp"
+#include "core/lang/mode.hpp"
 #include "symbolic/quat.hpp"
 
 namespace mathc::sym {

@@ -3,7 +3,7 @@
 // Twin: core/inverse.cpp.
 #include "symbolic/inverse.hpp"
 
-#include "core/error.hpp"
+#include "core/lang/error.hpp"
 #include "symbolic/det.hpp"
 #include "symbolic/format.hpp"
 #include "symbolic/hamilton.hpp"

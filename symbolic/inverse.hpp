@@ -4,7 +4,7 @@
 // Twin: core/inverse.hpp. Definition: docs/algebra.md, "qinv" and "cinv"; readings 2, 3 and 5 of docs/readings.md.
 #pragma once
 
-#include "core/mode.hpp"
+#include "core/lang/mode.hpp"
 #include "symbolic/quat.hpp"
 
 namespace mathc::sym {

@@ -17,15 +17,6 @@ std::size_t width(const std::string& s) {
 
 std::string pad_left(const std::string& s, std::size_t w) { return std::string(w - std::min(w, width(s)), ' ') + s; }
 
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
-
 }  // namespace
 
 linear_map matrix_of(const lang::symbolic_backend::value& v, const variable& wrt, const std::string& what) {
@@ -114,19 +105,5 @@ std::string to_latex(const linear_map& m, const std::vector<variable>& variables
   return out + "\\end{bmatrix}\n";
 }
 
-std::string to_json(const linear_map& m, const std::vector<variable>& variables) {
-  auto list = [](const std::vector<std::string>& xs) {
-    std::string out = "[";
-    for (std::size_t k = 0; k < xs.size(); ++k) out += (k ? ", " : "") + json_string(xs[k]);
-    return out + "]";
-  };
-  std::string out = "{\"matrix\": [";
-  for (std::size_t r = 0; r < m.entries.size(); ++r) {
-    std::vector<std::string> row;
-    for (const ex& x : m.entries[r]) row.push_back(print(x, print_style::text, variables));
-    out += (r ? ", " : "") + list(row);
-  }
-  return out + "], \"rows\": " + list(m.row_labels) + ", \"columns\": " + list(m.column_labels) + "}\n";
-}
 
 }  // namespace mathc::sym

@@ -4,7 +4,7 @@
 // Command: docs/expand.md, "matrix".
 #pragma once
 
-#include "core/error.hpp"
+#include "core/lang/error.hpp"
 #include "symbolic/print.hpp"
 #include "symbolic/symbolic_backend.hpp"
 
@@ -40,7 +40,5 @@ linear_map matrix_of(const lang::symbolic_backend::value& v, const variable& wrt
 std::string to_text(const linear_map& m, const std::vector<variable>& variables);
 /// A `bmatrix` (amsmath).
 std::string to_latex(const linear_map& m, const std::vector<variable>& variables);
-/// `{"matrix": [["U0", ...], ...], "rows": ["[0]", ...], "columns": ["V0", ...]}`, one line.
-std::string to_json(const linear_map& m, const std::vector<variable>& variables);
 
 }  // namespace mathc::sym

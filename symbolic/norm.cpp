@@ -3,7 +3,7 @@
 // Twin: core/norm.cpp.
 #include "symbolic/norm.hpp"
 
-#include "core/error.hpp"
+#include "core/lang/error.hpp"
 #include "symbolic/format.hpp"
 #include "symbolic/residual.hpp"
 

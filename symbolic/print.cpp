@@ -3,7 +3,7 @@
 // of `mathc-verify expand` built on it. Numbers, constants and anything unusual go through GiNaC's own printers.
 #include "symbolic/print.hpp"
 
-#include "core/error.hpp"
+#include "core/lang/error.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -451,27 +451,6 @@ std::string place(const expansion& e, std::size_t k) {
   return "[" + std::to_string(k % e.rows) + "," + std::to_string(k / e.rows) + "]";
 }
 
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", c);
-          out += buf;
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out + "\"";
-}
-
 bool polynomial(const ex& x) {
   GiNaC::lst symbols;
   for (auto it = x.preorder_begin(); it != x.preorder_end(); ++it)
@@ -626,20 +605,14 @@ std::string to_latex(const expansion& e) {
   return out + "\\end{align}\n";
 }
 
-std::string to_json(const expansion& e) {
+expansion_texts texts_of(const expansion& e) {
   printer const p = make_printer(e, print_style::text);
   std::string const den = e.denominator.is_equal(1) ? "" : p.operand(e.denominator);
-  auto list = [&](const std::vector<ex>& xs) {
-    std::string out = "[";
-    for (std::size_t k = 0; k < xs.size(); ++k) out += (k ? ", " : "") + json_string(component_text(p, e, xs[k], den));
-    return out + "]";
-  };
-  std::string out = "{";
-  if (e.complex) out += "\"re\": " + list(e.re) + ", \"im\": " + list(e.im);
-  else out += "\"components\": " + list(e.re);
-  out += ", \"shape\": [" + std::to_string(e.rows) + ", " + std::to_string(e.cols) + "]";
-  if (!e.denominator.is_equal(1)) out += ", \"denominator\": " + json_string(p.str(e.denominator));
-  return out + "}\n";
+  expansion_texts out;
+  for (const ex& x : e.re) out.re.push_back(component_text(p, e, x, den));
+  for (const ex& x : e.im) out.im.push_back(component_text(p, e, x, den));
+  if (!e.denominator.is_equal(1)) out.denominator = p.str(e.denominator);
+  return out;
 }
 
 std::string to_c(const expansion& e) {

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // symbolic/print.hpp: expansions of symbolic values, as `mathc-verify expand` prints them: each component
-// expanded and collected, in INTERFACE.md's symbol names, with a term order that depends only on the expression
+// expanded and collected, in the symbol names of docs/suites.md, with a term order that depends only on the expression
 // (GiNaC's own order follows hash values that change from run to run), as text (GiNaC syntax), LaTeX, JSON or
 // C. A rational result is shown over one common denominator; a complex one as its real and imaginary parts.
-// Symbol names: ../shared/spec/INTERFACE.md, "Symbols". Command: docs/expand.md.
+// Symbol names: docs/suites.md, "Symbols". Command: docs/expand.md.
 #pragma once
 
 #include "core/lang/input.hpp"
@@ -24,7 +24,7 @@ struct variable {
   lang::input_kind kind = lang::input_kind::real;
 };
 
-/// The names of the symbols of `v`, in INTERFACE.md's order: `k`; `zr zi`; `U0..U3`; `Ar0..Ar3 Ai0..Ai3`.
+/// The names of the symbols of `v`, in docs/suites.md's order: `k`; `zr zi`; `U0..U3`; `Ar0..Ar3 Ai0..Ai3`.
 std::vector<std::string> symbol_names(const variable& v);
 
 /// The three printers of one expression. `text` is GiNaC's syntax (`^` for powers, reads back with GiNaC's
@@ -73,10 +73,13 @@ std::string to_text(const expansion& e);
 /// denominator; needs amsmath.
 std::string to_latex(const expansion& e);
 
-/// `{"components": ["...", ...]}` for a real value, `{"re": [...], "im": [...]}` for a complex one, each the
-/// whole component in GiNaC syntax, then `"shape": [rows, cols]`, and `"denominator"` when there is a common
-/// one. One line, ending in a newline.
-std::string to_json(const expansion& e);
+/// Each component whole in GiNaC syntax (over the denominator when there is one), and the common denominator's
+/// text, empty when there is none: what `expand --format json` writes (cli/json_output.hpp).
+struct expansion_texts {
+  std::vector<std::string> re, im;  ///< im empty for a real value
+  std::string denominator;
+};
+expansion_texts texts_of(const expansion& e);
 
 /// C statements: `const double d = ...;` for a common denominator and `const double t0 = ...;` for each
 /// subexpression that occurs more than once, then `r[0] = ...;` per component (`r_re[k]` and `r_im[k]` for a

@@ -3,7 +3,7 @@
 // Twin: core/quat.cpp.
 #include "symbolic/quat.hpp"
 
-#include "core/error.hpp"
+#include "core/lang/error.hpp"
 #include "symbolic/format.hpp"
 
 #include <cln/dfloat.h>

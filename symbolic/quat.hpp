@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // symbolic/quat.hpp: the symbolic quaternion types (four GiNaC expressions), the constant x0, the registry of
 // the symbols U0..U3, Ar0..Ai3, zr, zi, and the conversions to and from the numeric types.
-// Twin: core/quat.hpp. Definition: docs/algebra.md; symbol names: ../shared/spec/INTERFACE.md, "Symbols".
+// Twin: core/quat.hpp. Definition: docs/algebra.md; symbol names: docs/suites.md, "Symbols".
 #pragma once
 
 #include "core/quat.hpp"

@@ -2,10 +2,10 @@
 // symbolic/symbolic_backend.cpp: complex scalars as pairs of real expressions, quaternion operations by
 // symbolic/'s functions. Nothing is expanded here: results stay as GiNaC builds them, and normal() is called
 // only to decide a zero (a divisor, a singular matrix; after a test at one point) and on matrix entries.
-// Twin: core/lang/numeric_backend.cpp.
+// Twin: core/numeric_backend.cpp.
 #include "symbolic/symbolic_backend.hpp"
 
-#include "core/error.hpp"
+#include "core/lang/error.hpp"
 #include "core/format.hpp"
 #include "symbolic/cb.hpp"
 #include "symbolic/det.hpp"

@@ -4,12 +4,12 @@
 // symbolic/'s: a quaternion operation takes its four elements as a sym::quat (real kind) or a sym::cquat
 // (complex kind). Evaluating over symbols gives the expansion of an expression; over constants (from_numeric),
 // its exact value.
-// Twin: core/lang/numeric_backend.hpp. Interface: core/lang/evaluate.hpp.
+// Twin: core/numeric_backend.hpp. Interface: core/lang/evaluate.hpp.
 #pragma once
 
 #include "core/lang/input.hpp"
 #include "core/lang/value.hpp"
-#include "core/mode.hpp"
+#include "core/lang/mode.hpp"
 #include "symbolic/quat.hpp"
 
 #include <Eigen/Core>
@@ -79,7 +79,7 @@ class symbolic_backend {
   element determinant(const value& square) const;
 };
 
-/// The symbolic value of the declared variable `name` (../shared/spec/INTERFACE.md, "Symbols"): a real k is the
+/// The symbolic value of the declared variable `name` (docs/suites.md, "Symbols"): a real k is the
 /// 1x1 {k, 0}; a complex z the complex 1x1 {zr, zi}; a quat U the 1x4 [U0 U1 U2 U3]; a cquat A the complex 1x4
 /// [Ar0+i*Ai0 ... Ar3+i*Ai3]. The symbols come from sym::symbol, so they are those sym::bind substitutes.
 /// !!! Names are not checked for clashes: a real `U0` and a quat `U` share a symbol.

@@ -5,13 +5,13 @@
 // (core/lang/evaluate.hpp). Syntax and meaning: docs/variants.md.
 #pragma once
 
-#include "core/error.hpp"
+#include "core/lang/error.hpp"
 #include "core/lang/ast.hpp"
 #include "core/lang/builtins.hpp"
 #include "core/lang/input.hpp"
 #include "core/lang/diagnostic.hpp"
 #include "core/lang/source.hpp"
-#include "core/mode.hpp"
+#include "core/lang/mode.hpp"
 
 #include <map>
 #include <memory>

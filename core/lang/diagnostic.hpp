@@ -5,7 +5,7 @@
 //       ^~~
 #pragma once
 
-#include "core/error.hpp"
+#include "core/lang/error.hpp"
 #include "core/lang/source.hpp"
 
 #include <memory>

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // core/lang/evaluate.hpp: the Math-c evaluator, written once over a Backend that supplies the elements and the
-// algebra (core/lang/numeric_backend.hpp, symbolic/symbolic_backend.hpp). Here live the rules that depend only
+// algebra (core/numeric_backend.hpp, symbolic/symbolic_backend.hpp). Here live the rules that depend only
 // on shapes and kinds: `*` is the CB product between two 4-vectors of the same orientation, a scaling with a
 // scalar and a matrix product otherwise; `^` is the Hamilton product between 4-vectors and a power between
 // scalars; indices are 0-based and slices inclusive.
@@ -20,13 +20,13 @@
 // place.
 #pragma once
 
-#include "core/error.hpp"
+#include "core/lang/error.hpp"
 #include "core/lang/ast.hpp"
 #include "core/lang/builtins.hpp"
 #include "core/lang/definitions.hpp"
 #include "core/lang/diagnostic.hpp"
 #include "core/lang/value.hpp"
-#include "core/mode.hpp"
+#include "core/lang/mode.hpp"
 
 #include <array>
 #include <cmath>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // core/lang/input.hpp: the kinds of a declared input variable (a suite's `vars U V : quat`), shared by both
 // backends: how many components a variable has, and whether they are complex.
-// Symbol names: ../shared/spec/INTERFACE.md, "Symbols".
+// Symbol names: docs/suites.md, "Symbols".
 #pragma once
 
 #include <cstddef>

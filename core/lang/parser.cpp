@@ -320,7 +320,7 @@ void parser::parse_rebind(definitions& out) {
   token const keyword = take();
   auto r = std::make_shared<rebinding>();
   if ((at_word("default") || at_word("dual")) && peek_second().kind == token_kind::identifier)
-    r->mode = spelling(take()) == "dual" ? quat_mode::dual : quat_mode::standard;
+    r->mode = parse_mode(spelling(take()));
   if (!at(token_kind::identifier)) fail("a built-in call 'NAME(...)', 'U * V', 'U ^ V' or 'U°' after 'rebind'", peek());
   token const first = take();
   auto add_param = [&](const token& t) {

@@ -3,7 +3,7 @@
 // are computed from the offset when a message is rendered (core/lang/diagnostic.hpp).
 #pragma once
 
-#include "core/error.hpp"
+#include "core/lang/error.hpp"
 
 #include <cstddef>
 #include <iosfwd>

@@ -3,8 +3,8 @@
 // baseline of one walk per trial, in the same process. Read the ratio of the two times per trial, not the
 // times themselves: `mathc_bench --benchmark_counters_tabular=true`.
 #include "core/lang/evaluate.hpp"
-#include "core/lang/numeric_backend.hpp"
-#include "core/lang/numeric_input.hpp"
+#include "core/numeric_backend.hpp"
+#include "core/numeric_input.hpp"
 #include "core/lang/parser.hpp"
 
 #include <benchmark/benchmark.h>

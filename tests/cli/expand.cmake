@@ -13,9 +13,9 @@ mathc_cli_test("expand prints the CB product in a fixed term order" 0 "^\\[1\\] 
   expand "U*V" --vars "U V : quat")
 mathc_cli_test("expand shows a common denominator once" 0 "^d = U0\\^2\\+U1\\^2\\+U2\\^2\\+U3\\^2$"
   expand "qinv(U)" --vars "U : quat")
-mathc_cli_test("expand --format json has components" 0 "^\\{\"components\": \\[\"V0\", \"-V1\", \"-V2\", \"V3\"\\]"
+mathc_cli_test("expand --format json has components" 0 "^\\{\"components\":\\[\"V0\",\"-V1\",\"-V2\",\"V3\"\\]"
   expand "x0*V" --vars "V : quat" --format json)
-mathc_cli_test("expand --format json of a complex value has re and im" 0 "^\\{\"re\": \\[.*\\], \"im\": \\["
+mathc_cli_test("expand --format json of a complex value has re and im" 0 "^\\{\"re\":\\[.*\\],\"im\":\\["
   expand "A^B" --vars "A B : cquat" --format json)
 mathc_cli_test("expand --format latex is an align environment" 0 "^  \\{\\[3\\]\\} &= -U_\\{3\\}$"
   expand "U*x0" --vars "U : quat" --format latex)

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // tests/core/errors_test.cpp: out-of-domain and ill-shaped arguments are errors naming the operation and the
 // value, never a NaN.
-#include "core/error.hpp"
+#include "core/lang/error.hpp"
 #include "core/inverse.hpp"
-#include "core/mode.hpp"
+#include "core/lang/mode.hpp"
 #include "core/norm.hpp"
 #include "core/quat.hpp"
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// tests/core/examples_test.cpp: every numeric example of the Math-c page (ALGEBRA.md, "The page's examples"),
+// tests/core/examples_test.cpp: every numeric example of the Math-c page (docs/algebra.md),
 // reproduced through the C++ API value by value. The printed values come from rounded inputs, so they are
 // compared to 5 significant digits, and near-zero residues with an absolute tolerance.
 #include "core/cb.hpp"

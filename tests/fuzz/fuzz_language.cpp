@@ -3,11 +3,11 @@
 // session, as `mathc-verify eval` runs it, and, when they are one expression, evaluated over symbolic inputs as
 // `expand` evaluates it. Any error must be a mathc::error with a place that renders; anything else (a crash, a
 // sanitizer report, another exception, a hang) is a finding.
-#include "core/error.hpp"
+#include "core/lang/error.hpp"
 #include "core/lang/diagnostic.hpp"
 #include "core/lang/evaluate.hpp"
 #include "core/lang/parser.hpp"
-#include "core/lang/session.hpp"
+#include "core/session.hpp"
 #include "symbolic/symbolic_backend.hpp"
 
 #include <cstddef>

@@ -55,7 +55,7 @@ lang::diagnostic bad_suite_diagnostic() {
   return {"expected ':'", file, {19, 1}, {}};
 }
 
-TEST_CASE("verdicts meet expectations as INTERFACE.md states", "[proofs][verdict]") {
+TEST_CASE("verdicts meet expectations as docs/verdicts.md states", "[proofs][verdict]") {
   CHECK(proofs::meets(verdict::proved, expectation::holds));
   CHECK(proofs::meets(verdict::numeric, expectation::holds));
   CHECK_FALSE(proofs::meets(verdict::refuted, expectation::holds));
@@ -255,7 +255,7 @@ TEST_CASE("the JSON report has every documented field with its type", "[proofs][
       CHECK((r["message"].is_null() || r["message"].is_string()));
     }
   }
-  SECTION("a proved identity reads as the INTERFACE.md example") {
+  SECTION("a proved identity reads as the docs/reports.md example") {
     auto const& r = doc["results"][0];
     CHECK(r["suite"] == "cb");
     CHECK(r["name"] == "transform");

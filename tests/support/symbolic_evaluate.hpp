@@ -13,7 +13,7 @@
 
 namespace mathc::test {
 
-/// `text` evaluated over the symbols of `variables` (INTERFACE.md, "Symbols"), in `mode`.
+/// `text` evaluated over the symbols of `variables` (docs/suites.md, "Symbols"), in `mode`.
 inline lang::symbolic_backend::value evaluate_symbolic(const std::string& text,
                                                        const std::vector<sym::variable>& variables,
                                                        quat_mode mode = quat_mode::standard) {

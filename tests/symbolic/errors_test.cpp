@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // tests/symbolic/errors_test.cpp: out-of-domain arguments are errors naming the operation and the value, as the
 // numeric twin's (tests/core/errors_test.cpp), never an expression that evaluates to a NaN.
-#include "core/error.hpp"
+#include "core/lang/error.hpp"
 #include "symbolic/inverse.hpp"
 #include "symbolic/norm.hpp"
 #include "symbolic/quat.hpp"

@@ -3,13 +3,13 @@
 // parsed expressions, exact values, located errors; then the comparative test: random expressions evaluated by
 // both backends, the numeric one over a batch of random inputs in one walk, the symbolic one once over symbols,
 // and the symbolic result, at each lane's exact inputs, held to the numeric lane.
-#include "core/error.hpp"
+#include "core/lang/error.hpp"
 #include "core/format.hpp"
 #include "core/lang/diagnostic.hpp"
 #include "core/lang/evaluate.hpp"
 #include "core/lang/input.hpp"
-#include "core/lang/numeric_backend.hpp"
-#include "core/lang/numeric_input.hpp"
+#include "core/numeric_backend.hpp"
+#include "core/numeric_input.hpp"
 #include "core/lang/parser.hpp"
 #include "symbolic/format.hpp"
 #include "symbolic/quat.hpp"
@@ -84,7 +84,7 @@ bool is_exactly(const ex& x, const GiNaC::numeric& r) {
   return GiNaC::is_a<GiNaC::numeric>(x) && GiNaC::ex_to<GiNaC::numeric>(x) == r;
 }
 
-// ---- ALGEBRA.md's written-out products, over any coefficients, to derive expectations independently of sym::
+// ---- docs/algebra.md's written-out products, over any coefficients, to derive expectations independently of sym::
 
 using components = std::array<ex, 4>;
 
@@ -122,7 +122,7 @@ sym::cquat complex_product(Formula formula, quat_mode mode) {
 
 }  // namespace
 
-TEST_CASE("U*V: the CB product of parsed symbolic quats is ALGEBRA.md's written-out formula",
+TEST_CASE("U*V: the CB product of parsed symbolic quats is docs/algebra.md's written-out formula",
           "[symbolic][evaluate][cb]") {
   svalue const w = evaluate("U*V");
   CHECK((w.rows == 1 && w.cols == 4 && !w.complex));

@@ -126,8 +126,10 @@ TEST_CASE("matrix as LaTeX and JSON", "[symbolic][matrix][latex][json]") {
   CHECK(sym::to_latex(m, quats) ==
         "\\begin{bmatrix}\n  1 & 0 & 0 & 0 \\\\\n  0 & -1 & 0 & 0 \\\\\n  0 & 0 & -1 & 0 \\\\\n  0 & 0 & 0 & 1\n"
         "\\end{bmatrix}\n");
-  nlohmann::json const j = nlohmann::json::parse(sym::to_json(matrix("U*V", quats, 1), quats));
-  CHECK(j["matrix"][1] == nlohmann::json::array({"U1", "-U0", "U3", "-U2"}));
-  CHECK(j["columns"] == nlohmann::json::array({"V0", "V1", "V2", "V3"}));
-  CHECK(j["rows"].size() == 4);
+  sym::linear_map const uv = matrix("U*V", quats, 1);
+  std::vector<std::string> row;
+  for (const auto& x : uv.entries[1]) row.push_back(sym::print(x, sym::print_style::text, quats));
+  CHECK(row == std::vector<std::string>{"U1", "-U0", "U3", "-U2"});
+  CHECK(uv.column_labels == std::vector<std::string>{"V0", "V1", "V2", "V3"});
+  CHECK(uv.row_labels.size() == 4);
 }

@@ -170,30 +170,26 @@ TEST_CASE("expand --format latex: an align environment, a row per component", "[
 #endif
 }
 
-TEST_CASE("expand --format json: the documented keys, strings GiNaC parses", "[symbolic][print][json]") {
-  nlohmann::json const real = nlohmann::json::parse(sym::to_json(expand("U*V", quats)));
-  REQUIRE(real.contains("components"));
-  REQUIRE(real["components"].size() == 4);
-  CHECK(real["components"][0] == "U0*V0+U1*V1+U2*V2+U3*V3");
-  CHECK(real["shape"] == nlohmann::json::array({1, 4}));
-  CHECK_FALSE(real.contains("re"));
+TEST_CASE("the texts of an expansion: each component whole, strings GiNaC parses", "[symbolic][print][json]") {
+  sym::expansion_texts const real = sym::texts_of(expand("U*V", quats));
+  REQUIRE(real.re.size() == 4);
+  CHECK(real.re[0] == "U0*V0+U1*V1+U2*V2+U3*V3");
+  CHECK(real.im.empty());
+  CHECK(real.denominator.empty());
 
-  nlohmann::json const cq = nlohmann::json::parse(sym::to_json(expand("A^B", cquats)));
-  REQUIRE(cq.contains("re"));
-  REQUIRE(cq.contains("im"));
-  CHECK(cq["re"].size() == 4);
-  CHECK(cq["im"].size() == 4);
-  CHECK_FALSE(cq.contains("components"));
+  sym::expansion_texts const cq = sym::texts_of(expand("A^B", cquats));
+  CHECK(cq.re.size() == 4);
+  CHECK(cq.im.size() == 4);
 
   SECTION("a rational component is whole, and the denominator is given too") {
-    nlohmann::json const q = nlohmann::json::parse(sym::to_json(expand("qinv(U)", quats)));
-    CHECK(q["components"][1] == "-U1/(U0^2+U1^2+U2^2+U3^2)");
-    CHECK(q["denominator"] == "U0^2+U1^2+U2^2+U3^2");
+    sym::expansion_texts const q = sym::texts_of(expand("qinv(U)", quats));
+    CHECK(q.re[1] == "-U1/(U0^2+U1^2+U2^2+U3^2)");
+    CHECK(q.denominator == "U0^2+U1^2+U2^2+U3^2");
     // GiNaC reads each string back as the same expression.
     GiNaC::symtab table;
     for (const char* n : {"U0", "U1", "U2", "U3"}) table[n] = sym::symbol(n);
     GiNaC::parser reader(table);
-    ex const back = reader(q["components"][1].get<std::string>());
+    ex const back = reader(q.re[1]);
     CHECK(sym::is_zero(sym::residual(back, -s("U1") / (s("U0") * s("U0") + s("U1") * s("U1") +
                                                         s("U2") * s("U2") + s("U3") * s("U3")))));
   }

@@ -3,7 +3,7 @@
 // doubles and GiNaC numbers.
 #include "symbolic/quat.hpp"
 
-#include "core/error.hpp"
+#include "core/lang/error.hpp"
 #include "symbolic/format.hpp"
 #include "tests/support/symbolic_matchers.hpp"
 

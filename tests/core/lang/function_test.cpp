@@ -6,8 +6,8 @@
 
 #include "core/lang/diagnostic.hpp"
 #include "core/lang/parser.hpp"
-#include "core/lang/print.hpp"
-#include "core/lang/session.hpp"
+#include "core/print.hpp"
+#include "core/session.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// core/lang/print.hpp: values printed as Math-c prints them: `θ = [0.866025 -0.19625 0.28035 0.3645]`, a column
+// core/print.hpp: values printed as Math-c prints them: `θ = [0.866025 -0.19625 0.28035 0.3645]`, a column
 // on several lines (`cB = [3i ;` then `4+3i]`), numbers by core/format.hpp.
 #pragma once
 

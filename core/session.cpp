@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-#include "core/lang/session.hpp"
+#include "core/session.hpp"
 
-#include "core/lang/print.hpp"
+#include "core/print.hpp"
 
 namespace mathc::lang {
 

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// core/lang/session.hpp: a numeric Math-c session, as at Math-c's prompt: one scope kept across statements,
+// core/session.hpp: a numeric Math-c session, as at Math-c's prompt: one scope kept across statements,
 // each statement printed as Math-c prints it.
 #pragma once
 
 #include "core/lang/ast.hpp"
 #include "core/lang/evaluate.hpp"
-#include "core/lang/numeric_backend.hpp"
+#include "core/numeric_backend.hpp"
 #include "core/lang/source.hpp"
 
 #include <string>

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// core/lang/numeric_input.cpp: one element per component, the component's row of lanes.
-#include "core/lang/numeric_input.hpp"
+// core/numeric_input.cpp: one element per component, the component's row of lanes.
+#include "core/numeric_input.hpp"
 
-#include "core/error.hpp"
+#include "core/lang/error.hpp"
 
 #include <string>
 

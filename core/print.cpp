@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-#include "core/lang/print.hpp"
+#include "core/print.hpp"
 
 #include "core/format.hpp"
 

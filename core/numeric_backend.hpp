@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// core/lang/numeric_backend.hpp: the evaluator's numeric backend. An element holds one complex number per trial
+// core/numeric_backend.hpp: the evaluator's numeric backend. An element holds one complex number per trial
 // (lane) of a batch, so one walk of the tree evaluates a whole batch; the algebra is core/'s, lane by lane.
 // Twin: symbolic/symbolic_backend.hpp.
 #pragma once
 
 #include "core/lang/value.hpp"
-#include "core/mode.hpp"
+#include "core/lang/mode.hpp"
 #include "core/quat.hpp"
 
 #include <Eigen/Core>

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// core/lang/numeric_input.hpp: the numeric value of a declared input variable over a batch of lanes, the
+// core/numeric_input.hpp: the numeric value of a declared input variable over a batch of lanes, the
 // inputs of one tree walk of the numeric backend.
 // Twin: symbolic_input in symbolic/symbolic_backend.hpp.
 #pragma once
 
 #include "core/lang/input.hpp"
-#include "core/lang/numeric_backend.hpp"
+#include "core/numeric_backend.hpp"
 
 #include <Eigen/Core>
 

@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// core/mode.hpp: the complex-quaternion mode, QuaternionMode(0) or QuaternionMode(1).
+// core/lang/mode.hpp: the complex-quaternion mode, QuaternionMode(0) or QuaternionMode(1).
 // Shared by both backends. The mode is a value passed to each operation, never global state:
 // Math-c scopes it to the current environment, so each scope holds its own.
 #pragma once
+
+#include <optional>
+#include <string_view>
 
 namespace mathc {
 
@@ -17,5 +20,8 @@ quat_mode quaternion_mode(double a);
 
 /// "default" or "dual", as suites and reports spell it.
 const char* to_string(quat_mode m);
+
+/// The mode spelled "default" or "dual" (suites, `--mode`); nullopt for anything else.
+std::optional<quat_mode> parse_mode(std::string_view name);
 
 }  // namespace mathc

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-#include "core/lang/numeric_backend.hpp"
+#include "core/numeric_backend.hpp"
 
 #include "core/cb.hpp"
 #include "core/det.hpp"
-#include "core/error.hpp"
+#include "core/lang/error.hpp"
 #include "core/format.hpp"
 #include "core/hamilton.hpp"
 #include "core/inverse.hpp"

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// core/error.hpp: the exceptions the algebra throws; messages are lowercase phrases naming the operation.
+// core/lang/error.hpp: the exceptions the algebra throws; messages are lowercase phrases naming the operation.
 #pragma once
 
 #include <stdexcept>
