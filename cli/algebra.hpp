@@ -13,19 +13,7 @@
 #include <string>
 #include <vector>
 
-namespace CLI {
-class App;
-}
-
 namespace mathc::cli {
-
-/// Registers `expand`, `matrix` and `classify` on `app`; after parsing, the returned function runs the one given
-/// and returns its exit status, or nullopt when none of them was given.
-std::function<std::optional<int>()> add_algebra_commands(CLI::App& app);
-
-std::function<int()> add_expand_command(CLI::App& app);
-std::function<int()> add_matrix_command(CLI::App& app);
-std::function<int()> add_classify_command(CLI::App& app);
 
 /// An expression evaluated over symbolic inputs.
 struct symbolic_result {

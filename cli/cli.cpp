@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "cli/cli.hpp"
 
-#include "cli/algebra.hpp"
+#include "cli/command.hpp"
 #include "cli/option_checks.hpp"
 #include "core/lang/source.hpp"
 #include "proofs/runner.hpp"
@@ -13,17 +13,12 @@
 #include <cstring>
 #include <exception>
 #include <functional>
+#include <utility>
+#include <vector>
 #include <iostream>
 #include <new>
 
 namespace mathc::cli {
-
-// The commands of issue 4 each register their own subcommand and options, and return what to run when it is
-// given (cli/cmd_run.cpp, cli/cmd_prove.cpp, cli/cmd_list.cpp).
-std::function<int()> add_run_command(CLI::App& app);
-std::function<int()> add_prove_command(CLI::App& app);
-std::function<int()> add_list_command(CLI::App& app);
-std::function<int()> add_diff_command(CLI::App& app);  // cli/cmd_diff.cpp
 
 namespace {
 
@@ -52,21 +47,11 @@ int dispatch(int argc, char** argv) {
       ->check(bytes_check())
       ->capture_default_str();
 
-  std::string statements;
-  auto* eval_cmd = app.add_subcommand("eval", "Run Math-c statements and print what Math-c prints");
-  eval_cmd->add_option("statements", statements, "Statements; read from standard input when omitted or '-'");
-  eval_cmd->footer("Example: mathc-verify eval 'q = cos(pi/6) <-> sin(pi/6)*[0 0 1]; q^[0 1 0 0]^q°'");
-
-  std::vector<std::string> files;
-  auto* doctest_cmd =
-      app.add_subcommand("doctest", "Run the `>>>` transcripts of Markdown files and compare their output");
-  doctest_cmd->add_option("files", files, "Markdown files")->required()->check(CLI::ExistingFile);
-
-  auto const run_action = add_run_command(app);
-  auto const prove_action = add_prove_command(app);
-  auto const list_action = add_list_command(app);
-  auto const diff_action = add_diff_command(app);
-  auto const algebra_action = add_algebra_commands(app);  // expand, matrix, classify: cli/algebra.hpp
+  std::vector<std::pair<CLI::App*, action>> added;
+  for (const command& c : commands()) {
+    action run = c.add(app);
+    added.emplace_back(app.get_subcommand(c.name), std::move(run));
+  }
 
   try {
     app.parse(argc, argv);
@@ -76,23 +61,8 @@ int dispatch(int argc, char** argv) {
   }
   lang::set_input_limit(*parse_bytes(max_input));
 
-  if (*eval_cmd) {
-    if (statements.empty() || statements == "-") {
-      try {
-        return eval(lang::read_source(std::cin, "<stdin>").text, "<stdin>", std::cout, std::cerr);
-      } catch (const lang::read_error& e) {
-        std::cerr << e.rendered();
-        return exit_bad_input;
-      }
-    }
-    return eval(statements, "<eval>", std::cout, std::cerr);
-  }
-  if (*doctest_cmd) return doctest(files, std::cout, std::cerr);
-  if (app.got_subcommand("run")) return run_action();
-  if (app.got_subcommand("prove")) return prove_action();
-  if (app.got_subcommand("list")) return list_action();
-  if (app.got_subcommand("diff")) return diff_action();
-  if (auto const status = algebra_action()) return *status;
+  for (const auto& [sub, run] : added)
+    if (sub->parsed()) return guarded(sub->get_name(), std::cerr, run);
   return exit_bad_input;
 }
 

@@ -4,6 +4,7 @@
 #include "cli/algebra.hpp"
 
 #include "cli/cli.hpp"
+#include "cli/command.hpp"
 #include "cli/option_checks.hpp"
 
 #include "proofs/classify.hpp"
@@ -54,39 +55,34 @@ std::string suite_path(const std::string& named) {
 int classify_command(const classify_settings& s) {
   std::ostream& out = std::cout;
   std::ostream& err = std::cerr;
-  try {
-    proofs::run_options options;
-    options.trials = s.trials;
-    options.seed = proofs::parse_seed(s.seed);
-    options.timeout = s.bounds.timeout;
-    options.max_memory = s.bounds.limits().max_memory;
-    options.jobs = s.jobs > 0 ? s.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  proofs::run_options options;
+  options.trials = s.trials;
+  options.seed = proofs::parse_seed(s.seed);
+  options.timeout = s.bounds.timeout;
+  options.max_memory = s.bounds.limits().max_memory;
+  options.jobs = s.jobs > 0 ? s.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 
-    proofs::loaded_suites const loaded = proofs::load_suites({suite_path(s.file)});
-    if (!loaded.errors.empty()) {
-      for (const auto& e : loaded.errors) err << lang::render(e.diagnostic);
-      return exit_bad_input;
-    }
-    const proofs::suite& suite = loaded.suites.front();
-    std::vector<std::string> names;
-    for (const auto& id : suite.identities) names.push_back(id.suite + "." + id.name);
-
-    proofs::progress_meter meter(err, names, ::isatty(STDERR_FILENO) == 1);
-    proofs::classification const c =
-        proofs::classify(suite, options, [&](std::size_t done, std::size_t total) { meter.update(done, total); });
-    meter.finish();
-    proofs::write_classification(out, c, *proofs::parse_classify_format(s.format), s.transpose);
-    out << std::flush;
-    return proofs::all_ok(c) ? exit_ok : exit_unexpected_verdict;
-  } catch (const error& e) {
-    err << "mathc-verify classify: error: " << e.what() << "\n";
+  proofs::loaded_suites const loaded = proofs::load_suites({suite_path(s.file)});
+  if (!loaded.errors.empty()) {
+    for (const auto& e : loaded.errors) err << lang::render(e.diagnostic);
+    return exit_bad_input;
   }
-  return exit_bad_input;
+  const proofs::suite& suite = loaded.suites.front();
+  std::vector<std::string> names;
+  for (const auto& id : suite.identities) names.push_back(proofs::qualified_name(id));
+
+  proofs::progress_meter meter(err, names, ::isatty(STDERR_FILENO) == 1);
+  proofs::classification const c =
+      proofs::classify(suite, options, [&](std::size_t done, std::size_t total) { meter.update(done, total); });
+  meter.finish();
+  proofs::write_classification(out, c, *proofs::parse_classify_format(s.format), s.transpose);
+  out << std::flush;
+  return proofs::all_ok(c) ? exit_ok : exit_unexpected_verdict;
 }
 
 }  // namespace
 
-std::function<int()> add_classify_command(CLI::App& app) {
+action add_classify_command(CLI::App& app) {
   auto s = std::make_shared<classify_settings>();
   auto* cmd = app.add_subcommand(
       "classify", "Decide which algebraic properties each product has, and print them as a table");

@@ -2,6 +2,7 @@
 // cli/cmd_diff.cpp: `mathc-verify diff --variant FILE [SUITE.mcv ...]`: decides the suites under the standard
 // algebra and under a variant (core/lang/definitions.hpp), with the same inputs, and prints what changed.
 #include "cli/cli.hpp"
+#include "cli/command.hpp"
 #include "cli/run_options.hpp"
 
 #include "proofs/baseline.hpp"
@@ -59,96 +60,87 @@ void print_errors(std::ostream& err, const proofs::loaded_suites& loaded) {
 int diff_command(const diff_settings& s) {
   std::ostream& out = std::cout;
   std::ostream& err = std::cerr;
-  try {
-    proofs::run_options const options = engine_options(s);
-    auto const variant = lang::load_definitions(s.variant, lang::definitions_kind::variant);
-    proofs::loaded_suites const standard = load_engine_suites(s, engine_definitions(s, nullptr));
-    proofs::loaded_suites const varied = load_engine_suites(s, engine_definitions(s, variant));
-    if (!standard.errors.empty() || !varied.errors.empty()) {
-      print_errors(err, standard.errors.empty() ? varied : standard);
-      return exit_bad_input;
-    }
-    std::vector<const proofs::identity*> const all_before = proofs::identities_of(standard.suites);
-    std::vector<const proofs::identity*> const all_after = proofs::identities_of(varied.suites);
-    std::vector<std::string> names;
-    for (const auto* id : all_before) names.push_back(id->suite + "." + id->name);
-    std::vector<std::size_t> const chosen = proofs::select(names, s.filters);
-    if (!s.filters.empty() && chosen.empty()) {
-      std::string globs;
-      for (const auto& f : s.filters) globs += (globs.empty() ? "" : " ") + f;
-      err << "mathc-verify diff: error: --filter " << globs << " matches no identity\n";
-      return exit_bad_input;
-    }
-    std::vector<const proofs::identity*> before_ids, after_ids;
-    std::vector<std::string> chosen_names;
-    for (std::size_t k : chosen) {
-      before_ids.push_back(all_before[k]);
-      after_ids.push_back(all_after[k]);
-      chosen_names.push_back(names[k]);
-    }
-
-    bool const terminal = ::isatty(STDERR_FILENO) == 1;
-    proofs::progress_meter meter_before(err, chosen_names, terminal);
-    std::vector<proofs::result> const before =
-        proofs::run(before_ids, options, [&](std::size_t d, std::size_t t) { meter_before.update(d, t); });
-    meter_before.finish();
-    proofs::progress_meter meter_after(err, chosen_names, terminal);
-    std::vector<proofs::result> const after =
-        proofs::run(after_ids, options, [&](std::size_t d, std::size_t t) { meter_after.update(d, t); });
-    meter_after.finish();
-
-    std::vector<change> changes;
-    std::size_t changed = 0, broken = 0;
-    for (std::size_t k = 0; k < before.size(); ++k) {
-      change const c{&before[k], &after[k]};
-      changed += c.changed();
-      broken += c.broken();
-      if (s.all || c.changed()) changes.push_back(c);
-    }
-
-    if (s.format == "json") {
-      nlohmann::ordered_json j;
-      j["variant"] = variant->variant;
-      j["seed"] = options.seed;
-      j["results"] = nlohmann::ordered_json::array();
-      for (const auto& c : changes) {
-        nlohmann::ordered_json r;
-        r["suite"] = c.before->suite;
-        r["name"] = c.before->name;
-        r["before"] = state_json(*c.before);
-        r["after"] = state_json(*c.after);
-        r["changed"] = c.changed();
-        r["broken"] = c.broken();
-        j["results"].push_back(std::move(r));
-      }
-      j["summary"] = {{"total", before.size()}, {"changed", changed}, {"broken", broken}};
-      out << j.dump() << "\n";
-    } else {
-      std::size_t width = 0;
-      for (const auto& c : changes) width = std::max(width, c.before->suite.size() + 1 + c.before->name.size());
-      for (const auto& c : changes) {
-        std::string const name = c.before->suite + "." + c.before->name;
-        out << name << std::string(width - name.size(), ' ') << "  " << state(*c.before) << " -> "
-            << state(*c.after) << (c.broken() ? "  BROKEN (held before)" : "") << "\n";
-      }
-      out << "variant " << variant->variant << ": " << before.size() << " identities, " << changed << " changed, "
-          << broken << " broken; seed " << options.seed << "\n";
-    }
-    out << std::flush;
-    return broken ? exit_unexpected_verdict : exit_ok;
-  } catch (const lang::definitions_error& e) {
-    err << e.rendered();
-  } catch (const lang::read_error& e) {
-    err << e.rendered();
-  } catch (const error& e) {
-    err << "mathc-verify diff: error: " << e.what() << "\n";
+  proofs::run_options const options = engine_options(s);
+  auto const variant = lang::load_definitions(s.variant, lang::definitions_kind::variant);
+  proofs::loaded_suites const standard = load_engine_suites(s, engine_definitions(s, nullptr));
+  proofs::loaded_suites const varied = load_engine_suites(s, engine_definitions(s, variant));
+  if (!standard.errors.empty() || !varied.errors.empty()) {
+    print_errors(err, standard.errors.empty() ? varied : standard);
+    return exit_bad_input;
   }
-  return exit_bad_input;
+  std::vector<const proofs::identity*> const all_before = proofs::identities_of(standard.suites);
+  std::vector<const proofs::identity*> const all_after = proofs::identities_of(varied.suites);
+  std::vector<std::string> names;
+  for (const auto* id : all_before) names.push_back(proofs::qualified_name(*id));
+  std::vector<std::size_t> const chosen = proofs::select(names, s.filters);
+  if (!s.filters.empty() && chosen.empty()) {
+    std::string globs;
+    for (const auto& f : s.filters) globs += (globs.empty() ? "" : " ") + f;
+    err << "mathc-verify diff: error: --filter " << globs << " matches no identity\n";
+    return exit_bad_input;
+  }
+  std::vector<const proofs::identity*> before_ids, after_ids;
+  std::vector<std::string> chosen_names;
+  for (std::size_t k : chosen) {
+    before_ids.push_back(all_before[k]);
+    after_ids.push_back(all_after[k]);
+    chosen_names.push_back(names[k]);
+  }
+
+  bool const terminal = ::isatty(STDERR_FILENO) == 1;
+  proofs::progress_meter meter_before(err, chosen_names, terminal);
+  std::vector<proofs::result> const before =
+      proofs::run(before_ids, options, [&](std::size_t d, std::size_t t) { meter_before.update(d, t); });
+  meter_before.finish();
+  proofs::progress_meter meter_after(err, chosen_names, terminal);
+  std::vector<proofs::result> const after =
+      proofs::run(after_ids, options, [&](std::size_t d, std::size_t t) { meter_after.update(d, t); });
+  meter_after.finish();
+
+  std::vector<change> changes;
+  std::size_t changed = 0, broken = 0;
+  for (std::size_t k = 0; k < before.size(); ++k) {
+    change const c{&before[k], &after[k]};
+    changed += c.changed();
+    broken += c.broken();
+    if (s.all || c.changed()) changes.push_back(c);
+  }
+
+  if (s.format == "json") {
+    nlohmann::ordered_json j;
+    j["variant"] = variant->variant;
+    j["seed"] = options.seed;
+    j["results"] = nlohmann::ordered_json::array();
+    for (const auto& c : changes) {
+      nlohmann::ordered_json r;
+      r["suite"] = c.before->suite;
+      r["name"] = c.before->name;
+      r["before"] = state_json(*c.before);
+      r["after"] = state_json(*c.after);
+      r["changed"] = c.changed();
+      r["broken"] = c.broken();
+      j["results"].push_back(std::move(r));
+    }
+    j["summary"] = {{"total", before.size()}, {"changed", changed}, {"broken", broken}};
+    out << j.dump() << "\n";
+  } else {
+    std::size_t width = 0;
+    for (const auto& c : changes) width = std::max(width, c.before->suite.size() + 1 + c.before->name.size());
+    for (const auto& c : changes) {
+      std::string const name = proofs::qualified_name(*c.before);
+      out << name << std::string(width - name.size(), ' ') << "  " << state(*c.before) << " -> "
+          << state(*c.after) << (c.broken() ? "  BROKEN (held before)" : "") << "\n";
+    }
+    out << "variant " << variant->variant << ": " << before.size() << " identities, " << changed << " changed, "
+        << broken << " broken; seed " << options.seed << "\n";
+  }
+  out << std::flush;
+  return broken ? exit_unexpected_verdict : exit_ok;
 }
 
 }  // namespace
 
-std::function<int()> add_diff_command(CLI::App& app) {
+action add_diff_command(CLI::App& app) {
   auto s = std::make_shared<diff_settings>();
   auto* cmd = app.add_subcommand("diff", "Decide the suites under the standard algebra and under a variant, and "
                                          "show the verdicts that change");

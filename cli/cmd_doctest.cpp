@@ -1,10 +1,15 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // cli/cmd_doctest.cpp: `mathc-verify doctest FILE...`.
 #include "cli/cli.hpp"
+#include "cli/command.hpp"
 
 #include "cli/doctest.hpp"
 #include "core/lang/source.hpp"
 
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+#include <memory>
 #include <ostream>
 #include <sstream>
 
@@ -46,6 +51,13 @@ int doctest(const std::vector<std::string>& files, std::ostream& out, std::ostre
   }
   out << "doctest: " << passed << " passed, " << failed << " failed\n";
   return failed ? exit_unexpected_verdict : exit_ok;
+}
+
+action add_doctest_command(CLI::App& app) {
+  auto files = std::make_shared<std::vector<std::string>>();
+  auto* cmd = app.add_subcommand("doctest", "Run the `>>>` transcripts of Markdown files and compare their output");
+  cmd->add_option("files", *files, "Markdown files")->required()->check(CLI::ExistingFile);
+  return [files] { return doctest(*files, std::cout, std::cerr); };
 }
 
 }  // namespace mathc::cli

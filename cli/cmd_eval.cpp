@@ -1,10 +1,16 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // cli/cmd_eval.cpp: `mathc-verify eval`.
 #include "cli/cli.hpp"
+#include "cli/command.hpp"
 
 #include "core/lang/diagnostic.hpp"
+#include "core/lang/source.hpp"
 #include "core/session.hpp"
 
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+#include <memory>
 #include <ostream>
 
 namespace mathc::cli {
@@ -22,6 +28,18 @@ int eval(const std::string& text, const std::string& source_name, std::ostream& 
     return exit_bad_input;
   }
   return exit_ok;
+}
+
+action add_eval_command(CLI::App& app) {
+  auto statements = std::make_shared<std::string>();
+  auto* cmd = app.add_subcommand("eval", "Run Math-c statements and print what Math-c prints");
+  cmd->add_option("statements", *statements, "Statements; read from standard input when omitted or '-'");
+  cmd->footer("Example: mathc-verify eval 'q = cos(pi/6) <-> sin(pi/6)*[0 0 1]; q^[0 1 0 0]^q°'");
+  return [statements] {
+    if (statements->empty() || *statements == "-")
+      return eval(lang::read_source(std::cin, "<stdin>").text, "<stdin>", std::cout, std::cerr);
+    return eval(*statements, "<eval>", std::cout, std::cerr);
+  };
 }
 
 }  // namespace mathc::cli

@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // cli/cmd_expand.cpp: `mathc-verify expand 'EXPR' --vars 'U V : quat'`: each component of an expression over
 // symbolic inputs, expanded, as text, LaTeX, JSON or C (symbolic/print.hpp). Also the symbolic evaluation that
-// `matrix` shares, and add_algebra_commands, which registers expand, matrix and classify.
+// `matrix` shares.
 #include "cli/algebra.hpp"
 
 #include "cli/cli.hpp"
+#include "cli/command.hpp"
 #include "cli/json_output.hpp"
 #include "cli/input_options.hpp"
 #include "cli/option_checks.hpp"
@@ -116,26 +117,21 @@ struct expand_settings {
 int expand_command(const expand_settings& s, std::ostream& out, std::ostream& err) {
   auto const evaluated = evaluate_symbolically("expand", s.expression, s.vars, s.mode, err);
   if (!evaluated) return exit_bad_input;
-  try {
-    sym::expand_options options;
-    options.variables = evaluated->variables;
-    if (!s.collect.empty()) options.collect = s.collect;
-    options.factor = s.factor;
-    sym::expansion const e = sym::expansion_of(evaluated->value, options);
-    if (s.format == "latex") out << sym::to_latex(e);
-    else if (s.format == "json") out << expansion_json(e).dump() << "\n";
-    else if (s.format == "c") out << sym::to_c(e);
-    else out << sym::to_text(e);
-    return exit_ok;
-  } catch (const error& e) {
-    err << "mathc-verify expand: error: " << e.what() << "\n";
-  }
-  return exit_bad_input;
+  sym::expand_options options;
+  options.variables = evaluated->variables;
+  if (!s.collect.empty()) options.collect = s.collect;
+  options.factor = s.factor;
+  sym::expansion const e = sym::expansion_of(evaluated->value, options);
+  if (s.format == "latex") out << sym::to_latex(e);
+  else if (s.format == "json") out << expansion_json(e).dump() << "\n";
+  else if (s.format == "c") out << sym::to_c(e);
+  else out << sym::to_text(e);
+  return exit_ok;
 }
 
 }  // namespace
 
-std::function<int()> add_expand_command(CLI::App& app) {
+action add_expand_command(CLI::App& app) {
   auto s = std::make_shared<expand_settings>();
   auto* cmd = app.add_subcommand("expand", "Print each component of an expression over symbolic inputs, expanded");
   cmd->add_option("expression", s->expression, "A Math-c expression, 'U*V'")->required();
@@ -156,18 +152,6 @@ std::function<int()> add_expand_command(CLI::App& app) {
       "         mathc-verify expand 'qinv(U)' --vars 'U : quat' --format latex");
   return [s] {
     return run_bounded("expand", s->bounds.limits(), [&](std::ostream& out, std::ostream& err) { return expand_command(*s, out, err); });
-  };
-}
-
-std::function<std::optional<int>()> add_algebra_commands(CLI::App& app) {
-  auto const expand_action = add_expand_command(app);
-  auto const matrix_action = add_matrix_command(app);
-  auto const classify_action = add_classify_command(app);
-  return [&app, expand_action, matrix_action, classify_action]() -> std::optional<int> {
-    if (app.got_subcommand("expand")) return expand_action();
-    if (app.got_subcommand("matrix")) return matrix_action();
-    if (app.got_subcommand("classify")) return classify_action();
-    return std::nullopt;
   };
 }
 

@@ -2,6 +2,7 @@
 // cli/cmd_list.cpp: `mathc-verify list [SUITE.mcv ...]`: the suites' identities, `suite.name  expected  statement`,
 // or as JSON lines, with each side's expansion for a second engine to decide them (`--format json --expand`).
 #include "cli/cli.hpp"
+#include "cli/command.hpp"
 #include "cli/json_output.hpp"
 
 #include "core/lang/error.hpp"
@@ -67,39 +68,34 @@ json identity_json(const proofs::identity& id, bool expand) {
 int list_command(const list_settings& s) {
   std::ostream& out = std::cout;
   std::ostream& err = std::cerr;
-  try {
-    std::vector<std::string> dirs{"proofs"};
+  std::vector<std::string> dirs{"proofs"};
 #ifdef MATHC_PROOFS_DIR
-    dirs.push_back(MATHC_PROOFS_DIR);
+  dirs.push_back(MATHC_PROOFS_DIR);
 #endif
-    proofs::loaded_suites const loaded = proofs::load_suites(proofs::suite_files(s.files, dirs));
-    for (const auto& e : loaded.errors) err << lang::render(e.diagnostic);
+  proofs::loaded_suites const loaded = proofs::load_suites(proofs::suite_files(s.files, dirs));
+  for (const auto& e : loaded.errors) err << lang::render(e.diagnostic);
 
-    std::vector<const proofs::identity*> const all = proofs::identities_of(loaded.suites);
-    std::vector<std::string> names;
-    for (const auto* id : all) names.push_back(id->suite + "." + id->name);
-    std::vector<std::size_t> const chosen = proofs::select(names, s.filters);
-    if (s.format == "json") {
-      for (std::size_t k : chosen) out << identity_json(*all[k], s.expand).dump() << "\n";
-      return loaded.errors.empty() ? exit_ok : exit_bad_input;
-    }
-    std::size_t width = 0;
-    for (std::size_t k : chosen) width = std::max(width, names[k].size());
-    for (std::size_t k : chosen) {
-      std::string const expected = proofs::to_string(all[k]->expected);
-      out << names[k] << std::string(width - names[k].size(), ' ') << "  " << expected
-          << std::string(5 - expected.size(), ' ') << "  " << all[k]->statement() << "\n";
-    }
+  std::vector<const proofs::identity*> const all = proofs::identities_of(loaded.suites);
+  std::vector<std::string> names;
+  for (const auto* id : all) names.push_back(proofs::qualified_name(*id));
+  std::vector<std::size_t> const chosen = proofs::select(names, s.filters);
+  if (s.format == "json") {
+    for (std::size_t k : chosen) out << identity_json(*all[k], s.expand).dump() << "\n";
     return loaded.errors.empty() ? exit_ok : exit_bad_input;
-  } catch (const error& e) {
-    err << "mathc-verify list: error: " << e.what() << "\n";
   }
-  return exit_bad_input;
+  std::size_t width = 0;
+  for (std::size_t k : chosen) width = std::max(width, names[k].size());
+  for (std::size_t k : chosen) {
+    std::string const expected = proofs::to_string(all[k]->expected);
+    out << names[k] << std::string(width - names[k].size(), ' ') << "  " << expected
+        << std::string(5 - expected.size(), ' ') << "  " << all[k]->statement() << "\n";
+  }
+  return loaded.errors.empty() ? exit_ok : exit_bad_input;
 }
 
 }  // namespace
 
-std::function<int()> add_list_command(CLI::App& app) {
+action add_list_command(CLI::App& app) {
   auto s = std::make_shared<list_settings>();
   auto* cmd = app.add_subcommand("list", "List the suites' identities: suite.name, expected verdict, statement");
   cmd->add_option("suites", s->files, "Suite files (.mcv); every proofs/*.mcv when none is named")

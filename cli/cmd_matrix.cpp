@@ -4,6 +4,7 @@
 #include "cli/algebra.hpp"
 
 #include "cli/cli.hpp"
+#include "cli/command.hpp"
 #include "cli/json_output.hpp"
 #include "cli/input_options.hpp"
 #include "cli/option_checks.hpp"
@@ -41,21 +42,16 @@ int matrix_command(const matrix_settings& s, std::ostream& out, std::ostream& er
         << " (declare it with --vars)\n";
     return exit_bad_input;
   }
-  try {
-    sym::linear_map const m = sym::matrix_of(evaluated->value, *wrt, s.expression);
-    if (s.format == "latex") out << sym::to_latex(m, vars);
-    else if (s.format == "json") out << matrix_json(m, vars).dump() << "\n";
-    else out << sym::to_text(m, vars);
-    return exit_ok;
-  } catch (const error& e) {
-    err << "mathc-verify matrix: error: " << e.what() << "\n";
-  }
-  return exit_bad_input;
+  sym::linear_map const m = sym::matrix_of(evaluated->value, *wrt, s.expression);
+  if (s.format == "latex") out << sym::to_latex(m, vars);
+  else if (s.format == "json") out << matrix_json(m, vars).dump() << "\n";
+  else out << sym::to_text(m, vars);
+  return exit_ok;
 }
 
 }  // namespace
 
-std::function<int()> add_matrix_command(CLI::App& app) {
+action add_matrix_command(CLI::App& app) {
   auto s = std::make_shared<matrix_settings>();
   auto* cmd = app.add_subcommand("matrix", "Print the matrix M with EXPR = M·V of an expression linear in V");
   cmd->add_option("expression", s->expression, "A Math-c expression linear in the input --wrt, 'U*V'")->required();

@@ -2,8 +2,10 @@
 // cli/cmd_prove.cpp: `mathc-verify prove 'LHS == RHS [given P == Q]' --vars 'U V : quat'`: one identity, decided
 // by the engine `run` uses and reported the same way.
 #include "cli/cli.hpp"
+#include "cli/command.hpp"
 #include "cli/input_options.hpp"
 #include "cli/option_checks.hpp"
+#include "cli/run_options.hpp"
 
 #include "core/lang/diagnostic.hpp"
 #include "proofs/report.hpp"
@@ -31,56 +33,51 @@ struct prove_settings {
   limit_settings bounds;
   std::string format = "text";
   std::string replay;
+  std::vector<std::string> loads;
+  std::string variant;
 };
 
 int prove_command(const prove_settings& s) {
   std::ostream& out = std::cout;
   std::ostream& err = std::cerr;
-  try {
-    proofs::run_options options;
-    options.trials = s.trials;
-    options.seed = proofs::parse_seed(s.seed);
-    options.timeout = s.bounds.timeout;
-    options.max_memory = s.bounds.limits().max_memory;
-    if (!s.replay.empty()) options.replay = s.replay;
-    quat_mode const mode = *parse_mode(s.mode);  // --mode is checked against the two names
-    auto const format = *proofs::parse_report_format(s.format);
+  proofs::run_options options;
+  options.trials = s.trials;
+  options.seed = proofs::parse_seed(s.seed);
+  options.timeout = s.bounds.timeout;
+  options.max_memory = s.bounds.limits().max_memory;
+  if (!s.replay.empty()) options.replay = s.replay;
+  quat_mode const mode = *parse_mode(s.mode);  // --mode is checked against the two names
+  auto const format = *proofs::parse_report_format(s.format);
 
-    std::vector<proofs::suite> one;
-    try {
-      one.push_back(proofs::single_identity(s.statement, s.vars, mode));
-    } catch (const proofs::suite_error& e) {
-      // The place is in the suite text built from the arguments, which the diagnostic shows.
-      err << lang::render(e.file(), e);
-      return exit_bad_input;
-    }
-    std::vector<const proofs::identity*> const ids = proofs::identities_of(one);
-    std::vector<std::string> names;
-    for (const auto* id : ids) names.push_back(id->suite + "." + id->name);
+  std::shared_ptr<const lang::definitions> variant;
+  if (!s.variant.empty()) variant = lang::load_definitions(s.variant, lang::definitions_kind::variant);
+  std::vector<proofs::suite> one;
+  one.push_back(proofs::single_identity(s.statement, s.vars, mode, loaded_definitions(s.loads, variant)));
+  std::vector<const proofs::identity*> const ids = proofs::identities_of(one);
+  std::vector<std::string> names;
+  for (const auto* id : ids) names.push_back(proofs::qualified_name(*id));
 
-    proofs::progress_meter meter(err, names, ::isatty(STDERR_FILENO) == 1);
-    proofs::report rep;
-    rep.seed = options.seed;
-    rep.results = proofs::run(ids, options, [&](std::size_t done, std::size_t total) { meter.update(done, total); });
-    meter.finish();
-    rep.replay_command = [&](const proofs::result& r) {
-      std::string command = "mathc-verify prove " + proofs::shell_quote(s.statement);
-      if (!s.vars.empty()) command += " --vars " + proofs::shell_quote(s.vars);
-      if (mode == quat_mode::dual) command += " --mode dual";
-      return command + " --replay " + proofs::shell_quote(r.counter->replay);
-    };
-    proofs::write_report(out, rep, format, format == proofs::report_format::text && proofs::stdout_wants_colour());
-    out << std::flush;
-    return proofs::summarize(rep.results).ok == rep.results.size() ? exit_ok : exit_unexpected_verdict;
-  } catch (const error& e) {
-    err << "mathc-verify prove: error: " << e.what() << "\n";
-  }
-  return exit_bad_input;
+  proofs::progress_meter meter(err, names, ::isatty(STDERR_FILENO) == 1);
+  proofs::report rep;
+  rep.seed = options.seed;
+  rep.results = proofs::run(ids, options, [&](std::size_t done, std::size_t total) { meter.update(done, total); });
+  meter.finish();
+  rep.replay_command = [&](const proofs::result& r) {
+    std::string command = "mathc-verify prove " + proofs::shell_quote(s.statement);
+    if (!s.vars.empty()) command += " --vars " + proofs::shell_quote(s.vars);
+    if (mode == quat_mode::dual) command += " --mode dual";
+    for (const auto& path : s.loads) command += " --load " + proofs::shell_quote(path);
+    if (!s.variant.empty()) command += " --variant " + proofs::shell_quote(s.variant);
+    return command + " --replay " + proofs::shell_quote(r.counter->replay);
+  };
+  proofs::write_report(out, rep, format, format == proofs::report_format::text && proofs::stdout_wants_colour());
+  out << std::flush;
+  return proofs::summarize(rep.results).ok == rep.results.size() ? exit_ok : exit_unexpected_verdict;
 }
 
 }  // namespace
 
-std::function<int()> add_prove_command(CLI::App& app) {
+action add_prove_command(CLI::App& app) {
   auto s = std::make_shared<prove_settings>();
   auto* cmd = app.add_subcommand("prove", "Decide one identity with the engine of `run`, and report it the same way");
   cmd->add_option("identity", s->statement, "The identity, 'LHS == RHS' or 'LHS == RHS given P == Q'")->required();
@@ -89,6 +86,8 @@ std::function<int()> add_prove_command(CLI::App& app) {
   cmd->add_option("--seed", s->seed, "Seed of the random inputs; 'random' takes one from the clock")
       ->capture_default_str();
   add_limit_options(*cmd, s->bounds, "all the work on the identity: trials, exact checks, proof");
+  add_load_option(*cmd, s->loads);
+  add_variant_option(*cmd, s->variant);
   cmd->add_option("--format", s->format, "Report format")
       ->check(CLI::IsMember({"text", "json", "junit"}))
       ->capture_default_str();

@@ -2,6 +2,7 @@
 // cli/cmd_run.cpp: `mathc-verify run [SUITE.mcv ...]`: decides every identity of the suites and reports; and the
 // engine options, `--load` and suite loading that `run` and `diff` share (cli/run_options.hpp).
 #include "cli/cli.hpp"
+#include "cli/command.hpp"
 #include "cli/run_options.hpp"
 
 #include "proofs/baseline.hpp"
@@ -34,103 +35,90 @@ struct run_settings : engine_settings {
 int run_command(const run_settings& s) {
   std::ostream& out = std::cout;
   std::ostream& err = std::cerr;
-  try {
-    proofs::run_options options = engine_options(s);
-    if (!s.replay.empty()) options.replay = s.replay;
-    proofs::shard const part = proofs::parse_shard(s.shard);
-    auto const format = *proofs::parse_report_format(s.format);  // CLI11 checked it
+  proofs::run_options options = engine_options(s);
+  if (!s.replay.empty()) options.replay = s.replay;
+  proofs::shard const part = proofs::parse_shard(s.shard);
+  auto const format = *proofs::parse_report_format(s.format);  // CLI11 checked it
 
-    std::shared_ptr<const lang::definitions> variant;
-    if (!s.variant.empty()) variant = lang::load_definitions(s.variant, lang::definitions_kind::variant);
-    proofs::loaded_suites const loaded = load_engine_suites(s, engine_definitions(s, variant));
-    for (const auto& e : loaded.errors) err << lang::render(e.diagnostic);
+  std::shared_ptr<const lang::definitions> variant;
+  if (!s.variant.empty()) variant = lang::load_definitions(s.variant, lang::definitions_kind::variant);
+  proofs::loaded_suites const loaded = load_engine_suites(s, engine_definitions(s, variant));
+  for (const auto& e : loaded.errors) err << lang::render(e.diagnostic);
 
-    std::vector<const proofs::identity*> const all = proofs::identities_of(loaded.suites);
-    std::vector<std::string> names;
-    for (const auto* id : all) names.push_back(id->suite + "." + id->name);
-    // A filter that matches nothing is a typo, unless the suites it meant did not parse (reported above).
-    if (!s.filters.empty() && loaded.errors.empty() && proofs::select(names, s.filters).empty()) {
-      std::string globs;
-      for (const auto& f : s.filters) globs += (globs.empty() ? "" : " ") + f;
-      err << "mathc-verify run: error: --filter " << globs << " matches no identity\n";
-      return exit_bad_input;
-    }
-    std::vector<const proofs::identity*> chosen;
-    std::vector<std::string> chosen_names;
-    for (std::size_t k : proofs::select(names, s.filters, part)) {
-      chosen.push_back(all[k]);
-      chosen_names.push_back(names[k]);
-    }
-    if (options.replay && chosen.size() != 1) {
-      err << "mathc-verify run: error: --replay checks one identity, and " << chosen.size()
-          << " are selected: add --filter SUITE.NAME\n";
-      return exit_bad_input;
-    }
-
-    // Read the baseline before the run, so a missing one fails at once rather than after it.
-    std::optional<proofs::baseline> before;
-    if (!s.baseline.empty()) before = proofs::read_baseline(s.baseline);
-
-    proofs::progress_meter meter(err, chosen_names, ::isatty(STDERR_FILENO) == 1);
-    proofs::report rep;
-    rep.seed = options.seed;
-    int stopped_by = 0;
-    try {
-      rep.results = proofs::run(chosen, options, [&](std::size_t done, std::size_t total) { meter.update(done, total); });
-    } catch (const proofs::interrupted& e) {
-      stopped_by = e.signal();
-      rep.results = e.decided();
-    }
-    meter.finish();
-    rep.file_errors = loaded.errors;
-    if (before && !stopped_by) {
-      bool const whole = s.filters.empty() && part.count == 1;
-      rep.baseline = proofs::baseline_comparison{s.baseline, proofs::compare(*before, rep.results, whole)};
-    }
-    // The replay line names the file when the suites were named, so it runs from anywhere.
-    std::map<std::string, std::string> file_of;
-    for (std::size_t k = 0; k < loaded.suites.size(); ++k) file_of[loaded.suites[k].name] = loaded.paths[k];
-    bool const named = !s.files.empty();
-    rep.replay_command = [&](const proofs::result& r) {
-      std::string command = "mathc-verify run";
-      if (named) command += " " + proofs::shell_quote(file_of[r.suite]);
-      command += " --filter " + proofs::shell_quote(r.suite + "." + r.name);
-      return command + " --replay " + proofs::shell_quote(r.counter->replay);
-    };
-    proofs::write_report(out, rep, format, format == proofs::report_format::text && proofs::stdout_wants_colour());
-    out << std::flush;
-    if (stopped_by) {
-      // What was decided is reported; a partial run writes no baseline.
-      err << "mathc-verify run: interrupted by SIG" << ::sigabbrev_np(stopped_by) << ": " << rep.results.size() << " of "
-          << chosen.size() << " identities decided, the report above is partial\n";
-      return signal_status(stopped_by);
-    }
-
-    if (!s.write_baseline.empty()) {
-      if (!loaded.errors.empty()) {
-        err << "mathc-verify run: error: not writing baseline " << s.write_baseline << ": " << loaded.errors.size()
-            << " suite file" << (loaded.errors.size() == 1 ? "" : "s") << " did not parse\n";
-        return exit_bad_input;
-      }
-      proofs::write_baseline(s.write_baseline, rep.results, rep.seed);
-    }
-
-    if (!loaded.errors.empty()) return exit_bad_input;
-    bool const all_ok = proofs::summarize(rep.results).ok == rep.results.size();
-    bool const regressed = rep.baseline && rep.baseline->regressions() > 0;
-    return all_ok && !regressed ? exit_ok : exit_unexpected_verdict;
-  } catch (const lang::definitions_error& e) {
-    err << e.rendered();
-  } catch (const lang::read_error& e) {
-    err << e.rendered();
-  } catch (const proofs::baseline_error& e) {
-    err << "mathc-verify run: error: " << e.what() << "\n";
-  } catch (const proofs::selection_error& e) {
-    err << "mathc-verify run: error: " << e.what() << "\n";
-  } catch (const error& e) {
-    err << "mathc-verify run: error: " << e.what() << "\n";
+  std::vector<const proofs::identity*> const all = proofs::identities_of(loaded.suites);
+  std::vector<std::string> names;
+  for (const auto* id : all) names.push_back(proofs::qualified_name(*id));
+  // A filter that matches nothing is a typo, unless the suites it meant did not parse (reported above).
+  if (!s.filters.empty() && loaded.errors.empty() && proofs::select(names, s.filters).empty()) {
+    std::string globs;
+    for (const auto& f : s.filters) globs += (globs.empty() ? "" : " ") + f;
+    err << "mathc-verify run: error: --filter " << globs << " matches no identity\n";
+    return exit_bad_input;
   }
-  return exit_bad_input;
+  std::vector<const proofs::identity*> chosen;
+  std::vector<std::string> chosen_names;
+  for (std::size_t k : proofs::select(names, s.filters, part)) {
+    chosen.push_back(all[k]);
+    chosen_names.push_back(names[k]);
+  }
+  if (options.replay && chosen.size() != 1) {
+    err << "mathc-verify run: error: --replay checks one identity, and " << chosen.size()
+        << " are selected: add --filter SUITE.NAME\n";
+    return exit_bad_input;
+  }
+
+  // Read the baseline before the run, so a missing one fails at once rather than after it.
+  std::optional<proofs::baseline> before;
+  if (!s.baseline.empty()) before = proofs::read_baseline(s.baseline);
+
+  proofs::progress_meter meter(err, chosen_names, ::isatty(STDERR_FILENO) == 1);
+  proofs::report rep;
+  rep.seed = options.seed;
+  int stopped_by = 0;
+  try {
+    rep.results = proofs::run(chosen, options, [&](std::size_t done, std::size_t total) { meter.update(done, total); });
+  } catch (const proofs::interrupted& e) {
+    stopped_by = e.signal();
+    rep.results = e.decided();
+  }
+  meter.finish();
+  rep.file_errors = loaded.errors;
+  if (before && !stopped_by) {
+    bool const whole = s.filters.empty() && part.count == 1;
+    rep.baseline = proofs::baseline_comparison{s.baseline, proofs::compare(*before, rep.results, whole)};
+  }
+  // The replay line names the file when the suites were named, so it runs from anywhere.
+  std::map<std::string, std::string> file_of;
+  for (std::size_t k = 0; k < loaded.suites.size(); ++k) file_of[loaded.suites[k].name] = loaded.paths[k];
+  bool const named = !s.files.empty();
+  rep.replay_command = [&](const proofs::result& r) {
+    std::string command = "mathc-verify run";
+    if (named) command += " " + proofs::shell_quote(file_of[r.suite]);
+    command += " --filter " + proofs::shell_quote(proofs::qualified_name(r));
+    return command + " --replay " + proofs::shell_quote(r.counter->replay);
+  };
+  proofs::write_report(out, rep, format, format == proofs::report_format::text && proofs::stdout_wants_colour());
+  out << std::flush;
+  if (stopped_by) {
+    // What was decided is reported; a partial run writes no baseline.
+    err << "mathc-verify run: interrupted by SIG" << ::sigabbrev_np(stopped_by) << ": " << rep.results.size() << " of "
+        << chosen.size() << " identities decided, the report above is partial\n";
+    return signal_status(stopped_by);
+  }
+
+  if (!s.write_baseline.empty()) {
+    if (!loaded.errors.empty()) {
+      err << "mathc-verify run: error: not writing baseline " << s.write_baseline << ": " << loaded.errors.size()
+          << " suite file" << (loaded.errors.size() == 1 ? "" : "s") << " did not parse\n";
+      return exit_bad_input;
+    }
+    proofs::write_baseline(s.write_baseline, rep.results, rep.seed);
+  }
+
+  if (!loaded.errors.empty()) return exit_bad_input;
+  bool const all_ok = proofs::summarize(rep.results).ok == rep.results.size();
+  bool const regressed = rep.baseline && rep.baseline->regressions() > 0;
+  return all_ok && !regressed ? exit_ok : exit_unexpected_verdict;
 }
 
 }  // namespace
@@ -151,10 +139,20 @@ void add_engine_options(CLI::App& cmd, engine_settings& s) {
       ->check(count_check(max_jobs))
       ->capture_default_str();
   add_limit_options(cmd, s.bounds, "all the work on one identity: trials, exact checks, proof");
-  cmd.add_option("--load", s.loads, "Bring in the function definitions of FILE (repeatable)")
+  add_load_option(cmd, s.loads);
+}
+
+void add_load_option(CLI::App& cmd, std::vector<std::string>& loads) {
+  cmd.add_option("--load", loads, "Bring in the function definitions of FILE (repeatable)")
       ->type_name("FILE")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+      ->check(CLI::ExistingFile);
+}
+
+void add_variant_option(CLI::App& cmd, std::string& variant) {
+  cmd.add_option("--variant", variant, "Decide with the rebindings of a variant file in force")
+      ->type_name("FILE")
       ->check(CLI::ExistingFile);
 }
 
@@ -178,8 +176,13 @@ std::vector<std::string> proofs_dirs() {
 
 std::shared_ptr<const lang::definitions> engine_definitions(const engine_settings& s,
                                                             const std::shared_ptr<const lang::definitions>& variant) {
+  return loaded_definitions(s.loads, variant);
+}
+
+std::shared_ptr<const lang::definitions> loaded_definitions(const std::vector<std::string>& loads,
+                                                            const std::shared_ptr<const lang::definitions>& variant) {
   std::shared_ptr<const lang::definitions> out;
-  for (const auto& path : s.loads)
+  for (const auto& path : loads)
     out = lang::merge(out, lang::load_definitions(path, lang::definitions_kind::functions));
   return lang::merge(out, variant);
 }
@@ -189,13 +192,11 @@ proofs::loaded_suites load_engine_suites(const engine_settings& s,
   return proofs::load_suites(proofs::suite_files(s.files, proofs_dirs()), extra);
 }
 
-std::function<int()> add_run_command(CLI::App& app) {
+action add_run_command(CLI::App& app) {
   auto s = std::make_shared<run_settings>();
   auto* cmd = app.add_subcommand("run", "Decide every identity of the suites and report the verdicts");
   add_engine_options(*cmd, *s);
-  cmd->add_option("--variant", s->variant, "Decide with the rebindings of a variant file in force")
-      ->type_name("FILE")
-      ->check(CLI::ExistingFile);
+  add_variant_option(*cmd, s->variant);
   cmd->add_option("--shard", s->shard, "Decide the I-th of N stable parts of the selected identities (1-based)")
       ->type_name("I/N")
       ->capture_default_str();

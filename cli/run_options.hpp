@@ -29,6 +29,15 @@ struct engine_settings {
 /// Registers the options of `engine_settings` on `cmd` (the suites as positional arguments).
 void add_engine_options(CLI::App& cmd, engine_settings& s);
 
+/// `--load FILE` (repeatable) and `--variant FILE`, for every command that decides identities.
+void add_load_option(CLI::App& cmd, std::vector<std::string>& loads);
+void add_variant_option(CLI::App& cmd, std::string& variant);
+
+/// The functions of `loads` merged, then `variant` (may be null); a lang::definitions_error when one does not
+/// parse or two clash.
+std::shared_ptr<const lang::definitions> loaded_definitions(const std::vector<std::string>& loads,
+                                                            const std::shared_ptr<const lang::definitions>& variant);
+
 /// The runner's options; a bad `--seed` is a proofs::selection_error.
 proofs::run_options engine_options(const engine_settings& s);
 

@@ -2,6 +2,7 @@
 // proofs/classify.cpp: the classification table, its layout from the identities' names, and its renderers.
 #include "proofs/classify.hpp"
 
+#include "proofs/baseline.hpp"
 #include "proofs/report.hpp"
 #include "proofs/select.hpp"
 
@@ -64,7 +65,6 @@ std::size_t width(const std::string& s) {
 
 std::string pad(const std::string& s, std::size_t w) { return s + std::string(w - std::min(w, width(s)), ' '); }
 
-std::string qualified(const result& r) { return r.suite + "." + r.name; }
 
 nlohmann::json input_json(const input_value& v) {
   nlohmann::json values = nlohmann::json::array();
@@ -97,7 +97,7 @@ void write_json(std::ostream& out, const classification& c) {
       j["verdict"] = to_string(res.got);
       j["expected"] = to_string(res.expected);
       j["ok"] = res.ok();
-      j["identity"] = qualified(res);
+      j["identity"] = qualified_name(res);
       j["statement"] = res.statement;
       j["evidence"] = res.evidence();
       j["footnote"] = cell->footnote ? nlohmann::ordered_json(*cell->footnote) : nlohmann::ordered_json();
@@ -117,7 +117,7 @@ void write_json(std::ostream& out, const classification& c) {
   for (const auto& h : c.columns) columns.push_back({{"key", h.key}, {"title", h.title}});
   nlohmann::ordered_json notes = nlohmann::ordered_json::array();
   for (std::size_t n = 1; n <= c.footnotes.size(); ++n)
-    notes.push_back({{"number", n}, {"identity", qualified(c.results[c.footnotes[n - 1]])}, {"text", footnote_text(c, n)}});
+    notes.push_back({{"number", n}, {"identity", qualified_name(c.results[c.footnotes[n - 1]])}, {"text", footnote_text(c, n)}});
   summary const s = summarize(c.results);
   nlohmann::ordered_json j;
   j["rows"] = rows;
@@ -225,7 +225,7 @@ std::string cell_text(const classification& c, std::size_t row, std::size_t colu
 
 std::string footnote_text(const classification& c, std::size_t number) {
   const result& r = c.results[c.footnotes[number - 1]];
-  std::string out = qualified(r) + ": " + r.statement + ": ";
+  std::string out = qualified_name(r) + ": " + r.statement + ": ";
   if (!r.ok()) out += std::string("UNEXPECTED (expected ") + to_string(r.expected) + "): ";
   std::string const detail = evidence_detail(r);
   out += std::string(to_string(r.got)) + (detail.empty() ? "" : ", " + detail);
@@ -272,7 +272,7 @@ void write_classification(std::ostream& out, const classification& c, classify_f
     for (std::size_t n = 1; n <= c.footnotes.size(); ++n) {
       const result& r = c.results[c.footnotes[n - 1]];
       std::string const detail = evidence_detail(r);
-      out << "- [" << n << "] `" << qualified(r) << "`: `" << r.statement << "`: "
+      out << "- [" << n << "] `" << qualified_name(r) << "`: `" << r.statement << "`: "
           << (r.ok() ? "" : std::string("**unexpected** (expected ") + to_string(r.expected) + "): ")
           << to_string(r.got) << (detail.empty() ? "" : ", `" + detail + "`") << "\n";
     }

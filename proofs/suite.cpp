@@ -405,7 +405,8 @@ void check_names(const identity& id) {
     if (e) check_names_in(id, *e);
 }
 
-suite single_identity(const std::string& statement, const std::string& vars, quat_mode mode) {
+suite single_identity(const std::string& statement, const std::string& vars, quat_mode mode,
+                      const std::shared_ptr<const lang::definitions>& extra) {
   // The same parser reads a suite made of the command line's pieces: one `vars` line per `;`-separated group.
   std::string text = "suite prove\n";
   std::size_t begin = 0;
@@ -423,11 +424,14 @@ suite single_identity(const std::string& statement, const std::string& vars, qua
   auto const file = std::make_shared<lang::source_file>(lang::source_file{"<prove>", text});
   try {
     suite s = parse_suite(file);
+    add_definitions(s, extra);
     for (const auto& id : s.identities) check_names(id);
     return s;
   } catch (const lang::parse_error& e) {
     throw suite_error(e, file);
   }
 }
+
+std::string qualified_name(const identity& id) { return id.suite + "." + id.name; }
 
 }  // namespace mathc::proofs

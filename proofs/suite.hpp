@@ -91,6 +91,11 @@ void check_names(const identity& id);
 
 /// A one-identity suite for `mathc-verify prove 'LHS == RHS' --vars 'U V : quat; k : real'`; its syntax errors
 /// are suite_error, in the suite text built from the arguments (`<prove>`).
-suite single_identity(const std::string& statement, const std::string& vars, quat_mode mode);
+/// `extra` (`--load`, `--variant`; may be null) is in force for it.
+suite single_identity(const std::string& statement, const std::string& vars, quat_mode mode,
+                      const std::shared_ptr<const lang::definitions>& extra = nullptr);
+
+/// `suite.name`: how reports, baselines and `--filter` name an identity.
+std::string qualified_name(const identity& id);
 
 }  // namespace mathc::proofs

@@ -293,7 +293,7 @@ std::uint64_t fnv1a(const std::string& s) {
 }  // namespace
 
 std::uint64_t identity_seed(std::uint64_t run_seed, const identity& id) {
-  return fnv1a(id.suite + "." + id.name) ^ (run_seed * 0x9E3779B97F4A7C15ull);
+  return fnv1a(qualified_name(id)) ^ (run_seed * 0x9E3779B97F4A7C15ull);
 }
 
 point_check check_at(const identity& id, const point& p) { return check_points(id, {p})[0]; }

@@ -65,3 +65,11 @@ endforeach()
 add_test(NAME "mathc-verify: docs/suites.md examples print what they show"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/doc_commands.sh $<TARGET_FILE:mathc-verify> ${PROJECT_SOURCE_DIR}
                  ${PROJECT_SOURCE_DIR}/docs/suites.md)
+
+# `prove` takes the definitions `run` takes: --load and --variant.
+mathc_cli_test("prove --load brings in functions" 0 "^prove.identity  proved"
+  prove "cbflip(U, V) == V°^U" --vars "U V : quat" --load ${CMAKE_CURRENT_SOURCE_DIR}/inputs/functions.m)
+mathc_cli_test("prove without --load does not know them" 2 "<prove>:4:17: error: undefined function 'cbflip'"
+  prove "cbflip(U, V) == V°^U" --vars "U V : quat")
+mathc_cli_test("prove --variant puts its rebindings in force" 0 "^prove.identity  proved"
+  prove "U*cinv(U) == x0" --vars "U : quat" --variant ${PROJECT_SOURCE_DIR}/proofs/variants/cinv_prose.variant)

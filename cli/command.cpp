@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include "cli/command.hpp"
+
+#include "cli/cli.hpp"
+#include "core/lang/definitions.hpp"
+#include "core/lang/source.hpp"
+#include "proofs/runner.hpp"
+#include "proofs/suite.hpp"
+
+#include <ostream>
+
+namespace mathc::cli {
+
+const std::vector<command>& commands() {
+  static const std::vector<command> table{
+      {"eval", add_eval_command},       {"doctest", add_doctest_command}, {"run", add_run_command},
+      {"prove", add_prove_command},     {"list", add_list_command},       {"diff", add_diff_command},
+      {"expand", add_expand_command},   {"matrix", add_matrix_command},   {"classify", add_classify_command},
+  };
+  return table;
+}
+
+int guarded(const std::string& name, std::ostream& err, const action& run) {
+  try {
+    return run();
+  } catch (const proofs::interrupted&) {
+    throw;
+  } catch (const std::bad_alloc&) {
+    throw;
+  } catch (const lang::read_error& e) {
+    err << e.rendered();
+  } catch (const lang::definitions_error& e) {
+    err << e.rendered();
+  } catch (const proofs::suite_error& e) {
+    err << lang::render(e.file(), e);  // the place is in the suite text the command built from its arguments
+  } catch (const std::exception& e) {
+    err << "mathc-verify " << name << ": error: " << e.what() << "\n";
+  }
+  return exit_bad_input;
+}
+
+}  // namespace mathc::cli
