@@ -7,12 +7,30 @@
 
 namespace mathc::sym {
 
+namespace {
+
+/// e_a e_b = sign * e_unit for the units e_0..e_3 = 1, i, j, k: i^2 = j^2 = k^2 = -1, ij = k = -ji, jk = i = -kj,
+/// ki = j = -ik. The product below is read off this table, not written out, so that it and core/hamilton.cpp's
+/// written-out formula are two translations of the definition (the differential test holds them together).
+struct unit_product {
+  int sign;
+  int unit;
+};
+constexpr unit_product units[4][4] = {
+    //  1        i         j         k
+    {{+1, 0}, {+1, 1}, {+1, 2}, {+1, 3}},  // 1
+    {{+1, 1}, {-1, 0}, {+1, 3}, {-1, 2}},  // i
+    {{+1, 2}, {-1, 3}, {-1, 0}, {+1, 1}},  // j
+    {{+1, 3}, {+1, 2}, {-1, 1}, {-1, 0}},  // k
+};
+
+}  // namespace
+
 quat hamilton(const quat& u, const quat& v) {
-  // (u0 + u1 i + u2 j + u3 k)(v0 + v1 i + v2 j + v3 k) with ij = k, jk = i, ki = j and ji = -k, kj = -i, ik = -j.
-  return {u[0] * v[0] - u[1] * v[1] - u[2] * v[2] - u[3] * v[3],
-          u[0] * v[1] + u[1] * v[0] + u[2] * v[3] - u[3] * v[2],
-          u[0] * v[2] - u[1] * v[3] + u[2] * v[0] + u[3] * v[1],
-          u[0] * v[3] + u[1] * v[2] - u[2] * v[1] + u[3] * v[0]};
+  quat out{0, 0, 0, 0};
+  for (int a = 0; a < 4; ++a)
+    for (int b = 0; b < 4; ++b) out[units[a][b].unit] += units[a][b].sign * u[a] * v[b];
+  return out;
 }
 
 cquat hamilton(const cquat& a, const cquat& b, quat_mode mode) {
