@@ -64,7 +64,7 @@ endfunction()
 
 # Warnings and sanitizers for every target of this project.
 function(mathc_setup_target target)
-  target_compile_features(${target} PUBLIC cxx_std_17)
+  target_compile_features(${target} PUBLIC cxx_std_20)
   target_compile_options(${target} PRIVATE -Wall -Wextra $<$<BOOL:${MATHC_WERROR}>:-Werror>)
   if(MATHC_SANITIZE)
     # float-cast-overflow is not part of `undefined` in GCC; no recovery, so that any report fails the test.

@@ -17,7 +17,7 @@ namespace mathc::cli {
 
 /// An expression evaluated over symbolic inputs.
 struct symbolic_result {
-  lang::symbolic_backend::value value;
+  sym::symbolic_backend::value value;
   std::vector<sym::variable> variables;  ///< the declared inputs, in order
 };
 

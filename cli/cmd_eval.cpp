@@ -17,7 +17,7 @@ namespace mathc::cli {
 
 int eval(const std::string& text, const std::string& source_name, std::ostream& out, std::ostream& err) {
   lang::source_file const file{source_name, text};
-  lang::session session;
+  num::session session;
   try {
     session.run(file, [&](const std::string& printed) { out << printed << std::flush; });
   } catch (const lang::located_error& e) {

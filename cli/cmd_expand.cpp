@@ -52,13 +52,13 @@ std::optional<symbolic_result> evaluate_symbolically(const std::string& command,
   const proofs::identity& id = declared.identities.front();
 
   symbolic_result out;
-  lang::symbolic_backend backend;
-  lang::scope<lang::symbolic_backend::value> env;
+  sym::symbolic_backend backend;
+  lang::scope<sym::symbolic_backend::value> env;
   env.mode = m;
-  lang::evaluator<lang::symbolic_backend> ev(backend, env);
+  lang::evaluator<sym::symbolic_backend> ev(backend, env);
   for (const auto& b : id.scope) {
     if (b->from == proofs::binding::source::input) {
-      env.variables[b->name] = lang::symbolic_input(b->name, b->kind);
+      env.variables[b->name] = sym::symbolic_input(b->name, b->kind);
       out.variables.push_back({b->name, b->kind});
       continue;
     }

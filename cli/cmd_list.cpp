@@ -49,13 +49,13 @@ json identity_json(const proofs::identity& id, bool expand) {
   j["inputs"] = inputs;
   if (!expand) return j;
   try {
-    lang::symbolic_backend backend;
+    sym::symbolic_backend backend;
     auto const s = proofs::evaluate_sides(backend, id, [](const proofs::binding& b, std::size_t) {
-      return lang::symbolic_input(b.name, b.kind);
+      return sym::symbolic_input(b.name, b.kind);
     });
     sym::expand_options options;
     options.variables = variables;
-    auto side = [&](const lang::symbolic_backend::value& v) { return cli::expansion_json(sym::expansion_of(v, options)); };
+    auto side = [&](const sym::symbolic_backend::value& v) { return cli::expansion_json(sym::expansion_of(v, options)); };
     j["lhs"] = side(s.lhs);
     j["rhs"] = side(s.rhs);
     j["given"] = s.given_lhs ? json::array({side(*s.given_lhs), side(*s.given_rhs)}) : json(nullptr);

@@ -3,6 +3,7 @@
 
 #include "core/cb.hpp"
 #include "core/det.hpp"
+#include "core/lang/backend.hpp"
 #include "core/lang/error.hpp"
 #include "core/format.hpp"
 #include "core/hamilton.hpp"
@@ -13,7 +14,7 @@
 
 #include <cmath>
 
-namespace mathc::lang {
+namespace mathc::num {
 namespace {
 
 using num::complex;
@@ -155,7 +156,7 @@ std::vector<numeric_backend::element> numeric_backend::inverse(const value& squa
   std::vector<element> out(square.size(), element(lanes_));
   for (Eigen::Index t = 0; t < lanes_; ++t) {
     Eigen::FullPivLU<Eigen::MatrixXcd> const lu(lane(square, t));
-    if (!lu.isInvertible()) throw domain_error("inv: the " + shape_of(square) + " matrix is singular");
+    if (!lu.isInvertible()) throw domain_error("inv: the " + lang::shape_of(square) + " matrix is singular");
     Eigen::MatrixXcd const m = lu.inverse();
     for (Eigen::Index k = 0; k < m.size(); ++k) out[k](t) = m.data()[k];
   }
@@ -189,4 +190,6 @@ numeric_backend::value numeric_backend::broadcast(const Eigen::MatrixXcd& m, boo
   return v;
 }
 
-}  // namespace mathc::lang
+}  // namespace mathc::num
+
+static_assert(mathc::lang::backend<mathc::num::numeric_backend>);

@@ -12,21 +12,23 @@
 
 #include <array>
 #include <complex>
+#include <cmath>
 #include <optional>
 #include <vector>
 
-namespace mathc::lang {
+namespace mathc::num {
 
 class numeric_backend {
  public:
   using element = Eigen::ArrayXcd;  ///< one entry per lane
-  using value = basic_value<element>;
+  using value = lang::basic_value<element>;
   using quat4 = std::array<element, 4>;
 
   explicit numeric_backend(Eigen::Index lanes = 1) : lanes_(lanes) {}
   Eigen::Index lanes() const { return lanes_; }
 
   element constant(std::complex<double> c) const { return element::Constant(lanes_, c); }
+  element pi() const { return constant(std::acos(-1.0)); }
   std::optional<std::complex<double>> as_constant(const element& e) const;
 
   element add(const element& a, const element& b) const { return a + b; }
@@ -75,4 +77,4 @@ class numeric_backend {
   bool finite_only_ = false;
 };
 
-}  // namespace mathc::lang
+}  // namespace mathc::num

@@ -6,19 +6,19 @@
 
 #include <string>
 
-namespace mathc::lang {
+namespace mathc::num {
 
-numeric_backend::value numeric_input(const numeric_backend& b, input_kind kind,
+numeric_backend::value numeric_input(const numeric_backend& b, lang::input_kind kind,
                                      const Eigen::MatrixXcd& lanes_by_component) {
-  auto const n = static_cast<Eigen::Index>(components(kind));
+  auto const n = static_cast<Eigen::Index>(lang::components(kind));
   if (lanes_by_component.rows() != n || lanes_by_component.cols() != b.lanes())
-    throw error(std::string("numeric_input: a ") + to_string(kind) + " over " + std::to_string(b.lanes()) +
+    throw error(std::string("numeric_input: a ") + lang::to_string(kind) + " over " + std::to_string(b.lanes()) +
                 " lanes needs a " + std::to_string(n) + "x" + std::to_string(b.lanes()) + " matrix, got " +
                 std::to_string(lanes_by_component.rows()) + "x" + std::to_string(lanes_by_component.cols()));
   numeric_backend::value v;
   v.rows = 1;
   v.cols = static_cast<std::size_t>(n);
-  v.complex = is_complex(kind);
+  v.complex = lang::is_complex(kind);
   for (Eigen::Index k = 0; k < n; ++k) {
     numeric_backend::element e = lanes_by_component.row(k).transpose().array();
     if (!v.complex) e = e.real().cast<std::complex<double>>();
@@ -27,4 +27,4 @@ numeric_backend::value numeric_input(const numeric_backend& b, input_kind kind,
   return v;
 }
 
-}  // namespace mathc::lang
+}  // namespace mathc::num

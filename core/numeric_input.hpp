@@ -9,13 +9,13 @@
 
 #include <Eigen/Core>
 
-namespace mathc::lang {
+namespace mathc::num {
 
 /// The value of a variable of kind `kind`, lane t of component k being `lanes_by_component(k, t)`: a 1x1 for
 /// real and complex, a 1x4 (scalar first) for quat and cquat, with the kind's complex flag. For the real kinds
 /// (real, quat) only the real parts are taken, so the value has no imaginary part.
-/// !!! `lanes_by_component` must have components(kind) rows and b.lanes() columns: a mathc::error otherwise.
-numeric_backend::value numeric_input(const numeric_backend& b, input_kind kind,
+/// !!! `lanes_by_component` must have lang::components(kind) rows and b.lanes() columns: a mathc::error otherwise.
+numeric_backend::value numeric_input(const numeric_backend& b, lang::input_kind kind,
                                      const Eigen::MatrixXcd& lanes_by_component);
 
-}  // namespace mathc::lang
+}  // namespace mathc::num

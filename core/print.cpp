@@ -3,7 +3,7 @@
 
 #include "core/format.hpp"
 
-namespace mathc::lang {
+namespace mathc::num {
 
 std::string format_assignment(const std::string& name, const Eigen::MatrixXcd& value) {
   std::string out = name + " = ";
@@ -19,4 +19,4 @@ std::string format_assignment(const std::string& name, const Eigen::MatrixXcd& v
   return out + "]";
 }
 
-}  // namespace mathc::lang
+}  // namespace mathc::num

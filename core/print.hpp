@@ -7,9 +7,9 @@
 
 #include <string>
 
-namespace mathc::lang {
+namespace mathc::num {
 
 /// `name = ...`, without a final newline; rows after the first start a new line.
 std::string format_assignment(const std::string& name, const Eigen::MatrixXcd& value);
 
-}  // namespace mathc::lang
+}  // namespace mathc::num

@@ -10,19 +10,19 @@
 
 #include <string>
 
-namespace mathc::lang {
+namespace mathc::num {
 
 class session {
  public:
   /// Runs one statement and returns what it prints, each `name = value` followed by a newline.
-  std::string execute(const statement& s);
+  std::string execute(const lang::statement& s);
 
   /// Parses all of `file` first (a parse error runs nothing), then runs it statement by statement, passing
   /// each statement's printout to `emit` as soon as it is made. Throws parse_error or eval_error.
   template <class Emit>
-  void run(const source_file& file, Emit emit);
+  void run(const lang::source_file& file, Emit emit);
 
-  const scope<numeric_backend::value>& variables() const { return scope_; }
+  const lang::scope<numeric_backend::value>& variables() const { return scope_; }
 
  private:
   numeric_backend backend_ = finite_backend();
@@ -31,15 +31,15 @@ class session {
     b.set_finite_only(true);
     return b;
   }
-  scope<numeric_backend::value> scope_;
+  lang::scope<numeric_backend::value> scope_;
 };
 
-}  // namespace mathc::lang
+}  // namespace mathc::num
 
 #include "core/lang/parser.hpp"
 
 template <class Emit>
-void mathc::lang::session::run(const source_file& file, Emit emit) {
-  program const p = parse_program(file);
+void mathc::num::session::run(const lang::source_file& file, Emit emit) {
+  lang::program const p = lang::parse_program(file);
   for (const auto& s : p.statements) emit(execute(s));
 }

@@ -16,9 +16,9 @@ using GiNaC::ex;
 
 std::vector<ex> condition_equations(const identity& id) {
   if (!id.given_lhs) return {};
-  lang::symbolic_backend backend;
+  sym::symbolic_backend backend;
   auto const s = evaluate_sides(backend, id, [](const binding& b, std::size_t) {
-    return lang::symbolic_input(b.name, b.kind);
+    return sym::symbolic_input(b.name, b.kind);
   });
   std::vector<ex> out;
   for (std::size_t k = 0; k < s.given_lhs->size(); ++k)
@@ -85,7 +85,7 @@ std::optional<GiNaC::exmap> project(const identity& id, const std::vector<ex>& e
   std::size_t k = 0;
   for (const auto& b : id.scope) {
     if (b->from != binding::source::input) continue;
-    auto const v = lang::symbolic_input(b->name, b->kind);
+    auto const v = sym::symbolic_input(b->name, b->kind);
     for (std::size_t c = 0; c < v.size(); ++c) {
       if (GiNaC::is_a<GiNaC::symbol>(v.elements[c].re)) from_trial[v.elements[c].re] = sym::from_numeric(p[k].components[c].real());
       if (GiNaC::is_a<GiNaC::symbol>(v.elements[c].im)) from_trial[v.elements[c].im] = sym::from_numeric(p[k].components[c].imag());

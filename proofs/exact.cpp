@@ -13,7 +13,7 @@
 namespace mathc::proofs {
 namespace {
 
-using lang::symbolic_backend;
+using sym::symbolic_backend;
 
 /// A number free of symbols, as `expand` prints it.
 std::string print(const GiNaC::ex& e) { return sym::print(e, sym::print_style::text, {}); }
@@ -78,7 +78,7 @@ exact_result exact_at(const identity& id, const point& p) {
 
 exact_result exact_at(const identity& id, const GiNaC::exmap& values) {
   return evaluate_exactly(id, [&](const binding& b, std::size_t) {
-    symbolic_backend::value v = lang::symbolic_input(b.name, b.kind);
+    symbolic_backend::value v = sym::symbolic_input(b.name, b.kind);
     for (auto& e : v.elements) {
       e.re = e.re.subs(values);
       e.im = e.im.subs(values);
@@ -93,7 +93,7 @@ point as_point(const identity& id, const GiNaC::exmap& values) {
   point out;
   for (const auto& b : id.scope) {
     if (b->from != binding::source::input) continue;
-    symbolic_backend::value const v = lang::symbolic_input(b->name, b->kind);
+    symbolic_backend::value const v = sym::symbolic_input(b->name, b->kind);
     input_value in{b->name, v.complex, {}, {}};
     bool exact = true;
     for (const auto& e : v.elements) {
@@ -113,7 +113,7 @@ std::vector<GiNaC::ex> input_symbols(const identity& id) {
   std::vector<GiNaC::ex> out;
   for (const auto& b : id.scope) {
     if (b->from != binding::source::input) continue;
-    for (const auto& e : lang::symbolic_input(b->name, b->kind).elements) {
+    for (const auto& e : sym::symbolic_input(b->name, b->kind).elements) {
       if (GiNaC::is_a<GiNaC::symbol>(e.re)) out.push_back(e.re);
       if (GiNaC::is_a<GiNaC::symbol>(e.im)) out.push_back(e.im);
     }

@@ -26,7 +26,7 @@ struct exact_result {
 /// not normalise to 0 is not 0 only when it evaluates to the same clear magnitude at 60 and at 120 digits.
 exact_result exact_at(const identity& id, const point& p);
 
-/// The same at the point where each input component's symbol (lang::symbolic_input's: U0, Ar1, k) has the exact
+/// The same at the point where each input component's symbol (sym::symbolic_input's: U0, Ar1, k) has the exact
 /// value `values` gives it; a symbol without one is a mathc::error.
 exact_result exact_at(const identity& id, const GiNaC::exmap& values);
 

@@ -20,14 +20,14 @@ namespace mathc::proofs {
 namespace {
 
 using GiNaC::ex;
-using lang::symbolic_backend;
+using sym::symbolic_backend;
 
 /// `sumsq(X) - sumsq(Y)` when `f` is that, up to sign, for two of the identity's quaternion inputs.
 std::optional<std::string> recognise(const identity& id, const ex& f) {
   std::vector<std::pair<std::string, ex>> norms;
   for (const auto& b : id.scope)
     if (b->from == binding::source::input && lang::components(b->kind) == 4) {
-      symbolic_backend::value const v = lang::symbolic_input(b->name, b->kind);
+      symbolic_backend::value const v = sym::symbolic_input(b->name, b->kind);
       ex re = 0, im = 0;
       for (const auto& e : v.elements) re += GiNaC::pow(e.re, 2), im += GiNaC::pow(e.im, 2);
       if (b->kind == lang::input_kind::quat) {
@@ -118,7 +118,7 @@ proof prove(const identity& id) {
   symbolic_backend backend;
   sides<symbolic_backend> s;
   try {
-    s = evaluate_sides(backend, id, [](const binding& b, std::size_t) { return lang::symbolic_input(b.name, b.kind); });
+    s = evaluate_sides(backend, id, [](const binding& b, std::size_t) { return sym::symbolic_input(b.name, b.kind); });
   } catch (const error& e) {
     out.message = e.what();
     return out;

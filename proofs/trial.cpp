@@ -17,7 +17,7 @@
 namespace mathc::proofs {
 namespace {
 
-using lang::numeric_backend;
+using num::numeric_backend;
 using complex = std::complex<double>;
 
 constexpr Eigen::Index batch_lanes = 250;
@@ -96,7 +96,7 @@ std::vector<component_ref> component_symbols(const identity& id) {
   std::vector<component_ref> out;
   std::size_t k = 0;
   for (const binding* b : input_bindings(id)) {
-    lang::symbolic_backend::value const v = lang::symbolic_input(b->name, b->kind);
+    sym::symbolic_backend::value const v = sym::symbolic_input(b->name, b->kind);
     for (std::size_t c = 0; c < v.size(); ++c) {
       if (GiNaC::is_a<GiNaC::symbol>(v.elements[c].re)) out.push_back({k, c, false, v.elements[c].re});
       if (GiNaC::is_a<GiNaC::symbol>(v.elements[c].im)) out.push_back({k, c, true, v.elements[c].im});
@@ -112,9 +112,9 @@ std::vector<component_ref> component_symbols(const identity& id) {
 class condition_solver {
  public:
   explicit condition_solver(const identity& id) : symbols_(component_symbols(id)) {
-    lang::symbolic_backend backend;
+    sym::symbolic_backend backend;
     auto const s = evaluate_sides(backend, id, [](const binding& b, std::size_t) {
-      return lang::symbolic_input(b.name, b.kind);
+      return sym::symbolic_input(b.name, b.kind);
     });
     for (std::size_t e = 0; e < s.given_lhs->size(); ++e)
       for (const GiNaC::ex& d : {s.given_lhs->elements[e].re - s.given_rhs->elements[e].re,
@@ -246,7 +246,7 @@ sides<numeric_backend> evaluate_batch(const identity& id, const std::vector<poin
     Eigen::MatrixXcd lanes(lang::components(b.kind), points.size());
     for (std::size_t t = 0; t < points.size(); ++t)
       for (std::size_t c = 0; c < lang::components(b.kind); ++c) lanes(c, t) = points[t][k].components[c];
-    return lang::numeric_input(backend, b.kind, lanes);
+    return num::numeric_input(backend, b.kind, lanes);
   });
 }
 

@@ -19,7 +19,7 @@ std::string pad_left(const std::string& s, std::size_t w) { return std::string(w
 
 }  // namespace
 
-linear_map matrix_of(const lang::symbolic_backend::value& v, const variable& wrt, const std::string& what) {
+linear_map matrix_of(const sym::symbolic_backend::value& v, const variable& wrt, const std::string& what) {
   std::vector<GiNaC::realsymbol> symbols;
   linear_map m;
   for (const auto& n : symbol_names(wrt)) {

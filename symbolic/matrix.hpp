@@ -33,7 +33,7 @@ class not_linear : public error {
 /// component by each of wrt's symbols.
 /// !!! Throws not_linear, "WHAT is not linear in V: ...", when a component is not 0 at V = 0 or has a non-zero
 /// second derivative by two of V's symbols.
-linear_map matrix_of(const lang::symbolic_backend::value& v, const variable& wrt, const std::string& what);
+linear_map matrix_of(const sym::symbolic_backend::value& v, const variable& wrt, const std::string& what);
 
 /// The matrix as a table, the column labels on the first line and each row's label before it; entries right
 /// aligned, in GiNaC syntax, their terms in print()'s order.

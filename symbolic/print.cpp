@@ -473,7 +473,7 @@ std::string print(const ex& x, print_style style, const std::vector<variable>& v
   return p.str(x);
 }
 
-expansion expansion_of(const lang::symbolic_backend::value& v, const expand_options& options) {
+expansion expansion_of(const sym::symbolic_backend::value& v, const expand_options& options) {
   if (options.collect) {
     bool const known = std::any_of(options.variables.begin(), options.variables.end(),
                                    [&](const variable& x) { return x.name == *options.collect; });
@@ -562,7 +562,7 @@ expansion expansion_of(const lang::symbolic_backend::value& v, const expand_opti
 }
 
 std::string print_fraction(const ex& x, const std::vector<variable>& variables) {
-  lang::symbolic_backend::value v;
+  sym::symbolic_backend::value v;
   v.elements.push_back({x, 0});
   expand_options options;
   options.variables = variables;

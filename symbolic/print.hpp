@@ -63,7 +63,7 @@ struct expansion {
 /// Expands each component of `v`: a polynomial component is expanded, a rational one normal()ised and the
 /// numerators put over the least common multiple of the denominators.
 /// !!! A `collect` that names no variable of `options.variables` is a mathc::error.
-expansion expansion_of(const lang::symbolic_backend::value& v, const expand_options& options);
+expansion expansion_of(const sym::symbolic_backend::value& v, const expand_options& options);
 
 /// `[0] = U0*V0+U1*V1+U2*V2+U3*V3`, a line per component (`[r,c]` for a matrix; `re[0]`, then `im[0]` lines,
 /// for a complex value); a common denominator first, as `d = ...`, and the components as `N/d`.

@@ -5,6 +5,7 @@
 // Twin: core/numeric_backend.cpp.
 #include "symbolic/symbolic_backend.hpp"
 
+#include "core/lang/backend.hpp"
 #include "core/lang/error.hpp"
 #include "core/format.hpp"
 #include "symbolic/cb.hpp"
@@ -20,7 +21,7 @@
 #include <cstdlib>
 #include <string>
 
-namespace mathc::lang {
+namespace mathc::sym {
 namespace {
 
 using GiNaC::ex;
@@ -80,10 +81,7 @@ ex shortest_decimal(double x) {
   return negative ? ex(-value) : ex(value);
 }
 
-ex exact_constant(double x) {
-  if (x == std::acos(-1.0)) return GiNaC::Pi;
-  return shortest_decimal(x);
-}
+ex exact_constant(double x) { return shortest_decimal(x); }
 
 bool has_symbol(const ex& e) {
   if (GiNaC::is_a<GiNaC::symbol>(e)) return true;
@@ -326,7 +324,7 @@ std::vector<element> symbolic_backend::inverse(const value& square) const {
   bool const real = is_real_matrix(square);
   GiNaC::matrix const m = ginac_matrix(square, real);
   if (sym::is_zero(m.determinant()))
-    throw domain_error("inv: the " + shape_of(square) + " matrix is singular");
+    throw domain_error("inv: the " + lang::shape_of(square) + " matrix is singular");
   GiNaC::matrix const inverse = m.inverse();
   std::vector<element> out;
   for (std::size_t c = 0; c < square.cols; ++c)
@@ -339,20 +337,20 @@ element symbolic_backend::determinant(const value& square) const {
   return split(ginac_matrix(square, real).determinant(), real);
 }
 
-symbolic_backend::value symbolic_input(std::string_view name, input_kind kind) {
+symbolic_backend::value symbolic_input(std::string_view name, lang::input_kind kind) {
   symbolic_backend::value v;
   v.rows = 1;
-  v.cols = components(kind);
-  v.complex = is_complex(kind);
+  v.cols = lang::components(kind);
+  v.complex = lang::is_complex(kind);
   switch (kind) {
-    case input_kind::real: v.elements = {real_element(sym::symbol(std::string(name)))}; break;
-    case input_kind::complex: v.elements = {sym::complex_symbol(name)}; break;
-    case input_kind::quat: {
+    case lang::input_kind::real: v.elements = {real_element(sym::symbol(std::string(name)))}; break;
+    case lang::input_kind::complex: v.elements = {sym::complex_symbol(name)}; break;
+    case lang::input_kind::quat: {
       quat4 const q = from(sym::quat_symbols(name));
       v.elements.assign(q.begin(), q.end());
       break;
     }
-    case input_kind::cquat: {
+    case lang::input_kind::cquat: {
       quat4 const q = from(sym::cquat_symbols(name));
       v.elements.assign(q.begin(), q.end());
       break;
@@ -403,4 +401,6 @@ Eigen::MatrixXcd to_numeric(const symbolic_backend::value& v) {
   return out;
 }
 
-}  // namespace mathc::lang
+}  // namespace mathc::sym
+
+static_assert(mathc::lang::backend<mathc::sym::symbolic_backend>);

@@ -21,18 +21,19 @@
 #include <string_view>
 #include <vector>
 
-namespace mathc::lang {
+namespace mathc::sym {
 
 class symbolic_backend {
  public:
   using element = sym::complex;  ///< re + i*im, both real expressions
-  using value = basic_value<element>;
+  using value = lang::basic_value<element>;
   using quat4 = std::array<element, 4>;
 
   /// The exact value of a literal: the shortest decimal that reads back as the same double, as a rational
   /// (0.1 is 1/10, not the double's dyadic 3602879701896397/36028797018963968), so that `0.1*10` is exactly 1.
-  /// The double nearest pi, which is how the evaluator passes `pi`, is GiNaC's Pi, so cos(pi/6) is sqrt(3)/2.
   element constant(std::complex<double> c) const;
+  /// GiNaC's Pi, so that cos(pi/6) is sqrt(3)/2; a literal 3.141592653589793 stays the rational it reads as.
+  element pi() const { return {GiNaC::Pi, 0}; }
   /// The value when the element has no symbol in it (evalf() of each part), nullopt otherwise.
   std::optional<std::complex<double>> as_constant(const element& e) const;
 
@@ -83,7 +84,7 @@ class symbolic_backend {
 /// 1x1 {k, 0}; a complex z the complex 1x1 {zr, zi}; a quat U the 1x4 [U0 U1 U2 U3]; a cquat A the complex 1x4
 /// [Ar0+i*Ai0 ... Ar3+i*Ai3]. The symbols come from sym::symbol, so they are those sym::bind substitutes.
 /// !!! Names are not checked for clashes: a real `U0` and a quat `U` share a symbol.
-symbolic_backend::value symbolic_input(std::string_view name, input_kind kind);
+symbolic_backend::value symbolic_input(std::string_view name, lang::input_kind kind);
 
 /// Every element with the substitution `m` (from symbols, as sym::bind makes) applied, as sym::subs does but
 /// visiting each shared subexpression once: with exact values for all the symbols, the exact value of the
@@ -94,4 +95,4 @@ symbolic_backend::value substitute(const symbolic_backend::value& v, const GiNaC
 /// !!! A value with a symbol left in it is a mathc::error naming the expression.
 Eigen::MatrixXcd to_numeric(const symbolic_backend::value& v);
 
-}  // namespace mathc::lang
+}  // namespace mathc::sym

@@ -5,23 +5,12 @@
 // scalar and a matrix product otherwise; `^` is the Hamilton product between 4-vectors and a power between
 // scalars; indices are 0-based and slices inclusive.
 //
-// A Backend provides:
-//   using element;                                  one number per trial (numeric) or one expression (symbolic)
-//   element constant(std::complex<double>)
-//   element add, subtract, multiply, divide (element, element); negate, cconj, real, imag, abs, cos, sin
-//           (element); power(element, element, bool complex), sqrt(element, bool complex): a real-kind power
-//           or root with no real value is an error, as a complex-kind one is not
-//   std::optional<std::complex<double>> as_constant(element)   the same value in every trial, if it is
-//   quat4 hamilton, cb (quat4, quat4, bool complex, quat_mode); conj, qinv, cinv, det, unit_v (quat4, ...)
-//   element sumsq(elements, bool complex), dot(elements, elements, bool complex), unit_v(element, bool complex),
-//           heronf(element, element, element)
-//   elements inverse(value), element determinant(value)     square matrices
-// where quat4 is std::array<element, 4>, scalar first. Each may throw mathc::error; the evaluator adds the
-// place.
+// What a backend provides is the concept lang::backend (core/lang/backend.hpp).
 #pragma once
 
 #include "core/lang/error.hpp"
 #include "core/lang/ast.hpp"
+#include "core/lang/backend.hpp"
 #include "core/lang/builtins.hpp"
 #include "core/lang/definitions.hpp"
 #include "core/lang/diagnostic.hpp"
@@ -68,16 +57,7 @@ inline constexpr double max_index = 1e15;
 /// Calls of user functions and rebindings nested deeper than this are an error.
 inline constexpr int max_call_depth = 200;
 
-/// Whether a Backend checks every value it makes with `check_result(value)`, which throws mathc::error on one
-/// it refuses (the numeric backend in a session, on overflow); the innermost node then names the place.
-template <class Backend, class = void>
-struct has_result_check : std::false_type {};
-template <class Backend>
-struct has_result_check<Backend, std::void_t<decltype(std::declval<const Backend&>().check_result(
-                                     std::declval<const basic_value<typename Backend::element>&>()))>>
-    : std::true_type {};
-
-template <class Backend>
+template <backend Backend>
 class evaluator {
  public:
   using element = typename Backend::element;
@@ -345,7 +325,7 @@ class evaluator {
     if (auto it = env_->variables.find(n.id); it != env_->variables.end()) return it->second;
     if (auto c = find_constant(n.id)) {
       switch (*c) {
-        case constant::pi: return scalar(backend_.constant(std::acos(-1.0)), false);
+        case constant::pi: return scalar(backend_.pi(), false);
         case constant::imaginary_unit: return scalar(backend_.constant({0, 1}), true);
         case constant::x0: {
           value v = shaped(1, 4, false);
@@ -381,7 +361,7 @@ class evaluator {
   value located(source_span span, F f) {
     try {
       value v = f();
-      if constexpr (has_result_check<Backend>::value) backend_.check_result(v);
+      if constexpr (checks_results<Backend>) backend_.check_result(v);
       return v;
     } catch (const located_error&) {
       throw;

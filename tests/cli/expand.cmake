@@ -61,3 +61,8 @@ mathc_cli_test("classify exits 1 when a verdict is not the expected one" 1 "refu
 mathc_cli_test("classify of a suite that does not parse names file, line and column" 2
   "unclosed.mcv:6:18: error: expected '\\)' to close '\\(', got '=='" classify ${PROJECT_SOURCE_DIR}/tests/proofs/inputs/unclosed.mcv)
 mathc_cli_test("classify --help explains the cells" 0 "ROW.PROPERTY" classify --help)
+
+# `pi` reaches the symbolic backend as Pi, not as a double: a literal that happens to equal pi's double is not Pi.
+mathc_cli_test("expand: pi is Pi" 0 "^\\[0\\] = k\\*Pi$" expand "pi*k" --vars "k : real")
+mathc_cli_test("expand: a literal equal to pi's double is that rational" 0 "^\\[0\\] = 3141592653589793\\*k/1000000000000000$"
+  expand "3.141592653589793*k" --vars "k : real")

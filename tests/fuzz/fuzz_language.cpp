@@ -19,7 +19,7 @@ namespace {
 using namespace mathc;
 
 void run_numeric(const lang::source_file& file) {
-  lang::session session;
+  num::session session;
   try {
     session.run(file, [](const std::string&) {});
   } catch (const lang::located_error& e) {
@@ -35,13 +35,13 @@ void run_symbolic(const lang::source_file& file) {
   } catch (const lang::located_error&) {
     return;  // not one expression: the numeric run covered the parser
   }
-  lang::symbolic_backend backend;
-  lang::scope<lang::symbolic_backend::value> env;
+  sym::symbolic_backend backend;
+  lang::scope<sym::symbolic_backend::value> env;
   for (auto [name, kind] : {std::pair{"U", lang::input_kind::quat}, std::pair{"V", lang::input_kind::quat},
                             std::pair{"A", lang::input_kind::cquat}, std::pair{"k", lang::input_kind::real},
                             std::pair{"z", lang::input_kind::complex}})
-    env.variables[name] = lang::symbolic_input(name, kind);
-  lang::evaluator<lang::symbolic_backend> ev(backend, env);
+    env.variables[name] = sym::symbolic_input(name, kind);
+  lang::evaluator<sym::symbolic_backend> ev(backend, env);
   try {
     (void)ev.evaluate(*expr);
   } catch (const lang::located_error& e) {

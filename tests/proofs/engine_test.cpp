@@ -205,7 +205,7 @@ TEST_CASE("a symbolic proof that runs too long is stopped, the numeric evidence 
       "holds big: sumsq(qinv(A^B^C^A^B^C^A^B)^(A^B^C^A^B^C^A^B)) == 1\n");
   run_options options;
   options.trials = 50;
-  options.timeout = 0.2;
+  options.timeout = 1;  // room for the trials and exact points under a sanitizer on a busy machine; the proof takes far longer
   std::vector<result> const r = run({&s.identities[0]}, options);
   CHECK(r[0].got == verdict::numeric);
   CHECK(r[0].trials > 0);

@@ -14,16 +14,16 @@
 namespace mathc::test {
 
 /// `text` evaluated over the symbols of `variables` (docs/suites.md, "Symbols"), in `mode`.
-inline lang::symbolic_backend::value evaluate_symbolic(const std::string& text,
+inline sym::symbolic_backend::value evaluate_symbolic(const std::string& text,
                                                        const std::vector<sym::variable>& variables,
                                                        quat_mode mode = quat_mode::standard) {
   lang::source_file const file{"<test>", text};
   lang::expr_ptr const e = lang::parse_expression(file);
-  lang::symbolic_backend backend;
-  lang::scope<lang::symbolic_backend::value> env;
+  sym::symbolic_backend backend;
+  lang::scope<sym::symbolic_backend::value> env;
   env.mode = mode;
-  for (const auto& v : variables) env.variables[v.name] = lang::symbolic_input(v.name, v.kind);
-  lang::evaluator<lang::symbolic_backend> ev(backend, env);
+  for (const auto& v : variables) env.variables[v.name] = sym::symbolic_input(v.name, v.kind);
+  lang::evaluator<sym::symbolic_backend> ev(backend, env);
   return ev.evaluate(*e);
 }
 

@@ -32,9 +32,9 @@ using GiNaC::ex;
 using mathc::quat_mode;
 using mathc::lang::evaluator;
 using mathc::lang::input_kind;
-using mathc::lang::numeric_backend;
+using mathc::num::numeric_backend;
 using mathc::lang::scope;
-using mathc::lang::symbolic_backend;
+using mathc::sym::symbolic_backend;
 using mathc::test::is_identically;
 using mathc::test::random_source;
 using svalue = symbolic_backend::value;
@@ -46,12 +46,12 @@ namespace {
 scope<svalue> symbolic_scope(quat_mode mode = quat_mode::standard) {
   scope<svalue> env;
   env.mode = mode;
-  env.variables["U"] = mathc::lang::symbolic_input("U", input_kind::quat);
-  env.variables["V"] = mathc::lang::symbolic_input("V", input_kind::quat);
-  env.variables["A"] = mathc::lang::symbolic_input("A", input_kind::cquat);
-  env.variables["B"] = mathc::lang::symbolic_input("B", input_kind::cquat);
-  env.variables["k"] = mathc::lang::symbolic_input("k", input_kind::real);
-  env.variables["z"] = mathc::lang::symbolic_input("z", input_kind::complex);
+  env.variables["U"] = mathc::sym::symbolic_input("U", input_kind::quat);
+  env.variables["V"] = mathc::sym::symbolic_input("V", input_kind::quat);
+  env.variables["A"] = mathc::sym::symbolic_input("A", input_kind::cquat);
+  env.variables["B"] = mathc::sym::symbolic_input("B", input_kind::cquat);
+  env.variables["k"] = mathc::sym::symbolic_input("k", input_kind::real);
+  env.variables["z"] = mathc::sym::symbolic_input("z", input_kind::complex);
   return env;
 }
 
@@ -144,7 +144,7 @@ TEST_CASE("U*V: the CB product of parsed symbolic quats is docs/algebra.md's wri
   SECTION("a column quat keeps its orientation") {
     scope<svalue> env = symbolic_scope();
     for (std::string const n : {"U0", "U1", "U2", "U3", "V0", "V1", "V2", "V3"})
-      env.variables[n] = mathc::lang::symbolic_input(n, input_kind::real);
+      env.variables[n] = mathc::sym::symbolic_input(n, input_kind::real);
     svalue const c = evaluate("[U0; U1; U2; U3]*[V0; V1; V2; V3]", env);
     CHECK((c.rows == 4 && c.cols == 1));
     CHECK_THAT(real_quat(c), is_identically(expected));
@@ -261,7 +261,7 @@ TEST_CASE("inv and det of square matrices are exact", "[symbolic][evaluate][matr
     REQUIRE((b.rows == 2 && b.cols == 1));
     // Exact, but not in normal form: sym::heronf leaves its radicand unexpanded, and normal() does not look inside
     // sqrt(-(-8+sqrt(52))*(8+sqrt(52))*(-2+sqrt(52))*(2+sqrt(52))), which is sqrt(576)/4 = 6 after expand().
-    Eigen::MatrixXcd const value = mathc::lang::to_numeric(b);
+    Eigen::MatrixXcd const value = mathc::sym::to_numeric(b);
     CHECK(std::abs(value(0) - std::complex<double>(0, 3)) < 1e-14);
     CHECK(std::abs(value(1) - std::complex<double>(4, 3)) < 1e-14);
   }
@@ -278,10 +278,10 @@ TEST_CASE("an exact point: inputs substituted or given as constants evaluate exa
   GiNaC::exmap m;
   sym::bind(m, "U", num::quat(1, 2, 3, 4));
   sym::bind(m, "V", num::quat(0.5, -1, 0, 2));
-  svalue const w = mathc::lang::substitute(evaluate("U*V"), m);
+  svalue const w = mathc::sym::substitute(evaluate("U*V"), m);
   // (U*V)(0) = u0 v0 + u1 v1 + u2 v2 + u3 v3 = 0.5 - 2 + 0 + 8
   CHECK(is_exactly(w.elements[0].re, GiNaC::numeric(13, 2)));
-  CHECK(mathc::lang::to_numeric(w)(0, 0) == std::complex<double>(6.5, 0));
+  CHECK(mathc::sym::to_numeric(w)(0, 0) == std::complex<double>(6.5, 0));
 
   SECTION("qinv(U)^U at constants is exactly x0, without normal()") {
     scope<svalue> env;
@@ -294,13 +294,13 @@ TEST_CASE("an exact point: inputs substituted or given as constants evaluate exa
     numeric_backend const b(3);
     Eigen::MatrixXcd lanes(4, 3);
     lanes << 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, std::complex<double>(12, 1);
-    nvalue const u = mathc::lang::numeric_input(b, input_kind::quat, lanes);
+    nvalue const u = mathc::num::numeric_input(b, input_kind::quat, lanes);
     CHECK((u.rows == 1 && u.cols == 4 && !u.complex));
     CHECK(b.lane(u, 2) == Eigen::RowVector4cd(3, 6, 9, 12));  // real kind: the imaginary part is dropped
-    nvalue const a = mathc::lang::numeric_input(b, input_kind::cquat, lanes);
+    nvalue const a = mathc::num::numeric_input(b, input_kind::cquat, lanes);
     CHECK(a.complex);
     CHECK(b.lane(a, 2)(0, 3) == std::complex<double>(12, 1));
-    CHECK_THROWS_AS(mathc::lang::numeric_input(b, input_kind::real, lanes), mathc::error);
+    CHECK_THROWS_AS(mathc::num::numeric_input(b, input_kind::real, lanes), mathc::error);
   }
   SECTION("kinds are spelled as suites spell them") {
     for (auto k : {input_kind::real, input_kind::complex, input_kind::quat, input_kind::cquat})
@@ -410,12 +410,12 @@ struct batch {
   scope<nvalue> numeric_scope(const numeric_backend& nb, quat_mode mode) const {
     scope<nvalue> env;
     env.mode = mode;
-    env.variables["U"] = mathc::lang::numeric_input(nb, input_kind::quat, u);
-    env.variables["V"] = mathc::lang::numeric_input(nb, input_kind::quat, v);
-    env.variables["A"] = mathc::lang::numeric_input(nb, input_kind::cquat, a);
-    env.variables["B"] = mathc::lang::numeric_input(nb, input_kind::cquat, b);
-    env.variables["k"] = mathc::lang::numeric_input(nb, input_kind::real, k);
-    env.variables["z"] = mathc::lang::numeric_input(nb, input_kind::complex, z);
+    env.variables["U"] = mathc::num::numeric_input(nb, input_kind::quat, u);
+    env.variables["V"] = mathc::num::numeric_input(nb, input_kind::quat, v);
+    env.variables["A"] = mathc::num::numeric_input(nb, input_kind::cquat, a);
+    env.variables["B"] = mathc::num::numeric_input(nb, input_kind::cquat, b);
+    env.variables["k"] = mathc::num::numeric_input(nb, input_kind::real, k);
+    env.variables["z"] = mathc::num::numeric_input(nb, input_kind::complex, z);
     return env;
   }
 
@@ -484,7 +484,7 @@ void compare(const std::string& text, const batch& inputs, quat_mode mode, tally
   ++out.checked;
   for (int t = 0; t < lanes; ++t) {
     Eigen::MatrixXcd const want = nb.lane(nv, t);
-    Eigen::MatrixXcd const got = mathc::lang::to_numeric(mathc::lang::substitute(sv, inputs.substitution(t)));
+    Eigen::MatrixXcd const got = mathc::sym::to_numeric(mathc::sym::substitute(sv, inputs.substitution(t)));
     double const scale = std::max(want.cwiseAbs().maxCoeff(), got.cwiseAbs().maxCoeff());
     double const diff = (want - got).cwiseAbs().maxCoeff();
     if (scale > 0) out.worst = std::max(out.worst, diff / scale);

@@ -17,6 +17,8 @@
 
 namespace sym = mathc::sym;
 using namespace mathc::lang;
+using mathc::sym::symbolic_backend;
+using mathc::sym::symbolic_input;
 using mathc::test::is_identically;
 using svalue = symbolic_backend::value;
 

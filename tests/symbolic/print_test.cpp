@@ -28,7 +28,7 @@ using lang::input_kind;
 namespace {
 
 /// `text` evaluated over the symbols of `variables`, in `mode`.
-lang::symbolic_backend::value evaluate(const std::string& text, const std::vector<sym::variable>& variables,
+sym::symbolic_backend::value evaluate(const std::string& text, const std::vector<sym::variable>& variables,
                                        mathc::quat_mode mode = mathc::quat_mode::standard) {
   return mathc::test::evaluate_symbolic(text, variables, mode);
 }

@@ -16,6 +16,9 @@
 #include <vector>
 
 using namespace mathc::lang;
+using mathc::num::format_assignment;
+using mathc::num::numeric_backend;
+using mathc::num::session;
 
 namespace {
 

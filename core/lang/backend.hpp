@@ -1,0 +1,65 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// core/lang/backend.hpp: what the evaluator (core/lang/evaluate.hpp) needs of a backend, as a concept. Two models:
+// core/numeric_backend.hpp (an element is one number per trial of a batch) and symbolic/symbolic_backend.hpp
+// (one expression). Each operation may throw mathc::error; the evaluator adds the place.
+#pragma once
+
+#include "core/lang/mode.hpp"
+#include "core/lang/value.hpp"
+
+#include <array>
+#include <complex>
+#include <concepts>
+#include <optional>
+#include <vector>
+
+namespace mathc::lang {
+
+template <class B>
+concept backend = requires(const B& b, const typename B::element& e, const typename B::quat4& q,
+                           const std::vector<typename B::element>& v, const typename B::value& m,
+                           std::complex<double> c, bool complex, quat_mode mode) {
+  requires std::same_as<typename B::value, basic_value<typename B::element>>;
+  requires std::same_as<typename B::quat4, std::array<typename B::element, 4>>;
+  // Constants: a literal's double, and the named ones exactly (the symbolic backend's pi is Pi).
+  { b.constant(c) } -> std::same_as<typename B::element>;
+  { b.pi() } -> std::same_as<typename B::element>;
+  /// The same value in every trial, if it is one.
+  { b.as_constant(e) } -> std::same_as<std::optional<std::complex<double>>>;
+  // Scalars. `complex` is the kind: a real-kind power or root with no real value is an error.
+  { b.add(e, e) } -> std::same_as<typename B::element>;
+  { b.subtract(e, e) } -> std::same_as<typename B::element>;
+  { b.multiply(e, e) } -> std::same_as<typename B::element>;
+  { b.divide(e, e) } -> std::same_as<typename B::element>;
+  { b.power(e, e, complex) } -> std::same_as<typename B::element>;
+  { b.sqrt(e, complex) } -> std::same_as<typename B::element>;
+  { b.negate(e) } -> std::same_as<typename B::element>;
+  { b.cconj(e) } -> std::same_as<typename B::element>;
+  { b.real(e) } -> std::same_as<typename B::element>;
+  { b.imag(e) } -> std::same_as<typename B::element>;
+  { b.abs(e) } -> std::same_as<typename B::element>;
+  { b.cos(e) } -> std::same_as<typename B::element>;
+  { b.sin(e) } -> std::same_as<typename B::element>;
+  // Quaternions, scalar first.
+  { b.hamilton(q, q, complex, mode) } -> std::same_as<typename B::quat4>;
+  { b.cb(q, q, complex, mode) } -> std::same_as<typename B::quat4>;
+  { b.conj(q, complex) } -> std::same_as<typename B::quat4>;
+  { b.qinv(q, complex, mode) } -> std::same_as<typename B::quat4>;
+  { b.cinv(q) } -> std::same_as<typename B::quat4>;
+  { b.det(q, complex) } -> std::same_as<typename B::quat4>;
+  { b.unit_v(q, complex) } -> std::same_as<typename B::quat4>;
+  // Vectors and square matrices.
+  { b.sumsq(v, complex) } -> std::same_as<typename B::element>;
+  { b.dot(v, v, complex) } -> std::same_as<typename B::element>;
+  { b.unit_v(e, complex) } -> std::same_as<typename B::element>;
+  { b.heronf(e, e, e) } -> std::same_as<typename B::element>;
+  { b.inverse(m) } -> std::same_as<std::vector<typename B::element>>;
+  { b.determinant(m) } -> std::same_as<typename B::element>;
+};
+
+/// A backend that checks every value it makes (the numeric one in a session refuses overflow): the innermost node
+/// then names the place.
+template <class B>
+concept checks_results = requires(const B& b, const typename B::value& v) { b.check_result(v); };
+
+}  // namespace mathc::lang
