@@ -8,7 +8,7 @@
 #include "cli/option_checks.hpp"
 
 #include "proofs/classify.hpp"
-#include "proofs/report.hpp"
+#include "cli/report.hpp"
 #include "proofs/select.hpp"
 
 #include <CLI/CLI.hpp>
@@ -71,7 +71,7 @@ int classify_command(const classify_settings& s) {
   std::vector<std::string> names;
   for (const auto& id : suite.identities) names.push_back(proofs::qualified_name(id));
 
-  proofs::progress_meter meter(err, names, ::isatty(STDERR_FILENO) == 1);
+  cli::progress_meter meter(err, names, ::isatty(STDERR_FILENO) == 1);
   proofs::classification const c =
       proofs::classify(suite, options, [&](std::size_t done, std::size_t total) { meter.update(done, total); });
   meter.finish();

@@ -6,7 +6,7 @@
 #include "cli/run_options.hpp"
 
 #include "proofs/baseline.hpp"
-#include "proofs/report.hpp"
+#include "cli/report.hpp"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -88,11 +88,11 @@ int diff_command(const diff_settings& s) {
   }
 
   bool const terminal = ::isatty(STDERR_FILENO) == 1;
-  proofs::progress_meter meter_before(err, chosen_names, terminal);
+  cli::progress_meter meter_before(err, chosen_names, terminal);
   std::vector<proofs::result> const before =
       proofs::run(before_ids, options, [&](std::size_t d, std::size_t t) { meter_before.update(d, t); });
   meter_before.finish();
-  proofs::progress_meter meter_after(err, chosen_names, terminal);
+  cli::progress_meter meter_after(err, chosen_names, terminal);
   std::vector<proofs::result> const after =
       proofs::run(after_ids, options, [&](std::size_t d, std::size_t t) { meter_after.update(d, t); });
   meter_after.finish();

@@ -8,7 +8,7 @@
 #include "cli/run_options.hpp"
 
 #include "core/lang/diagnostic.hpp"
-#include "proofs/report.hpp"
+#include "cli/report.hpp"
 #include "proofs/runner.hpp"
 #include "proofs/select.hpp"
 #include "proofs/suite.hpp"
@@ -47,7 +47,7 @@ int prove_command(const prove_settings& s) {
   options.max_memory = s.bounds.limits().max_memory;
   if (!s.replay.empty()) options.replay = s.replay;
   quat_mode const mode = *parse_mode(s.mode);  // --mode is checked against the two names
-  auto const format = *proofs::parse_report_format(s.format);
+  auto const format = *cli::parse_report_format(s.format);
 
   std::shared_ptr<const lang::definitions> variant;
   if (!s.variant.empty()) variant = lang::load_definitions(s.variant, lang::definitions_kind::variant);
@@ -57,20 +57,20 @@ int prove_command(const prove_settings& s) {
   std::vector<std::string> names;
   for (const auto* id : ids) names.push_back(proofs::qualified_name(*id));
 
-  proofs::progress_meter meter(err, names, ::isatty(STDERR_FILENO) == 1);
-  proofs::report rep;
+  cli::progress_meter meter(err, names, ::isatty(STDERR_FILENO) == 1);
+  cli::report rep;
   rep.seed = options.seed;
   rep.results = proofs::run(ids, options, [&](std::size_t done, std::size_t total) { meter.update(done, total); });
   meter.finish();
   rep.replay_command = [&](const proofs::result& r) {
-    std::string command = "mathc-verify prove " + proofs::shell_quote(s.statement);
-    if (!s.vars.empty()) command += " --vars " + proofs::shell_quote(s.vars);
+    std::string command = "mathc-verify prove " + cli::shell_quote(s.statement);
+    if (!s.vars.empty()) command += " --vars " + cli::shell_quote(s.vars);
     if (mode == quat_mode::dual) command += " --mode dual";
-    for (const auto& path : s.loads) command += " --load " + proofs::shell_quote(path);
-    if (!s.variant.empty()) command += " --variant " + proofs::shell_quote(s.variant);
-    return command + " --replay " + proofs::shell_quote(r.counter->replay);
+    for (const auto& path : s.loads) command += " --load " + cli::shell_quote(path);
+    if (!s.variant.empty()) command += " --variant " + cli::shell_quote(s.variant);
+    return command + " --replay " + cli::shell_quote(r.counter->replay);
   };
-  proofs::write_report(out, rep, format, format == proofs::report_format::text && proofs::stdout_wants_colour());
+  cli::write_report(out, rep, format, format == cli::report_format::text && cli::stdout_wants_colour());
   out << std::flush;
   return proofs::summarize(rep.results).ok == rep.results.size() ? exit_ok : exit_unexpected_verdict;
 }

@@ -6,7 +6,7 @@
 #include "cli/run_options.hpp"
 
 #include "proofs/baseline.hpp"
-#include "proofs/report.hpp"
+#include "cli/report.hpp"
 #include "proofs/runner.hpp"
 #include "proofs/select.hpp"
 
@@ -38,7 +38,7 @@ int run_command(const run_settings& s) {
   proofs::run_options options = engine_options(s);
   if (!s.replay.empty()) options.replay = s.replay;
   proofs::shard const part = proofs::parse_shard(s.shard);
-  auto const format = *proofs::parse_report_format(s.format);  // CLI11 checked it
+  auto const format = *cli::parse_report_format(s.format);  // CLI11 checked it
 
   std::shared_ptr<const lang::definitions> variant;
   if (!s.variant.empty()) variant = lang::load_definitions(s.variant, lang::definitions_kind::variant);
@@ -71,8 +71,8 @@ int run_command(const run_settings& s) {
   std::optional<proofs::baseline> before;
   if (!s.baseline.empty()) before = proofs::read_baseline(s.baseline);
 
-  proofs::progress_meter meter(err, chosen_names, ::isatty(STDERR_FILENO) == 1);
-  proofs::report rep;
+  cli::progress_meter meter(err, chosen_names, ::isatty(STDERR_FILENO) == 1);
+  cli::report rep;
   rep.seed = options.seed;
   int stopped_by = 0;
   try {
@@ -93,11 +93,11 @@ int run_command(const run_settings& s) {
   bool const named = !s.files.empty();
   rep.replay_command = [&](const proofs::result& r) {
     std::string command = "mathc-verify run";
-    if (named) command += " " + proofs::shell_quote(file_of[r.suite]);
-    command += " --filter " + proofs::shell_quote(proofs::qualified_name(r));
-    return command + " --replay " + proofs::shell_quote(r.counter->replay);
+    if (named) command += " " + cli::shell_quote(file_of[r.suite]);
+    command += " --filter " + cli::shell_quote(proofs::qualified_name(r));
+    return command + " --replay " + cli::shell_quote(r.counter->replay);
   };
-  proofs::write_report(out, rep, format, format == proofs::report_format::text && proofs::stdout_wants_colour());
+  cli::write_report(out, rep, format, format == cli::report_format::text && cli::stdout_wants_colour());
   out << std::flush;
   if (stopped_by) {
     // What was decided is reported; a partial run writes no baseline.

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: GPL-2.0-or-later
-# mathc::proofs: the verdict engine (suites, trials, shrinking, symbolic proof, the runner) and its reports.
+# mathc::proofs: the verdict engine (suites, trials, shrinking, symbolic proof, the runner), its verdicts and baselines.
 find_package(nlohmann_json 3 QUIET)
 if(NOT nlohmann_json_FOUND)
   message(FATAL_ERROR "nlohmann_json not found: install the Debian package nlohmann-json3-dev")
@@ -9,8 +9,8 @@ set_target_properties(nlohmann_json::nlohmann_json PROPERTIES IMPORTED_GLOBAL TR
 
 add_library(mathc_proofs
   suite.cpp sides.cpp trial.cpp exact.cpp condition.cpp definite.cpp roots.cpp variety.cpp degree.cpp shrink.cpp
-  prove.cpp runner.cpp worker.cpp wire.cpp
-  verdict.cpp report.cpp baseline.cpp select.cpp classify.cpp)
+  prove.cpp evidence.cpp judge.cpp runner.cpp worker.cpp wire.cpp
+  verdict.cpp baseline.cpp select.cpp classify.cpp)
 add_library(mathc::proofs ALIAS mathc_proofs)
 target_include_directories(mathc_proofs PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(mathc_proofs PUBLIC mathc::symbolic nlohmann_json::nlohmann_json)

@@ -3,7 +3,7 @@
 #include "proofs/classify.hpp"
 
 #include "proofs/baseline.hpp"
-#include "proofs/report.hpp"
+#include "proofs/verdict.hpp"
 #include "proofs/select.hpp"
 
 #include <nlohmann/json.hpp>

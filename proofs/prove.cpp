@@ -5,7 +5,7 @@
 #include "core/lang/diagnostic.hpp"
 #include "proofs/condition.hpp"
 #include "proofs/definite.hpp"
-#include "proofs/report.hpp"
+#include "proofs/verdict.hpp"
 #include "proofs/roots.hpp"
 #include "proofs/sides.hpp"
 #include "proofs/variety.hpp"

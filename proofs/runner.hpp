@@ -4,6 +4,7 @@
 // in a child process that a time limit can stop without stopping the run.
 #pragma once
 
+#include "proofs/options.hpp"
 #include "proofs/suite.hpp"
 #include "proofs/verdict.hpp"
 
@@ -15,15 +16,6 @@
 #include <vector>
 
 namespace mathc::proofs {
-
-struct run_options {
-  std::size_t trials = 1000;
-  std::uint64_t seed = 0;  ///< every run prints it; each identity's inputs derive from it and its name
-  double timeout = 10;     ///< seconds for everything done for one identity: trials, exact checks, proof
-  std::uint64_t max_memory = std::uint64_t{2} << 30;  ///< bytes of address space for each identity's worker
-  int jobs = 1;            ///< identities decided at once; results do not depend on it
-  std::optional<std::string> replay;  ///< a counterexample token: check these inputs only, no search
-};
 
 /// Decides one identity in this process, without a time limit.
 result decide(const identity& id, const run_options& options);

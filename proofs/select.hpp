@@ -3,8 +3,8 @@
 // `--shard I/N`, `--seed S`.
 #pragma once
 
+#include "core/lang/diagnostic.hpp"
 #include "core/lang/error.hpp"
-#include "proofs/report.hpp"
 #include "proofs/suite.hpp"
 
 #include <cstdint>
@@ -13,6 +13,13 @@
 #include <vector>
 
 namespace mathc::proofs {
+
+/// A suite file that could not be read or parsed. None of its identities ran, so none is reported as passed.
+struct file_error {
+  std::string file;  ///< the path as given
+  lang::diagnostic diagnostic;
+};
+
 
 /// A bad `--shard`, `--seed` or `--filter` argument; the CLI exits 2 on it.
 class selection_error : public error {

@@ -3,7 +3,6 @@
 #include "proofs/verdict.hpp"
 
 #include "core/format.hpp"
-#include "proofs/report.hpp"
 
 #include <string_view>
 
@@ -34,6 +33,18 @@ bool meets(verdict v, expectation e) {
     case expectation::fails: return v == verdict::refuted || v == verdict::conditional;
   }
   return false;
+}
+
+summary summarize(const std::vector<result>& results) {
+  summary s;
+  s.total = results.size();
+  for (const auto& r : results) {
+    if (r.ok()) ++s.ok;
+    else if (r.got == verdict::error) ++s.errors;
+    else ++s.unexpected;
+    if (r.got == verdict::numeric) ++s.unproved;
+  }
+  return s;
 }
 
 std::string format_input(const input_value& v) {

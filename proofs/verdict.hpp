@@ -83,6 +83,25 @@ struct result {
   std::string evidence() const;
 };
 
+/// Counts of a run. `ok + unexpected + errors == total`: `unexpected` leaves out the `error` verdicts, which are
+/// counted in `errors`. `unproved` counts the `numeric` verdicts, which meet `holds` without a proof.
+struct summary {
+  std::size_t total = 0, ok = 0, unexpected = 0, errors = 0, unproved = 0;
+};
+summary summarize(const std::vector<result>& results);
+
+/// `U=[0 0 0 1]`: an input as Math-c prints it (core/format.hpp). A real is `2`, a complex `1+2i`.
+std::string format_input(const input_value& v);
+/// `U=[0 0 0 1] V=[0 1 0 0]`.
+std::string format_inputs(const std::vector<input_value>& inputs);
+
+/// `U=[1 0 0 0] V=[0 1 0 0] gives [2 0 0 0]`: the shrunk inputs and LHS - RHS there; `(not checked exactly)`
+/// after it when the difference was not computed in exact arithmetic.
+std::string format_counterexample(const counterexample& c);
+
+/// result::evidence() without the leading verdict: `U=[0 0 0 1] gives [0 2 0 0]`, `holds when U3 = 0`.
+std::string evidence_detail(const result& r);
+
 /// `U3 * (U1-U2) = 0`: a conditional's condition as the text reports show it, each factor as its reading where
 /// it has one, a factor of more than 16 terms named (`F1`) rather than printed.
 std::string shown_condition(const result& r);

@@ -40,8 +40,13 @@ mathc_cli_test("usage errors exit 2" 2 "A subcommand is required" frobnicate)
 include(${CMAKE_CURRENT_SOURCE_DIR}/expand.cmake)  # expand, matrix, classify and docs/expand.md
 
 mathc_add_test(mathc_cli_tests cli
-  LIBRARIES mathc::cli
-  SOURCES eval_test.cpp doctest_test.cpp)
+  LIBRARIES mathc::cli nlohmann_json::nlohmann_json
+  SOURCES eval_test.cpp doctest_test.cpp report_test.cpp)
+# The JUnit report is also checked by a real XML parser when one is installed (Debian: libxml2-utils).
+find_program(MATHC_XMLLINT xmllint)
+if(MATHC_XMLLINT)
+  target_compile_definitions(mathc_cli_tests PRIVATE MATHC_XMLLINT="${MATHC_XMLLINT}")
+endif()
 include(variants.cmake)
 
 # The edges where the command once aborted, hung, left workers behind or printed a wrong number (hardening.sh).

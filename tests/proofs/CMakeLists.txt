@@ -1,9 +1,9 @@
 # SPDX-License-Identifier: GPL-2.0-or-later
-# Tests of mathc::proofs: reports, baselines and selection on hand-built results; the engine's tests join them.
+# Tests of mathc::proofs: baselines and selection on hand-built results, the engine, its methods and soundness.
 mathc_add_test(mathc_proofs_tests proofs
   LIBRARIES mathc::proofs nlohmann_json::nlohmann_json
-  SOURCES report_test.cpp baseline_test.cpp select_test.cpp engine_test.cpp variant_test.cpp
-          classify_test.cpp method_test.cpp soundness_test.cpp)
+  SOURCES baseline_test.cpp select_test.cpp engine_test.cpp variant_test.cpp
+          classify_test.cpp method_test.cpp soundness_test.cpp judge_test.cpp)
 target_compile_definitions(mathc_proofs_tests PRIVATE MATHC_CLASSIFY_SUITE="${PROJECT_SOURCE_DIR}/proofs/classify.mcv")
 
 # Mutants of every true identity of proofs/: none may be proved falsely (tests/proofs/mutants.hpp).
@@ -12,11 +12,6 @@ mathc_add_test(mathc_mutation_tests proofs
   SOURCES mutation_test.cpp mutants.cpp)
 target_compile_definitions(mathc_mutation_tests PRIVATE MATHC_SUITES_DIR="${PROJECT_SOURCE_DIR}/proofs")
 
-# The JUnit report is also checked by a real XML parser when one is installed (Debian: libxml2-utils).
-find_program(MATHC_XMLLINT xmllint)
-if(MATHC_XMLLINT)
-  target_compile_definitions(mathc_proofs_tests PRIVATE MATHC_XMLLINT="${MATHC_XMLLINT}")
-endif()
 
 # `run`, `prove` and `list` on the real executable: exit status and output (tests/cli/expect.sh).
 set(expect ${PROJECT_SOURCE_DIR}/tests/cli/expect.sh)

@@ -3,7 +3,7 @@
 // A mutant the engine proves is re-decided here by exact evaluation at points the engine did not choose (on the
 // condition, for `given`); a non-zero value there is a false proof, the one failure this product must not have.
 #include "proofs/condition.hpp"
-#include "proofs/report.hpp"
+#include "cli/report.hpp"
 #include "proofs/runner.hpp"
 #include "tests/proofs/mutants.hpp"
 

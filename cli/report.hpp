@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// proofs/report.hpp: a run's results written for people (text, coloured on a terminal), for scripts (JSON, as
+// cli/report.hpp: a run's results written for people (text, coloured on a terminal), for scripts (JSON, as
 // docs/reports.md describes it) and for CI systems (JUnit XML).
 #pragma once
 
 #include "core/lang/diagnostic.hpp"
 #include "proofs/baseline.hpp"
+#include "proofs/select.hpp"
 #include "proofs/verdict.hpp"
 
 #include <chrono>
@@ -16,13 +17,11 @@
 #include <string_view>
 #include <vector>
 
-namespace mathc::proofs {
+namespace mathc::cli {
 
-/// A suite file that could not be read or parsed. None of its identities ran, so none is reported as passed.
-struct file_error {
-  std::string file;  ///< the path as given
-  lang::diagnostic diagnostic;
-};
+using proofs::baseline_comparison;
+using proofs::file_error;
+using proofs::result;
 
 /// Everything a report shows.
 struct report {
@@ -33,13 +32,6 @@ struct report {
   /// The command that replays a counterexample, given its result; default_replay_command when empty.
   std::function<std::string(const result&)> replay_command;
 };
-
-/// Counts of a run. `ok + unexpected + errors == total`: `unexpected` leaves out the `error` verdicts, which are
-/// counted in `errors`. `unproved` counts the `numeric` verdicts, which meet `holds` without a proof.
-struct summary {
-  std::size_t total = 0, ok = 0, unexpected = 0, errors = 0, unproved = 0;
-};
-summary summarize(const std::vector<result>& results);
 
 enum class report_format { text, json, junit };
 
@@ -89,18 +81,6 @@ class progress_meter {
   std::chrono::steady_clock::time_point start_;
 };
 
-/// `U=[0 0 0 1]`: an input as Math-c prints it (core/format.hpp). A real is `2`, a complex `1+2i`.
-std::string format_input(const input_value& v);
-/// `U=[0 0 0 1] V=[0 1 0 0]`.
-std::string format_inputs(const std::vector<input_value>& inputs);
-
-/// `U=[1 0 0 0] V=[0 1 0 0] gives [2 0 0 0]`: the shrunk inputs and LHS - RHS there; `(not checked exactly)`
-/// after it when the difference was not computed in exact arithmetic.
-std::string format_counterexample(const counterexample& c);
-
-/// result::evidence() without the leading verdict: `U=[0 0 0 1] gives [0 2 0 0]`, `holds when U3 = 0`.
-std::string evidence_detail(const result& r);
-
 /// `mathc-verify run --filter 'cb.associative' --replay TOKEN`.
 std::string default_replay_command(const result& r);
 
@@ -111,4 +91,4 @@ std::string shell_quote(std::string_view word);
 /// references. Control characters XML 1.0 does not allow become `?`.
 std::string xml_escape(std::string_view text, bool attribute = false);
 
-}  // namespace mathc::proofs
+}  // namespace mathc::cli

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// tests/proofs/report_test.cpp: tests proofs/report.hpp and result::evidence() on hand-built results: the text
+// tests/cli/report_test.cpp: tests cli/report.hpp and result::evidence() on hand-built results: the text
 // report with and without colour, the JSON report's documented fields and types, the JUnit report as XML.
-#include "proofs/report.hpp"
+#include "cli/report.hpp"
 
 #include "tests/proofs/fixtures.hpp"
 #include "tests/proofs/xml.hpp"
@@ -21,8 +21,8 @@ using proofs::verdict;
 
 namespace {
 
-proofs::report sample_report() {
-  proofs::report r;
+cli::report sample_report() {
+  cli::report r;
   r.results = test::sample_results();
   r.seed = 20261213;
   return r;
@@ -34,9 +34,9 @@ const proofs::result& find(const std::vector<proofs::result>& results, const std
   throw std::logic_error("no result " + name);
 }
 
-std::string text_of(const proofs::report& r, bool colour) {
+std::string text_of(const cli::report& r, bool colour) {
   std::ostringstream out;
-  proofs::write_text(out, r, colour);
+  cli::write_text(out, r, colour);
   return out.str();
 }
 
@@ -110,20 +110,20 @@ TEST_CASE("the summary counts ok, unexpected and errors apart", "[proofs][report
 }
 
 TEST_CASE("colour only on a terminal, never with NO_COLOR", "[proofs][report][colour]") {
-  CHECK(proofs::use_colour(true, false));
-  CHECK_FALSE(proofs::use_colour(true, true));
-  CHECK_FALSE(proofs::use_colour(false, false));
-  CHECK_FALSE(proofs::use_colour(false, true));
+  CHECK(cli::use_colour(true, false));
+  CHECK_FALSE(cli::use_colour(true, true));
+  CHECK_FALSE(cli::use_colour(false, false));
+  CHECK_FALSE(cli::use_colour(false, true));
 
   SECTION("NO_COLOR set to any value, even empty, turns it off") {
     char const* saved = std::getenv("NO_COLOR");
     std::string const keep = saved ? saved : "";
     ::setenv("NO_COLOR", "", 1);
-    CHECK_FALSE(proofs::stdout_wants_colour());
+    CHECK_FALSE(cli::stdout_wants_colour());
     ::setenv("NO_COLOR", "1", 1);
-    CHECK_FALSE(proofs::stdout_wants_colour());
+    CHECK_FALSE(cli::stdout_wants_colour());
     ::unsetenv("NO_COLOR");
-    CHECK(proofs::stdout_wants_colour() == (::isatty(STDOUT_FILENO) == 1));
+    CHECK(cli::stdout_wants_colour() == (::isatty(STDOUT_FILENO) == 1));
     if (saved) ::setenv("NO_COLOR", keep.c_str(), 1);
   }
 }
@@ -221,7 +221,7 @@ TEST_CASE("the JSON report has every documented field with its type", "[proofs][
   using json = nlohmann::json;
   auto rep = sample_report();
   std::ostringstream out;
-  proofs::write_json(out, rep);
+  cli::write_json(out, rep);
   json const doc = json::parse(out.str());
 
   REQUIRE(doc.is_object());
@@ -300,12 +300,12 @@ TEST_CASE("the JSON report has every documented field with its type", "[proofs][
   SECTION("a non-finite error is null rather than invalid JSON") {
     rep.results[0].max_error = std::numeric_limits<double>::infinity();
     std::ostringstream again;
-    proofs::write_json(again, rep);
+    cli::write_json(again, rep);
     CHECK(json::parse(again.str())["results"][0]["max_error"].is_null());
   }
   SECTION("an empty run is still a report") {
     std::ostringstream empty;
-    proofs::write_json(empty, proofs::report{});
+    cli::write_json(empty, cli::report{});
     auto const e = json::parse(empty.str());
     CHECK(e["results"].empty());
     CHECK(e["summary"]["total"] == 0);
@@ -315,7 +315,7 @@ TEST_CASE("the JSON report has every documented field with its type", "[proofs][
 TEST_CASE("the JUnit report is XML with a testcase per identity", "[proofs][report][junit]") {
   auto rep = sample_report();
   std::ostringstream out;
-  proofs::write_junit(out, rep);
+  cli::write_junit(out, rep);
   std::string const xml = out.str();
   auto const root = test::parse_xml(xml);
 
@@ -366,7 +366,7 @@ TEST_CASE("the JUnit report is XML with a testcase per identity", "[proofs][repo
     nasty.results[6].name = "a<b>&\"c'";
     nasty.results[6].message = std::string("line 1\nline 2 <&> \"q\" \x01 end");
     std::ostringstream again;
-    proofs::write_junit(again, nasty);
+    cli::write_junit(again, nasty);
     auto const reread = test::parse_xml(again.str());
     auto const* det = reread->all("testsuite")[3]->all("testcase")[1];
     CHECK(det->attr("name") == "a<b>&\"c'");
@@ -376,7 +376,7 @@ TEST_CASE("the JUnit report is XML with a testcase per identity", "[proofs][repo
     auto broken = rep;
     broken.file_errors.push_back({"proofs/bad.mcv", bad_suite_diagnostic()});
     std::ostringstream again;
-    proofs::write_junit(again, broken);
+    cli::write_junit(again, broken);
     auto const reread = test::parse_xml(again.str());
     CHECK(reread->attr("errors") == "2");
     auto const* last = reread->all("testsuite").back();
@@ -392,7 +392,7 @@ TEST_CASE("the JUnit report is XML with a testcase per identity", "[proofs][repo
                          proofs::baseline_entry{expectation::holds, verdict::numeric, true, std::nullopt}, true});
     compared.baseline = b;
     std::ostringstream again;
-    proofs::write_junit(again, compared);
+    cli::write_junit(again, compared);
     auto const reread = test::parse_xml(again.str());
     CHECK(reread->attr("failures") == "2");
     auto const* last = reread->all("testsuite").back();
@@ -409,7 +409,7 @@ TEST_CASE("the JUnit report is XML with a testcase per identity", "[proofs][repo
       auto nasty = rep;
       nasty.results[0].name = "x<&>\"'\x02";
       std::ofstream file(path);
-      proofs::write_junit(file, nasty);
+      cli::write_junit(file, nasty);
     }
     int const status = std::system((std::string(MATHC_XMLLINT) + " --noout " + path).c_str());
     std::remove(path);
@@ -430,29 +430,29 @@ TEST_CASE("the tiny XML reader refuses what is not well-formed", "[proofs][repor
 }
 
 TEST_CASE("shell quoting of replay commands", "[proofs][report]") {
-  CHECK(proofs::shell_quote("cb.associative") == "cb.associative");
-  CHECK(proofs::shell_quote("U*V == x0") == "'U*V == x0'");
-  CHECK(proofs::shell_quote("it's") == "'it'\\''s'");
-  CHECK(proofs::shell_quote("") == "''");
+  CHECK(cli::shell_quote("cb.associative") == "cb.associative");
+  CHECK(cli::shell_quote("U*V == x0") == "'U*V == x0'");
+  CHECK(cli::shell_quote("it's") == "'it'\\''s'");
+  CHECK(cli::shell_quote("") == "''");
 }
 
 TEST_CASE("progress shows on one line once a run has taken its delay", "[proofs][report][progress]") {
   std::ostringstream out;
   SECTION("enabled, past the delay") {
-    proofs::progress_meter meter(out, {"cb.transform", "cb.associative"}, true, 0);
+    cli::progress_meter meter(out, {"cb.transform", "cb.associative"}, true, 0);
     meter.update(1, 2);
     meter.update(2, 2);
     meter.finish();
     CHECK(out.str() == "\r\033[K[1/2] cb.transform\r\033[K[2/2] cb.associative\r\033[K");
   }
   SECTION("not before the delay") {
-    proofs::progress_meter meter(out, {"cb.transform"}, true, 3600);
+    cli::progress_meter meter(out, {"cb.transform"}, true, 3600);
     meter.update(1, 1);
     meter.finish();
     CHECK(out.str().empty());
   }
   SECTION("not when disabled (standard error is not a terminal)") {
-    proofs::progress_meter meter(out, {"cb.transform"}, false, 0);
+    cli::progress_meter meter(out, {"cb.transform"}, false, 0);
     meter.update(1, 1);
     meter.finish();
     CHECK(out.str().empty());

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// proofs/report.cpp: the text, JSON and JUnit reports.
-#include "proofs/report.hpp"
+// cli/report.cpp: the text, JSON and JUnit reports.
+#include "cli/report.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -13,19 +13,10 @@
 #include <cstdlib>
 #include <ostream>
 
-namespace mathc::proofs {
+namespace mathc::cli {
 
-summary summarize(const std::vector<result>& results) {
-  summary s;
-  s.total = results.size();
-  for (const auto& r : results) {
-    if (r.ok()) ++s.ok;
-    else if (r.got == verdict::error) ++s.errors;
-    else ++s.unexpected;
-    if (r.got == verdict::numeric) ++s.unproved;
-  }
-  return s;
-}
+using namespace proofs;  // the report shows the engine's values throughout
+
 
 std::optional<report_format> parse_report_format(std::string_view name) {
   if (name == "text") return report_format::text;
@@ -445,4 +436,4 @@ void write_report(std::ostream& out, const report& r, report_format format, bool
   }
 }
 
-}  // namespace mathc::proofs
+}  // namespace mathc::cli

@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// proofs/evidence.hpp: the numeric stages of deciding an identity, before the proof. Trials at random inputs
+// (proofs/trial.hpp); a failing trial shrunk (proofs/shrink.hpp) and checked in exact arithmetic, so that what
+// refutes is never rounding; and exact evaluation at random integer points, the second opinion when no proof
+// finishes.
+#pragma once
+
+#include "proofs/options.hpp"
+#include "proofs/suite.hpp"
+#include "proofs/trial.hpp"
+#include "proofs/verdict.hpp"
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace mathc::proofs {
+
+/// The evidence gathered in this process: the trials and, where one failed, a checked counterexample.
+struct numeric_evidence {
+  trial_outcome trials;
+  std::optional<counterexample> counter;
+  std::size_t false_alarms = 0;  ///< trial failures that the exact check showed to be rounding
+};
+
+/// The trials of `id` and, where one failed, its exact counterexample; with `options.replay`, the replayed
+/// inputs only.
+numeric_evidence gather(const identity& id, const run_options& options);
+
+/// Exact evaluation at random integer points, Maple's testeq: the first point where LHS - RHS is not 0 is an exact
+/// counterexample; if it vanishes at all of them, a non-zero numerator of degree d would have done so with
+/// probability at most (d/|S|)^k (Schwartz-Zippel), S the integers drawn from and k the points where it is
+/// defined.
+struct random_evaluation {
+  std::optional<counterexample> counter;
+  std::size_t points = 0;  ///< where the identity was defined
+  std::size_t set_size = 0;
+};
+
+
+/// `attempts` points with integer components in [-range, range], from `seed`.
+random_evaluation evaluate_randomly(const identity& id, std::uint64_t seed, int range, int attempts);
+
+/// "holds at 8 exact random points of [-1000, 1000], error probability <= (d/|S|)^k = p", d from the identity's
+/// degree bound (proofs/degree.hpp).
+std::string schwartz_zippel_note(const identity& id, const random_evaluation& e);
+
+}  // namespace mathc::proofs

@@ -1,0 +1,97 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include "proofs/judge.hpp"
+
+namespace mathc::proofs {
+namespace {
+
+std::string plural(std::size_t n, const char* word) { return std::to_string(n) + " " + word + (n == 1 ? "" : "s"); }
+
+}  // namespace
+
+result judge(const identity& id, const run_options& options, numeric_evidence ev, const std::optional<proof>& pr,
+             double seconds) {
+  result r;
+  r.suite = id.suite;
+  r.name = id.name;
+  r.statement = id.statement();
+  r.expected = id.expected;
+  r.trials = ev.trials.trials;
+  r.skipped = ev.trials.skipped;
+  r.max_error = ev.trials.max_error;
+  r.seconds = seconds;
+  std::vector<std::string> notes;
+  if (r.skipped) notes.push_back("skipped " + plural(r.skipped, "input") + " where it is undefined: " + ev.trials.skip_reason);
+  if (!ev.trials.note.empty()) notes.push_back(ev.trials.note);
+
+  bool const refuted_numerically = ev.counter.has_value();
+  if (options.replay) {
+    // No search and no proof: the replayed inputs alone.
+    r.got = refuted_numerically ? verdict::refuted : r.trials ? verdict::numeric : verdict::error;
+    if (!refuted_numerically && r.trials) notes.insert(notes.begin(), "holds at the replayed inputs");
+  } else if (!pr) {
+    // The proof did not finish (the caller says why): exact values at random points are the second opinion.
+    if (!refuted_numerically && !id.given_lhs) {
+      random_evaluation const e = evaluate_randomly(id, identity_seed(options.seed, id) + 2, 1000, 8);
+      if (e.counter) ev.counter = e.counter;
+      else if (e.points) notes.insert(notes.begin(), schwartz_zippel_note(id, e));
+    }
+    r.got = ev.counter ? verdict::refuted : r.trials ? verdict::numeric : verdict::error;
+  } else if (pr->outcome == proof::status::error) {
+    notes.insert(notes.begin(), pr->message);
+    // A second check that disagreed is an error whatever else was found; otherwise an exact counterexample stands.
+    if (pr->counter) ev.counter = pr->counter;
+    r.got = refuted_numerically && !pr->counter ? verdict::refuted : verdict::error;
+  } else if (pr->outcome == proof::status::zero) {
+    if (refuted_numerically) {
+      r.got = verdict::error;
+      notes.insert(notes.begin(), "the symbolic proof and the exact counterexample disagree: a bug in a backend");
+    } else {
+      r.got = verdict::proved;
+    }
+    notes.insert(notes.end(), pr->notes.begin(), pr->notes.end());
+  } else {
+    // Not 0, or not shown to be: only an exact counterexample refutes, and a condition needs one off it.
+    r.residual = pr->residual;
+    r.condition = pr->condition();
+    r.condition_factors = pr->condition_factors;
+    if (!ev.counter) ev.counter = pr->counter;
+    if (!ev.counter && !id.given_lhs) {
+      // Small exact points find where, then larger ones.
+      ev.counter = evaluate_randomly(id, identity_seed(options.seed, id) + 1, 3, 40).counter;
+      if (!ev.counter) ev.counter = evaluate_randomly(id, identity_seed(options.seed, id) + 3, 1000, 12).counter;
+    }
+    notes.insert(notes.end(), pr->notes.begin(), pr->notes.end());
+    if (!ev.counter) {
+      r.got = verdict::numeric;
+      if (pr->outcome == proof::status::nonzero)
+        notes.insert(notes.begin(), "the residual is not 0, but no exact counterexample was found");
+    } else {
+      r.got = r.condition && !id.given_lhs ? verdict::conditional : verdict::refuted;
+    }
+  }
+  if (r.trials == 0 && r.skipped > 0 && r.got != verdict::proved && !ev.counter) {
+    r.got = verdict::error;
+    notes.insert(notes.begin(), "undefined at every input tried");
+  }
+  r.counter = ev.counter;
+  if (!notes.empty()) {
+    std::string m;
+    for (const auto& n : notes) m += (m.empty() ? "" : "; ") + n;
+    r.message = m;
+  }
+  return r;
+}
+
+result failed(const identity& id, const std::string& why, double seconds) {
+  result r;
+  r.suite = id.suite;
+  r.name = id.name;
+  r.statement = id.statement();
+  r.expected = id.expected;
+  r.got = verdict::error;
+  r.message = why;
+  r.seconds = seconds;
+  return r;
+}
+
+}  // namespace mathc::proofs

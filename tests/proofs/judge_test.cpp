@@ -1,0 +1,88 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// tests/proofs/judge_test.cpp: the last stage alone, on hand-made evidence and proofs: only an exact
+// counterexample refutes, only a checked proof proves, and the two disagreeing is an error.
+#include "proofs/judge.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <memory>
+
+using namespace mathc;
+using namespace mathc::proofs;
+
+namespace {
+
+suite one_identity(const std::string& line) {
+  auto file = std::make_shared<lang::source_file>(lang::source_file{"t.mcv", "suite t\nvars U : quat\n" + line + "\n"});
+  return parse_suite(file);
+}
+
+numeric_evidence trials(std::size_t n) {
+  numeric_evidence ev;
+  ev.trials.trials = n;
+  return ev;
+}
+
+counterexample exact_counter() {
+  return counterexample{{{"U", false, {{0, 0}, {0, 0}, {0, 0}, {1, 0}}, {}}}, {}, {"0", "0", "0", "2"}, true, "U=0,0,0,1"};
+}
+
+proof with(proof::status s) {
+  proof p;
+  p.outcome = s;
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("judge: the verdict from the evidence and the proof", "[proofs][judge]") {
+  suite const s = one_identity("holds i: U == U");
+  const identity& id = s.identities[0];
+  run_options const options;
+
+  SECTION("a proof and no counterexample: proved") {
+    CHECK(judge(id, options, trials(100), with(proof::status::zero), 0).got == verdict::proved);
+  }
+  SECTION("a proof and an exact counterexample disagree: an error, never a verdict") {
+    numeric_evidence ev = trials(100);
+    ev.counter = exact_counter();
+    result const r = judge(id, options, ev, with(proof::status::zero), 0);
+    CHECK(r.got == verdict::error);
+    REQUIRE(r.message);
+    CHECK_THAT(*r.message, Catch::Contains("disagree"));
+  }
+  SECTION("a residual that is not 0 and an exact counterexample: refuted") {
+    numeric_evidence ev = trials(100);
+    ev.counter = exact_counter();
+    CHECK(judge(id, options, ev, with(proof::status::nonzero), 0).got == verdict::refuted);
+  }
+  SECTION("a condition and a counterexample off it: conditional") {
+    numeric_evidence ev = trials(100);
+    ev.counter = exact_counter();
+    proof p = with(proof::status::nonzero);
+    p.condition_factors.push_back({"U3", 1, ""});
+    result const r = judge(id, options, ev, p, 0);
+    CHECK(r.got == verdict::conditional);
+    CHECK(r.condition == std::optional<std::string>("U3"));
+  }
+  SECTION("a proof that errs makes the verdict an error whatever the trials say") {
+    proof p = with(proof::status::error);
+    p.message = "internal error: the second check disagreed";
+    result const r = judge(id, options, trials(100), p, 0);
+    CHECK(r.got == verdict::error);
+    CHECK_THAT(*r.message, Catch::Contains("second check disagreed"));
+  }
+  SECTION("undefined at every input, and no proof: an error") {
+    numeric_evidence ev = trials(0);
+    ev.trials.skipped = 1000;
+    ev.trials.skip_reason = "division by zero";
+    result const r = judge(id, options, ev, with(proof::status::unknown), 0);
+    CHECK(r.got == verdict::error);
+    CHECK_THAT(*r.message, Catch::Contains("undefined at every input tried"));
+  }
+  SECTION("no proof finished: exact random points are the second opinion, and the verdict is numeric") {
+    result const r = judge(id, options, trials(100), std::nullopt, 0);
+    CHECK(r.got == verdict::numeric);
+    CHECK_THAT(*r.message, Catch::Contains("holds at 8 exact random points"));
+  }
+}
