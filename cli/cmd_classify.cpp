@@ -6,7 +6,9 @@
 #include "cli/cli.hpp"
 #include "cli/command.hpp"
 #include "cli/option_checks.hpp"
+#include "cli/run_options.hpp"
 
+#include "cli/classify_report.hpp"
 #include "proofs/classify.hpp"
 #include "cli/report.hpp"
 #include "proofs/select.hpp"
@@ -19,18 +21,13 @@
 #include <functional>
 #include <iostream>
 #include <memory>
-#include <thread>
 
 namespace mathc::cli {
 namespace {
 
-struct classify_settings {
+struct classify_settings : decision_settings {
   std::string file;
   std::string format = "text";
-  std::size_t trials = 1000;
-  std::string seed = std::to_string(proofs::default_seed);
-  limit_settings bounds;
-  int jobs = 1;
   bool transpose = false;
 };
 
@@ -55,12 +52,7 @@ std::string suite_path(const std::string& named) {
 int classify_command(const classify_settings& s) {
   std::ostream& out = std::cout;
   std::ostream& err = std::cerr;
-  proofs::run_options options;
-  options.trials = s.trials;
-  options.seed = proofs::parse_seed(s.seed);
-  options.timeout = s.bounds.timeout;
-  options.max_memory = s.bounds.limits().max_memory;
-  options.jobs = s.jobs > 0 ? s.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  proofs::run_options const options = decision_options(s);
 
   proofs::loaded_suites const loaded = proofs::load_suites({suite_path(s.file)});
   if (!loaded.errors.empty()) {
@@ -75,7 +67,7 @@ int classify_command(const classify_settings& s) {
   proofs::classification const c =
       proofs::classify(suite, options, [&](std::size_t done, std::size_t total) { meter.update(done, total); });
   meter.finish();
-  proofs::write_classification(out, c, *proofs::parse_classify_format(s.format), s.transpose);
+  write_classification(out, c, *parse_classify_format(s.format), s.transpose);
   out << std::flush;
   return proofs::all_ok(c) ? exit_ok : exit_unexpected_verdict;
 }
@@ -92,15 +84,7 @@ action add_classify_command(CLI::App& app) {
       ->check(CLI::IsMember({"text", "md", "markdown", "json"}))
       ->capture_default_str();
   cmd->add_flag("--transpose", s->transpose, "Swap rows and columns of the text or Markdown table");
-  cmd->add_option("--trials", s->trials, "Random numeric trials per identity")
-      ->check(count_check(max_trials))
-      ->capture_default_str();
-  cmd->add_option("--seed", s->seed, "Seed of the random inputs; 'random' takes one from the clock")
-      ->capture_default_str();
-  add_limit_options(*cmd, s->bounds, "all the work on one identity");
-  cmd->add_option("--jobs,-j", s->jobs, "Identities decided at once (0: one per core)")
-      ->check(count_check(max_jobs))
-      ->capture_default_str();
+  add_decision_options(*cmd, *s, "all the work on one identity");
   cmd->footer(
       "Each identity of the suite is named ROW.PROPERTY (cb.associative, hamilton.composition): a row per product\n"
       "(the CB product, the Hamilton product, complex quaternions in default and in dual mode), a column per\n"

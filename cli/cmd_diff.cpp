@@ -60,7 +60,7 @@ void print_errors(std::ostream& err, const proofs::loaded_suites& loaded) {
 int diff_command(const diff_settings& s) {
   std::ostream& out = std::cout;
   std::ostream& err = std::cerr;
-  proofs::run_options const options = engine_options(s);
+  proofs::run_options const options = decision_options(s);
   auto const variant = lang::load_definitions(s.variant, lang::definitions_kind::variant);
   proofs::loaded_suites const standard = load_engine_suites(s, engine_definitions(s, nullptr));
   proofs::loaded_suites const varied = load_engine_suites(s, engine_definitions(s, variant));

@@ -4,6 +4,7 @@
 #include "cli/command.hpp"
 
 #include "cli/doctest.hpp"
+#include "core/lang/diagnostic.hpp"
 #include "core/lang/source.hpp"
 
 #include <CLI/CLI.hpp>

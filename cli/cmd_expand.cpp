@@ -41,22 +41,20 @@ std::optional<symbolic_result> evaluate_symbolically(const std::string& command,
   }
 
   quat_mode const m = parse_mode(mode).value_or(quat_mode::standard);
-  proofs::suite declared;
+  proofs::bindings declared;
   try {
-    // The declarations are read by the suite parser, so they follow a suite's `vars` and `let` rules exactly.
-    declared = proofs::single_identity("0 == 0", vars, m);
-  } catch (const lang::located_error& e) {
+    declared = proofs::parse_declarations(vars);
+  } catch (const proofs::suite_error& e) {
     err << who << "--vars '" << vars << "': " << e.what() << "\n";
     return std::nullopt;
   }
-  const proofs::identity& id = declared.identities.front();
 
   symbolic_result out;
   sym::symbolic_backend backend;
   lang::scope<sym::symbolic_backend::value> env;
   env.mode = m;
   lang::evaluator<sym::symbolic_backend> ev(backend, env);
-  for (const auto& b : id.scope) {
+  for (const auto& b : declared) {
     if (b->from == proofs::binding::source::input) {
       env.variables[b->name] = sym::symbolic_input(b->name, b->kind);
       out.variables.push_back({b->name, b->kind});

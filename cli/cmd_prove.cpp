@@ -24,13 +24,10 @@
 namespace mathc::cli {
 namespace {
 
-struct prove_settings {
+struct prove_settings : decision_settings {
   std::string statement;
   std::string vars;
   std::string mode = "default";
-  std::size_t trials = 1000;
-  std::string seed = std::to_string(proofs::default_seed);
-  limit_settings bounds;
   std::string format = "text";
   std::string replay;
   std::vector<std::string> loads;
@@ -40,11 +37,7 @@ struct prove_settings {
 int prove_command(const prove_settings& s) {
   std::ostream& out = std::cout;
   std::ostream& err = std::cerr;
-  proofs::run_options options;
-  options.trials = s.trials;
-  options.seed = proofs::parse_seed(s.seed);
-  options.timeout = s.bounds.timeout;
-  options.max_memory = s.bounds.limits().max_memory;
+  proofs::run_options options = decision_options(s);
   if (!s.replay.empty()) options.replay = s.replay;
   quat_mode const mode = *parse_mode(s.mode);  // --mode is checked against the two names
   auto const format = *cli::parse_report_format(s.format);
@@ -82,10 +75,7 @@ action add_prove_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("prove", "Decide one identity with the engine of `run`, and report it the same way");
   cmd->add_option("identity", s->statement, "The identity, 'LHS == RHS' or 'LHS == RHS given P == Q'")->required();
   add_input_options(*cmd, s->vars, s->mode);
-  cmd->add_option("--trials", s->trials, "Random numeric trials")->check(count_check(max_trials))->capture_default_str();
-  cmd->add_option("--seed", s->seed, "Seed of the random inputs; 'random' takes one from the clock")
-      ->capture_default_str();
-  add_limit_options(*cmd, s->bounds, "all the work on the identity: trials, exact checks, proof");
+  add_decision_options(*cmd, *s, "all the work on the identity: trials, exact checks, proof", false);
   add_load_option(*cmd, s->loads);
   add_variant_option(*cmd, s->variant);
   cmd->add_option("--format", s->format, "Report format")

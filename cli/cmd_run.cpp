@@ -35,7 +35,7 @@ struct run_settings : engine_settings {
 int run_command(const run_settings& s) {
   std::ostream& out = std::cout;
   std::ostream& err = std::cerr;
-  proofs::run_options options = engine_options(s);
+  proofs::run_options options = decision_options(s);
   if (!s.replay.empty()) options.replay = s.replay;
   proofs::shard const part = proofs::parse_shard(s.shard);
   auto const format = *cli::parse_report_format(s.format);  // CLI11 checked it
@@ -126,20 +126,25 @@ int run_command(const run_settings& s) {
 void add_engine_options(CLI::App& cmd, engine_settings& s) {
   cmd.add_option("suites", s.files, "Suite files (.mcv); every proofs/*.mcv when none is named")
       ->check(CLI::ExistingFile);
+  add_decision_options(cmd, s, "all the work on one identity: trials, exact checks, proof");
+  cmd.add_option("--filter", s.filters, "Decide only the identities whose suite.name matches GLOB (repeatable)")
+      ->type_name("GLOB")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  add_load_option(cmd, s.loads);
+}
+
+void add_decision_options(CLI::App& cmd, decision_settings& s, const std::string& scope, bool jobs) {
   cmd.add_option("--trials", s.trials, "Random numeric trials per identity")
       ->check(count_check(max_trials))
       ->capture_default_str();
   cmd.add_option("--seed", s.seed, "Seed of the random inputs, printed in every report; 'random' takes one from the clock")
       ->capture_default_str();
-  cmd.add_option("--filter", s.filters, "Decide only the identities whose suite.name matches GLOB (repeatable)")
-      ->type_name("GLOB")
-      ->expected(1)
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  cmd.add_option("--jobs,-j", s.jobs, "Identities decided at once (0: one per core); results do not depend on it")
-      ->check(count_check(max_jobs))
-      ->capture_default_str();
-  add_limit_options(cmd, s.bounds, "all the work on one identity: trials, exact checks, proof");
-  add_load_option(cmd, s.loads);
+  if (jobs)
+    cmd.add_option("--jobs,-j", s.jobs, "Identities decided at once (0: one per core); results do not depend on it")
+        ->check(count_check(max_jobs))
+        ->capture_default_str();
+  add_limit_options(cmd, s.bounds, scope);
 }
 
 void add_load_option(CLI::App& cmd, std::vector<std::string>& loads) {
@@ -156,7 +161,7 @@ void add_variant_option(CLI::App& cmd, std::string& variant) {
       ->check(CLI::ExistingFile);
 }
 
-proofs::run_options engine_options(const engine_settings& s) {
+proofs::run_options decision_options(const decision_settings& s) {
   proofs::run_options options;
   options.trials = s.trials;
   options.seed = proofs::parse_seed(s.seed);

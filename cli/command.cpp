@@ -27,12 +27,8 @@ int guarded(const std::string& name, std::ostream& err, const action& run) {
     throw;
   } catch (const std::bad_alloc&) {
     throw;
-  } catch (const lang::read_error& e) {
-    err << e.rendered();
-  } catch (const lang::definitions_error& e) {
-    err << e.rendered();
-  } catch (const proofs::suite_error& e) {
-    err << lang::render(e.file(), e);  // the place is in the suite text the command built from its arguments
+  } catch (const lang::diagnosed_error& e) {
+    err << e.rendered();  // a file that cannot be read, or a place in a file, a variant or the suite a command built
   } catch (const std::exception& e) {
     err << "mathc-verify " << name << ": error: " << e.what() << "\n";
   }

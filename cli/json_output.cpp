@@ -1,7 +1,31 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "cli/json_output.hpp"
 
+#include <cmath>
+
 namespace mathc::cli {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+json value_of(const proofs::input_value& v) {
+  auto complex_pair = [](std::complex<double> z) { return json::array({number_or_null(z.real()), number_or_null(z.imag())}); };
+  if (v.components.size() == 1)
+    return v.complex ? complex_pair(v.components[0]) : number_or_null(v.components[0].real());
+  json list = json::array();
+  for (auto const& z : v.components) list.push_back(v.complex ? complex_pair(z) : number_or_null(z.real()));
+  return list;
+}
+
+}  // namespace
+
+json number_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+
+json inputs_json(const std::vector<proofs::input_value>& inputs) {
+  json object = json::object();
+  for (const auto& v : inputs) object[v.name] = value_of(v);
+  return object;
+}
 
 nlohmann::ordered_json expansion_json(const sym::expansion& e) {
   sym::expansion_texts const t = sym::texts_of(e);

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // cli/json_output.hpp: the JSON that `expand`, `matrix` and `list --expand` write, built with nlohmann-json from
-// the data symbolic/ returns. One line each, ending in a newline where it is a whole output.
+// the data symbolic/ returns; and the inputs of a counterexample, as every report writes them. One line each, ending in a newline where it is a whole output.
 #pragma once
 
+#include "proofs/verdict.hpp"
 #include "symbolic/matrix.hpp"
 #include "symbolic/print.hpp"
 
@@ -18,5 +19,12 @@ nlohmann::ordered_json expansion_json(const sym::expansion& e);
 
 /// `{"matrix": [["U0", ...], ...], "rows": ["[0]", ...], "columns": ["V0", ...]}`.
 nlohmann::ordered_json matrix_json(const sym::linear_map& m, const std::vector<sym::variable>& variables);
+
+/// `x`, or null when it is not finite (JSON has no infinity or NaN).
+nlohmann::ordered_json number_or_null(double x);
+
+/// `{"U": [1, 0, 0, 0], "k": -1, "z": [0, 1]}`: a scalar as a number, a complex one as [re, im], a quaternion as
+/// the list of its components; a component that is not finite as null.
+nlohmann::ordered_json inputs_json(const std::vector<proofs::input_value>& inputs);
 
 }  // namespace mathc::cli

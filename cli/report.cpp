@@ -2,6 +2,8 @@
 // cli/report.cpp: the text, JSON and JUnit reports.
 #include "cli/report.hpp"
 
+#include "cli/json_output.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <unistd.h>
@@ -134,23 +136,6 @@ void write_baseline_text(std::ostream& out, const baseline_comparison& b, bool c
 
 using json = nlohmann::ordered_json;
 
-json number_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
-
-json value_of(const input_value& v) {
-  auto complex_pair = [](std::complex<double> z) { return json::array({number_or_null(z.real()), number_or_null(z.imag())}); };
-  if (v.components.size() == 1)
-    return v.complex ? complex_pair(v.components[0]) : number_or_null(v.components[0].real());
-  json list = json::array();
-  for (auto const& z : v.components) list.push_back(v.complex ? complex_pair(z) : number_or_null(z.real()));
-  return list;
-}
-
-json inputs_of(const std::vector<input_value>& inputs) {
-  json object = json::object();
-  for (const auto& v : inputs) object[v.name] = value_of(v);
-  return object;
-}
-
 json optional_string(const std::optional<std::string>& s) { return s ? json(*s) : json(nullptr); }
 
 /// `{"file": "s.mcv", "line": 3, "column": 7}`, or null for a diagnostic with no place in a source.
@@ -186,7 +171,7 @@ json result_json(const report& rep, const result& r) {
   j["trials"] = r.trials;
   j["max_error"] = number_or_null(r.max_error);
   j["seconds"] = number_or_null(r.seconds);
-  j["counterexample"] = r.counter ? inputs_of(r.counter->inputs) : json(nullptr);
+  j["counterexample"] = r.counter ? inputs_json(r.counter->inputs) : json(nullptr);
   if (r.residual.empty()) {
     j["residual"] = nullptr;
   } else {
@@ -205,7 +190,7 @@ json result_json(const report& rep, const result& r) {
     j["condition_factors"].push_back(
         {{"text", f.text}, {"terms", f.terms}, {"reading", f.reading.empty() ? json(nullptr) : json(f.reading)}});
   if (r.counter) {
-    j["first_found"] = inputs_of(r.counter->first_found);
+    j["first_found"] = inputs_json(r.counter->first_found);
     j["difference"] = r.counter->difference;
     j["exact"] = r.counter->exact;
     // Points solved onto a condition have values that are not doubles (1/3, sqrt(2)): their exact texts.

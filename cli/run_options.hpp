@@ -16,13 +16,24 @@
 
 namespace mathc::cli {
 
-struct engine_settings {
-  std::vector<std::string> files;
+/// What every command that decides identities (run, diff, prove, classify) asks of the engine.
+struct decision_settings {
   std::size_t trials = 1000;
   std::string seed = std::to_string(proofs::default_seed);
-  std::vector<std::string> filters;
   int jobs = 1;
   limit_settings bounds;
+};
+
+/// Registers `--trials`, `--seed`, the limits and (with `jobs`) `--jobs`; `scope` says what the limits bound.
+void add_decision_options(CLI::App& cmd, decision_settings& s, const std::string& scope, bool jobs = true);
+
+/// The runner's options; a bad `--seed` is a proofs::selection_error.
+proofs::run_options decision_options(const decision_settings& s);
+
+/// What `run` and `diff` add: the suites, `--filter` and `--load`.
+struct engine_settings : decision_settings {
+  std::vector<std::string> files;
+  std::vector<std::string> filters;
   std::vector<std::string> loads;  ///< `--load FILE.m`, repeatable
 };
 
@@ -37,9 +48,6 @@ void add_variant_option(CLI::App& cmd, std::string& variant);
 /// parse or two clash.
 std::shared_ptr<const lang::definitions> loaded_definitions(const std::vector<std::string>& loads,
                                                             const std::shared_ptr<const lang::definitions>& variant);
-
-/// The runner's options; a bad `--seed` is a proofs::selection_error.
-proofs::run_options engine_options(const engine_settings& s);
 
 /// Where `run`, `diff` and `list` look for suites when none is named: proofs/ under the current directory, then
 /// the source tree this program was built from.

@@ -4,6 +4,7 @@
 // Twin: symbolic/symbolic_backend.hpp.
 #pragma once
 
+#include "core/lang/builtins.hpp"
 #include "core/lang/value.hpp"
 #include "core/lang/mode.hpp"
 #include "core/quat.hpp"
@@ -14,6 +15,7 @@
 #include <complex>
 #include <cmath>
 #include <optional>
+#include <span>
 #include <vector>
 
 namespace mathc::num {
@@ -37,29 +39,14 @@ class numeric_backend {
   element divide(const element& a, const element& b) const;
   element power(const element& a, const element& b, bool complex) const;
   element negate(const element& a) const { return -a; }
-  element cconj(const element& a) const { return a.conjugate(); }
-  element real(const element& a) const { return a.real().cast<std::complex<double>>(); }
-  element imag(const element& a) const { return a.imag().cast<std::complex<double>>(); }
-  element abs(const element& a) const { return a.abs().cast<std::complex<double>>(); }
-  element sqrt(const element& a, bool complex) const;
-  element cos(const element& a) const { return a.cos(); }
-  element sin(const element& a) const { return a.sin(); }
-
   quat4 hamilton(const quat4& a, const quat4& b, bool complex, quat_mode mode) const;
   quat4 cb(const quat4& a, const quat4& b, bool complex, quat_mode mode) const;
   quat4 conj(const quat4& a, bool complex) const;
-  quat4 qinv(const quat4& a, bool complex, quat_mode mode) const;
-  quat4 cinv(const quat4& a) const;
-  quat4 det(const quat4& a, bool complex) const;
-  quat4 unit_v(const quat4& a, bool complex) const;
 
-  element sumsq(const std::vector<element>& v, bool complex) const;
-  element dot(const std::vector<element>& a, const std::vector<element>& b, bool complex) const;
-  element unit_v(const element& x, bool complex) const;
-  element heronf(const element& a, const element& b, const element& c) const;
-
-  std::vector<element> inverse(const value& square) const;
-  element determinant(const value& square) const;
+  // The built-ins, by lang::builtin: the cases below.
+  element function(lang::builtin f, std::span<const element> args, bool complex) const;
+  quat4 quaternion_function(lang::builtin f, const quat4& a, bool complex, quat_mode mode) const;
+  std::vector<element> matrix_function(lang::builtin f, const std::vector<value>& args) const;
 
   /// With finite_only(true) a value with an infinite or NaN element is an error, "overflow": a session's inputs
   /// are finite literals, so such a value is never an answer. Trials leave it off, as a side that is not finite
@@ -73,6 +60,27 @@ class numeric_backend {
   value broadcast(const Eigen::MatrixXcd& m, bool complex) const;
 
  private:
+  element cconj(const element& a) const { return a.conjugate(); }
+  element real(const element& a) const { return a.real().cast<std::complex<double>>(); }
+  element imag(const element& a) const { return a.imag().cast<std::complex<double>>(); }
+  element abs(const element& a) const { return a.abs().cast<std::complex<double>>(); }
+  element sqrt(const element& a, bool complex) const;
+  element cos(const element& a) const { return a.cos(); }
+  element sin(const element& a) const { return a.sin(); }
+
+  quat4 qinv(const quat4& a, bool complex, quat_mode mode) const;
+  quat4 cinv(const quat4& a) const;
+  quat4 det(const quat4& a, bool complex) const;
+  quat4 unit_v(const quat4& a, bool complex) const;
+
+  element sumsq(const std::vector<element>& v, bool complex) const;
+  element dot(const std::vector<element>& a, const std::vector<element>& b, bool complex) const;
+  element unit_v(const element& x, bool complex) const;
+  element heronf(const element& a, const element& b, const element& c) const;
+
+  std::vector<element> inverse(const value& square) const;
+  element determinant(const value& square) const;
+
   Eigen::Index lanes_;
   bool finite_only_ = false;
 };

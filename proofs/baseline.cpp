@@ -2,6 +2,7 @@
 // proofs/baseline.cpp: writing, reading and comparing baseline files.
 #include "proofs/baseline.hpp"
 
+#include "core/lang/diagnostic.hpp"
 #include "core/lang/source.hpp"
 
 #include <ginac/ginac.h>
@@ -74,7 +75,6 @@ bool same_condition(const std::optional<std::string>& a, const std::optional<std
   }
 }
 
-std::string qualified_name(const result& r) { return r.suite + "." + r.name; }
 
 baseline_entry entry_of(const result& r) { return baseline_entry{r.expected, r.got, r.ok(), r.condition}; }
 

@@ -63,9 +63,6 @@ struct baseline_comparison {
   std::size_t regressions() const;
 };
 
-/// `suite.name`, the key of a result in a baseline and what `--filter` matches.
-std::string qualified_name(const result& r);
-
 /// The entry a result records.
 baseline_entry entry_of(const result& r);
 

@@ -1,165 +1,245 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// proofs/degree.cpp: degrees as (numerator, denominator) pairs, every element of a value over one common
-// denominator, so that sums of elements (a product's, a norm's) cost nothing.
 #include "proofs/degree.hpp"
 
-#include "core/lang/builtins.hpp"
+#include "core/lang/backend.hpp"
+#include "core/lang/error.hpp"
+#include "proofs/sides.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <map>
-#include <string>
 
 namespace mathc::proofs {
 namespace {
 
-struct degree {
-  std::size_t num = 0, den = 0;
-  bool scalar = true;  ///< a 1x1 value: then `^` is a power, not the Hamilton product
-};
+/// No exponent is expanded beyond this: past it the bound is no use, and the products would overflow.
+constexpr double max_exponent = 1e6;
 
-using bound = std::optional<degree>;
-
-bound sum(bound a, bound b) {
-  if (!a || !b) return std::nullopt;
-  return degree{std::max(a->num + b->den, b->num + a->den), a->den + b->den, a->scalar && b->scalar};
+bool any_unbounded(std::span<const degree> args) {
+  return std::any_of(args.begin(), args.end(), [](const degree& e) { return !e.rational; });
 }
 
-bound product(bound a, bound b) {
-  if (!a || !b) return std::nullopt;
-  return degree{a->num + b->num, a->den + b->den, a->scalar && b->scalar};
+bool all_constant(std::span<const degree> args) {
+  return std::all_of(args.begin(), args.end(), [](const degree& e) { return e.constant(); });
 }
 
-// 1/(p/q) = q/p, and for a complex p = q*conj(p)/|p|^2: a numerator of degree den + num over one of 2*num.
-bound reciprocal(bound a) {
-  if (!a) return std::nullopt;
-  return degree{a->den + a->num, 2 * a->num, a->scalar};
+/// The degree rule of `f` called as `wanted` says (the first overload whose mapping it is).
+std::optional<lang::degree_rule> rule_of(lang::builtin f, bool complex, bool (*wanted)(lang::mapping)) {
+  for (const auto& o : lang::info_of(f).overloads)
+    if (wanted(o.mapping)) return complex && o.complex_degree ? o.complex_degree : o.degree;
+  return std::nullopt;
 }
-
-bound as_quaternion(bound a) {
-  if (a) a->scalar = false;
-  return a;
-}
-
-class degree_reader {
- public:
-  explicit degree_reader(const identity& id) {
-    for (const auto& b : id.scope)
-      names_[b->name] = b->from == binding::source::input ? bound(degree{1, 0, lang::components(b->kind) == 1})
-                                                          : read(*b->value);
-  }
-
-  bound read(const lang::expr& e) {
-    return std::visit([&](const auto& node) { return read(node); }, e.node);
-  }
-
- private:
-  bound read(const lang::number&) { return degree{0, 0}; }
-  bound read(const lang::name& n) {
-    auto const it = names_.find(n.id);
-    if (it != names_.end()) return it->second;
-    return degree{0, 0, n.id != "x0"};  // a constant: pi, x0, i
-  }
-  bound read(const lang::unary& u) { return read(*u.operand); }
-  bound read(const lang::conjugate& c) { return read(*c.operand); }
-  bound read(const lang::range&) { return degree{0, 0}; }
-
-  bound read(const lang::matrix& m) {
-    bound out = degree{0, 0};
-    std::size_t items = 0;
-    for (const auto& row : m.rows)
-      for (const auto& item : row) out = sum(out, read(*item)), ++items;  // a common denominator for all elements
-    return items == 1 ? out : as_quaternion(out);
-  }
-
-  /// A left-deep chain along its spine by a loop, as the evaluator walks it: it is as deep as it is long.
-  bound read(const lang::binary& top) {
-    std::vector<const lang::binary*> spine{&top};
-    while (const auto* b = std::get_if<lang::binary>(&spine.back()->lhs->node)) spine.push_back(b);
-    bound acc = read(*spine.back()->lhs);
-    for (std::size_t k = spine.size(); k-- > 0;) acc = apply(*spine[k], acc, read(*spine[k]->rhs));
-    return acc;
-  }
-
-  bound apply(const lang::binary& b, const bound& lhs, const bound& rhs) {
-    switch (b.op) {
-      case lang::binary_op::add:
-      case lang::binary_op::subtract:
-      case lang::binary_op::equal: return sum(lhs, rhs);
-      case lang::binary_op::concat: return as_quaternion(sum(lhs, rhs));
-      case lang::binary_op::multiply: return product(lhs, rhs);
-      case lang::binary_op::divide: return product(lhs, reciprocal(rhs));
-      case lang::binary_op::power: {
-        if (!lhs || !rhs) return std::nullopt;
-        if (!lhs->scalar && !rhs->scalar) return product(lhs, rhs);  // the Hamilton product
-        // A scalar power: bounded only for a constant integer exponent, written as a number (or its negation).
-        std::optional<double> k;
-        if (const auto* n = std::get_if<lang::number>(&b.rhs->node); n && !n->imaginary) k = n->value;
-        if (const auto* u = std::get_if<lang::unary>(&b.rhs->node); u && u->op == lang::unary_op::negate)
-          if (const auto* n = std::get_if<lang::number>(&u->operand->node); n && !n->imaginary) k = -n->value;
-        if (!k || *k != static_cast<long>(*k) || std::abs(*k) > 64 || !lhs->scalar) {
-          if (lhs->num == 0 && lhs->den == 0 && rhs->num == 0 && rhs->den == 0) return degree{0, 0, lhs->scalar};
-          return std::nullopt;  // k^y, k^0.5: not rational in the inputs
-        }
-        auto const n = static_cast<std::size_t>(std::abs(*k));
-        degree const d{lhs->num * n, lhs->den * n, true};
-        return *k < 0 ? reciprocal(d) : bound(d);
-      }
-    }
-    return std::nullopt;
-  }
-
-  bound read(const lang::call& c) {
-    if (auto it = names_.find(c.callee); it != names_.end()) {  // an index: one element, or several for a range
-      bool const one = c.args.size() == 1 && !std::holds_alternative<lang::range>(c.args[0]->node);
-      bound d = it->second;
-      if (d) d->scalar = one;
-      return d;
-    }
-    auto const f = lang::find_builtin(c.callee);
-    if (!f || c.args.empty()) return std::nullopt;
-    bound const x = read(*c.args[0]);
-    switch (f->id) {
-      case lang::builtin::cconj:
-      case lang::builtin::real:
-      case lang::builtin::imag: return x;
-      case lang::builtin::sumsq: {
-        bound d = product(x, x);
-        if (d) d->scalar = true;
-        return d;
-      }
-      case lang::builtin::det:
-        // A complex quaternion's det has degree 2 in it; a matrix's, its size times that: no bound is read here.
-        return std::nullopt;
-      case lang::builtin::dot: {
-        if (c.args.size() != 2) return std::nullopt;
-        bound d = product(x, read(*c.args[1]));
-        if (d) d->scalar = true;
-        return d;
-      }
-      case lang::builtin::qinv:
-      case lang::builtin::cinv: {
-        // U°/sumsq(U) for a real quaternion. The complex ones are qinv(det(A))^(Ai° - i*Ar°) (default) and
-        // qinv(Ar) - i*(qinv(Ar)^Ai^qinv(Ar)) (dual): the inverse plus a product of three factors bounds both.
-        bound const inverse = product(x, reciprocal(product(x, x)));
-        return sum(inverse, product(product(inverse, x), inverse));
-      }
-      default: return std::nullopt;
-    }
-  }
-
-  std::map<std::string, bound> names_;
-};
 
 }  // namespace
 
+degree_backend::degree_backend() : state_(std::make_shared<state>()) {}
+
+degree degree_backend::fresh(degree e) const {
+  e.id = state_->next_id++;
+  return e;
+}
+
+degree degree_backend::unbounded() const {
+  degree e;
+  e.rational = false;
+  return fresh(e);
+}
+
+std::size_t degree_backend::new_factor(std::size_t d) const {
+  state_->factor_degrees.push_back(d);
+  return state_->factor_degrees.size() - 1;
+}
+
+std::size_t degree_backend::factor_degree(std::size_t factor) const { return state_->factor_degrees.at(factor); }
+
+std::size_t degree_backend::denominator_degree(const degree& e) const {
+  std::size_t d = 0;
+  for (auto [factor, power] : e.denominator) d += power * factor_degree(factor);
+  return d;
+}
+
+degree degree_backend::input() const {
+  degree e;
+  e.numerator = 1;
+  return fresh(e);
+}
+
+degree degree_backend::constant(std::complex<double> c) const {
+  degree e;
+  e.value = c;
+  return fresh(e);
+}
+
+degree degree_backend::pi() const { return constant(std::acos(-1.0)); }
+
+std::optional<std::complex<double>> degree_backend::as_constant(const degree& e) const {
+  return e.constant() ? e.value : std::nullopt;
+}
+
+// p/P + q/Q over the least common multiple L of P and Q: (p*(L/P) + q*(L/Q))/L.
+degree degree_backend::add(const degree& a, const degree& b) const {
+  if (!a.rational || !b.rational) return unbounded();
+  degree out;
+  out.denominator = a.denominator;
+  for (auto [factor, power] : b.denominator) out.denominator[factor] = std::max(out.denominator[factor], power);
+  std::size_t const l = denominator_degree(out);
+  out.numerator = std::max(a.numerator + l - denominator_degree(a), b.numerator + l - denominator_degree(b));
+  if (a.value && b.value) out.value = *a.value + *b.value;
+  return fresh(out);
+}
+
+degree degree_backend::subtract(const degree& a, const degree& b) const { return add(a, negate(b)); }
+
+degree degree_backend::negate(const degree& a) const {
+  degree out = a;
+  if (out.value) out.value = -*out.value;
+  return fresh(out);
+}
+
+degree degree_backend::multiply(const degree& a, const degree& b) const {
+  if (!a.rational || !b.rational) return unbounded();
+  degree out;
+  out.numerator = a.numerator + b.numerator;
+  out.denominator = a.denominator;
+  for (auto [factor, power] : b.denominator) out.denominator[factor] += power;
+  if (a.value && b.value) out.value = *a.value * *b.value;
+  return fresh(out);
+}
+
+// 1/(p/P) = P*conj(p)/|p|^2: the numerator gains the degree of P, |p|^2 is one new real factor of twice p's.
+// The same element divided by twice has the same reciprocal, so `U/k + V/k` costs one denominator.
+degree degree_backend::reciprocal(const degree& a) const {
+  if (!a.rational) return unbounded();
+  if (a.constant()) {
+    degree out;
+    if (a.value) out.value = 1.0 / *a.value;
+    return fresh(out);
+  }
+  auto [it, added] = state_->reciprocals.try_emplace(a.id, 0);
+  if (added) it->second = new_factor(2 * a.numerator);
+  degree out;
+  out.numerator = denominator_degree(a) + a.numerator;
+  out.denominator[it->second] = 1;
+  return fresh(out);
+}
+
+degree degree_backend::divide(const degree& a, const degree& b) const { return multiply(a, reciprocal(b)); }
+
+degree degree_backend::power(const degree& a, const degree& b, bool) const {
+  if (!a.rational || !b.rational) return unbounded();
+  if (a.constant() && b.constant()) {
+    degree out;
+    if (a.value && b.value) out.value = std::pow(*a.value, *b.value);
+    return fresh(out);
+  }
+  auto const k = as_constant(b);
+  if (!k || k->imag() != 0 || std::floor(k->real()) != k->real() || std::abs(k->real()) > max_exponent)
+    return unbounded();  // k^y, k^0.5: not rational in the inputs
+  auto const n = static_cast<std::size_t>(std::abs(k->real()));
+  degree out;
+  out.numerator = a.numerator * n;
+  for (auto [factor, power] : a.denominator) out.denominator[factor] = power * n;
+  out = fresh(out);
+  return k->real() < 0 ? reciprocal(out) : out;
+}
+
+degree_backend::quat4 degree_backend::bilinear(const quat4& a, const quat4& b) const {
+  degree sum = constant(0);
+  for (const auto& x : a)
+    for (const auto& y : b) sum = add(sum, multiply(x, y));
+  sum.value.reset();
+  return {sum, fresh(sum), fresh(sum), fresh(sum)};
+}
+
+degree_backend::quat4 degree_backend::hamilton(const quat4& a, const quat4& b, bool, quat_mode) const {
+  return bilinear(a, b);
+}
+
+degree_backend::quat4 degree_backend::cb(const quat4& a, const quat4& b, bool, quat_mode) const {
+  return bilinear(a, b);
+}
+
+degree_backend::quat4 degree_backend::conj(const quat4& a, bool) const {
+  return {fresh(a[0]), negate(a[1]), negate(a[2]), negate(a[3])};  // U° = [U0 -U1 -U2 -U3]
+}
+
+// Each result P(x)/Q(x), P of degree a and Q of degree b in the arguments x_i = n_i/L over their least common
+// denominator L, with M the larger of deg L and the highest deg n_i: P(x) = P'(n)/L^a, Q(x) = Q'(n)/L^b with
+// deg P' <= a*M and deg Q' <= b*M, so P/Q = P'*L^(b-a)/Q' (or P'/(Q'*L^(a-b))), Q' one new factor.
+std::vector<degree> degree_backend::apply(const std::optional<lang::degree_rule>& rule, std::span<const degree> args,
+                                          std::size_t count) const {
+  std::vector<degree> out;
+  if (all_constant(args)) {
+    for (std::size_t k = 0; k < count; ++k) out.push_back(fresh(degree{}));
+    return out;
+  }
+  if (!rule || any_unbounded(args)) {
+    for (std::size_t k = 0; k < count; ++k) out.push_back(unbounded());
+    return out;
+  }
+  degree common = constant(0);  // the sum of the arguments: its denominator is L, its numerator max deg n_i
+  for (const auto& x : args) common = add(common, x);
+  std::size_t const l = denominator_degree(common);
+  std::size_t const m = std::max(common.numerator, l);
+  degree result;
+  result.numerator = rule->numerator * m + (rule->denominator > rule->numerator ? (rule->denominator - rule->numerator) * l : 0);
+  if (rule->numerator > rule->denominator)
+    for (auto [factor, power] : common.denominator) result.denominator[factor] = power * (rule->numerator - rule->denominator);
+  if (rule->denominator > 0) result.denominator[new_factor(rule->denominator * m)] = 1;
+  for (std::size_t k = 0; k < count; ++k) out.push_back(fresh(result));
+  return out;
+}
+
+degree degree_backend::function(lang::builtin f, std::span<const degree> args, bool complex) const {
+  auto const rule = rule_of(f, complex, [](lang::mapping m) { return m == lang::mapping::each || m == lang::mapping::scalars; });
+  return apply(rule, args, 1)[0];
+}
+
+degree_backend::quat4 degree_backend::quaternion_function(lang::builtin f, const quat4& a, bool complex,
+                                                          quat_mode) const {
+  auto const rule = rule_of(f, complex, [](lang::mapping m) { return m == lang::mapping::quaternion; });
+  std::vector<degree> const out = apply(rule, a, 4);
+  return {out[0], out[1], out[2], out[3]};
+}
+
+std::vector<degree> degree_backend::matrix_function(lang::builtin f, const std::vector<value>& args) const {
+  bool complex = false;
+  std::vector<degree> all;
+  for (const auto& v : args) {
+    complex = complex || v.complex;
+    all.insert(all.end(), v.elements.begin(), v.elements.end());
+  }
+  auto const rule = rule_of(f, complex, [](lang::mapping m) {
+    return m == lang::mapping::square_to_scalar || m == lang::mapping::square_to_square ||
+           m == lang::mapping::elements_to_scalar || m == lang::mapping::vectors_to_scalar;
+  });
+  bool const square = std::any_of(lang::info_of(f).overloads.begin(), lang::info_of(f).overloads.end(),
+                                  [](const lang::overload& o) { return o.mapping == lang::mapping::square_to_square; });
+  return apply(rule, all, square ? args[0].size() : 1);
+}
+
 std::optional<std::size_t> numerator_degree_bound(const identity& id) {
-  // Loaded functions and rebound operators are not read: they could be anything.
-  if (id.functions && !id.functions->empty()) return std::nullopt;
-  degree_reader reader(id);
-  bound const d = sum(reader.read(*id.lhs), reader.read(*id.rhs));
-  if (!d) return std::nullopt;
-  return d->num;
+  degree_backend backend;
+  try {
+    auto const s = evaluate_sides(backend, id, [&](const binding& b, std::size_t) {
+      degree_backend::value v;
+      v.rows = 1;
+      v.cols = lang::components(b.kind);
+      v.complex = lang::is_complex(b.kind);
+      for (std::size_t k = 0; k < v.cols; ++k) v.elements.push_back(backend.input());
+      return v;
+    });
+    std::size_t d = 0;
+    for (std::size_t k = 0; k < s.lhs.size(); ++k) {
+      degree const r = backend.subtract(s.lhs.elements[k], s.rhs.elements[k]);
+      if (!r.rational) return std::nullopt;
+      d = std::max(d, r.numerator);
+    }
+    return d;
+  } catch (const error&) {
+    return std::nullopt;  // a side the other backends evaluate is evaluated here too; this one reads no values
+  }
 }
 
 }  // namespace mathc::proofs
+
+static_assert(mathc::lang::backend<mathc::proofs::degree_backend>);

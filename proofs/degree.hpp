@@ -1,19 +1,100 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// proofs/degree.hpp: a bound on the degree of LHS - RHS, read off the syntax, for the Schwartz-Zippel bound of
-// exact random evaluation: a non-zero polynomial of degree d vanishes at a uniform random point of S^n with
-// probability at most d/|S|.
+// proofs/degree.hpp: a bound on the degree of LHS - RHS, for the Schwartz-Zippel bound of exact random
+// evaluation: a non-zero polynomial of degree d vanishes at a uniform random point of S^n with probability at
+// most d/|S|. The bound is computed by the language's own evaluator over a third backend, whose element is a
+// degree: so user functions, rebindings, indexing and every built-in are read as the other two backends read
+// them.
 #pragma once
 
+#include "core/lang/builtins.hpp"
+#include "core/lang/mode.hpp"
+#include "core/lang/value.hpp"
 #include "proofs/suite.hpp"
 
+#include <array>
+#include <complex>
 #include <cstddef>
+#include <map>
+#include <memory>
 #include <optional>
+#include <span>
+#include <vector>
 
 namespace mathc::proofs {
 
-/// The degree of the numerator of LHS - RHS, over all input components, once every element is written over
-/// one common denominator; nullopt where the identity is not rational (sqrt, unitV, heronf, abs, cos, sin, a
-/// matrix inverse, a user function), where no such bound holds.
+/// An element as a rational function of the input components, by degrees only: a numerator of degree at most
+/// `numerator` over the product of the denominator's factors (each a real polynomial, by its id) with their
+/// multiplicities. Two elements that share a factor share its id, so that summing them costs no degree.
+struct degree {
+  bool rational = true;   ///< false: not a rational function of the inputs (a root, a cosine): no bound
+  std::size_t numerator = 0;
+  std::map<std::size_t, std::size_t> denominator;  ///< factor id -> multiplicity
+  std::optional<std::complex<double>> value;       ///< a constant's value, where it is known
+  std::size_t id = 0;                              ///< this element, through copies: its reciprocal's factor is one
+
+  bool constant() const { return rational && numerator == 0 && denominator.empty(); }
+};
+
+/// The evaluator's backend of degrees (the concept lang::backend). Every quotient is bounded as a complex one,
+/// q*conj(p)/|p|^2, so that denominators stay real.
+class degree_backend {
+ public:
+  using element = degree;
+  using value = lang::basic_value<element>;
+  using quat4 = std::array<element, 4>;
+
+  degree_backend();
+
+  /// An input component: degree 1.
+  element input() const;
+  /// The degree of a denominator factor.
+  std::size_t factor_degree(std::size_t factor) const;
+  /// The degree of the denominator of `e`.
+  std::size_t denominator_degree(const element& e) const;
+
+  element constant(std::complex<double> c) const;
+  element pi() const;
+  std::optional<std::complex<double>> as_constant(const element& e) const;
+
+  element add(const element& a, const element& b) const;
+  element subtract(const element& a, const element& b) const;
+  element multiply(const element& a, const element& b) const;
+  element divide(const element& a, const element& b) const;
+  element power(const element& a, const element& b, bool complex) const;
+  element negate(const element& a) const;
+
+  quat4 hamilton(const quat4& a, const quat4& b, bool complex, quat_mode mode) const;
+  quat4 cb(const quat4& a, const quat4& b, bool complex, quat_mode mode) const;
+  quat4 conj(const quat4& a, bool complex) const;
+
+  // The built-ins by their table entries' degree rules (core/lang/builtins.hpp): no case per built-in.
+  element function(lang::builtin f, std::span<const element> args, bool complex) const;
+  quat4 quaternion_function(lang::builtin f, const quat4& a, bool complex, quat_mode mode) const;
+  std::vector<element> matrix_function(lang::builtin f, const std::vector<value>& args) const;
+
+ private:
+  struct state {
+    std::vector<std::size_t> factor_degrees;
+    std::map<std::size_t, std::size_t> reciprocals;  ///< element id -> the factor of its |.|^2
+    std::size_t next_id = 1;
+  };
+
+  element fresh(element e) const;
+  element unbounded() const;
+  element reciprocal(const element& a) const;
+  std::size_t new_factor(std::size_t degree) const;
+  /// Every pairwise product summed: a bound for any bilinear form of `a` and `b`.
+  quat4 bilinear(const quat4& a, const quat4& b) const;
+  /// `count` results of the rule `rule` applied to `args`, all over one new denominator.
+  std::vector<element> apply(const std::optional<lang::degree_rule>& rule, std::span<const element> args,
+                             std::size_t count) const;
+
+  std::shared_ptr<state> state_;
+};
+
+/// The degree of the numerator of LHS - RHS, over all input components, for the component of LHS - RHS of the
+/// highest one; nullopt where the identity is not rational (sqrt, unitV, heronf, abs, cos, sin, a matrix
+/// inverse, a power with an exponent that is not a constant integer), where no such bound holds.
 std::optional<std::size_t> numerator_degree_bound(const identity& id);
 
 }  // namespace mathc::proofs

@@ -207,10 +207,7 @@ proof prove(const identity& id) {
     // Every component's numerator is a multiple of f, so the identity holds where f = 0 and it is defined; a
     // point of that kind shows the set is not empty, nor only where the identity is undefined.
     std::vector<exact_sample> const on = samples_on(id, {f}, check_seed(id), 1, 12);
-    // f = 0 and -f = 0 are one condition: the one that prints with a leading plus.
-    std::string printed = sym::print(f, sym::print_style::text, inputs);
-    if (printed[0] == '-') printed = sym::print(-f, sym::print_style::text, inputs);
-    condition_factor const factor{printed,
+    condition_factor const factor{sym::print(sym::with_leading_plus(f, inputs), sym::print_style::text, inputs),
                                   GiNaC::is_a<GiNaC::add>(f) ? f.nops() : 1, recognise(id, f).value_or("")};
     std::string const text = factor.reading.empty() ? factor.text : factor.reading;
     if (on.empty()) {

@@ -112,7 +112,7 @@ loaded_suites load_suites(const std::vector<std::string>& paths, const std::shar
     try {
       file = std::make_shared<lang::source_file>(lang::read_source(path));
     } catch (const lang::read_error& e) {
-      out.errors.push_back({path, {e.what(), nullptr, {}, e.name()}});
+      out.errors.push_back({path, e.where()});
       continue;
     }
     try {
@@ -130,7 +130,7 @@ loaded_suites load_suites(const std::vector<std::string>& paths, const std::shar
       out.paths.push_back(path);
     } catch (const lang::located_error& e) {
       out.errors.push_back({path, lang::diagnostic_of(file, e)});
-    } catch (const lang::definitions_error& e) {
+    } catch (const lang::diagnosed_error& e) {
       out.errors.push_back({path, e.where()});
     } catch (const error& e) {
       out.errors.push_back({path, {e.what(), nullptr, {}, path}});

@@ -121,6 +121,7 @@ class suite_parser {
     }
     if (out.name.empty()) throw lang::parse_error("expected a 'suite NAME' line, got end of input", {text.size(), 0});
     for (auto& id : out.identities) id.functions = functions_;
+    out.scope = scope_;
     return out;
   }
 
@@ -405,9 +406,11 @@ void check_names(const identity& id) {
     if (e) check_names_in(id, *e);
 }
 
-suite single_identity(const std::string& statement, const std::string& vars, quat_mode mode,
-                      const std::shared_ptr<const lang::definitions>& extra) {
-  // The same parser reads a suite made of the command line's pieces: one `vars` line per `;`-separated group.
+namespace {
+
+/// A suite text of the command line's pieces: one `vars` line per `;`-separated group of `vars` (or the `let` or
+/// `vars` line the group is), then `tail`.
+std::shared_ptr<const lang::source_file> command_line_suite(const std::string& vars, const std::string& tail) {
   std::string text = "suite prove\n";
   std::size_t begin = 0;
   while (begin <= vars.size()) {
@@ -419,9 +422,24 @@ suite single_identity(const std::string& statement, const std::string& vars, qua
     if (!group.empty()) text += (directive ? "" : "vars ") + group + "\n";
     begin = end + 1;
   }
-  text += std::string("mode ") + to_string(mode) + "\n";
-  text += "holds identity: " + statement + "\n";
-  auto const file = std::make_shared<lang::source_file>(lang::source_file{"<prove>", text});
+  return std::make_shared<lang::source_file>(lang::source_file{"<prove>", text + tail});
+}
+
+}  // namespace
+
+bindings parse_declarations(const std::string& vars) {
+  auto const file = command_line_suite(vars, "");
+  try {
+    return parse_suite(file).scope;
+  } catch (const lang::parse_error& e) {
+    throw suite_error(e, file);
+  }
+}
+
+suite single_identity(const std::string& statement, const std::string& vars, quat_mode mode,
+                      const std::shared_ptr<const lang::definitions>& extra) {
+  // The same parser reads a suite made of the command line's pieces.
+  auto const file = command_line_suite(vars, std::string("mode ") + to_string(mode) + "\nholds identity: " + statement + "\n");
   try {
     suite s = parse_suite(file);
     add_definitions(s, extra);

@@ -57,18 +57,15 @@ struct suite {
   std::string name;
   std::shared_ptr<const lang::source_file> file;
   std::vector<identity> identities;
+  bindings scope;  ///< the bindings in force at the end of the file
 };
 
 /// A syntax error in a suite text that the caller did not write out itself (single_identity builds one from
 /// the command line): the text comes with it, for lang::render.
-class suite_error : public lang::parse_error {
+class suite_error : public lang::diagnosed_error {
  public:
   suite_error(const lang::parse_error& e, std::shared_ptr<const lang::source_file> file)
-      : lang::parse_error(e), file_(std::move(file)) {}
-  const lang::source_file& file() const { return *file_; }
-
- private:
-  std::shared_ptr<const lang::source_file> file_;
+      : lang::diagnosed_error(lang::diagnostic_of(std::move(file), e)) {}
 };
 
 /// Parses a suite; a syntax error is a lang::parse_error with its span in `file`. A `load`ed file that cannot be
@@ -88,6 +85,10 @@ void for_each_name(const lang::expr& e,
 /// functions it sees now: the suite runner calls it once `--load` and `--variant` are added, so that an
 /// undefined name is reported with its place before anything runs, not as an `error` verdict.
 void check_names(const identity& id);
+
+/// The bindings of `--vars 'U V : quat; k : real; let q = unitV(U)'`, read by the suite parser as `vars` and
+/// `let` lines, so that they follow a suite's rules exactly; a syntax error is a suite_error.
+bindings parse_declarations(const std::string& vars);
 
 /// A one-identity suite for `mathc-verify prove 'LHS == RHS' --vars 'U V : quat; k : real'`; its syntax errors
 /// are suite_error, in the suite text built from the arguments (`<prove>`).

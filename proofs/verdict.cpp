@@ -108,6 +108,8 @@ constexpr std::size_t shown_terms = 16;
 
 }  // namespace
 
+std::string qualified_name(const result& r) { return r.suite + "." + r.name; }
+
 std::string shown_condition(const result& r) {
   if (r.condition_factors.empty()) return (r.condition ? *r.condition : std::string("?")) + " = 0";
   std::string out;

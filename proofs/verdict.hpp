@@ -106,4 +106,7 @@ std::string evidence_detail(const result& r);
 /// it has one, a factor of more than 16 terms named (`F1`) rather than printed.
 std::string shown_condition(const result& r);
 
+/// `suite.name`, the key of a result in a baseline and what `--filter` matches.
+std::string qualified_name(const result& r);
+
 }  // namespace mathc::proofs

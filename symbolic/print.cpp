@@ -473,6 +473,12 @@ std::string print(const ex& x, print_style style, const std::vector<variable>& v
   return p.str(x);
 }
 
+ex with_leading_plus(const ex& x, const std::vector<variable>& variables) {
+  printer p(print_style::text, variables);
+  p.add_symbols(x);
+  return p.str(x).starts_with('-') ? -x : x;
+}
+
 expansion expansion_of(const sym::symbolic_backend::value& v, const expand_options& options) {
   if (options.collect) {
     bool const known = std::any_of(options.variables.begin(), options.variables.end(),

@@ -37,6 +37,10 @@ enum class print_style { text, latex, c };
 /// by text; the factors of a product in the same symbol order.
 std::string print(const GiNaC::ex& x, print_style style, const std::vector<variable>& variables);
 
+/// `x` or `-x`, whichever print() writes with a plus on its first term: f = 0 and -f = 0 are one condition, and
+/// it prints one way.
+GiNaC::ex with_leading_plus(const GiNaC::ex& x, const std::vector<variable>& variables);
+
 /// `x` as `expand` prints one component: expanded, a rational `x` as `(N)/(D)` over its denominator made primitive
 /// with a positive leading coefficient, in print()'s term order. The same value prints the same text in every
 /// run, whatever form GiNaC's normal() gave it: the residuals of reports print with it.

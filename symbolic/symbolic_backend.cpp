@@ -337,6 +337,46 @@ element symbolic_backend::determinant(const value& square) const {
   return split(ginac_matrix(square, real).determinant(), real);
 }
 
+element symbolic_backend::function(lang::builtin f, std::span<const element> args,
+                                                   bool complex_kind) const {
+  const element& x = args[0];
+  switch (f) {
+    case lang::builtin::cconj: return cconj(x);
+    case lang::builtin::real: return real(x);
+    case lang::builtin::imag: return imag(x);
+    case lang::builtin::abs: return abs(x);
+    case lang::builtin::sqrt: return sqrt(x, complex_kind);
+    case lang::builtin::cos: return cos(x);
+    case lang::builtin::sin: return sin(x);
+    case lang::builtin::unit_v: return unit_v(x, complex_kind);
+    case lang::builtin::heronf: return heronf(args[0], args[1], args[2]);
+    default: throw error("no scalar function " + std::string(lang::info_of(f).name));
+  }
+}
+
+quat4 symbolic_backend::quaternion_function(lang::builtin f, const quat4& a, bool complex_kind,
+                                                            quat_mode mode) const {
+  switch (f) {
+    case lang::builtin::qinv: return qinv(a, complex_kind, mode);
+    case lang::builtin::cinv: return cinv(a);
+    case lang::builtin::det: return det(a, complex_kind);
+    case lang::builtin::unit_v: return unit_v(a, complex_kind);
+    default: throw error("no quaternion function " + std::string(lang::info_of(f).name));
+  }
+}
+
+std::vector<element> symbolic_backend::matrix_function(lang::builtin f,
+                                                                       const std::vector<value>& args) const {
+  const value& x = args[0];
+  switch (f) {
+    case lang::builtin::det: return {determinant(x)};
+    case lang::builtin::inv: return inverse(x);
+    case lang::builtin::sumsq: return {sumsq(x.elements, x.complex)};
+    case lang::builtin::dot: return {dot(x.elements, args[1].elements, x.complex || args[1].complex)};
+    default: throw error("no matrix function " + std::string(lang::info_of(f).name));
+  }
+}
+
 symbolic_backend::value symbolic_input(std::string_view name, lang::input_kind kind) {
   symbolic_backend::value v;
   v.rows = 1;

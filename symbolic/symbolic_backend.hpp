@@ -7,6 +7,7 @@
 // Twin: core/numeric_backend.hpp. Interface: core/lang/evaluate.hpp.
 #pragma once
 
+#include "core/lang/builtins.hpp"
 #include "core/lang/input.hpp"
 #include "core/lang/value.hpp"
 #include "core/lang/mode.hpp"
@@ -18,6 +19,7 @@
 #include <array>
 #include <complex>
 #include <optional>
+#include <span>
 #include <string_view>
 #include <vector>
 
@@ -48,6 +50,16 @@ class symbolic_backend {
   /// any other complex power is a mathc::error.
   element power(const element& a, const element& b, bool complex) const;
   element negate(const element& a) const;
+  quat4 hamilton(const quat4& a, const quat4& b, bool complex, quat_mode mode) const;
+  quat4 cb(const quat4& a, const quat4& b, bool complex, quat_mode mode) const;
+  quat4 conj(const quat4& a, bool complex) const;
+
+  // The built-ins, by lang::builtin: the cases below.
+  element function(lang::builtin f, std::span<const element> args, bool complex) const;
+  quat4 quaternion_function(lang::builtin f, const quat4& a, bool complex, quat_mode mode) const;
+  std::vector<element> matrix_function(lang::builtin f, const std::vector<value>& args) const;
+
+ private:
   element cconj(const element& a) const;
   element real(const element& a) const;
   element imag(const element& a) const;
@@ -60,9 +72,7 @@ class symbolic_backend {
   element cos(const element& a) const;
   element sin(const element& a) const;
 
-  quat4 hamilton(const quat4& a, const quat4& b, bool complex, quat_mode mode) const;
-  quat4 cb(const quat4& a, const quat4& b, bool complex, quat_mode mode) const;
-  quat4 conj(const quat4& a, bool complex) const;
+
   quat4 qinv(const quat4& a, bool complex, quat_mode mode) const;
   quat4 cinv(const quat4& a) const;
   quat4 det(const quat4& a, bool complex) const;

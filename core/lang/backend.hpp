@@ -4,6 +4,7 @@
 // (one expression). Each operation may throw mathc::error; the evaluator adds the place.
 #pragma once
 
+#include "core/lang/builtins.hpp"
 #include "core/lang/mode.hpp"
 #include "core/lang/value.hpp"
 
@@ -11,14 +12,16 @@
 #include <complex>
 #include <concepts>
 #include <optional>
+#include <span>
 #include <vector>
 
 namespace mathc::lang {
 
 template <class B>
 concept backend = requires(const B& b, const typename B::element& e, const typename B::quat4& q,
-                           const std::vector<typename B::element>& v, const typename B::value& m,
-                           std::complex<double> c, bool complex, quat_mode mode) {
+                           std::complex<double> c, bool complex, quat_mode mode, builtin f,
+                           std::span<const typename B::element> elements,
+                           const std::vector<typename B::value>& values) {
   requires std::same_as<typename B::value, basic_value<typename B::element>>;
   requires std::same_as<typename B::quat4, std::array<typename B::element, 4>>;
   // Constants: a literal's double, and the named ones exactly (the symbolic backend's pi is Pi).
@@ -26,35 +29,23 @@ concept backend = requires(const B& b, const typename B::element& e, const typen
   { b.pi() } -> std::same_as<typename B::element>;
   /// The same value in every trial, if it is one.
   { b.as_constant(e) } -> std::same_as<std::optional<std::complex<double>>>;
-  // Scalars. `complex` is the kind: a real-kind power or root with no real value is an error.
+  // Scalars. `complex` is the kind: a real-kind power with no real value is an error.
   { b.add(e, e) } -> std::same_as<typename B::element>;
   { b.subtract(e, e) } -> std::same_as<typename B::element>;
   { b.multiply(e, e) } -> std::same_as<typename B::element>;
   { b.divide(e, e) } -> std::same_as<typename B::element>;
   { b.power(e, e, complex) } -> std::same_as<typename B::element>;
-  { b.sqrt(e, complex) } -> std::same_as<typename B::element>;
   { b.negate(e) } -> std::same_as<typename B::element>;
-  { b.cconj(e) } -> std::same_as<typename B::element>;
-  { b.real(e) } -> std::same_as<typename B::element>;
-  { b.imag(e) } -> std::same_as<typename B::element>;
-  { b.abs(e) } -> std::same_as<typename B::element>;
-  { b.cos(e) } -> std::same_as<typename B::element>;
-  { b.sin(e) } -> std::same_as<typename B::element>;
   // Quaternions, scalar first.
   { b.hamilton(q, q, complex, mode) } -> std::same_as<typename B::quat4>;
   { b.cb(q, q, complex, mode) } -> std::same_as<typename B::quat4>;
   { b.conj(q, complex) } -> std::same_as<typename B::quat4>;
-  { b.qinv(q, complex, mode) } -> std::same_as<typename B::quat4>;
-  { b.cinv(q) } -> std::same_as<typename B::quat4>;
-  { b.det(q, complex) } -> std::same_as<typename B::quat4>;
-  { b.unit_v(q, complex) } -> std::same_as<typename B::quat4>;
-  // Vectors and square matrices.
-  { b.sumsq(v, complex) } -> std::same_as<typename B::element>;
-  { b.dot(v, v, complex) } -> std::same_as<typename B::element>;
-  { b.unit_v(e, complex) } -> std::same_as<typename B::element>;
-  { b.heronf(e, e, e) } -> std::same_as<typename B::element>;
-  { b.inverse(m) } -> std::same_as<std::vector<typename B::element>>;
-  { b.determinant(m) } -> std::same_as<typename B::element>;
+  // The built-ins (core/lang/builtins.hpp), after the evaluator has checked the arguments against the table:
+  // function() for the mappings `each` (one element) and `scalars`, quaternion_function() for `quaternion`, and
+  // matrix_function() for the others, which returns the result's elements.
+  { b.function(f, elements, complex) } -> std::same_as<typename B::element>;
+  { b.quaternion_function(f, q, complex, mode) } -> std::same_as<typename B::quat4>;
+  { b.matrix_function(f, values) } -> std::same_as<std::vector<typename B::element>>;
 };
 
 /// A backend that checks every value it makes (the numeric one in a session refuses overflow): the innermost node

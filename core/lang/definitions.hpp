@@ -71,14 +71,9 @@ std::shared_ptr<const definitions> with_function(const std::shared_ptr<const def
 
 /// A file of definitions that could not be read, parsed or combined. `what()` is the bare message, `where()` the
 /// diagnostic, with the place when there is one.
-class definitions_error : public error {
+class definitions_error : public diagnosed_error {
  public:
-  explicit definitions_error(diagnostic d) : error(d.message), where_(std::move(d)) {}
-  const diagnostic& where() const { return where_; }
-  std::string rendered() const { return render(where_); }
-
- private:
-  diagnostic where_;
+  using diagnosed_error::diagnosed_error;
 };
 
 /// What a definitions file may hold: only function definitions (and comments), or a variant: a

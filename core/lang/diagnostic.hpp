@@ -28,6 +28,25 @@ struct diagnostic {
   location where() const;
 };
 
+/// An error that carries its whole diagnostic: where it reaches a command, render(where()) is all that is written.
+class diagnosed_error : public error {
+ public:
+  explicit diagnosed_error(diagnostic d) : error(d.message), where_(std::move(d)) {}
+  const diagnostic& where() const { return where_; }
+  std::string rendered() const;
+
+ private:
+  diagnostic where_;
+};
+
+/// A file or stream that cannot be read whole: missing, a directory, unreadable, or larger than the input limit.
+class read_error : public diagnosed_error {
+ public:
+  read_error(std::string name, const std::string& message)
+      : diagnosed_error(diagnostic{message, nullptr, {}, std::move(name)}) {}
+  const std::string& name() const { return where().name; }
+};
+
 /// An error with a place in the source. `what()` is the bare message; render() adds the place.
 class located_error : public error {
  public:
@@ -76,5 +95,7 @@ std::string render(const diagnostic& d);
 inline diagnostic diagnostic_of(std::shared_ptr<const source_file> file, const located_error& e) {
   return diagnostic{e.what(), std::move(file), e.span(), {}};
 }
+
+inline std::string diagnosed_error::rendered() const { return render(where_); }
 
 }  // namespace mathc::lang

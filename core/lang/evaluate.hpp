@@ -17,6 +17,7 @@
 #include "core/lang/value.hpp"
 #include "core/lang/mode.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <complex>
@@ -523,7 +524,7 @@ class evaluator {
       if (find_constant(c.callee)) throw eval_error("'" + c.callee + "' is a constant, not a function", c.callee_span);
       throw eval_error("undefined function '" + c.callee + "'", c.callee_span);
     }
-    if (info->id == builtin::quaternion_mode)
+    if (info->overloads[0].mapping == mapping::statement)
       throw eval_error("QuaternionMode(...) is a statement: it has no value", c.callee_span);
     if (static_cast<int>(c.args.size()) != info->arity)
       throw eval_error(std::string(info->name) + " takes " + std::to_string(info->arity) + " argument" +
@@ -548,50 +549,50 @@ class evaluator {
     }
   }
 
+  /// `f(args)` by the first of its overloads whose mapping fits the arguments, computed by the backend.
   value apply(const builtin_info& f, const std::vector<value>& args) {
-    std::string const name(f.name);
-    const value& x = args[0];
-    switch (f.id) {
-      case builtin::qinv: return with_quat(x, backend_.qinv(require_quat(x, name), x.complex, env_->mode));
-      case builtin::cinv:
-        if (x.complex) throw error("cinv: defined for real quaternions, got a complex " + shape_of(x));
-        return with_quat(x, backend_.cinv(require_quat(x, name)));
-      case builtin::det:
-        if (x.is_quat()) return with_quat(x, backend_.det(quat_of(x), x.complex), false);
-        if (x.rows == x.cols && !x.is_empty()) return scalar(backend_.determinant(x), x.complex);
-        throw error("det: expected a complex quaternion (1x4 or 4x1) or a square matrix, got " + shape_of(x));
-      case builtin::unit_v:
-        if (x.is_scalar()) return scalar(backend_.unit_v(x.elements[0], x.complex), x.complex);
-        return with_quat(x, backend_.unit_v(require_quat(x, "unitV"), x.complex));
-      case builtin::sumsq: return scalar(backend_.sumsq(x.elements, x.complex), false);
-      case builtin::dot: {
-        const value& y = args[1];
-        if (!x.is_vector() || !y.is_vector() || x.size() != y.size())
-          throw error("dot between " + shape_of(x) + " and " + shape_of(y) + " (it takes two vectors of one length)");
-        return scalar(backend_.dot(x.elements, y.elements, x.complex || y.complex), x.complex || y.complex);
-      }
-      case builtin::heronf:
-        for (const auto& a : args)
-          if (!a.is_scalar() || a.complex)
-            throw error("heronf: expected three real scalars, got a " + std::string(a.complex ? "complex " : "") +
-                        shape_of(a));
-        return scalar(backend_.heronf(args[0].elements[0], args[1].elements[0], args[2].elements[0]), false);
-      case builtin::cconj: return map(x, x.complex, [&](const element& e) { return backend_.cconj(e); });
-      case builtin::inv: {
-        if (x.rows != x.cols || x.is_empty()) throw error("inv: expected a square matrix, got " + shape_of(x));
-        value out = shaped(x.rows, x.cols, x.complex);
-        out.elements = backend_.inverse(x);
-        return out;
-      }
-      case builtin::sqrt: return map(x, x.complex, [&](const element& e) { return backend_.sqrt(e, x.complex); });
-      case builtin::cos: return map(x, x.complex, [&](const element& e) { return backend_.cos(e); });
-      case builtin::sin: return map(x, x.complex, [&](const element& e) { return backend_.sin(e); });
-      case builtin::abs: return map(x, false, [&](const element& e) { return backend_.abs(e); });
-      case builtin::real: return map(x, false, [&](const element& e) { return backend_.real(e); });
-      case builtin::imag: return map(x, false, [&](const element& e) { return backend_.imag(e); });
-      case builtin::quaternion_mode: break;
+    bool complex = false;
+    for (const auto& a : args) complex = complex || a.complex;
+    if (f.real_arguments && complex) {
+      const value& a = *std::find_if(args.begin(), args.end(), [](const value& v) { return v.complex; });
+      throw error(std::string(f.name) + ": expected " + expected_shapes(f) + ", got a complex " + shape_of(a));
     }
-    throw error("unknown function " + name);
+    const value& x = args[0];
+    for (const overload& o : f.overloads) {
+      bool const real_result = o.real_result;
+      auto kind = [&](bool c) { return c && !real_result; };
+      switch (o.mapping) {
+        case mapping::each:
+          return map(x, kind(x.complex), [&](const element& e) { return backend_.function(f.id, {&e, 1}, x.complex); });
+        case mapping::scalars: {
+          if (!std::all_of(args.begin(), args.end(), [](const value& a) { return a.is_scalar(); })) break;
+          std::vector<element> elements;
+          for (const auto& a : args) elements.push_back(a.elements[0]);
+          return scalar(backend_.function(f.id, elements, complex), kind(complex));
+        }
+        case mapping::quaternion:
+          if (!x.is_quat()) break;
+          return with_quat(x, backend_.quaternion_function(f.id, quat_of(x), x.complex, env_->mode), kind(x.complex));
+        case mapping::square_to_scalar:
+        case mapping::square_to_square: {
+          if (x.rows != x.cols || x.is_empty()) break;
+          std::vector<element> out = backend_.matrix_function(f.id, args);
+          if (o.mapping == mapping::square_to_scalar) return scalar(std::move(out[0]), kind(complex));
+          value v = shaped(x.rows, x.cols, kind(complex));
+          v.elements = std::move(out);
+          return v;
+        }
+        case mapping::elements_to_scalar: return scalar(std::move(backend_.matrix_function(f.id, args)[0]), kind(complex));
+        case mapping::vectors_to_scalar:
+          if (!std::all_of(args.begin(), args.end(), [&](const value& a) { return a.is_vector() && a.size() == x.size(); }))
+            break;
+          return scalar(std::move(backend_.matrix_function(f.id, args)[0]), kind(complex));
+        case mapping::statement: break;
+      }
+    }
+    std::string got;
+    for (const auto& a : args) got += (got.empty() ? "" : ", ") + shape_of(a);
+    throw shape_error(std::string(f.name) + ": expected " + expected_shapes(f) + ", got " + got);
   }
 
   // ---- helpers
@@ -691,11 +692,6 @@ class evaluator {
   }
 
   static quat4 quat_of(const value& v) { return {v.elements[0], v.elements[1], v.elements[2], v.elements[3]}; }
-
-  static quat4 require_quat(const value& v, const std::string& op) {
-    if (!v.is_quat()) throw shape_error(op + ": expected a quaternion (1x4 or 4x1), got " + shape_of(v));
-    return quat_of(v);
-  }
 
   /// A quaternion result in the orientation of `like`.
   value with_quat(const value& like, quat4 q) const { return with_quat(like, std::move(q), like.complex); }

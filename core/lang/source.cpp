@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // core/lang/source.cpp: spans and the line and column of an offset.
+#include "core/lang/diagnostic.hpp"
 #include "core/lang/source.hpp"
 
 #include <fcntl.h>

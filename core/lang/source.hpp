@@ -42,24 +42,13 @@ std::size_t utf8_length(std::string_view text, std::size_t at);
 /// Where `offset` falls in `text`.
 location locate(std::string_view text, std::size_t offset);
 
-/// A file or stream that cannot be read whole: missing, a directory, unreadable, or larger than the input limit.
-class read_error : public error {
- public:
-  read_error(std::string name, const std::string& message) : error(message), name_(std::move(name)) {}
-  const std::string& name() const { return name_; }
-  /// "NAME: error: MESSAGE\n", as every located message starts.
-  std::string rendered() const { return name_ + ": error: " + what() + "\n"; }
-
- private:
-  std::string name_;
-};
-
 /// The most bytes one suite, definitions file, Markdown page or standard input may hold (default 16 MiB), so that
 /// `run /dev/zero` stops with a message instead of reading until memory runs out. `--max-input` sets it.
 std::size_t input_limit();
 void set_input_limit(std::size_t bytes);
 
-/// The whole of `path` (at most input_limit() bytes), named by its path; a read_error saying why not.
+/// The whole of `path` (at most input_limit() bytes), named by its path; a read_error (core/lang/diagnostic.hpp)
+/// saying why not.
 source_file read_source(const std::string& path);
 
 /// The whole of `in` (at most input_limit() bytes), named `name`; a read_error when it is longer or fails.

@@ -41,7 +41,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/expand.cmake)  # expand, matrix, classify an
 
 mathc_add_test(mathc_cli_tests cli
   LIBRARIES mathc::cli nlohmann_json::nlohmann_json
-  SOURCES eval_test.cpp doctest_test.cpp report_test.cpp)
+  SOURCES eval_test.cpp doctest_test.cpp report_test.cpp classify_report_test.cpp)
 # The JUnit report is also checked by a real XML parser when one is installed (Debian: libxml2-utils).
 find_program(MATHC_XMLLINT xmllint)
 if(MATHC_XMLLINT)

@@ -70,7 +70,7 @@ TEST_CASE("errors of each class", "[cli][eval][error]") {
   CHECK_THAT(run_eval("1/0").err, Catch::Contains("division by zero"));
   CHECK_THAT(run_eval("qinv([1 2 3])").err, Catch::Contains("qinv: expected a quaternion (1x4 or 4x1), got 1x3"));
   CHECK_THAT(run_eval("x = QuaternionMode(1)").err, Catch::Contains("QuaternionMode(...) is a statement"));
-  CHECK_THAT(run_eval("cinv([1i 0 0 0])").err, Catch::Contains("cinv: defined for real quaternions"));
+  CHECK_THAT(run_eval("cinv([1i 0 0 0])").err, Catch::Contains("cinv: expected a real quaternion (1x4 or 4x1), got a complex 1x4"));
   CHECK_THAT(run_eval("[1 2 3 4](0)").err, Catch::Contains("error"));
 }
 

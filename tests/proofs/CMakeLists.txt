@@ -3,8 +3,9 @@
 mathc_add_test(mathc_proofs_tests proofs
   LIBRARIES mathc::proofs nlohmann_json::nlohmann_json
   SOURCES baseline_test.cpp select_test.cpp engine_test.cpp variant_test.cpp
-          classify_test.cpp method_test.cpp soundness_test.cpp judge_test.cpp)
-target_compile_definitions(mathc_proofs_tests PRIVATE MATHC_CLASSIFY_SUITE="${PROJECT_SOURCE_DIR}/proofs/classify.mcv")
+          classify_test.cpp method_test.cpp soundness_test.cpp judge_test.cpp degree_test.cpp)
+target_compile_definitions(mathc_proofs_tests PRIVATE MATHC_CLASSIFY_SUITE="${PROJECT_SOURCE_DIR}/proofs/classify.mcv"
+                                                   MATHC_SUITES_DIR="${PROJECT_SOURCE_DIR}/proofs")
 
 # Mutants of every true identity of proofs/: none may be proved falsely (tests/proofs/mutants.hpp).
 mathc_add_test(mathc_mutation_tests proofs

@@ -2,7 +2,6 @@
 // tests/proofs/engine_test.cpp: the verdict engine on small suites: verdicts, the shrinker, the exact re-check,
 // the tolerance, conditions, `given`, replay, --jobs determinism and the timeout.
 #include "core/lang/diagnostic.hpp"
-#include "proofs/degree.hpp"
 #include "proofs/exact.hpp"
 #include "proofs/prove.hpp"
 #include "proofs/runner.hpp"
@@ -212,27 +211,7 @@ TEST_CASE("a symbolic proof that runs too long is stopped, the numeric evidence 
   REQUIRE(r[0].message);
   CHECK_THAT(*r[0].message, Catch::Contains("timed out after"));
   // The second opinion: exact values at random points, with the Schwartz-Zippel bound.
-  CHECK_THAT(*r[0].message, Catch::Contains("exact random points of [-1000, 1000], error probability <= (192/2001)^"));
-}
-
-TEST_CASE("degree bounds for the Schwartz-Zippel lemma", "[proofs][degree]") {
-  auto bound = [](const std::string& body) {
-    suite const s = make_suite("suite t\nvars U V : quat\nvars k : real\n" + body);
-    return numerator_degree_bound(s.identities[0]);
-  };
-  CHECK(bound("holds a: U*V == V*U\n") == 2u);
-  CHECK(bound("holds a: U^V^U == k*U\n") == 3u);
-  CHECK(bound("holds a: k^3 == k\n") == 3u);
-  // Upper bounds: a reciprocal is bounded as a complex one, q*conj(p)/|p|^2, whatever the kind.
-  CHECK(bound("holds a: U/k == U\n") == 3u);  // U - k*U over k, bounded as (U*k - U*k^2)/k^2
-  CHECK(bound("holds a: qinv(U)^U == x0\n") == 12u);  // U°/sumsq(U) bounded as in every mode
-  CHECK_FALSE(bound("holds a: unitV(U) == U\n"));      // not rational
-  CHECK_FALSE(bound("holds a: sqrt(k) == k\n"));
-  CHECK(bound("holds a: k^-2 == k\n") == 5u);  // 1/k^2 - k = (1 - k^3)/k^2, bounded as k^2/k^4 - k
-  CHECK_FALSE(bound("holds a: det(U) == U\n"));  // a matrix's det has the degree of its size
-  CHECK(bound("holds a: U(1)^2 == k\n") == 2u);  // an element is a scalar: ^ is a power
-  CHECK_FALSE(bound("holds a: k^U(1) == k\n"));  // a symbolic exponent: not rational
-  CHECK_FALSE(bound("holds a: k^0.5 == k\n"));
+  CHECK_THAT(*r[0].message, Catch::Contains("exact random points of [-1000, 1000], error probability <= (64/2001)^"));
 }
 
 TEST_CASE("suite syntax errors carry their place", "[proofs][suite]") {

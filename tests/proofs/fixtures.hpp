@@ -33,6 +33,23 @@ inline proofs::result make_result(std::string suite, std::string name, std::stri
   return r;
 }
 
+/// Results named ROW.PROPERTY for a classification table: rows p, q and the suite `other`; q.associative
+/// unexpectedly refuted, q.right_identity conditional on U3.
+inline std::vector<proofs::result> classify_results() {
+  using proofs::expectation;
+  using proofs::verdict;
+  std::vector<proofs::result> rs;
+  rs.push_back(make_result("classify", "p.commutative", "U*V == V*U", expectation::fails, verdict::refuted));
+  rs.push_back(make_result("classify", "p.associative", "U*(V*S) == (U*V)*S", expectation::holds, verdict::proved));
+  rs.push_back(make_result("classify", "q.associative", "A^(B^C) == (A^B)^C", expectation::holds, verdict::refuted));
+  rs.push_back(make_result("classify", "q.my_property", "A == A", expectation::holds, verdict::proved));
+  auto cond = make_result("classify", "q.right_identity", "U*x0 == U", expectation::fails, verdict::conditional);
+  cond.condition = "U3";
+  rs.push_back(cond);
+  rs.push_back(make_result("other", "bare", "1 == 1", expectation::holds, verdict::numeric));
+  return rs;
+}
+
 /// cb.transform proved, cb.associative refuted, cb.bogus refuted but expected to hold, cinv.formula conditional,
 /// gs.equal_norms proved given a condition, cquat.qinv numeric, cquat.det error.
 inline std::vector<proofs::result> sample_results() {
