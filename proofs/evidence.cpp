@@ -108,10 +108,25 @@ random_evaluation evaluate_randomly(const identity& id, std::uint64_t seed, int 
 }
 
 
-std::string schwartz_zippel_note(const identity& id, const random_evaluation& e) {
+std::optional<random_evaluation> exact_points(const identity& id, const run_options& options,
+                                              const numeric_evidence& ev, const std::optional<proof>& pr) {
+  if (options.replay || ev.counter || id.given_lhs) return std::nullopt;
+  std::uint64_t const seed = identity_seed(options.seed, id);
+  if (!pr) {
+    random_evaluation e = evaluate_randomly(id, seed + 2, 1000, 8);
+    if (!e.counter) e.degree = numerator_degree_bound(id);
+    return e;
+  }
+  if (pr->outcome == proof::status::zero || pr->outcome == proof::status::error || pr->counter) return std::nullopt;
+  random_evaluation e = evaluate_randomly(id, seed + 1, 3, 40);
+  if (!e.counter) e = evaluate_randomly(id, seed + 3, 1000, 12);
+  return e;
+}
+
+std::string schwartz_zippel_note(const random_evaluation& e) {
   std::string note = "holds at " + std::to_string(e.points) + " exact random points of [-" +
                      std::to_string(e.set_size / 2) + ", " + std::to_string(e.set_size / 2) + "]";
-  auto const d = numerator_degree_bound(id);
+  auto const d = e.degree;
   if (!d) return note + " (no degree bound: the identity is not rational, so no error probability)";
   double const p = std::pow(static_cast<double>(*d) / static_cast<double>(e.set_size), static_cast<double>(e.points));
   return note + ", error probability <= (" + std::to_string(*d) + "/" + std::to_string(e.set_size) + ")^" +

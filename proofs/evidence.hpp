@@ -6,6 +6,7 @@
 #pragma once
 
 #include "proofs/options.hpp"
+#include "proofs/prove.hpp"
 #include "proofs/suite.hpp"
 #include "proofs/trial.hpp"
 #include "proofs/verdict.hpp"
@@ -35,14 +36,21 @@ struct random_evaluation {
   std::optional<counterexample> counter;
   std::size_t points = 0;  ///< where the identity was defined
   std::size_t set_size = 0;
+  std::optional<std::size_t> degree;  ///< the identity's degree bound (proofs/degree.hpp), where it has one
 };
 
 
 /// `attempts` points with integer components in [-range, range], from `seed`.
 random_evaluation evaluate_randomly(const identity& id, std::uint64_t seed, int range, int attempts);
 
-/// "holds at 8 exact random points of [-1000, 1000], error probability <= (d/|S|)^k = p", d from the identity's
-/// degree bound (proofs/degree.hpp).
-std::string schwartz_zippel_note(const identity& id, const random_evaluation& e);
+/// The exact random points the verdict needs beside the trials and the proof: none when replaying, when a
+/// counterexample is known, for an identity with a `given` condition, or when the proof settled it (0, or an
+/// error). Without a proof, 8 points of [-1000, 1000] and the degree bound: the second opinion. With a residual
+/// not shown to be 0, points that look for a counterexample, small ones first.
+std::optional<random_evaluation> exact_points(const identity& id, const run_options& options,
+                                              const numeric_evidence& ev, const std::optional<proof>& pr);
+
+/// "holds at 8 exact random points of [-1000, 1000], error probability <= (d/|S|)^k = p".
+std::string schwartz_zippel_note(const random_evaluation& e);
 
 }  // namespace mathc::proofs

@@ -9,7 +9,7 @@ std::string plural(std::size_t n, const char* word) { return std::to_string(n) +
 }  // namespace
 
 result judge(const identity& id, const run_options& options, numeric_evidence ev, const std::optional<proof>& pr,
-             double seconds) {
+             const std::optional<random_evaluation>& points, double seconds) {
   result r;
   r.suite = id.suite;
   r.name = id.name;
@@ -30,10 +30,9 @@ result judge(const identity& id, const run_options& options, numeric_evidence ev
     if (!refuted_numerically && r.trials) notes.insert(notes.begin(), "holds at the replayed inputs");
   } else if (!pr) {
     // The proof did not finish (the caller says why): exact values at random points are the second opinion.
-    if (!refuted_numerically && !id.given_lhs) {
-      random_evaluation const e = evaluate_randomly(id, identity_seed(options.seed, id) + 2, 1000, 8);
-      if (e.counter) ev.counter = e.counter;
-      else if (e.points) notes.insert(notes.begin(), schwartz_zippel_note(id, e));
+    if (!refuted_numerically && points) {
+      if (points->counter) ev.counter = points->counter;
+      else if (points->points) notes.insert(notes.begin(), schwartz_zippel_note(*points));
     }
     r.got = ev.counter ? verdict::refuted : r.trials ? verdict::numeric : verdict::error;
   } else if (pr->outcome == proof::status::error) {
@@ -55,11 +54,7 @@ result judge(const identity& id, const run_options& options, numeric_evidence ev
     r.condition = pr->condition();
     r.condition_factors = pr->condition_factors;
     if (!ev.counter) ev.counter = pr->counter;
-    if (!ev.counter && !id.given_lhs) {
-      // Small exact points find where, then larger ones.
-      ev.counter = evaluate_randomly(id, identity_seed(options.seed, id) + 1, 3, 40).counter;
-      if (!ev.counter) ev.counter = evaluate_randomly(id, identity_seed(options.seed, id) + 3, 1000, 12).counter;
-    }
+    if (!ev.counter && points) ev.counter = points->counter;
     notes.insert(notes.end(), pr->notes.begin(), pr->notes.end());
     if (!ev.counter) {
       r.got = verdict::numeric;

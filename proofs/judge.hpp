@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// proofs/judge.hpp: the last stage of deciding an identity: its verdict from the numeric evidence and the proof.
+// proofs/judge.hpp: the last stage of deciding an identity: its verdict from the numeric evidence, the proof and
+// the exact random points, a pure function of them (it evaluates nothing).
 // Only an exact counterexample refutes; only a proof (checked again exactly) proves; a proof and a
 // counterexample that disagree are an error, never a verdict. What each verdict means: docs/verdicts.md.
 #pragma once
@@ -15,10 +16,10 @@
 
 namespace mathc::proofs {
 
-/// The verdict of `id`. `pr` is empty when the proof did not finish (then exact random points are the second
-/// opinion) or, replaying, was not run.
+/// The verdict of `id`, computed from what the stages before found and nothing else. `pr` is empty when the proof
+/// did not finish or, replaying, was not run; `points` are exact_points() of the same evidence and proof.
 result judge(const identity& id, const run_options& options, numeric_evidence ev, const std::optional<proof>& pr,
-             double seconds);
+             const std::optional<random_evaluation>& points, double seconds);
 
 /// An `error` verdict for `id`, saying `why`.
 result failed(const identity& id, const std::string& why, double seconds);

@@ -33,10 +33,11 @@ result decide_stages(const identity& id, const run_options& options, const std::
   auto const start = clock_type::now();
   try {
     numeric_evidence ev = gather(id, options);
-    if (options.replay) return judge(id, options, std::move(ev), std::nullopt, seconds_since(start));
-    if (provisional) provisional(judge(id, options, ev, std::nullopt, seconds_since(start)));
-    proof const pr = prove(id);
-    return judge(id, options, std::move(ev), pr, seconds_since(start));
+    if (options.replay) return judge(id, options, std::move(ev), std::nullopt, std::nullopt, seconds_since(start));
+    if (provisional) provisional(judge(id, options, ev, std::nullopt, exact_points(id, options, ev, std::nullopt), seconds_since(start)));
+    std::optional<proof> const pr = prove(id);
+    auto const points = exact_points(id, options, ev, pr);
+    return judge(id, options, std::move(ev), pr, points, seconds_since(start));
   } catch (const std::bad_alloc&) {
     throw;  // the worker reports it as the memory limit
   } catch (const lang::located_error& e) {

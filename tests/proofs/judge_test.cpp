@@ -41,12 +41,12 @@ TEST_CASE("judge: the verdict from the evidence and the proof", "[proofs][judge]
   run_options const options;
 
   SECTION("a proof and no counterexample: proved") {
-    CHECK(judge(id, options, trials(100), with(proof::status::zero), 0).got == verdict::proved);
+    CHECK(judge(id, options, trials(100), with(proof::status::zero), std::nullopt, 0).got == verdict::proved);
   }
   SECTION("a proof and an exact counterexample disagree: an error, never a verdict") {
     numeric_evidence ev = trials(100);
     ev.counter = exact_counter();
-    result const r = judge(id, options, ev, with(proof::status::zero), 0);
+    result const r = judge(id, options, ev, with(proof::status::zero), std::nullopt, 0);
     CHECK(r.got == verdict::error);
     REQUIRE(r.message);
     CHECK_THAT(*r.message, Catch::Contains("disagree"));
@@ -54,21 +54,21 @@ TEST_CASE("judge: the verdict from the evidence and the proof", "[proofs][judge]
   SECTION("a residual that is not 0 and an exact counterexample: refuted") {
     numeric_evidence ev = trials(100);
     ev.counter = exact_counter();
-    CHECK(judge(id, options, ev, with(proof::status::nonzero), 0).got == verdict::refuted);
+    CHECK(judge(id, options, ev, with(proof::status::nonzero), std::nullopt, 0).got == verdict::refuted);
   }
   SECTION("a condition and a counterexample off it: conditional") {
     numeric_evidence ev = trials(100);
     ev.counter = exact_counter();
     proof p = with(proof::status::nonzero);
     p.condition_factors.push_back({"U3", 1, ""});
-    result const r = judge(id, options, ev, p, 0);
+    result const r = judge(id, options, ev, p, std::nullopt, 0);
     CHECK(r.got == verdict::conditional);
     CHECK(r.condition == std::optional<std::string>("U3"));
   }
   SECTION("a proof that errs makes the verdict an error whatever the trials say") {
     proof p = with(proof::status::error);
     p.message = "internal error: the second check disagreed";
-    result const r = judge(id, options, trials(100), p, 0);
+    result const r = judge(id, options, trials(100), p, std::nullopt, 0);
     CHECK(r.got == verdict::error);
     CHECK_THAT(*r.message, Catch::Contains("second check disagreed"));
   }
@@ -76,13 +76,23 @@ TEST_CASE("judge: the verdict from the evidence and the proof", "[proofs][judge]
     numeric_evidence ev = trials(0);
     ev.trials.skipped = 1000;
     ev.trials.skip_reason = "division by zero";
-    result const r = judge(id, options, ev, with(proof::status::unknown), 0);
+    result const r = judge(id, options, ev, with(proof::status::unknown), std::nullopt, 0);
     CHECK(r.got == verdict::error);
     CHECK_THAT(*r.message, Catch::Contains("undefined at every input tried"));
   }
   SECTION("no proof finished: exact random points are the second opinion, and the verdict is numeric") {
-    result const r = judge(id, options, trials(100), std::nullopt, 0);
+    random_evaluation const points{std::nullopt, 8, 2001, 2};
+    result const r = judge(id, options, trials(100), std::nullopt, points, 0);
     CHECK(r.got == verdict::numeric);
-    CHECK_THAT(*r.message, Catch::Contains("holds at 8 exact random points"));
+    CHECK_THAT(*r.message, Catch::Contains("holds at 8 exact random points of [-1000, 1000], error probability <= (2/2001)^8"));
+  }
+  SECTION("no proof finished, and an exact random point differs: refuted") {
+    random_evaluation const points{exact_counter(), 3, 2001, std::nullopt};
+    CHECK(judge(id, options, trials(100), std::nullopt, points, 0).got == verdict::refuted);
+  }
+  SECTION("a residual not shown 0, and exact random points find where: refuted") {
+    random_evaluation const points{exact_counter(), 1, 7, std::nullopt};
+    CHECK(judge(id, options, trials(100), with(proof::status::unknown), points, 0).got == verdict::refuted);
+    CHECK(judge(id, options, trials(100), with(proof::status::unknown), std::nullopt, 0).got == verdict::numeric);
   }
 }
