@@ -16,4 +16,6 @@ mathc_precompile(mathc_cli <ginac/ginac.h> <Eigen/Core> <CLI/CLI.hpp>)
 
 add_executable(mathc-verify main.cpp)
 target_link_libraries(mathc-verify PRIVATE mathc::cli)
+# Symbols bound once at start, not lazily in every worker the runner forks.
+target_link_options(mathc-verify PRIVATE -Wl,-z,now)
 mathc_setup_target(mathc-verify)

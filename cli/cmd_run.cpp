@@ -140,6 +140,11 @@ void add_decision_options(CLI::App& cmd, decision_settings& s, const std::string
       ->capture_default_str();
   cmd.add_option("--seed", s.seed, "Seed of the random inputs, printed in every report; 'random' takes one from the clock")
       ->capture_default_str();
+  cmd.add_option("--max-terms", s.max_terms,
+                 "Expand a rational residual of up to about N terms; a larger one is decided at exact random points")
+      ->type_name("N")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   if (jobs)
     cmd.add_option("--jobs,-j", s.jobs, "Identities decided at once (0: one per core); results do not depend on it")
         ->check(count_check(max_jobs))
@@ -167,6 +172,7 @@ proofs::run_options decision_options(const decision_settings& s) {
   options.seed = proofs::parse_seed(s.seed);
   options.timeout = s.bounds.timeout;
   options.max_memory = s.bounds.limits().max_memory;
+  options.max_terms = s.max_terms;
   options.jobs = s.jobs > 0 ? s.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   return options;
 }

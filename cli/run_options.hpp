@@ -22,9 +22,10 @@ struct decision_settings {
   std::string seed = std::to_string(proofs::default_seed);
   int jobs = 1;
   limit_settings bounds;
+  double max_terms = proofs::run_options{}.max_terms;
 };
 
-/// Registers `--trials`, `--seed`, the limits and (with `jobs`) `--jobs`; `scope` says what the limits bound.
+/// Registers `--trials`, `--seed`, `--max-terms`, the limits and (with `jobs`) `--jobs`; `scope` says what the limits bound.
 void add_decision_options(CLI::App& cmd, decision_settings& s, const std::string& scope, bool jobs = true);
 
 /// The runner's options; a bad `--seed` is a proofs::selection_error.

@@ -14,6 +14,15 @@ namespace {
 /// No exponent is expanded beyond this: past it the bound is no use, and the products would overflow.
 constexpr double max_exponent = 1e6;
 
+/// Term counts past this are all "too many": the estimate stays finite.
+double capped(double terms) { return std::min(terms, 1e300); }
+
+double total_terms(std::span<const degree> args) {
+  double t = 0;
+  for (const auto& e : args) t = capped(t + e.terms);
+  return t;
+}
+
 bool any_unbounded(std::span<const degree> args) {
   return std::any_of(args.begin(), args.end(), [](const degree& e) { return !e.rational; });
 }
@@ -38,9 +47,10 @@ degree degree_backend::fresh(degree e) const {
   return e;
 }
 
-degree degree_backend::unbounded() const {
+degree degree_backend::unbounded(double terms) const {
   degree e;
   e.rational = false;
+  e.terms = terms;
   return fresh(e);
 }
 
@@ -77,13 +87,14 @@ std::optional<std::complex<double>> degree_backend::as_constant(const degree& e)
 
 // p/P + q/Q over the least common multiple L of P and Q: (p*(L/P) + q*(L/Q))/L.
 degree degree_backend::add(const degree& a, const degree& b) const {
-  if (!a.rational || !b.rational) return unbounded();
+  if (!a.rational || !b.rational) return unbounded(capped(a.terms + b.terms));
   degree out;
   out.denominator = a.denominator;
   for (auto [factor, power] : b.denominator) out.denominator[factor] = std::max(out.denominator[factor], power);
   std::size_t const l = denominator_degree(out);
   out.numerator = std::max(a.numerator + l - denominator_degree(a), b.numerator + l - denominator_degree(b));
   if (a.value && b.value) out.value = *a.value + *b.value;
+  out.terms = a.constant() ? b.terms : b.constant() ? a.terms : capped(a.terms + b.terms);
   return fresh(out);
 }
 
@@ -96,19 +107,20 @@ degree degree_backend::negate(const degree& a) const {
 }
 
 degree degree_backend::multiply(const degree& a, const degree& b) const {
-  if (!a.rational || !b.rational) return unbounded();
+  if (!a.rational || !b.rational) return unbounded(capped(a.terms * b.terms));
   degree out;
   out.numerator = a.numerator + b.numerator;
   out.denominator = a.denominator;
   for (auto [factor, power] : b.denominator) out.denominator[factor] += power;
   if (a.value && b.value) out.value = *a.value * *b.value;
+  out.terms = capped(a.terms * b.terms);
   return fresh(out);
 }
 
 // 1/(p/P) = P*conj(p)/|p|^2: the numerator gains the degree of P, |p|^2 is one new real factor of twice p's.
 // The same element divided by twice has the same reciprocal, so `U/k + V/k` costs one denominator.
 degree degree_backend::reciprocal(const degree& a) const {
-  if (!a.rational) return unbounded();
+  if (!a.rational) return unbounded(a.terms);
   if (a.constant()) {
     degree out;
     if (a.value) out.value = 1.0 / *a.value;
@@ -119,13 +131,14 @@ degree degree_backend::reciprocal(const degree& a) const {
   degree out;
   out.numerator = denominator_degree(a) + a.numerator;
   out.denominator[it->second] = 1;
+  out.terms = a.terms;
   return fresh(out);
 }
 
 degree degree_backend::divide(const degree& a, const degree& b) const { return multiply(a, reciprocal(b)); }
 
 degree degree_backend::power(const degree& a, const degree& b, bool) const {
-  if (!a.rational || !b.rational) return unbounded();
+  if (!a.rational || !b.rational) return unbounded(capped(a.terms * b.terms));
   if (a.constant() && b.constant()) {
     degree out;
     if (a.value && b.value) out.value = std::pow(*a.value, *b.value);
@@ -133,10 +146,11 @@ degree degree_backend::power(const degree& a, const degree& b, bool) const {
   }
   auto const k = as_constant(b);
   if (!k || k->imag() != 0 || std::floor(k->real()) != k->real() || std::abs(k->real()) > max_exponent)
-    return unbounded();  // k^y, k^0.5: not rational in the inputs
+    return unbounded(capped(a.terms * b.terms));  // k^y, k^0.5: not rational in the inputs
   auto const n = static_cast<std::size_t>(std::abs(k->real()));
   degree out;
   out.numerator = a.numerator * n;
+  out.terms = capped(std::pow(a.terms, static_cast<double>(n)));
   for (auto [factor, power] : a.denominator) out.denominator[factor] = power * n;
   out = fresh(out);
   return k->real() < 0 ? reciprocal(out) : out;
@@ -144,9 +158,14 @@ degree degree_backend::power(const degree& a, const degree& b, bool) const {
 
 degree_backend::quat4 degree_backend::bilinear(const quat4& a, const quat4& b) const {
   degree sum = constant(0);
-  for (const auto& x : a)
+  double most_a = 0, most_b = 0;
+  for (const auto& x : a) {
+    most_a = std::max(most_a, x.terms);
     for (const auto& y : b) sum = add(sum, multiply(x, y));
+  }
+  for (const auto& y : b) most_b = std::max(most_b, y.terms);
   sum.value.reset();
+  sum.terms = capped(4 * most_a * most_b);  // each component of a product of quaternions sums four products
   return {sum, fresh(sum), fresh(sum), fresh(sum)};
 }
 
@@ -172,8 +191,9 @@ std::vector<degree> degree_backend::apply(const std::optional<lang::degree_rule>
     for (std::size_t k = 0; k < count; ++k) out.push_back(fresh(degree{}));
     return out;
   }
+  double const t = total_terms(args);
   if (!rule || any_unbounded(args)) {
-    for (std::size_t k = 0; k < count; ++k) out.push_back(unbounded());
+    for (std::size_t k = 0; k < count; ++k) out.push_back(unbounded(t));
     return out;
   }
   degree common = constant(0);  // the sum of the arguments: its denominator is L, its numerator max deg n_i
@@ -185,6 +205,7 @@ std::vector<degree> degree_backend::apply(const std::optional<lang::degree_rule>
   if (rule->numerator > rule->denominator)
     for (auto [factor, power] : common.denominator) result.denominator[factor] = power * (rule->numerator - rule->denominator);
   if (rule->denominator > 0) result.denominator[new_factor(rule->denominator * m)] = 1;
+  result.terms = capped(std::pow(t, static_cast<double>(std::max<std::size_t>(rule->numerator, 1))));
   for (std::size_t k = 0; k < count; ++k) out.push_back(fresh(result));
   return out;
 }
@@ -217,7 +238,7 @@ std::vector<degree> degree_backend::matrix_function(lang::builtin f, const std::
   return apply(rule, all, square ? args[0].size() : 1);
 }
 
-std::optional<std::size_t> numerator_degree_bound(const identity& id) {
+std::optional<size_estimate> estimate_size(const identity& id) {
   degree_backend backend;
   try {
     auto const s = evaluate_sides(backend, id, [&](const binding& b, std::size_t) {
@@ -228,16 +249,23 @@ std::optional<std::size_t> numerator_degree_bound(const identity& id) {
       for (std::size_t k = 0; k < v.cols; ++k) v.elements.push_back(backend.input());
       return v;
     });
-    std::size_t d = 0;
+    size_estimate out;
+    out.degree = 0;
     for (std::size_t k = 0; k < s.lhs.size(); ++k) {
       degree const r = backend.subtract(s.lhs.elements[k], s.rhs.elements[k]);
-      if (!r.rational) return std::nullopt;
-      d = std::max(d, r.numerator);
+      out.terms = std::max(out.terms, r.terms);
+      if (!r.rational) out.degree.reset();
+      else if (out.degree) out.degree = std::max(*out.degree, r.numerator);
     }
-    return d;
+    return out;
   } catch (const error&) {
     return std::nullopt;  // a side the other backends evaluate is evaluated here too; this one reads no values
   }
+}
+
+std::optional<std::size_t> numerator_degree_bound(const identity& id) {
+  auto const s = estimate_size(id);
+  return s ? s->degree : std::nullopt;
 }
 
 }  // namespace mathc::proofs

@@ -30,6 +30,9 @@ struct degree {
   std::size_t numerator = 0;
   std::map<std::size_t, std::size_t> denominator;  ///< factor id -> multiplicity
   std::optional<std::complex<double>> value;       ///< a constant's value, where it is known
+  /// About how many terms the numerator has once expanded: an estimate for choosing a method, not a bound any
+  /// verdict rests on (a sum adds them, a product multiplies them).
+  double terms = 1;
   std::size_t id = 0;                              ///< this element, through copies: its reciprocal's factor is one
 
   bool constant() const { return rational && numerator == 0 && denominator.empty(); }
@@ -80,7 +83,7 @@ class degree_backend {
   };
 
   element fresh(element e) const;
-  element unbounded() const;
+  element unbounded(double terms) const;
   element reciprocal(const element& a) const;
   std::size_t new_factor(std::size_t degree) const;
   /// Every pairwise product summed: a bound for any bilinear form of `a` and `b`.
@@ -92,9 +95,19 @@ class degree_backend {
   std::shared_ptr<state> state_;
 };
 
-/// The degree of the numerator of LHS - RHS, over all input components, for the component of LHS - RHS of the
-/// highest one; nullopt where the identity is not rational (sqrt, unitV, heronf, abs, cos, sin, a matrix
-/// inverse, a power with an exponent that is not a constant integer), where no such bound holds.
+/// What expanding LHS - RHS would cost, read off the identity by the degree backend.
+struct size_estimate {
+  /// The degree of the numerator, over all input components, of the component of LHS - RHS of the highest one;
+  /// nullopt where the identity is not rational (sqrt, unitV, heronf, abs, cos, sin, a matrix inverse, a power
+  /// with an exponent that is not a constant integer), where no such bound holds.
+  std::optional<std::size_t> degree;
+  double terms = 0;  ///< about how many terms the largest component's numerator has, expanded
+};
+
+/// The size of `id`'s residual; nullopt where the degree backend cannot evaluate it.
+std::optional<size_estimate> estimate_size(const identity& id);
+
+/// estimate_size(id)->degree: the Schwartz-Zippel degree.
 std::optional<std::size_t> numerator_degree_bound(const identity& id);
 
 }  // namespace mathc::proofs

@@ -112,7 +112,7 @@ std::optional<random_evaluation> exact_points(const identity& id, const run_opti
                                               const numeric_evidence& ev, const std::optional<proof>& pr) {
   if (options.replay || ev.counter || id.given_lhs) return std::nullopt;
   std::uint64_t const seed = identity_seed(options.seed, id);
-  if (!pr) {
+  if (!pr || pr->outcome == proof::status::declined) {
     random_evaluation e = evaluate_randomly(id, seed + 2, 1000, 8);
     if (!e.counter) e.degree = numerator_degree_bound(id);
     return e;

@@ -28,8 +28,10 @@ result judge(const identity& id, const run_options& options, numeric_evidence ev
     // No search and no proof: the replayed inputs alone.
     r.got = refuted_numerically ? verdict::refuted : r.trials ? verdict::numeric : verdict::error;
     if (!refuted_numerically && r.trials) notes.insert(notes.begin(), "holds at the replayed inputs");
-  } else if (!pr) {
-    // The proof did not finish (the caller says why): exact values at random points are the second opinion.
+  } else if (!pr || pr->outcome == proof::status::declined) {
+    // The proof did not finish (the caller says why) or was not tried: exact values at random points are the
+    // second opinion.
+    if (pr) notes.insert(notes.begin(), pr->message);
     if (!refuted_numerically && points) {
       if (points->counter) ev.counter = points->counter;
       else if (points->points) notes.insert(notes.begin(), schwartz_zippel_note(*points));

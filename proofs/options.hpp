@@ -16,6 +16,10 @@ struct run_options {
   std::uint64_t max_memory = std::uint64_t{2} << 30;  ///< bytes of address space for each identity's worker
   int jobs = 1;            ///< identities decided at once; results do not depend on it
   std::optional<std::string> replay;  ///< a counterexample token: check these inputs only, no search
+  /// A rational residual estimated to have more terms than this is decided at exact random points, not expanded
+  /// (proofs/prove.hpp): the chain A^B^...^N of 9 quaternions has 65536 terms a side, and takes longer than the
+  /// timeout to expand.
+  double max_terms = 100'000;
 };
 
 }  // namespace mathc::proofs

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "proofs/prove.hpp"
 
+#include "proofs/degree.hpp"
+
 #include "core/lang/error.hpp"
 #include "core/lang/diagnostic.hpp"
 #include "proofs/condition.hpp"
@@ -15,6 +17,7 @@
 #include <ginac/ginac.h>
 
 #include <algorithm>
+#include <cstdio>
 
 namespace mathc::proofs {
 namespace {
@@ -113,8 +116,18 @@ std::optional<std::string> proof::condition() const {
   return text;
 }
 
-proof prove(const identity& id) {
+proof prove(const identity& id, double max_terms) {
   proof out;
+  // Cheap to read off, and where it is large, exact random points decide in microseconds what the expansion
+  // would take minutes or gigabytes for. Only for rational residuals, where the estimate is a product of sums.
+  if (auto const size = estimate_size(id); size && size->degree && size->terms > max_terms) {
+    char terms[32];
+    std::snprintf(terms, sizeof terms, "%.3g", size->terms);
+    out.outcome = proof::status::declined;
+    out.message = std::string("not expanded: its residual would have about ") + terms + " terms (more than " +
+                  std::to_string(static_cast<long>(max_terms)) + ")";
+    return out;
+  }
   symbolic_backend backend;
   sides<symbolic_backend> s;
   try {

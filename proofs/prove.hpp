@@ -9,6 +9,7 @@
 // What each outcome means and how it is earned: docs/verdicts.md.
 #pragma once
 
+#include "proofs/options.hpp"
 #include "proofs/suite.hpp"
 #include "proofs/verdict.hpp"
 
@@ -25,6 +26,8 @@ struct proof {
     nonzero,  ///< it is not: a rational residual, or an exact counterexample in `counter`
     unknown,  ///< neither was shown: roots whose signs were not settled, a condition not decided
     error,    ///< not evaluated symbolically, a condition with no real point, or the second check disagreed
+    declined, ///< not expanded, as the expansion would be too large (`message` says how large): exact random
+              ///< points decide instead
   };
   status outcome = status::error;
   std::vector<std::string> residual;           ///< non-zero components of LHS - RHS, `[3] = -2*U3`
@@ -37,7 +40,9 @@ struct proof {
   std::optional<std::string> condition() const;
 };
 
-proof prove(const identity& id);
+/// The proof stage. A rational residual estimated (proofs/degree.hpp) to have more than `max_terms` terms is not
+/// expanded: the proof is `declined`.
+proof prove(const identity& id, double max_terms = run_options{}.max_terms);
 
 /// The second check of a proof: LHS - RHS evaluated exactly at 3 random integer points where the identity is
 /// defined, or with `on_condition` at 2 exact points of each component of its `given` condition.

@@ -35,7 +35,7 @@ result decide_stages(const identity& id, const run_options& options, const std::
     numeric_evidence ev = gather(id, options);
     if (options.replay) return judge(id, options, std::move(ev), std::nullopt, std::nullopt, seconds_since(start));
     if (provisional) provisional(judge(id, options, ev, std::nullopt, exact_points(id, options, ev, std::nullopt), seconds_since(start)));
-    std::optional<proof> const pr = prove(id);
+    std::optional<proof> const pr = prove(id, options.max_terms);
     auto const points = exact_points(id, options, ev, pr);
     return judge(id, options, std::move(ev), pr, points, seconds_since(start));
   } catch (const std::bad_alloc&) {
@@ -75,18 +75,17 @@ class signal_watch {
   struct sigaction old_int_ {}, old_term_ {};
 };
 
-/// An identity being decided in a worker.
-struct running {
-  std::size_t index;
+/// A persistent worker: forked once, it decides identity after identity, each sent to it by index. It is replaced
+/// when an identity times out, runs out of memory or kills it.
+struct slot {
   worker process;
+  std::optional<std::size_t> index;  ///< the identity it is deciding; none while it waits
 };
 
-/// The result a finished worker leaves: its final message, else its provisional one with the reason the work
+/// The result of `id` from its worker's messages: the final one, else the provisional one with `why` the work
 /// stopped in front of its message, else an error saying why.
-result collect(const identity& id, running& r) {
-  worker_end const end = r.process.finish();
-  double const seconds = r.process.elapsed();
-  const std::vector<std::string>& messages = r.process.messages();
+result from_messages(const identity& id, const std::vector<std::string>& messages, const std::string& why,
+                     bool stopped, double seconds) {
   std::optional<result> last;
   bool final = false;
   try {
@@ -99,12 +98,15 @@ result collect(const identity& id, running& r) {
   } catch (const std::exception& e) {
     return failed(id, e.what(), seconds);
   }
-  if (end == worker_end::finished && last && final) return *last;
-  std::string why = r.process.describe(end == worker_end::finished ? worker_end::died : end);
-  if (!last) return failed(id, end == worker_end::timed_out ? why + " before its trials ended" : why, seconds);
+  if (!stopped && last && final) return *last;
+  if (!last) return failed(id, why, seconds);
   last->message = why + (last->message ? "; " + *last->message : "");
   last->seconds = seconds;
   return *last;
+}
+
+bool has_final(const std::vector<std::string>& messages) {
+  return std::any_of(messages.begin(), messages.end(), [](const std::string& m) { return !m.empty() && m[0] == 'F'; });
 }
 
 }  // namespace
@@ -115,38 +117,65 @@ std::vector<result> run(const std::vector<const identity*>& ids, const run_optio
                         const std::function<void(std::size_t, std::size_t)>& progress) {
   signal_watch const watch;
   std::vector<std::optional<result>> results(ids.size());
-  std::vector<running> busy;
+  std::vector<slot> slots;
   std::size_t next = 0, done = 0;
-  int const jobs = std::max(1, options.jobs);
+  std::size_t const jobs = static_cast<std::size_t>(std::max(1, options.jobs));
   limits const bounds{options.timeout, options.max_memory};
+  // The child has the identities already, in the memory it was forked with: an index names one.
+  auto spawn = [&] {
+    return worker([&](const worker::sender& send, const worker::receiver& receive) {
+      while (auto const line = receive()) {
+        const identity& id = *ids.at(std::stoul(*line));
+        result const r = decide_stages(id, options, [&](const result& p) { send("P" + serialize(p)); });
+        send("F" + serialize(r));
+      }
+    }, bounds);
+  };
+  auto finished = [&](std::size_t index, result r) {
+    results[index] = std::move(r);
+    ++done;
+    if (progress) progress(done, ids.size());
+  };
 
   while (done < ids.size() && !stop_signal) {
-    while (next < ids.size() && static_cast<int>(busy.size()) < jobs) {
-      std::size_t const index = next++;
-      const identity& id = *ids[index];
-      busy.push_back({index, worker([&](const worker::sender& send) {
-                        result const r = decide_stages(id, options, [&](const result& p) { send("P" + serialize(p)); });
-                        send("F" + serialize(r));
-                      }, bounds)});
+    // A worker per job while identities wait, each given the next identity when it is free.
+    for (auto& s : slots)
+      if (!s.index && next < ids.size() && s.process.send(std::to_string(next))) {
+        s.process.restart_clock();
+        s.index = next++;
+      }
+    while (slots.size() < jobs && next < ids.size()) {
+      slots.push_back({spawn(), std::nullopt});
+      if (slots.back().process.send(std::to_string(next))) slots.back().index = next++;
     }
     std::vector<pollfd> fds;
-    for (const auto& b : busy) fds.push_back({b.process.fd(), POLLIN, 0});
+    for (const auto& s : slots) fds.push_back({s.process.fd(), POLLIN, 0});
     ::poll(fds.data(), fds.size(), 50);  // a signal cuts it short
-    for (std::size_t k = 0; k < busy.size();) {
-      running& b = busy[k];
-      bool const ended = (fds[k].revents & (POLLIN | POLLHUP | POLLERR)) && b.process.read_some();
-      if (!ended && !b.process.expired()) {
+    for (std::size_t k = 0, f = 0; k < slots.size(); ++f) {
+      slot& s = slots[k];
+      bool const ended = (fds[f].revents & (POLLIN | POLLHUP | POLLERR)) && s.process.read_some();
+      if (s.index && has_final(s.process.messages())) {
+        finished(*s.index, from_messages(*ids[*s.index], s.process.messages(), "", false, s.process.elapsed()));
+        s.process.clear_messages();
+        s.index.reset();
+      }
+      bool const stopped = ended || (s.index && s.process.expired());
+      // A worker with nothing left to do is let go at once: it holds memory.
+      if (!stopped && (s.index || next < ids.size())) {
         ++k;
         continue;
       }
-      results[b.index] = collect(*ids[b.index], b);
-      ++done;
-      if (progress) progress(done, ids.size());
-      fds.erase(fds.begin() + static_cast<std::ptrdiff_t>(k));
-      busy.erase(busy.begin() + static_cast<std::ptrdiff_t>(k));
+      double const seconds = s.process.elapsed();
+      worker_end const end = s.process.finish();
+      if (s.index) {
+        std::string why = s.process.describe(end == worker_end::finished ? worker_end::died : end);
+        if (end == worker_end::timed_out && s.process.messages().empty()) why += " before its trials ended";
+        finished(*s.index, from_messages(*ids[*s.index], s.process.messages(), why, true, seconds));
+      }
+      slots.erase(slots.begin() + static_cast<std::ptrdiff_t>(k));
     }
   }
-  busy.clear();  // kills and reaps the workers still running
+  slots.clear();  // kills and reaps the workers still running
   std::vector<result> out;
   for (auto& r : results)
     if (r) out.push_back(std::move(*r));

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // proofs/worker.cpp: fork, limits, and a line protocol. Each line the child writes starts with its kind: 'm' a
-// message of the work, 'f' what the work threw, 'o' that memory ran out.
+// message of the work, 'f' what the work threw, 'o' that memory ran out. The parent's lines reach the child
+// through a socket, which (unlike a pipe) can be written to with MSG_NOSIGNAL: a child that died is an error to
+// the write, not a SIGPIPE to the parent.
 #include "proofs/worker.hpp"
 
 #include "core/lang/error.hpp"
@@ -12,6 +14,7 @@
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -72,6 +75,30 @@ void become_worker(pid_t parent, const limits& l) {
   cln::malloc_hook = throwing_malloc;
 }
 
+/// Lines from `fd`, one at a time, for the child's receiver.
+class line_reader {
+ public:
+  explicit line_reader(int fd) : fd_(fd) {}
+  std::optional<std::string> next() {
+    for (;;) {
+      if (auto end = buffer_.find('\n'); end != std::string::npos) {
+        std::string line = buffer_.substr(0, end);
+        buffer_.erase(0, end + 1);
+        return line;
+      }
+      char chunk[4096];
+      ssize_t const n = ::read(fd_, chunk, sizeof chunk);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) return std::nullopt;
+      buffer_.append(chunk, static_cast<std::size_t>(n));
+    }
+  }
+
+ private:
+  int fd_;
+  std::string buffer_;
+};
+
 }  // namespace
 
 std::string format_bytes(std::uint64_t bytes) {
@@ -83,22 +110,29 @@ std::string format_bytes(std::uint64_t bytes) {
 }
 
 worker::worker(const job& work, const limits& l) : limits_(l), start_(std::chrono::steady_clock::now()) {
-  int fds[2];
+  int fds[2], in[2];
   if (::pipe2(fds, O_CLOEXEC) != 0) throw error(std::string("cannot create a pipe for a worker: ") + std::strerror(errno));
+  if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, in) != 0) {
+    int const e = errno;
+    ::close(fds[0]);
+    ::close(fds[1]);
+    throw error(std::string("cannot create a socket for a worker: ") + std::strerror(e));
+  }
   pid_t const parent = ::getpid();
   pid_ = ::fork();
   if (pid_ < 0) {
     int const e = errno;
-    ::close(fds[0]);
-    ::close(fds[1]);
+    for (int fd : {fds[0], fds[1], in[0], in[1]}) ::close(fd);
     throw error(std::string("cannot start a worker process: ") + std::strerror(e));
   }
   if (pid_ == 0) {
     ::close(fds[0]);
+    ::close(in[1]);
     int const out = fds[1];
     become_worker(parent, l);
+    line_reader lines(in[0]);
     try {
-      work([out](const std::string& message) { write_all(out, "m" + message + "\n"); });
+      work([out](const std::string& message) { write_all(out, "m" + message + "\n"); }, [&] { return lines.next(); });
     } catch (const std::bad_alloc&) {
       write_all(out, "o\n");
     } catch (const std::exception& e) {
@@ -112,12 +146,28 @@ worker::worker(const job& work, const limits& l) : limits_(l), start_(std::chron
     _exit(0);  // no destructors, no atexit handlers: they belong to the parent
   }
   ::close(fds[1]);
+  ::close(in[0]);
   fd_ = fds[0];
+  input_ = in[1];
+}
+
+bool worker::send(const std::string& line) {
+  std::string const text = line + "\n";
+  for (std::size_t done = 0; done < text.size();) {
+    ssize_t const n = ::send(input_, text.data() + done, text.size() - done, MSG_NOSIGNAL);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    done += static_cast<std::size_t>(n);
+  }
+  return true;
 }
 
 worker::worker(worker&& other) noexcept
     : pid_(other.pid_),
       fd_(other.fd_),
+      input_(other.input_),
+      out_of_memory_(other.out_of_memory_),
+      failed_(other.failed_),
       limits_(other.limits_),
       start_(other.start_),
       pending_(std::move(other.pending_)),
@@ -126,6 +176,7 @@ worker::worker(worker&& other) noexcept
       closed_(other.closed_) {
   other.pid_ = -1;
   other.fd_ = -1;
+  other.input_ = -1;
 }
 
 worker& worker::operator=(worker&& other) {
@@ -133,6 +184,9 @@ worker& worker::operator=(worker&& other) {
   if (pid_ > 0 || fd_ >= 0) finish();
   pid_ = other.pid_;
   fd_ = other.fd_;
+  input_ = other.input_;
+  out_of_memory_ = other.out_of_memory_;
+  failed_ = other.failed_;
   limits_ = other.limits_;
   start_ = other.start_;
   pending_ = std::move(other.pending_);
@@ -141,11 +195,12 @@ worker& worker::operator=(worker&& other) {
   closed_ = other.closed_;
   other.pid_ = -1;
   other.fd_ = -1;
+  other.input_ = -1;
   return *this;
 }
 
 worker::~worker() {
-  if (pid_ > 0 || fd_ >= 0) finish();
+  if (pid_ > 0 || fd_ >= 0 || input_ >= 0) finish();
 }
 
 bool worker::read_some() {
@@ -159,8 +214,16 @@ bool worker::read_some() {
   }
   pending_.append(buffer, static_cast<std::size_t>(n));
   for (std::size_t end; (end = pending_.find('\n')) != std::string::npos;) {
-    messages_.push_back(pending_.substr(0, end));
+    // The kinds of line: the work's messages are kept, without their mark.
+    std::string const line = pending_.substr(0, end);
     pending_.erase(0, end + 1);
+    if (line.empty()) continue;
+    if (line[0] == 'm') messages_.push_back(line.substr(1));
+    else if (line[0] == 'o') out_of_memory_ = true;
+    else if (line[0] == 'f') {
+      failed_ = true;
+      message_ = line.substr(1);
+    }
   }
   return false;
 }
@@ -178,24 +241,14 @@ worker_end worker::finish() {
     }
   }
   if (fd_ >= 0) ::close(fd_);
+  if (input_ >= 0) ::close(input_);
   pid_ = -1;
   fd_ = -1;
+  input_ = -1;
 
-  // The kinds of line: the work's messages are kept, without their mark.
-  worker_end end = worker_end::died;
-  std::vector<std::string> work_messages;
-  for (const auto& line : messages_) {
-    if (line.empty()) continue;
-    if (line[0] == 'm') work_messages.push_back(line.substr(1));
-    else if (line[0] == 'o') end = worker_end::out_of_memory;
-    else if (line[0] == 'f') {
-      end = worker_end::failed;
-      message_ = line.substr(1);
-    }
-  }
-  messages_ = std::move(work_messages);
   if (killed) return worker_end::timed_out;
-  if (end != worker_end::died) return end;
+  if (out_of_memory_) return worker_end::out_of_memory;
+  if (failed_) return worker_end::failed;
   if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
     message_ = "it ended without its result";
     return worker_end::finished;
@@ -225,7 +278,7 @@ std::string worker::describe(worker_end end) const {
 }
 
 std::string run_limited(const std::function<std::string()>& work, const limits& l) {
-  worker w([&](const worker::sender& send) {
+  worker w([&](const worker::sender& send, const worker::receiver&) {
     std::string text = work();
     // One message per line: the text's newlines travel escaped.
     std::string line;

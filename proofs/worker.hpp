@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // proofs/worker.hpp: work in a child process under a time and a memory limit. The child dies with its parent
 // (PR_SET_PDEATHSIG), never holds the parent's standard output, and sends its messages back as lines through a
-// pipe; any exception it throws becomes a message, never a `terminate`.
+// pipe; any exception it throws becomes a message, never a `terminate`. The parent may send it lines too, so
+// that one child, forked once, takes piece after piece of work (the runner's persistent workers).
 #pragma once
 
 #include <sys/types.h>
@@ -9,6 +10,7 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,7 +38,9 @@ class worker {
  public:
   /// Sends one message (a line: it must not contain '\n') to the parent.
   using sender = std::function<void(const std::string&)>;
-  using job = std::function<void(const sender&)>;
+  /// The next line the parent sent (send()), waiting for it; nullopt once the parent closed its end or died.
+  using receiver = std::function<std::optional<std::string>()>;
+  using job = std::function<void(const sender&, const receiver&)>;
 
   worker(const job& work, const limits& l);
   worker(worker&& other) noexcept;
@@ -47,9 +51,15 @@ class worker {
   int fd() const { return fd_; }
   /// Reads what the pipe holds; true once the child has closed it (it ended).
   bool read_some();
-  /// The complete messages received so far, in order.
+  /// The complete messages of the work received so far, in order.
   const std::vector<std::string>& messages() const { return messages_; }
+  /// Forgets the messages so far: those of a piece of work that is done.
+  void clear_messages() { messages_.clear(); }
+  /// Sends a line (without '\n') to the child's receiver; false when the child is gone.
+  bool send(const std::string& line);
+  /// Seconds since the worker started, or since restart_clock(): the time of the current piece of work.
   double elapsed() const;
+  void restart_clock() { start_ = std::chrono::steady_clock::now(); }
   bool expired() const { return elapsed() > limits_.timeout; }
   /// Kills the child if it still runs, reaps it, and says how it ended. Call once.
   worker_end finish();
@@ -61,6 +71,8 @@ class worker {
  private:
   pid_t pid_ = -1;
   int fd_ = -1;
+  int input_ = -1;  ///< the parent's end of the socket the child's receiver reads
+  bool out_of_memory_ = false, failed_ = false;
   limits limits_;
   std::chrono::steady_clock::time_point start_;
   std::string pending_;

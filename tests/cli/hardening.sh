@@ -101,7 +101,7 @@ holds rebracketed: A^B^C^D^E^F^G^H^I^J == A^(B^(C^(D^(E^(F^(G^(H^(I^J))))))))
 holds later: A == A
 EOF
   for sig in INT TERM; do
-    "$bin" run "$work/slow.mcv" --timeout 100 >out.txt 2>err.txt &
+    "$bin" run "$work/slow.mcv" --timeout 100 --max-terms 1e300 >out.txt 2>err.txt &  # expanded: slow
     pid=$!
     sleep 2
     kill -$sig $pid
@@ -117,7 +117,7 @@ EOF
   done
   # kill -9 of the runner: its workers die with it, and `| cat` ends.
   start=$(date +%s)
-  ( "$bin" run "$work/slow.mcv" --timeout 100 | cat >/dev/null ) &
+  ( "$bin" run "$work/slow.mcv" --timeout 100 --max-terms 1e300 | cat >/dev/null ) &
   pipeline=$!
   sleep 2
   pkill -9 -o -f -- "run $work/slow.mcv" || true
@@ -158,11 +158,15 @@ limits)
   if [ "$memory_limit" = enforced ]; then
     check 2 "mathc-verify expand: error: exceeded the memory limit of 100 MiB \(--max-memory\)" \
       "$bin" expand '(a+b+c+d)^200' --vars 'a b c d : real' --max-memory 100M
-    # The proof runs out of memory; the trials and exact random points still decide, and say so.
+    # The proof runs out of memory (--max-terms lets it try); the trials and exact random points still decide,
+    # and say so.
     big='(a+b+c+d)^200 == (a+b+c+d)^199*a + (a+b+c+d)^199*(b+c+d)'
     check 0 "prove.identity  numeric .*exceeded the memory limit of 100 MiB \(--max-memory\); holds at 8 exact random points" \
-      "$bin" prove "$big" --vars 'a b c d : real' --max-memory 100M --trials 10
-    refute "bad_alloc" "$bin" prove "$big" --vars 'a b c d : real' --max-memory 100M --trials 10
+      "$bin" prove "$big" --vars 'a b c d : real' --max-memory 100M --trials 10 --max-terms 1e300
+    refute "bad_alloc" "$bin" prove "$big" --vars 'a b c d : real' --max-memory 100M --trials 10 --max-terms 1e300
+    # Without it, the estimate of 5e120 terms declines the expansion before it starts.
+    check 0 "error probability <= \(200/2001\)\^8 = 9.96009e-09; not expanded: its residual would have about 5.16e\+120 terms" \
+      "$bin" prove "$big" --vars 'a b c d : real' --trials 10
   fi
   check 2 "mathc-verify matrix: error: timed out after 1 s" \
     "$bin" matrix '(U^V^U^V^U^V)^(U^V^U^V^U^V)^(U^V^U^V^U^V)^W' --wrt W --vars 'U V W : quat' --timeout 1

@@ -116,3 +116,4 @@ TEST_CASE("degree bounds read through what the evaluator reads", "[proofs][degre
 }
 
 }  // namespace mathc::test
+

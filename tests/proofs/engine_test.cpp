@@ -197,6 +197,27 @@ TEST_CASE("the number of jobs does not change the results", "[proofs][runner]") 
   }
 }
 
+TEST_CASE("an expansion too large to try is not tried: exact random points decide, with their error bound",
+          "[proofs][runner][method]") {
+  // A^B^...^L == A^(B^(...^L)), 12 quaternions: 4^11 terms a component, hours of expansion; microseconds exactly.
+  std::string names, left, right = "L";
+  for (char c = 'A'; c <= 'L'; ++c) {
+    names += std::string(names.empty() ? "" : " ") + c;
+    left += std::string(left.empty() ? "" : "^") + c;
+  }
+  for (char c = 'K'; c >= 'A'; --c) right = std::string(1, c) + "^(" + right + ")";
+  suite const s = make_suite("suite t\nvars " + names + " : quat\nholds chain: " + left + " == " + right +
+                             "\nfails swapped: " + left + " == B^A^C^D^E^F^G^H^I^J^K^L\n");
+  run_options options;
+  options.trials = 50;
+  result const chain = decide(s.identities[0], options);
+  CHECK(chain.got == verdict::numeric);  // never proved: no proof was tried
+  REQUIRE(chain.message);
+  CHECK_THAT(*chain.message, Catch::Contains("holds at 8 exact random points of [-1000, 1000], error probability <= (12/2001)^8"));
+  CHECK_THAT(*chain.message, Catch::Contains("not expanded: its residual would have about 8.39e+06 terms (more than 100000)"));
+  CHECK(decide(s.identities[1], options).got == verdict::refuted);
+}
+
 TEST_CASE("a symbolic proof that runs too long is stopped, the numeric evidence kept", "[proofs][runner][timeout]") {
   // Eight nested complex products: instant in doubles, a very large expansion symbolically.
   suite const s = make_suite(
@@ -205,6 +226,7 @@ TEST_CASE("a symbolic proof that runs too long is stopped, the numeric evidence 
   run_options options;
   options.trials = 50;
   options.timeout = 1;  // room for the trials and exact points under a sanitizer on a busy machine; the proof takes far longer
+  options.max_terms = 1e300;  // expand whatever the estimate
   std::vector<result> const r = run({&s.identities[0]}, options);
   CHECK(r[0].got == verdict::numeric);
   CHECK(r[0].trials > 0);
