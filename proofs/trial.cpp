@@ -6,10 +6,13 @@
 #include "core/lang/diagnostic.hpp"
 #include "core/numeric_backend.hpp"
 #include "core/numeric_input.hpp"
+#include "proofs/random.hpp"
 #include "proofs/sides.hpp"
 #include "symbolic/symbolic_backend.hpp"
 
 #include <ginac/ginac.h>
+
+#include <malloc.h>
 
 #include <cmath>
 #include <random>
@@ -34,25 +37,31 @@ class input_generator {
  public:
   explicit input_generator(std::uint64_t seed) : rng_(seed) {}
 
-  input_value draw(const binding& b) {
-    input_value v{b.name, lang::is_complex(b.kind), {}, {}};
+  /// The components of one value of `b`, into `out` (lang::components(b.kind) of them).
+  void draw(const binding& b, complex* out) {
     std::size_t const n = lang::components(b.kind);
-    std::vector<double> re = draw_reals(n), im = v.complex ? draw_reals(n) : std::vector<double>(n, 0.0);
+    double re[4] = {}, im[4] = {};
+    draw_reals(re, n);
+    if (lang::is_complex(b.kind)) draw_reals(im, n);
     if (b.kind == lang::input_kind::cquat) null_element(re, im);
-    for (std::size_t k = 0; k < n; ++k) v.components.emplace_back(re[k], im[k]);
+    for (std::size_t k = 0; k < n; ++k) out[k] = complex(re[k], im[k]);
+  }
+
+  input_value draw(const binding& b) {
+    input_value v{b.name, lang::is_complex(b.kind), std::vector<complex>(lang::components(b.kind)), {}};
+    draw(b, v.components.data());
     return v;
   }
 
  private:
-  double uniform() { return std::uniform_real_distribution<double>(0, 1)(rng_); }
-  double normal() { return std::normal_distribution<double>(0, 1)(rng_); }
+  double uniform() { return rng_.uniform(); }
+  double normal() { return normal_(rng_); }  // one distribution throughout: it keeps the second normal it makes
   int small_integer() { return std::uniform_int_distribution<int>(-3, 3)(rng_); }
   std::size_t index(std::size_t n) { return std::uniform_int_distribution<std::size_t>(0, n - 1)(rng_); }
 
-  std::vector<double> draw_reals(std::size_t n) {
-    std::vector<double> x(n);
+  void draw_reals(double* x, std::size_t n) {
     double const shape = uniform();
-    for (auto& c : x) c = shape < 0.25 ? small_integer() : normal();
+    for (std::size_t k = 0; k < n; ++k) x[k] = shape < 0.25 ? small_integer() : normal();
     if (shape >= 0.45 && shape < 0.65 && n > 1) {
       x[index(n)] = 0;  // many claims change exactly when one component is 0
     } else if (shape >= 0.65 && shape < 0.75 && n > 1) {
@@ -60,17 +69,17 @@ class input_generator {
       for (std::size_t k = 0; k < n; ++k)
         if (k != keep) x[k] = 0;
     } else if (shape >= 0.75 && shape < 0.77) {
-      for (auto& c : x) c = 0;
+      for (std::size_t k = 0; k < n; ++k) x[k] = 0;
     } else if (shape >= 0.77) {
-      double const scale = std::pow(10.0, std::uniform_int_distribution<int>(-6, 6)(rng_));
-      for (auto& c : x) c *= scale;
+      static constexpr double powers_of_ten[] = {1e-6, 1e-5, 1e-4, 1e-3, 1e-2, 1e-1, 1, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6};
+      double const scale = powers_of_ten[std::uniform_int_distribution<int>(0, 12)(rng_)];
+      for (std::size_t k = 0; k < n; ++k) x[k] *= scale;
     }
-    return x;
   }
 
   /// Now and then a complex quaternion without a default-mode inverse (Ai orthogonal to Ar, so det(A) = 0) or
   /// without a dual-mode one (Ar = 0).
-  void null_element(std::vector<double>& re, std::vector<double>& im) {
+  void null_element(double* re, double* im) {
     double const u = uniform();
     if (u < 0.05) {
       double rr = 0, ri = 0;
@@ -78,11 +87,12 @@ class input_generator {
       if (rr > 0)
         for (std::size_t k = 0; k < 4; ++k) im[k] -= ri / rr * re[k];
     } else if (u < 0.08) {
-      for (auto& c : re) c = 0;
+      for (std::size_t k = 0; k < 4; ++k) re[k] = 0;
     }
   }
 
-  std::mt19937_64 rng_;
+  xoshiro256 rng_;
+  std::normal_distribution<double> normal_;
 };
 
 /// One component of one input: where a `given` condition's solution goes.
@@ -239,14 +249,35 @@ double lane_difference(const numeric_backend::value& a, const numeric_backend::v
   return std::sqrt(s);
 }
 
-/// The sides at every point of `points`, in one walk; a domain error in one lane is thrown for the batch.
-sides<numeric_backend> evaluate_batch(const identity& id, const std::vector<point>& points) {
-  numeric_backend backend(static_cast<Eigen::Index>(points.size()));
-  return evaluate_sides(backend, id, [&](const binding& b, std::size_t k) {
-    Eigen::MatrixXcd lanes(lang::components(b.kind), points.size());
+/// A batch of inputs: for each input binding, its components (rows) at each trial (columns).
+using lanes = std::vector<Eigen::MatrixXcd>;
+
+lanes lanes_of(const std::vector<const binding*>& inputs, const std::vector<point>& points) {
+  lanes out;
+  for (std::size_t k = 0; k < inputs.size(); ++k) {
+    Eigen::MatrixXcd m(lang::components(inputs[k]->kind), points.size());
     for (std::size_t t = 0; t < points.size(); ++t)
-      for (std::size_t c = 0; c < lang::components(b.kind); ++c) lanes(c, t) = points[t][k].components[c];
-    return num::numeric_input(backend, b.kind, lanes);
+      for (Eigen::Index c = 0; c < m.rows(); ++c) m(c, t) = points[t][k].components[c];
+    out.push_back(std::move(m));
+  }
+  return out;
+}
+
+point point_at(const std::vector<const binding*>& inputs, const lanes& batch, Eigen::Index t) {
+  point p;
+  for (std::size_t k = 0; k < inputs.size(); ++k) {
+    const Eigen::MatrixXcd& m = batch[k];
+    p.push_back({inputs[k]->name, lang::is_complex(inputs[k]->kind), {m.col(t).data(), m.col(t).data() + m.rows()}, {}});
+  }
+  return p;
+}
+
+/// The sides at every trial of `batch` (columns `first` to `first + count - 1`), in one walk; a domain error in
+/// one lane is thrown for the batch.
+sides<numeric_backend> evaluate_batch(const identity& id, const lanes& batch, Eigen::Index first, Eigen::Index count) {
+  numeric_backend backend(count);
+  return evaluate_sides(backend, id, [&](const binding& b, std::size_t k) {
+    return num::numeric_input(backend, b.kind, batch[k].middleCols(first, count));
   });
 }
 
@@ -258,22 +289,22 @@ point_check classify(const sides<numeric_backend>& s, Eigen::Index t, double tol
   return {error > tolerance ? check::fails : check::holds, error, ""};
 }
 
-/// Each point checked, a batch at a time; a batch with a domain error is split into single points.
-std::vector<point_check> check_points(const identity& id, const std::vector<point>& points) {
+/// Each trial of `batch` checked, the batch at once; a batch with a domain error is split into single trials.
+std::vector<point_check> check_batch(const identity& id, const lanes& batch, Eigen::Index count) {
   double const tolerance = id.given_lhs ? given_tolerance : trial_tolerance;
   try {
-    auto const s = evaluate_batch(id, points);
+    auto const s = evaluate_batch(id, batch, 0, count);
     std::vector<point_check> out;
-    for (std::size_t t = 0; t < points.size(); ++t) out.push_back(classify(s, static_cast<Eigen::Index>(t), tolerance));
+    for (Eigen::Index t = 0; t < count; ++t) out.push_back(classify(s, t, tolerance));
     return out;
   } catch (const lang::eval_error& e) {
     if (!e.domain()) throw;
   } catch (const domain_error&) {
   }
   std::vector<point_check> out;
-  for (const auto& p : points) {
+  for (Eigen::Index t = 0; t < count; ++t) {
     try {
-      out.push_back(classify(evaluate_batch(id, {p}), 0, tolerance));
+      out.push_back(classify(evaluate_batch(id, batch, t, 1), 0, tolerance));
     } catch (const lang::eval_error& e) {
       if (!e.domain()) throw;
       out.push_back({check::undefined, 0, e.what()});
@@ -296,9 +327,15 @@ std::uint64_t identity_seed(std::uint64_t run_seed, const identity& id) {
   return fnv1a(qualified_name(id)) ^ (run_seed * 0x9E3779B97F4A7C15ull);
 }
 
-point_check check_at(const identity& id, const point& p) { return check_points(id, {p})[0]; }
+point_check check_at(const identity& id, const point& p) {
+  return check_batch(id, lanes_of(input_bindings(id), {p}), 1)[0];
+}
 
 trial_outcome run_trials(const identity& id, std::size_t count, std::uint64_t seed) {
+  // A batch's values are allocated and freed as a whole, each batch: glibc would hand the memory back to the
+  // kernel after every one (brk, and a TLB flush) and fault it in again for the next. Kept instead.
+  static bool const kept = [] { return ::mallopt(M_TRIM_THRESHOLD, 256 << 20) && ::mallopt(M_TOP_PAD, 16 << 20); }();
+  (void)kept;
   trial_outcome out;
   input_generator gen(seed);
   std::optional<condition_solver> condition;
@@ -311,23 +348,32 @@ trial_outcome run_trials(const identity& id, std::size_t count, std::uint64_t se
   }
   std::vector<const binding*> const inputs = input_bindings(id);
   std::size_t unsatisfiable = 0;
+  lanes batch(inputs.size());  // reused from batch to batch
   for (std::size_t done = 0; done < count;) {
     std::size_t const n = std::min<std::size_t>(batch_lanes, count - done);
-    std::vector<point> points;
-    for (std::size_t t = 0; t < n; ++t) {
-      point p;
-      for (const binding* b : inputs) p.push_back(gen.draw(*b));
-      if (condition && !condition->satisfy(p)) {
-        ++unsatisfiable;
-        continue;
+    Eigen::Index drawn = 0;
+    if (condition) {
+      // A condition is met point by point, each solved for one of its components.
+      std::vector<point> points;
+      for (std::size_t t = 0; t < n; ++t) {
+        point p;
+        for (const binding* b : inputs) p.push_back(gen.draw(*b));
+        if (condition->satisfy(p)) points.push_back(std::move(p));
+        else ++unsatisfiable;
       }
-      points.push_back(std::move(p));
+      batch = lanes_of(inputs, points);
+      drawn = static_cast<Eigen::Index>(points.size());
+    } else {
+      drawn = static_cast<Eigen::Index>(n);
+      for (std::size_t k = 0; k < inputs.size(); ++k) batch[k].resize(lang::components(inputs[k]->kind), drawn);
+      for (Eigen::Index t = 0; t < drawn; ++t)
+        for (std::size_t k = 0; k < inputs.size(); ++k) gen.draw(*inputs[k], batch[k].col(t).data());
     }
     done += n;
-    if (points.empty()) continue;
-    std::vector<point_check> const checks = check_points(id, points);
-    for (std::size_t t = 0; t < points.size(); ++t) {
-      const point_check& c = checks[t];
+    if (drawn == 0) continue;
+    std::vector<point_check> const checks = check_batch(id, batch, drawn);
+    for (Eigen::Index t = 0; t < drawn; ++t) {
+      const point_check& c = checks[static_cast<std::size_t>(t)];
       if (c.outcome == check::undefined) {
         ++out.skipped;
         if (out.skip_reason.empty()) out.skip_reason = c.reason;
@@ -335,7 +381,7 @@ trial_outcome run_trials(const identity& id, std::size_t count, std::uint64_t se
       }
       ++out.trials;
       if (c.outcome == check::holds) out.max_error = std::max(out.max_error, c.error);
-      else if (out.failures.size() < 8) out.failures.push_back(points[t]);
+      else if (out.failures.size() < 8) out.failures.push_back(point_at(inputs, batch, t));
     }
   }
   if (unsatisfiable)

@@ -14,6 +14,8 @@
 namespace {
 
 using namespace mathc::lang;
+using mathc::num::numeric_backend;
+using mathc::num::numeric_input;
 
 /// The page's IK solution for B1, with r and s as inputs: a typical identity side.
 constexpr const char* expression = "0.5*(qinv(x0*r)^[sumsq(r) 0 0 0]+qinv(x0*r)^s) * V * V";
@@ -57,4 +59,3 @@ BENCHMARK(batch_of_1000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
-BENCHMARK_MAIN();

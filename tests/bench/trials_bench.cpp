@@ -1,0 +1,96 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// tests/bench/trials_bench.cpp: random trials of `U*V == (x0*V)^(U*x0)` through the suite evaluator
+// (proofs::run_trials: drawing, one walk per batch, checking), against a hand-written Eigen loop that draws the
+// same normals and evaluates the same two sides written out, in the same run. The counter to read is `ratio`:
+// the evaluator's time over the loop's, per trial.
+#include "proofs/random.hpp"
+#include "proofs/suite.hpp"
+#include "proofs/trial.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <Eigen/Core>
+
+#include <chrono>
+#include <memory>
+#include <random>
+
+namespace {
+
+using clock_type = std::chrono::steady_clock;
+
+constexpr std::size_t trials = 100'000;
+
+/// The CB product written out as algebra.md prints it, over columns of lanes.
+Eigen::Array4Xd cb(const Eigen::Array4Xd& u, const Eigen::Array4Xd& v) {
+  Eigen::Array4Xd r(4, u.cols());
+  r.row(0) = u.row(0) * v.row(0) + u.row(1) * v.row(1) + u.row(2) * v.row(2) + u.row(3) * v.row(3);
+  r.row(1) = u.row(1) * v.row(0) - u.row(0) * v.row(1) + u.row(3) * v.row(2) - u.row(2) * v.row(3);
+  r.row(2) = u.row(2) * v.row(0) - u.row(0) * v.row(2) + u.row(1) * v.row(3) - u.row(3) * v.row(1);
+  r.row(3) = u.row(0) * v.row(3) - u.row(3) * v.row(0) - u.row(2) * v.row(1) + u.row(1) * v.row(2);
+  return r;
+}
+
+Eigen::Array4Xd hamilton(const Eigen::Array4Xd& u, const Eigen::Array4Xd& v) {
+  Eigen::Array4Xd r(4, u.cols());
+  r.row(0) = u.row(0) * v.row(0) - u.row(1) * v.row(1) - u.row(2) * v.row(2) - u.row(3) * v.row(3);
+  r.row(1) = u.row(0) * v.row(1) + u.row(1) * v.row(0) + u.row(2) * v.row(3) - u.row(3) * v.row(2);
+  r.row(2) = u.row(0) * v.row(2) - u.row(1) * v.row(3) + u.row(2) * v.row(0) + u.row(3) * v.row(1);
+  r.row(3) = u.row(0) * v.row(3) + u.row(1) * v.row(2) - u.row(2) * v.row(1) + u.row(3) * v.row(0);
+  return r;
+}
+
+/// x0*V = [v0 -v1 -v2 v3] and U*x0 = [u0 u1 u2 -u3], as the identity's right side uses them.
+Eigen::Array4Xd x0_times(Eigen::Array4Xd v) {
+  v.row(1) = -v.row(1);
+  v.row(2) = -v.row(2);
+  return v;
+}
+Eigen::Array4Xd times_x0(Eigen::Array4Xd u) {
+  u.row(3) = -u.row(3);
+  return u;
+}
+
+/// The peer: normals drawn by the trials' generator, both sides over a batch of 250 lanes, the relative error
+/// checked.
+double eigen_loop(std::uint64_t seed) {
+  mathc::proofs::xoshiro256 rng(seed);
+  std::normal_distribution<double> normal;
+  double worst = 0;
+  Eigen::Array4Xd u(4, 250), v(4, 250);
+  for (std::size_t done = 0; done < trials; done += 250) {
+    for (Eigen::Index k = 0; k < u.size(); ++k) u.data()[k] = normal(rng);
+    for (Eigen::Index k = 0; k < v.size(); ++k) v.data()[k] = normal(rng);
+    Eigen::Array4Xd const lhs = cb(u, v);
+    Eigen::Array4Xd const rhs = hamilton(x0_times(v), times_x0(u));
+    Eigen::ArrayXd const scale = lhs.matrix().colwise().norm().array().max(rhs.matrix().colwise().norm().array());
+    worst = std::max(worst, ((lhs - rhs).matrix().colwise().norm().array() / scale).maxCoeff());
+  }
+  return worst;
+}
+
+void trials_against_eigen_loop(benchmark::State& state) {
+  auto const file = std::make_shared<mathc::lang::source_file>(mathc::lang::source_file{
+      "bench.mcv", "suite bench\nvars U V : quat\nholds cb: U*V == (x0*V)^(U*x0)\n"});
+  mathc::proofs::suite const s = mathc::proofs::parse_suite(file);
+  double loop_seconds = 0, suite_seconds = 0;
+  std::uint64_t seed = 1;
+  for (auto _ : state) {
+    auto const t0 = clock_type::now();
+    benchmark::DoNotOptimize(eigen_loop(seed));
+    auto const t1 = clock_type::now();
+    benchmark::DoNotOptimize(mathc::proofs::run_trials(s.identities[0], trials, seed));
+    auto const t2 = clock_type::now();
+    loop_seconds += std::chrono::duration<double>(t1 - t0).count();
+    suite_seconds += std::chrono::duration<double>(t2 - t1).count();
+    ++seed;
+  }
+  double const n = static_cast<double>(state.iterations()) * trials;
+  state.counters["loop_ns_per_trial"] = loop_seconds / n * 1e9;
+  state.counters["suite_ns_per_trial"] = suite_seconds / n * 1e9;
+  state.counters["ratio"] = suite_seconds / loop_seconds;
+}
+
+BENCHMARK(trials_against_eigen_loop)->Unit(benchmark::kMillisecond)->MinTime(2);
+
+}  // namespace
