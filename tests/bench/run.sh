@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-2.0-or-later
+# tests/bench/run.sh [BUILD]: every benchmark of docs/performance.md, each a ratio against its peer measured in
+# the same run: trials against a hand-written Eigen loop (mathc_bench), proofs against SymPy
+# (sympy_bench.py), the re-bracketing family by method (rebracketing.py), and `run --jobs 2` against
+# `--jobs 1`. The JSON of each goes to BUILD/bench/.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/../.."
+build=${1:-build}
+bin=$build/cli/mathc-verify
+out=$build/bench
+mkdir -p "$out"
+python=/usr/bin/python3  # Debian's, with python3-sympy
+
+"$build/tests/bench/mathc_bench" --benchmark_filter=trials --benchmark_format=json >"$out/trials.json"
+$python - "$out/trials.json" <<'PY'
+import json, sys
+b = json.load(open(sys.argv[1]))["benchmarks"][0]
+print(f'trials: {b["suite_ns_per_trial"]:.0f} ns a trial through the suite evaluator, {b["loop_ns_per_trial"]:.0f} ns '
+      f'in the Eigen loop: {b["ratio"]:.2f}x')
+PY
+
+$python tests/bench/sympy_bench.py "$bin" "$out/sympy.json" proofs/*.mcv
+$python tests/bench/rebracketing.py "$bin" "$out/rebracketing.json"
+
+$python - "$bin" <<'PY'
+import subprocess, sys, time
+def seconds(jobs):
+    start = time.perf_counter()
+    subprocess.run([sys.argv[1], "run", "--jobs", str(jobs)], stdout=subprocess.DEVNULL, check=False)
+    return time.perf_counter() - start
+one, two = seconds(1), seconds(2)
+print(f"run: the default suites in {one:.2f} s with --jobs 1, {two:.2f} s with --jobs 2: {one / two:.2f}x")
+PY
