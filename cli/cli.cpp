@@ -3,16 +3,21 @@
 
 #include "cli/command.hpp"
 #include "cli/option_checks.hpp"
+#include "cli/suggest.hpp"
 #include "core/lang/source.hpp"
 #include "proofs/runner.hpp"
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 #include <iostream>
@@ -36,6 +41,53 @@ namespace {
   std::_Exit(exit_bad_input);
 }
 
+/// The long options `cmd` takes, `--trials`, and those of the command line as a whole.
+std::vector<std::string> long_options(const CLI::App& cmd) {
+  std::vector<std::string> out;
+  for (const CLI::App* a = &cmd; a; a = a->get_parent())
+    for (const CLI::Option* o : a->get_options())
+      for (const auto& name : o->get_lnames()) out.push_back("--" + name);
+  return out;
+}
+
+/// An unknown command or long option, named with the nearest known one: CLI11 would say only "A subcommand is
+/// required", or take `--trails 10` as the file `10`.
+std::optional<std::string> unknown_word(const CLI::App& app, int argc, char** argv) {
+  int k = 1;
+  while (k < argc && argv[k][0] == '-') {
+    std::string_view const arg = argv[k];
+    if (arg == "--max-input") ++k;
+    else if (!arg.starts_with("--max-input=")) return std::nullopt;  // --help, --version: CLI11's
+    ++k;
+  }
+  if (k >= argc) return std::nullopt;
+  std::string const word = argv[k];
+  const CLI::App* cmd = nullptr;
+  std::vector<std::string> names;
+  for (const CLI::App* sub : app.get_subcommands({})) {
+    names.push_back(sub->get_name());
+    if (sub->get_name() == word) cmd = sub;
+  }
+  if (!cmd) {
+    std::string all;
+    for (const auto& n : names) all += (all.empty() ? "" : ", ") + n;
+    std::string const near = did_you_mean(word, names);
+    return "mathc-verify: error: unknown command '" + word + "'" + (near.empty() ? "." : near) + " The commands: " +
+           all + " (mathc-verify --help)\n";
+  }
+  std::vector<std::string> const options = long_options(*cmd);
+  for (int j = k + 1; j < argc; ++j) {
+    std::string_view const arg = argv[j];
+    if (arg == "--") break;
+    if (!arg.starts_with("--") || arg == "--help") continue;
+    std::string const name(arg.substr(0, arg.find('=')));
+    if (std::find(options.begin(), options.end(), name) == options.end())
+      return "mathc-verify " + word + ": error: unknown option '" + name + "'" + did_you_mean(name, options) +
+             " (mathc-verify " + word + " --help lists them)\n";
+  }
+  return std::nullopt;
+}
+
 int dispatch(int argc, char** argv) {
   CLI::App app{"mathc-verify: the Math-c quaternion algebra, executable and checkable"};
   app.require_subcommand(1);
@@ -53,6 +105,10 @@ int dispatch(int argc, char** argv) {
     added.emplace_back(app.get_subcommand(c.name), std::move(run));
   }
 
+  if (auto const message = unknown_word(app, argc, argv)) {
+    std::cerr << *message;
+    return exit_bad_input;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

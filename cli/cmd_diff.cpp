@@ -4,6 +4,7 @@
 #include "cli/cli.hpp"
 #include "cli/command.hpp"
 #include "cli/run_options.hpp"
+#include "cli/suggest.hpp"
 
 #include "proofs/baseline.hpp"
 #include "cli/report.hpp"
@@ -74,9 +75,7 @@ int diff_command(const diff_settings& s) {
   for (const auto* id : all_before) names.push_back(proofs::qualified_name(*id));
   std::vector<std::size_t> const chosen = proofs::select(names, s.filters);
   if (!s.filters.empty() && chosen.empty()) {
-    std::string globs;
-    for (const auto& f : s.filters) globs += (globs.empty() ? "" : " ") + f;
-    err << "mathc-verify diff: error: --filter " << globs << " matches no identity\n";
+    err << no_match_message("diff", s.filters, names);
     return exit_bad_input;
   }
   std::vector<const proofs::identity*> before_ids, after_ids;

@@ -4,6 +4,7 @@
 #include "cli/cli.hpp"
 #include "cli/command.hpp"
 #include "cli/run_options.hpp"
+#include "cli/suggest.hpp"
 
 #include "proofs/baseline.hpp"
 #include "cli/report.hpp"
@@ -50,9 +51,7 @@ int run_command(const run_settings& s) {
   for (const auto* id : all) names.push_back(proofs::qualified_name(*id));
   // A filter that matches nothing is a typo, unless the suites it meant did not parse (reported above).
   if (!s.filters.empty() && loaded.errors.empty() && proofs::select(names, s.filters).empty()) {
-    std::string globs;
-    for (const auto& f : s.filters) globs += (globs.empty() ? "" : " ") + f;
-    err << "mathc-verify run: error: --filter " << globs << " matches no identity\n";
+    err << no_match_message("run", s.filters, names);
     return exit_bad_input;
   }
   std::vector<const proofs::identity*> chosen;

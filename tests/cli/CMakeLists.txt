@@ -35,13 +35,14 @@ mathc_cli_test("not invertible" 2 "error: qinv: \\[0 0 0 0\\] is not invertible"
   eval "qinv([0 0 0 0])")
 mathc_cli_test("a doctest mismatch exits 1" 1 "^  got:      ans = 4$"
   doctest ${CMAKE_CURRENT_SOURCE_DIR}/mismatch.md)
-mathc_cli_test("usage errors exit 2" 2 "A subcommand is required" frobnicate)
+mathc_cli_test("usage errors exit 2" 2 "^mathc-verify: error: unknown command 'frobnicate'. The commands: eval," frobnicate)
+mathc_cli_test("no command at all is a usage error" 2 "A subcommand is required")
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/expand.cmake)  # expand, matrix, classify and docs/expand.md
 
 mathc_add_test(mathc_cli_tests cli
   LIBRARIES mathc::cli nlohmann_json::nlohmann_json
-  SOURCES eval_test.cpp doctest_test.cpp report_test.cpp classify_report_test.cpp)
+  SOURCES eval_test.cpp doctest_test.cpp report_test.cpp classify_report_test.cpp suggest_test.cpp)
 # The JUnit report is also checked by a real XML parser when one is installed (Debian: libxml2-utils).
 find_program(MATHC_XMLLINT xmllint)
 if(MATHC_XMLLINT)

@@ -35,6 +35,14 @@ mathc_run_test("run --shard checks its argument" 2 "--shard 3/2: I must be betwe
   run ${inputs}/small.mcv --shard 3/2)
 mathc_run_test("run --filter that matches nothing is an error" 2 "--filter nothing\\* matches no identity"
   run ${inputs}/small.mcv --filter "nothing*")
+mathc_run_test("run --filter names the nearest identities" 2
+  "matches no identity; names are suite.name, as small.[a-z_]+; the nearest: small.associative"
+  run ${inputs}/small.mcv --filter associativ)
+mathc_run_test("an unknown command names the nearest" 2
+  "^mathc-verify: error: unknown command 'rnu'; did you mean 'run'\\? The commands: eval, doctest, run" rnu)
+mathc_run_test("an unknown option names the nearest, not a file" 2
+  "^mathc-verify run: error: unknown option '--trails'; did you mean '--trials'\\?" run --trails 10 ${inputs}/small.mcv)
+mathc_run_test("an option written with = is known" 0 "^2 identities: 2 ok" run --trials=10 ${inputs}/small.mcv)
 mathc_run_test("run --baseline of a missing file is an error" 2 "cannot read baseline"
   run ${inputs}/small.mcv --baseline ${CMAKE_CURRENT_BINARY_DIR}/no-such-baseline.json)
 mathc_run_test("list shows suite.name, expectation and statement" 0 "^small.associative  fails  U\\*\\(V\\*S\\) == \\(U\\*V\\)\\*S$"
