@@ -9,7 +9,7 @@
 namespace mathc::num {
 
 numeric_backend::value numeric_input(const numeric_backend& b, lang::input_kind kind,
-                                     const Eigen::MatrixXcd& lanes_by_component) {
+                                     const Eigen::Ref<const Eigen::MatrixXcd>& lanes_by_component) {
   auto const n = static_cast<Eigen::Index>(lang::components(kind));
   if (lanes_by_component.rows() != n || lanes_by_component.cols() != b.lanes())
     throw error(std::string("numeric_input: a ") + lang::to_string(kind) + " over " + std::to_string(b.lanes()) +

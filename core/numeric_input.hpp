@@ -16,6 +16,6 @@ namespace mathc::num {
 /// (real, quat) only the real parts are taken, so the value has no imaginary part.
 /// !!! `lanes_by_component` must have lang::components(kind) rows and b.lanes() columns: a mathc::error otherwise.
 numeric_backend::value numeric_input(const numeric_backend& b, lang::input_kind kind,
-                                     const Eigen::MatrixXcd& lanes_by_component);
+                                     const Eigen::Ref<const Eigen::MatrixXcd>& lanes_by_component);
 
 }  // namespace mathc::num

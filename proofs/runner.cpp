@@ -139,15 +139,14 @@ std::vector<result> run(const std::vector<const identity*>& ids, const run_optio
 
   while (done < ids.size() && !stop_signal) {
     // A worker per job while identities wait, each given the next identity when it is free.
+    std::size_t idle = 0;
+    for (const auto& s : slots) idle += !s.index;
+    for (; slots.size() < jobs && idle < ids.size() - next; ++idle) slots.push_back({spawn(), std::nullopt});
     for (auto& s : slots)
       if (!s.index && next < ids.size() && s.process.send(std::to_string(next))) {
         s.process.restart_clock();
         s.index = next++;
       }
-    while (slots.size() < jobs && next < ids.size()) {
-      slots.push_back({spawn(), std::nullopt});
-      if (slots.back().process.send(std::to_string(next))) slots.back().index = next++;
-    }
     std::vector<pollfd> fds;
     for (const auto& s : slots) fds.push_back({s.process.fd(), POLLIN, 0});
     ::poll(fds.data(), fds.size(), 50);  // a signal cuts it short
