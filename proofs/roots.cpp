@@ -9,13 +9,18 @@ using GiNaC::ex;
 
 ex root_set::operator()(const ex& e) {
   if (!GiNaC::is_a<GiNaC::power>(e)) return e.map(*this);
+  // A residual repeats its roots in every term: each power is replaced once. The roots only grow, and a root's
+  // radicand never changes in this set (substituted() makes another), so an answer stays right.
+  if (auto const it = replaced_.find(e); it != replaced_.end()) return it->second;
   ex const base = e.op(0).map(*this);
   ex const exponent = e.op(1);
-  if (GiNaC::is_a<GiNaC::numeric>(exponent)) {
-    GiNaC::numeric const n = GiNaC::ex_to<GiNaC::numeric>(exponent);
-    if (n.is_rational() && n.denom() == 2) return GiNaC::pow(root_of(base), n.numer());
-  }
-  return GiNaC::pow(base, exponent.map(*this));
+  ex out;
+  if (GiNaC::is_a<GiNaC::numeric>(exponent) && GiNaC::ex_to<GiNaC::numeric>(exponent).is_rational() &&
+      GiNaC::ex_to<GiNaC::numeric>(exponent).denom() == 2)
+    out = GiNaC::pow(root_of(base), GiNaC::ex_to<GiNaC::numeric>(exponent).numer());
+  else
+    out = GiNaC::pow(base, exponent.map(*this));
+  return replaced_[e] = out;
 }
 
 // An existing t when `base` equals its radicand as a rational function, 1/t when it equals the radicand's
@@ -139,6 +144,7 @@ std::optional<ex> root_set::without_roots(ex h) const {
 
 std::optional<root_set> root_set::substituted(const ex& x, const ex& value) const {
   root_set out = *this;
+  out.replaced_.clear();  // its radicands change
   bool const value_has_roots = has_roots(value);
   for (auto& r : out.roots_) {
     if (!r.radicand.has(x)) continue;

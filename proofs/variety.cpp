@@ -6,6 +6,7 @@
 #include "symbolic/residual.hpp"
 
 #include <algorithm>
+#include <map>
 
 namespace mathc::proofs {
 namespace {
@@ -125,9 +126,8 @@ class case_split {
   int budget_;
 };
 
-}  // namespace
-
-std::vector<ex> irreducible_factors(const ex& g) {
+/// The factors of `g` as irreducible_factors gives them, computed.
+std::vector<ex> factors_of(const ex& g) {
   ex factored;
   try {
     factored = GiNaC::factor(g);
@@ -153,6 +153,17 @@ std::vector<ex> irreducible_factors(const ex& g) {
   auto text = [](const ex& e) { return sym::print(e, sym::print_style::text, {}); };
   std::sort(out.begin(), out.end(), [&](const ex& a, const ex& b) { return text(a) < text(b); });
   return out;
+}
+
+}  // namespace
+
+std::vector<ex> irreducible_factors(const ex& g) {
+  // Factoring is the dearest step of a condition, and the same polynomial is factored again for every point drawn
+  // on it and every branch of a split: a pure function, so its answers are kept (per thread, a bounded number).
+  thread_local std::map<ex, std::vector<ex>, GiNaC::ex_is_less> known;
+  if (auto const it = known.find(g); it != known.end()) return it->second;
+  if (known.size() >= 1024) known.clear();
+  return known[g] = factors_of(g);
 }
 
 bool vanishes_on(const ex& n, const std::vector<ex>& conditions, const std::vector<ex>& nonzero, const root_set& roots,

@@ -10,6 +10,7 @@
 #include <catch2/catch.hpp>
 
 #include <random>
+#include <sstream>
 
 using namespace mathc::proofs;
 using GiNaC::ex;
@@ -92,6 +93,17 @@ TEST_CASE("roots: principal roots are non-negative, and that decides identities 
     REQUIRE(r.substituted(x, y + 1));
     CHECK(GiNaC::normal(r.substituted(x, y + 1)->roots()[0].radicand - (pow(y + 1, 2) + 1)).is_zero());
   }
+  SECTION("a root replaced before a substitution is not reused after it") {
+    root_set r;
+    ex const t = r.reduced_numerator(GiNaC::sqrt(x * x + 1));
+    CHECK(r.reduced_numerator(GiNaC::sqrt(x * x + 1)).is_equal(t));  // the same root, and the same answer
+    auto s = r.substituted(x, y + 1);
+    REQUIRE(s);
+    // In s, t is sqrt((y + 1)^2 + 1): sqrt(x^2 + 1) is another root, whatever r had replaced it by.
+    ex const u = s->reduced_numerator(GiNaC::sqrt(x * x + 1));
+    CHECK_FALSE(u.is_equal(t));
+    CHECK(s->roots().size() == 2);
+  }
   SECTION("roots squared away: a weaker condition, free of roots") {
     root_set r;
     // k - sqrt(k) - 2 = 0 squares to k = (k - 2)^2, whose zeros 1 and 4 include the one solution, 4.
@@ -105,6 +117,24 @@ TEST_CASE("roots: principal roots are non-negative, and that decides identities 
     ex const m = r.reduced_numerator(pow(GiNaC::sqrt(f), 2) - f);
     CHECK(m.is_zero());
   }
+}
+
+TEST_CASE("irreducible factors, asked twice, are the same and are each polynomial's own", "[proofs][variety]") {
+  // The answers are kept: a second call, and a call on a polynomial that differs by a coefficient, must not
+  // return another polynomial's factors.
+  auto text = [](const std::vector<ex>& fs) {
+    std::ostringstream out;
+    for (const ex& f : fs) out << f << ";";
+    return out.str();
+  };
+  std::string const first = text(irreducible_factors((x * x - y * y).expand()));
+  CHECK(irreducible_factors((x * x - y * y).expand()).size() == 2);
+  CHECK(text(irreducible_factors((x * x - y * y).expand())) == first);
+  std::vector<ex> const other = irreducible_factors((x * x - 4 * y * y).expand());
+  REQUIRE(other.size() == 2);
+  ex const product = GiNaC::expand(other[0] * other[1]);
+  CHECK((GiNaC::expand(product - (x * x - 4 * y * y)).is_zero() || GiNaC::expand(product + (x * x - 4 * y * y)).is_zero()));
+  CHECK(irreducible_factors((x * x + y * y).expand()).size() == 1);
 }
 
 TEST_CASE("case splits decide a polynomial on a condition's real zero set", "[proofs][variety]") {
