@@ -8,7 +8,7 @@ endif()
 set_target_properties(nlohmann_json::nlohmann_json PROPERTIES IMPORTED_GLOBAL TRUE)
 
 add_library(mathc_proofs
-  suite.cpp sides.cpp trial.cpp exact.cpp condition.cpp definite.cpp roots.cpp variety.cpp degree.cpp shrink.cpp
+  suite.cpp sides.cpp trial.cpp exact.cpp condition.cpp definite.cpp fraction.cpp roots.cpp variety.cpp degree.cpp shrink.cpp
   prove.cpp evidence.cpp judge.cpp runner.cpp worker.cpp wire.cpp
   verdict.cpp baseline.cpp select.cpp classify.cpp)
 add_library(mathc::proofs ALIAS mathc_proofs)

@@ -112,12 +112,14 @@ std::optional<random_evaluation> exact_points(const identity& id, const run_opti
                                               const numeric_evidence& ev, const std::optional<proof>& pr) {
   if (options.replay || ev.counter || id.given_lhs) return std::nullopt;
   std::uint64_t const seed = identity_seed(options.seed, id);
-  if (!pr || pr->outcome == proof::status::declined) {
+  // Where the sides could not be evaluated symbolically, exact values may say why, where they are located.
+  bool const not_evaluated = pr && pr->outcome == proof::status::error && !pr->counter;
+  if (!pr || pr->outcome == proof::status::declined || not_evaluated) {
     random_evaluation e = evaluate_randomly(id, seed + 2, 1000, 8);
     if (!e.counter) e.degree = numerator_degree_bound(id);
     return e;
   }
-  if (pr->outcome == proof::status::zero || pr->outcome == proof::status::error || pr->counter) return std::nullopt;
+  if (pr->outcome == proof::status::zero || pr->counter) return std::nullopt;
   random_evaluation e = evaluate_randomly(id, seed + 1, 3, 40);
   if (!e.counter) e = evaluate_randomly(id, seed + 3, 1000, 12);
   return e;

@@ -45,8 +45,9 @@ random_evaluation evaluate_randomly(const identity& id, std::uint64_t seed, int 
 
 /// The exact random points the verdict needs beside the trials and the proof: none when replaying, when a
 /// counterexample is known, for an identity with a `given` condition, or when the proof settled it (0, or an
-/// error). Without a proof, 8 points of [-1000, 1000] and the degree bound: the second opinion. With a residual
-/// not shown to be 0, points that look for a counterexample, small ones first.
+/// exact counterexample). Without a proof, or where the sides could not be evaluated symbolically, 8 points of
+/// [-1000, 1000] and the degree bound: the second opinion. With a residual not shown to be 0, points that look
+/// for a counterexample, small ones first.
 std::optional<random_evaluation> exact_points(const identity& id, const run_options& options,
                                               const numeric_evidence& ev, const std::optional<proof>& pr);
 

@@ -7,6 +7,7 @@
 #include "core/lang/diagnostic.hpp"
 #include "proofs/condition.hpp"
 #include "proofs/definite.hpp"
+#include "proofs/fraction.hpp"
 #include "proofs/verdict.hpp"
 #include "proofs/roots.hpp"
 #include "proofs/sides.hpp"
@@ -146,10 +147,18 @@ proof prove(const identity& id, double max_terms) {
     denominators.push_back(d);
     return n;
   };
+  // Without a condition, a part whose numerator over any common denominator reduces to 0 needs nothing else: its
+  // coprime numerator, which costs gcds, is computed only for the parts that do not.
+  auto vanishes_without_gcd = [&](const ex& e) {
+    if (s.given_lhs) return false;
+    std::optional<common_fraction> const f = over_common_denominator(roots(e));
+    return f && roots.vanishes(f->numerator);
+  };
   for (std::size_t k = 0; k < s.lhs.size(); ++k) {
     // Roots are replaced before anything is normal()ised: normal() rewrites the radicands inside roots.
     ex const re = s.lhs.elements[k].re - s.rhs.elements[k].re;
     ex const im = s.lhs.elements[k].im - s.rhs.elements[k].im;
+    if (vanishes_without_gcd(re) && vanishes_without_gcd(im)) continue;
     std::string const label = s.lhs.size() == 1 ? "" : "[" + std::to_string(k) + "] = ";
     ex const n_re = fraction(re), n_im = fraction(im);
     if (!n_re.is_zero()) numerators.push_back(n_re);

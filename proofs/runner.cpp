@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <deque>
 #include <csignal>
 #include <new>
 
@@ -27,14 +28,25 @@ double seconds_since(clock_type::time_point start) {
   return std::chrono::duration<double>(clock_type::now() - start).count();
 }
 
-/// The verdict of `id`, with a provisional one sent first: what the trials (and, without `given`, exact random
-/// points) say if the proof does not finish. A worker runs it; decide() runs it here.
-result decide_stages(const identity& id, const run_options& options, const std::function<void(const result&)>& provisional) {
+/// How a worker decides an identity: by every stage, or, after a worker broke a limit on it, with exact random
+/// points in the place of the proof.
+enum class stages { all, without_proof };
+
+/// The verdict of `id`. With `provisional`, what the trials say is sent first, before the proof: the verdict if
+/// the proof does not finish. A worker runs it so; decide() runs it here. Exact random points, the second opinion
+/// where no proof finished, are drawn only then: after the proof, or in a new worker (stages::without_proof), so
+/// that an identity proved pays nothing for them.
+result decide_stages(const identity& id, const run_options& options, stages which,
+                     const std::function<void(const result&)>& provisional) {
   auto const start = clock_type::now();
   try {
     numeric_evidence ev = gather(id, options);
     if (options.replay) return judge(id, options, std::move(ev), std::nullopt, std::nullopt, seconds_since(start));
-    if (provisional) provisional(judge(id, options, ev, std::nullopt, exact_points(id, options, ev, std::nullopt), seconds_since(start)));
+    if (which == stages::without_proof) {
+      auto const points = exact_points(id, options, ev, std::nullopt);
+      return judge(id, options, std::move(ev), std::nullopt, points, seconds_since(start));
+    }
+    if (provisional) provisional(judge(id, options, ev, std::nullopt, std::nullopt, seconds_since(start)));
     std::optional<proof> const pr = prove(id, options.max_terms);
     auto const points = exact_points(id, options, ev, pr);
     return judge(id, options, std::move(ev), pr, points, seconds_since(start));
@@ -77,9 +89,17 @@ class signal_watch {
 
 /// A persistent worker: forked once, it decides identity after identity, each sent to it by index. It is replaced
 /// when an identity times out, runs out of memory or kills it.
+/// An identity whose proof broke a limit, waiting for a worker to draw its exact random points.
+struct follow_up {
+  std::size_t index;
+  std::string why;  ///< the limit the proof broke
+  result stopped;   ///< the verdict without them, `why` in its message
+};
+
 struct slot {
   worker process;
   std::optional<std::size_t> index;  ///< the identity it is deciding; none while it waits
+  std::optional<follow_up> follow;   ///< when it decides that identity without proof
 };
 
 /// The result of `id` from its worker's messages: the final one, else the provisional one with `why` the work
@@ -111,22 +131,26 @@ bool has_final(const std::vector<std::string>& messages) {
 
 }  // namespace
 
-result decide(const identity& id, const run_options& options) { return decide_stages(id, options, {}); }
+result decide(const identity& id, const run_options& options) { return decide_stages(id, options, stages::all, {}); }
 
 std::vector<result> run(const std::vector<const identity*>& ids, const run_options& options,
                         const std::function<void(std::size_t, std::size_t)>& progress) {
   signal_watch const watch;
   std::vector<std::optional<result>> results(ids.size());
   std::vector<slot> slots;
+  std::deque<follow_up> follow_ups;
   std::size_t next = 0, done = 0;
   std::size_t const jobs = static_cast<std::size_t>(std::max(1, options.jobs));
   limits const bounds{options.timeout, options.max_memory};
-  // The child has the identities already, in the memory it was forked with: an index names one.
+  // The child has the identities already, in the memory it was forked with: an index names one, after an E the
+  // identity is decided without proof.
   auto spawn = [&] {
     return worker([&](const worker::sender& send, const worker::receiver& receive) {
       while (auto const line = receive()) {
-        const identity& id = *ids.at(std::stoul(*line));
-        result const r = decide_stages(id, options, [&](const result& p) { send("P" + serialize(p)); });
+        bool const without_proof = !line->empty() && line->front() == 'E';
+        const identity& id = *ids.at(std::stoul(line->substr(without_proof ? 1 : 0)));
+        result const r = decide_stages(id, options, without_proof ? stages::without_proof : stages::all,
+                                       [&](const result& p) { send("P" + serialize(p)); });
         send("F" + serialize(r));
       }
     }, bounds);
@@ -136,17 +160,28 @@ std::vector<result> run(const std::vector<const identity*>& ids, const run_optio
     ++done;
     if (progress) progress(done, ids.size());
   };
+  auto assign = [&](slot& s, std::size_t index, std::optional<follow_up> follow) {
+    if (!s.process.send((follow ? "E" : "") + std::to_string(index))) return false;
+    s.process.restart_clock();
+    s.index = index;
+    s.follow = std::move(follow);
+    return true;
+  };
 
   while (done < ids.size() && !stop_signal) {
-    // A worker per job while identities wait, each given the next identity when it is free.
+    // A worker per job while identities wait, each given the next one when it is free, follow-ups first.
     std::size_t idle = 0;
     for (const auto& s : slots) idle += !s.index;
-    for (; slots.size() < jobs && idle < ids.size() - next; ++idle) slots.push_back({spawn(), std::nullopt});
-    for (auto& s : slots)
-      if (!s.index && next < ids.size() && s.process.send(std::to_string(next))) {
-        s.process.restart_clock();
-        s.index = next++;
+    std::size_t const waiting = ids.size() - next + follow_ups.size();
+    for (; slots.size() < jobs && idle < waiting; ++idle) slots.push_back({spawn(), std::nullopt, std::nullopt});
+    for (auto& s : slots) {
+      if (s.index) continue;
+      if (!follow_ups.empty()) {
+        if (assign(s, follow_ups.front().index, follow_ups.front())) follow_ups.pop_front();
+      } else if (next < ids.size() && assign(s, next, std::nullopt)) {
+        ++next;
       }
+    }
     std::vector<pollfd> fds;
     for (const auto& s : slots) fds.push_back({s.process.fd(), POLLIN, 0});
     ::poll(fds.data(), fds.size(), 50);  // a signal cuts it short
@@ -154,22 +189,38 @@ std::vector<result> run(const std::vector<const identity*>& ids, const run_optio
       slot& s = slots[k];
       bool const ended = (fds[f].revents & (POLLIN | POLLHUP | POLLERR)) && s.process.read_some();
       if (s.index && has_final(s.process.messages())) {
-        finished(*s.index, from_messages(*ids[*s.index], s.process.messages(), "", false, s.process.elapsed()));
+        if (s.follow) {
+          // The reason the proof stopped stays in front; the time is both workers'.
+          finished(*s.index, from_messages(*ids[*s.index], s.process.messages(), s.follow->why, true,
+                                           s.follow->stopped.seconds + s.process.elapsed()));
+        } else {
+          finished(*s.index, from_messages(*ids[*s.index], s.process.messages(), "", false, s.process.elapsed()));
+        }
         s.process.clear_messages();
         s.index.reset();
+        s.follow.reset();
       }
       bool const stopped = ended || (s.index && s.process.expired());
       // A worker with nothing left to do is let go at once: it holds memory.
-      if (!stopped && (s.index || next < ids.size())) {
+      if (!stopped && (s.index || next < ids.size() || !follow_ups.empty())) {
         ++k;
         continue;
       }
       double const seconds = s.process.elapsed();
       worker_end const end = s.process.finish();
-      if (s.index) {
+      if (s.index && s.follow) {
+        finished(*s.index, std::move(s.follow->stopped));  // it broke a limit too: what the first worker left
+      } else if (s.index) {
         std::string why = s.process.describe(end == worker_end::finished ? worker_end::died : end);
         if (end == worker_end::timed_out && s.process.messages().empty()) why += " before its trials ended";
-        finished(*s.index, from_messages(*ids[*s.index], s.process.messages(), why, true, seconds));
+        result r = from_messages(*ids[*s.index], s.process.messages(), why, true, seconds);
+        // The trials ended and the proof did not: exact random points, in a new worker, are the second opinion.
+        bool const trials_ended = !s.process.messages().empty();
+        if (trials_ended && !stop_signal && !ids[*s.index]->given_lhs && !options.replay) {
+          follow_ups.push_back({*s.index, why, std::move(r)});
+        } else {
+          finished(*s.index, std::move(r));
+        }
       }
       slots.erase(slots.begin() + static_cast<std::ptrdiff_t>(k));
     }

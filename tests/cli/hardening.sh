@@ -155,6 +155,11 @@ limits)
   check 2 "<expand>:1:2: error: \^: 2\^2.55556e\+11 has more than 2\^24 bits" "$bin" expand '-2^255555555555.55555555555'
   check 2 "mathc-verify expand: error: timed out after 1 s" \
     "$bin" expand '(U^V^U^V^U^V)^(U^V^U^V^U^V)^(U^V^U^V^U^V)' --vars 'U V : quat' --factor --timeout 1
+  # A proof that times out: a new worker draws the exact random points the verdict then rests on, and the time
+  # is both workers'.
+  check 0 "prove.identity  numeric .*not proved \(timed out after 1 s; holds at 8 exact random points of \[-1000, 1000\], error probability <= \(200/2001\)\^8" \
+    "$bin" prove '(a+b+c+d)^200 == (a+b+c+d)^199*a + (a+b+c+d)^199*(b+c+d)' --vars 'a b c d : real' --trials 10 \
+    --max-terms 1e300 --timeout 1
   if [ "$memory_limit" = enforced ]; then
     check 2 "mathc-verify expand: error: exceeded the memory limit of 100 MiB \(--max-memory\)" \
       "$bin" expand '(a+b+c+d)^200' --vars 'a b c d : real' --max-memory 100M
