@@ -3,6 +3,7 @@
 // hand: definiteness (proofs/definite.hpp), roots and their signs (proofs/roots.hpp), case splits over a condition
 // and exact points on it (proofs/variety.hpp).
 #include "proofs/definite.hpp"
+#include "proofs/fraction.hpp"
 #include "proofs/roots.hpp"
 #include "proofs/variety.hpp"
 #include "symbolic/residual.hpp"
@@ -222,4 +223,33 @@ TEST_CASE("signs of constants: exact, or stable at 60 and 120 digits", "[proofs]
   CHECK_FALSE(sign_of(pow(GiNaC::numeric(10), 45) * (pow(GiNaC::cos(ex(2)), 2) + pow(GiNaC::sin(ex(2)), 2) - 1)).value_or(0) != 0);
   CHECK(sign_of(pow(GiNaC::numeric(10), -130) * GiNaC::sqrt(ex(2))) == 1);  // small, and not 0
   CHECK_FALSE(sign_of(x + 1));  // not a constant
+}
+
+TEST_CASE("a common denominator without gcds: the same rational function, 0 only where it is 0",
+          "[proofs][fraction]") {
+  auto value_at = [](const ex& e) { return GiNaC::evalf(e.subs(GiNaC::lst{x == 3, y == -5, z == 7})); };
+  auto same_function = [&](const ex& e) {
+    auto const f = over_common_denominator(e);
+    REQUIRE(f);
+    return GiNaC::abs(value_at(f->numerator / f->denominator) - value_at(e)) < 1e-12;
+  };
+  SECTION("fractions that cancel have the numerator 0") {
+    CHECK(over_common_denominator(x / (x + 1) + 1 / (x + 1) - 1)->numerator.is_zero());
+    CHECK(over_common_denominator(1 / (1 + 1 / x) - x / (x + 1))->numerator.is_zero());
+    CHECK(over_common_denominator(pow(x + y, -2) * (x + y) - 1 / (x + y))->numerator.is_zero());
+    CHECK(over_common_denominator(GiNaC::sin(x) / (x * x) - GiNaC::sin(x) * pow(x, -2))->numerator.is_zero());
+  }
+  SECTION("fractions that do not cancel do not have it, and are the same function") {
+    for (const ex& e : {1 / x - 1 / y, x / (x + 1) - 1, 1 / (1 + 1 / x) - 1, (x + y) / (x - y) + z / pow(x - y, 3),
+                        pow(1 / (x + 1) - 1 / (y + 1), -2), GiNaC::sin(x / (y + 1)) / (x + 1) - 1}) {
+      CAPTURE(e);
+      CHECK_FALSE(over_common_denominator(e)->numerator.is_zero());
+      CHECK(same_function(e));
+    }
+  }
+  SECTION("a denominator that is the zero polynomial is nowhere defined") {
+    ex const zero = pow(x + 1, 2) - x * x - 2 * x - 1;  // GiNaC leaves it unexpanded
+    CHECK(over_common_denominator(1 / zero) == std::nullopt);
+    CHECK(over_common_denominator(x + y / (zero * x)) == std::nullopt);
+  }
 }
