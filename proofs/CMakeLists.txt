@@ -4,15 +4,24 @@ find_package(nlohmann_json 3 QUIET)
 if(NOT nlohmann_json_FOUND)
   message(FATAL_ERROR "nlohmann_json not found: install the Debian package nlohmann-json3-dev")
 endif()
+# FLINT's multivariate polynomials, for the gcds and factors of proofs (proofs/polynomial.hpp). Debian ships no
+# CMake package for it.
+find_path(FLINT_INCLUDE_DIR flint/fmpz_mpoly_factor.h)
+find_library(FLINT_LIBRARY flint)
+find_library(GMP_LIBRARY gmp)  # FLINT's inline functions call GMP's
+if(NOT FLINT_INCLUDE_DIR OR NOT FLINT_LIBRARY OR NOT GMP_LIBRARY)
+  message(FATAL_ERROR "FLINT not found: install the Debian package libflint-dev")
+endif()
 # cli/ and tests/ link it by name too; an imported target is otherwise seen only in this directory.
 set_target_properties(nlohmann_json::nlohmann_json PROPERTIES IMPORTED_GLOBAL TRUE)
 
 add_library(mathc_proofs
-  suite.cpp sides.cpp trial.cpp exact.cpp condition.cpp definite.cpp fraction.cpp roots.cpp variety.cpp degree.cpp shrink.cpp
+  suite.cpp sides.cpp trial.cpp exact.cpp condition.cpp definite.cpp fraction.cpp polynomial.cpp roots.cpp variety.cpp degree.cpp shrink.cpp
   prove.cpp evidence.cpp judge.cpp runner.cpp worker.cpp wire.cpp
   verdict.cpp baseline.cpp select.cpp classify.cpp)
 add_library(mathc::proofs ALIAS mathc_proofs)
 target_include_directories(mathc_proofs PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-target_link_libraries(mathc_proofs PUBLIC mathc::symbolic nlohmann_json::nlohmann_json)
+target_link_libraries(mathc_proofs PUBLIC mathc::symbolic nlohmann_json::nlohmann_json PRIVATE ${FLINT_LIBRARY} ${GMP_LIBRARY})
+target_include_directories(mathc_proofs PRIVATE ${FLINT_INCLUDE_DIR})
 mathc_setup_target(mathc_proofs)
 mathc_precompile(mathc_proofs <ginac/ginac.h> <Eigen/Core> <nlohmann/json.hpp>)

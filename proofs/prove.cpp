@@ -8,6 +8,7 @@
 #include "proofs/condition.hpp"
 #include "proofs/definite.hpp"
 #include "proofs/fraction.hpp"
+#include "proofs/polynomial.hpp"
 #include "proofs/verdict.hpp"
 #include "proofs/roots.hpp"
 #include "proofs/sides.hpp"
@@ -142,9 +143,12 @@ proof prove(const identity& id, double max_terms) {
   root_set roots;
   std::vector<ex> numerators;    // of each non-zero real and imaginary part, roots reduced
   std::vector<ex> denominators;  // of every part, of the sides and of the condition: where one is 0, nothing is defined
+  ex shown;  // the last part fraction() took, over its denominator, for the residual's text
   auto fraction = [&](const ex& e) {
     auto const [n, d] = roots.reduced_fraction(e);
     denominators.push_back(d);
+    // Already expanded: printed, it is not expanded again. With roots, the part as it was, roots and all.
+    shown = roots.has_roots(n) || roots.has_roots(d) ? e : n / d;
     return n;
   };
   // Without a condition, a part whose numerator over any common denominator reduces to 0 needs nothing else: its
@@ -160,13 +164,17 @@ proof prove(const identity& id, double max_terms) {
     ex const im = s.lhs.elements[k].im - s.rhs.elements[k].im;
     if (vanishes_without_gcd(re) && vanishes_without_gcd(im)) continue;
     std::string const label = s.lhs.size() == 1 ? "" : "[" + std::to_string(k) + "] = ";
-    ex const n_re = fraction(re), n_im = fraction(im);
+    ex const n_re = fraction(re);
+    ex const shown_re = shown;
+    ex const n_im = fraction(im);
+    ex const shown_im = shown;
     if (!n_re.is_zero()) numerators.push_back(n_re);
     if (!n_im.is_zero()) numerators.push_back(n_im);
     if (!n_re.is_zero() || !n_im.is_zero()) {
       std::string text = label;
-      if (!n_re.is_zero()) text += sym::print_fraction(re, inputs);
-      if (!n_im.is_zero()) text += (n_re.is_zero() ? "" : " + ") + std::string("i*(") + sym::print_fraction(im, inputs) + ")";
+      if (!n_re.is_zero()) text += sym::print_fraction(shown_re, inputs);
+      if (!n_im.is_zero())
+        text += (n_re.is_zero() ? "" : " + ") + std::string("i*(") + sym::print_fraction(shown_im, inputs) + ")";
       out.residual.push_back(text);
     }
   }
@@ -224,7 +232,8 @@ proof prove(const identity& id, double max_terms) {
   if (with_roots) out.notes.push_back("the residual has square roots whose signs did not settle whether it is 0");
 
   ex common = numerators[0];
-  for (std::size_t k = 1; k < numerators.size(); ++k) common = GiNaC::gcd(common, numerators[k]);
+  for (std::size_t k = 1; k < numerators.size(); ++k)
+    common = polynomial_gcd(common, numerators[k]).value_or(GiNaC::gcd(common, numerators[k]));
   for (const ex& f : candidate_factors(common, roots)) {
     // Every component's numerator is a multiple of f, so the identity holds where f = 0 and it is defined; a
     // point of that kind shows the set is not empty, nor only where the identity is undefined.

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "proofs/roots.hpp"
 
+#include "proofs/polynomial.hpp"
+
 #include <algorithm>
 
 namespace mathc::proofs {
@@ -57,11 +59,14 @@ bool root_set::vanishes(const ex& n, std::size_t depth) const {
   ex const r = reduce(n);
   if (r.is_zero()) return true;
   if (!has_roots(r) || depth == 0) return false;
-  ex const factored = GiNaC::factor(r);
   auto check = [&](ex f) {
     if (GiNaC::is_a<GiNaC::power>(f)) f = f.op(0);
     return has_roots(f) && factor_vanishes(f.expand(), depth - 1);
   };
+  if (auto const factors = polynomial_factors(r)) {
+    return std::any_of(factors->begin(), factors->end(), [&](const auto& f) { return check(f.first); });
+  }
+  ex const factored = GiNaC::factor(r);
   if (!GiNaC::is_a<GiNaC::mul>(factored)) return check(factored);
   for (std::size_t k = 0; k < factored.nops(); ++k)
     if (check(factored.op(k))) return true;

@@ -2,6 +2,7 @@
 #include "proofs/variety.hpp"
 
 #include "proofs/definite.hpp"
+#include "proofs/polynomial.hpp"
 #include "symbolic/print.hpp"
 #include "symbolic/residual.hpp"
 
@@ -129,10 +130,16 @@ class case_split {
 /// The factors of `g` as irreducible_factors gives them, computed.
 std::vector<ex> factors_of(const ex& g) {
   ex factored;
-  try {
-    factored = GiNaC::factor(g);
-  } catch (const std::exception&) {
-    return {g};
+  if (auto const factors = polynomial_factors(g)) {
+    GiNaC::exvector bases;
+    for (const auto& [f, multiplicity] : *factors) bases.push_back(f);
+    factored = GiNaC::dynallocate<GiNaC::mul>(std::move(bases));
+  } else {
+    try {
+      factored = GiNaC::factor(g);  // GiNaC's, for what FLINT does not take: roots of constants, functions
+    } catch (const std::exception&) {
+      return {g};
+    }
   }
   std::vector<ex> out;
   auto take = [&](ex f) {
@@ -209,7 +216,9 @@ std::optional<GiNaC::exmap> point_on(const std::vector<ex>& conditions, const st
     pick = pick * 1103515245u + 12345u;  // each condition its own choices
     ex e = condition;
     for (const step& t : steps) e = e.subs(t.x == t.solution);
-    e = GiNaC::numer(GiNaC::normal(e)).expand();
+    // A polynomial already (a condition as given, before any substitution) needs no normal().
+    if (!e.info(GiNaC::info_flags::rational_polynomial)) e = GiNaC::numer(GiNaC::normal(e));
+    e = e.expand();
     if (e.is_zero()) continue;
     if (GiNaC::is_a<GiNaC::numeric>(e)) return std::nullopt;
     // It may factor (2*U0*a*b + a^2*b^2): one factor, as `pick` says, so that each branch is reached.
@@ -217,11 +226,15 @@ std::optional<GiNaC::exmap> point_on(const std::vector<ex>& conditions, const st
       e = factors[(pick >> 8) % factors.size()];
     // A symbol in which e is linear, else quadratic; which of them, as `pick` says, so that points where the first
     // one's coefficient is 0 are drawn too.
+    bool const polynomial = e.info(GiNaC::info_flags::rational_polynomial);
+    std::vector<std::pair<ex, int>> degrees;  // of the symbols not solved yet in which e is a polynomial
+    for (const ex& s : inputs_in(e, none))
+      if (!solved(s) && (polynomial || e.is_polynomial(s))) degrees.emplace_back(s, e.degree(s));
     std::optional<ex> x;
     for (int wanted : {1, 2}) {
       std::vector<ex> candidates;
-      for (const ex& s : inputs_in(e, none))
-        if (!solved(s) && e.is_polynomial(s) && e.degree(s) == wanted) candidates.push_back(s);
+      for (const auto& [s, d] : degrees)
+        if (d == wanted) candidates.push_back(s);
       if (!x && !candidates.empty()) x = candidates[(pick >> 4) % candidates.size()];
     }
     if (!x) return std::nullopt;

@@ -452,9 +452,11 @@ std::string place(const expansion& e, std::size_t k) {
 }
 
 bool polynomial(const ex& x) {
-  GiNaC::lst symbols;
+  GiNaC::exset seen;  // each symbol once: is_polynomial tries every one at every term
   for (auto it = x.preorder_begin(); it != x.preorder_end(); ++it)
-    if (is_a<GiNaC::symbol>(*it)) symbols.append(*it);
+    if (is_a<GiNaC::symbol>(*it)) seen.insert(*it);
+  GiNaC::lst symbols;
+  for (const ex& s : seen) symbols.append(s);
   return x.is_polynomial(symbols);
 }
 

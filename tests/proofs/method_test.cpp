@@ -4,6 +4,7 @@
 // and exact points on it (proofs/variety.hpp).
 #include "proofs/definite.hpp"
 #include "proofs/fraction.hpp"
+#include "proofs/polynomial.hpp"
 #include "proofs/roots.hpp"
 #include "proofs/variety.hpp"
 #include "symbolic/residual.hpp"
@@ -251,5 +252,59 @@ TEST_CASE("a common denominator without gcds: the same rational function, 0 only
     ex const zero = pow(x + 1, 2) - x * x - 2 * x - 1;  // GiNaC leaves it unexpanded
     CHECK(over_common_denominator(1 / zero) == std::nullopt);
     CHECK(over_common_denominator(x + y / (zero * x)) == std::nullopt);
+  }
+}
+
+TEST_CASE("FLINT's gcd and factors agree with GiNaC's, and come back as the same polynomials",
+          "[proofs][polynomial]") {
+  // Equal up to a non-zero constant factor.
+  auto proportional = [](const ex& a, const ex& b) {
+    ex const q = GiNaC::normal(a / b);
+    return GiNaC::is_a<GiNaC::numeric>(q) && !q.is_zero();
+  };
+  std::mt19937 random(7);
+  auto small = [&] { return static_cast<int>(random() % 7) - 3; };
+  auto random_polynomial = [&] {
+    ex p = 0;
+    for (int term = 0; term < 4; ++term)
+      p += GiNaC::numeric(small(), 1 + static_cast<int>(random() % 3)) * pow(x, random() % 3) * pow(y, random() % 2) *
+           pow(z, random() % 2);
+    return p.expand();
+  };
+  for (int round = 0; round < 40; ++round) {
+    ex const a = random_polynomial(), b = random_polynomial(), c = random_polynomial();
+    CAPTURE(a, b, c);
+    ex const ab = (a * b).expand(), ac = (a * c).expand();
+    if (ab.is_zero() || ac.is_zero()) continue;
+    auto const g = polynomial_gcd(ab, ac);
+    REQUIRE(g);
+    CHECK(proportional(*g, GiNaC::gcd(ab, ac)));
+    auto const factors = polynomial_factors(ab);
+    REQUIRE(factors);
+    ex product = 1;
+    for (const auto& [f, m] : *factors) product *= pow(f, m);
+    CHECK(proportional(product.expand(), ab));
+  }
+  SECTION("the factors of a product, with multiplicities") {
+    auto const fs = polynomial_factors((pow(x - y, 2) * (x + 2 * y) * (x * x + 1) * 6).expand());
+    REQUIRE(fs);
+    REQUIRE(fs->size() == 3);
+    int total = 0;
+    for (const auto& [f, m] : *fs) total += m * f.degree(x);
+    CHECK(total == 5);
+  }
+  SECTION("coefficients past 64 bits, and fractions, come back whole") {
+    GiNaC::numeric const big("123456789012345678901234567890");
+    auto const fs = polynomial_factors((x - big) * (y + GiNaC::numeric(1, 3)));
+    REQUIRE(fs);
+    REQUIRE(fs->size() == 2);
+    CHECK((proportional((*fs)[0].first * (*fs)[1].first, ((x - big) * (3 * y + 1)).expand())));
+  }
+  SECTION("what is not a polynomial with rational coefficients is left to GiNaC") {
+    CHECK(polynomial_factors(GiNaC::sin(x) * y) == std::nullopt);
+    CHECK(polynomial_factors(GiNaC::sqrt(x) + 1) == std::nullopt);
+    CHECK(polynomial_factors(GiNaC::I * x + 1) == std::nullopt);
+    CHECK(polynomial_gcd(1 / x, x) == std::nullopt);
+    CHECK(polynomial_factors(ex(12))->empty());
   }
 }
