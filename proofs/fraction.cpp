@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "proofs/fraction.hpp"
 
+#include "proofs/polynomial.hpp"
+
 #include <map>
 
 namespace mathc::proofs {
@@ -30,7 +32,10 @@ void divide_by(part& p, const ex& f, int power) {
     divide_by(p, f.op(0), power * GiNaC::ex_to<GiNaC::numeric>(f.op(1)).to_int());
     return;
   }
-  ex const base = f.expand();
+  // Expanded when that is small, so that one polynomial written two ways is one factor, and a zero one is seen;
+  // a large one is taken as it is written (a factor twice makes a larger numerator, never a wrong one).
+  polynomial_expansion const x = expand_polynomial(f, 2000);
+  ex const base = x.outcome == polynomial_expansion::status::expanded ? x.value : f;
   if (base.is_zero()) throw nowhere_defined{};
   if (GiNaC::is_a<GiNaC::numeric>(base)) {
     p.numerator = p.numerator / GiNaC::pow(base, power);
@@ -39,12 +44,30 @@ void divide_by(part& p, const ex& f, int power) {
   p.denominator[base] += power;
 }
 
-part split(const ex& e) {
+/// The parts of the nodes split so far, by node: a residual's tree shares its subexpressions (the components of
+/// a product enter every component of the next one), and a walk without them would be exponential in its depth.
+/// Each entry holds its node, as op() may make a node anew (a product's power): freed, its address could be another
+/// node's.
+struct split_nodes {
+  std::map<const GiNaC::basic*, std::pair<ex, part>> known;
+};
+
+part split_node(const ex& e, split_nodes& seen);
+
+part split(const ex& e, split_nodes& seen) {
+  const GiNaC::basic* const node = &GiNaC::ex_to<GiNaC::basic>(e);
+  if (auto const it = seen.known.find(node); it != seen.known.end()) return it->second.second;
+  part p = split_node(e, seen);
+  seen.known.emplace(node, std::make_pair(e, p));
+  return p;
+}
+
+part split_node(const ex& e, split_nodes& seen) {
   if (GiNaC::is_a<GiNaC::add>(e)) {
     std::vector<part> terms;
     factors common;
     for (std::size_t k = 0; k < e.nops(); ++k) {
-      terms.push_back(split(e.op(k)));
+      terms.push_back(split(e.op(k), seen));
       for (const auto& [base, power] : terms.back().denominator) common[base] = std::max(common[base], power);
     }
     ex sum = 0;
@@ -62,7 +85,7 @@ part split(const ex& e) {
   if (GiNaC::is_a<GiNaC::mul>(e)) {
     part out{1, {}};
     for (std::size_t k = 0; k < e.nops(); ++k) {
-      part const f = split(e.op(k));
+      part const f = split(e.op(k), seen);
       out.numerator *= f.numerator;
       for (const auto& [base, power] : f.denominator) out.denominator[base] += power;
     }
@@ -70,7 +93,7 @@ part split(const ex& e) {
   }
   if (is_integer_power(e)) {
     int const k = GiNaC::ex_to<GiNaC::numeric>(e.op(1)).to_int();
-    part const b = split(e.op(0));
+    part const b = split(e.op(0), seen);
     part out{1, {}};
     if (k >= 0) {
       out.numerator = GiNaC::pow(b.numerator, k);
@@ -94,10 +117,11 @@ part split(const ex& e) {
 
 std::optional<common_fraction> over_common_denominator(const ex& e) {
   try {
-    part const p = split(e);
+    split_nodes seen;
+    part const p = split(e, seen);
     ex denominator = 1;
     for (const auto& [base, power] : p.denominator) denominator *= GiNaC::pow(base, power);
-    return common_fraction{p.numerator.expand(), denominator};
+    return common_fraction{p.numerator, denominator};
   } catch (const nowhere_defined&) {
     return std::nullopt;
   }

@@ -12,8 +12,10 @@
 namespace mathc::proofs {
 
 /// N and D, polynomials in the symbols of `e` and in its other atoms (a function, a power with an exponent that is
-/// not an integer: each taken as a symbol of its own), with e = N/D wherever D is not 0: N expanded, D the product
-/// of its factors. Nullopt when a factor of the denominator is the zero polynomial: e is then nowhere defined.
+/// not an integer: each taken as a symbol of its own), with e = N/D wherever D is not 0: D the product of its
+/// factors, N not expanded (to be expanded by FLINT, proofs/polynomial.hpp). Nullopt when a factor of the
+/// denominator is seen to be the zero polynomial (a small one is expanded): e is then nowhere defined. A large
+/// one is not expanded, and the exact check of a proof finds no point where e is defined.
 struct common_fraction {
   GiNaC::ex numerator, denominator;
 };

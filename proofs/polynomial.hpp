@@ -21,4 +21,25 @@ std::optional<GiNaC::ex> polynomial_gcd(const GiNaC::ex& a, const GiNaC::ex& b);
 /// for a constant. Nullopt when `g` is not a polynomial in symbols with rational coefficients.
 std::optional<std::vector<std::pair<GiNaC::ex, int>>> polynomial_factors(const GiNaC::ex& g);
 
+/// `e` expanded by FLINT (fmpq_mpoly), the shared subexpressions of its tree computed once, and stopped as soon
+/// as a sum or product in it has more than `max_terms` terms: an exact answer to whether the expansion is small,
+/// where an estimate can only bound it. What is not a sum, a product, a rational number or a positive integer
+/// power (a function, a root, 1/x) is an unknown of its own, so that 0 is found only where it is 0 whatever
+/// their values.
+struct polynomial_expansion {
+  enum class status {
+    expanded,        ///< `value` is e expanded
+    too_large,       ///< a step had more than max_terms terms
+    not_polynomial,  ///< e has a complex number in it
+  };
+  status outcome = status::not_polynomial;
+  GiNaC::ex value;
+};
+polynomial_expansion expand_polynomial(const GiNaC::ex& e, std::size_t max_terms);
+
+/// What a failed allocation inside FLINT or GMP calls. An exception cannot unwind through their C frames safely,
+/// so a worker process ends itself there, reporting the memory limit (proofs/worker.cpp); without a handler,
+/// std::bad_alloc is thrown, the best that can be done.
+void on_allocation_failure(void (*handler)());
+
 }  // namespace mathc::proofs

@@ -120,16 +120,26 @@ std::optional<std::string> proof::condition() const {
 
 proof prove(const identity& id, double max_terms) {
   proof out;
-  // Cheap to read off, and where it is large, exact random points decide in microseconds what the expansion
-  // would take minutes or gigabytes for. Only for rational residuals, where the estimate is a product of sums.
-  if (auto const size = estimate_size(id); size && size->degree && size->terms > max_terms) {
-    char terms[32];
-    std::snprintf(terms, sizeof terms, "%.3g", size->terms);
+  // The estimate bounds the expansion, often far above it where terms combine (sumsq of a product with a repeated
+  // factor: 1800 terms, estimated at 131072). Above --max-terms, a part is expanded only by FLINT, stopped at
+  // --max-terms terms: exact random points decide in microseconds what a large expansion would take minutes or
+  // gigabytes for. Only for rational residuals, where the estimate is a product of sums.
+  std::optional<size_estimate> const size = estimate_size(id);
+  bool const large = size && size->degree && size->terms > max_terms;
+  // `why`, with %1 the estimate and %2 the limit.
+  auto decline = [&](std::string why) {
+    char estimate[32], limit[32];
+    std::snprintf(estimate, sizeof estimate, "%.3g", size->terms);
+    std::snprintf(limit, sizeof limit, "%.15g", max_terms);
+    why.replace(why.find("%1"), 2, estimate);
+    why.replace(why.find("%2"), 2, limit);
     out.outcome = proof::status::declined;
-    out.message = std::string("not expanded: its residual would have about ") + terms + " terms (more than " +
-                  std::to_string(static_cast<long>(max_terms)) + ")";
+    out.message = why;
     return out;
-  }
+  };
+  if (large && id.given_lhs)
+    return decline("not expanded: its residual is estimated at about %1 terms (more than --max-terms %2), and a "
+                   "case split on a condition needs it whole");
   symbolic_backend backend;
   sides<symbolic_backend> s;
   try {
@@ -151,22 +161,47 @@ proof prove(const identity& id, double max_terms) {
     shown = roots.has_roots(n) || roots.has_roots(d) ? e : n / d;
     return n;
   };
-  // Without a condition, a part whose numerator over any common denominator reduces to 0 needs nothing else: its
-  // coprime numerator, which costs gcds, is computed only for the parts that do not.
-  auto vanishes_without_gcd = [&](const ex& e) {
-    if (s.given_lhs) return false;
-    std::optional<common_fraction> const f = over_common_denominator(roots(e));
-    return f && roots.vanishes(f->numerator);
+  // Without a condition, each part is first taken over a common denominator without gcds (proofs/fraction.hpp)
+  // and its numerator expanded by FLINT. Where that reduces to 0, or is a polynomial, nothing else is needed; the
+  // coprime numerator, which costs gcds, is computed only for the other parts.
+  enum class part { vanishes, polynomial, other, too_large };
+  auto examine = [&](const ex& e, ex& polynomial) {
+    std::optional<common_fraction> const f = s.given_lhs ? std::nullopt : over_common_denominator(roots(e));
+    if (!f) return part::other;
+    polynomial_expansion const x = expand_polynomial(f->numerator, static_cast<std::size_t>(std::min(max_terms, 1e18)));
+    if (x.outcome == polynomial_expansion::status::too_large) return part::too_large;
+    if (x.outcome == polynomial_expansion::status::not_polynomial) {
+      if (large) return part::too_large;  // GiNaC's expansion has no limit
+      return roots.vanishes(f->numerator.expand()) ? part::vanishes : part::other;
+    }
+    if (roots.vanishes(x.value)) return part::vanishes;
+    if (!f->denominator.is_equal(1) || roots.has_roots(x.value)) return part::other;
+    polynomial = x.value;
+    return part::polynomial;
   };
   for (std::size_t k = 0; k < s.lhs.size(); ++k) {
     // Roots are replaced before anything is normal()ised: normal() rewrites the radicands inside roots.
     ex const re = s.lhs.elements[k].re - s.rhs.elements[k].re;
     ex const im = s.lhs.elements[k].im - s.rhs.elements[k].im;
-    if (vanishes_without_gcd(re) && vanishes_without_gcd(im)) continue;
+    ex poly_re, poly_im;
+    part const p_re = examine(re, poly_re), p_im = examine(im, poly_im);
+    if (p_re == part::vanishes && p_im == part::vanishes) continue;
+    if (p_re == part::too_large || p_im == part::too_large)
+      return decline("not expanded past --max-terms %2 terms (its residual is estimated at about %1)");
+    if (large && (p_re == part::other || p_im == part::other))
+      return decline("not factored: its residual is not 0, and is estimated at about %1 terms (more than --max-terms "
+                     "%2)");
+    // A polynomial part is its own numerator: expanded already, with no gcd to cancel.
+    auto numerator_of = [&](const ex& e, part p, const ex& polynomial) {
+      if (p == part::vanishes) return ex(0);
+      if (p == part::other) return fraction(e);
+      shown = polynomial;
+      return polynomial;
+    };
     std::string const label = s.lhs.size() == 1 ? "" : "[" + std::to_string(k) + "] = ";
-    ex const n_re = fraction(re);
+    ex const n_re = numerator_of(re, p_re, poly_re);
     ex const shown_re = shown;
-    ex const n_im = fraction(im);
+    ex const n_im = numerator_of(im, p_im, poly_im);
     ex const shown_im = shown;
     if (!n_re.is_zero()) numerators.push_back(n_re);
     if (!n_im.is_zero()) numerators.push_back(n_im);

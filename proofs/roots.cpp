@@ -10,18 +10,23 @@ namespace mathc::proofs {
 using GiNaC::ex;
 
 ex root_set::operator()(const ex& e) {
-  if (!GiNaC::is_a<GiNaC::power>(e)) return e.map(*this);
-  // A residual repeats its roots in every term: each power is replaced once. The roots only grow, and a root's
-  // radicand never changes in this set (substituted() makes another), so an answer stays right.
+  if (GiNaC::is_a<GiNaC::symbol>(e) || GiNaC::is_a<GiNaC::numeric>(e)) return e;
+  // Each node is replaced once: a residual repeats its roots in every term, and its tree shares subexpressions, so
+  // that a walk without this would be exponential in its depth. The roots only grow, and a root's radicand never
+  // changes in this set (substituted() makes another), so an answer stays right.
   if (auto const it = replaced_.find(e); it != replaced_.end()) return it->second;
-  ex const base = e.op(0).map(*this);
-  ex const exponent = e.op(1);
   ex out;
-  if (GiNaC::is_a<GiNaC::numeric>(exponent) && GiNaC::ex_to<GiNaC::numeric>(exponent).is_rational() &&
-      GiNaC::ex_to<GiNaC::numeric>(exponent).denom() == 2)
-    out = GiNaC::pow(root_of(base), GiNaC::ex_to<GiNaC::numeric>(exponent).numer());
-  else
-    out = GiNaC::pow(base, exponent.map(*this));
+  if (!GiNaC::is_a<GiNaC::power>(e)) {
+    out = e.map(*this);
+  } else {
+    ex const base = e.op(0).map(*this);
+    ex const exponent = e.op(1);
+    if (GiNaC::is_a<GiNaC::numeric>(exponent) && GiNaC::ex_to<GiNaC::numeric>(exponent).is_rational() &&
+        GiNaC::ex_to<GiNaC::numeric>(exponent).denom() == 2)
+      out = GiNaC::pow(root_of(base), GiNaC::ex_to<GiNaC::numeric>(exponent).numer());
+    else
+      out = GiNaC::pow(base, exponent.map(*this));
+  }
   return replaced_[e] = out;
 }
 

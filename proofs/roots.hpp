@@ -67,7 +67,7 @@ class root_set : public GiNaC::map_function {
   bool nonnegative_terms(const GiNaC::ex& e) const;
 
   std::vector<root> roots_;
-  std::map<GiNaC::ex, GiNaC::ex, GiNaC::ex_is_less> replaced_;  ///< operator()'s answers for powers
+  std::map<GiNaC::ex, GiNaC::ex, GiNaC::ex_is_less> replaced_;  ///< operator()'s answers, by node
 };
 
 }  // namespace mathc::proofs

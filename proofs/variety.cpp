@@ -29,6 +29,26 @@ std::vector<ex> inputs_in(const ex& e, const root_set& roots) {
   return out;
 }
 
+/// The degree of the expanded polynomial `p` in each of its symbols, read in one pass over its terms (ex::degree
+/// is a pass for each symbol).
+std::map<ex, int, GiNaC::ex_is_less> degrees_of(const ex& p) {
+  std::map<ex, int, GiNaC::ex_is_less> out;
+  auto factor = [&](const ex& f) {
+    if (GiNaC::is_a<GiNaC::symbol>(f)) {
+      out[f] = std::max(out[f], 1);
+    } else if (GiNaC::is_a<GiNaC::power>(f) && GiNaC::is_a<GiNaC::symbol>(f.op(0))) {
+      out[f.op(0)] = std::max(out[f.op(0)], GiNaC::ex_to<GiNaC::numeric>(f.op(1)).to_int());
+    }
+  };
+  auto term = [&](const ex& t) {
+    if (!GiNaC::is_a<GiNaC::mul>(t)) return factor(t);
+    for (std::size_t k = 0; k < t.nops(); ++k) factor(t.op(k));
+  };
+  if (!GiNaC::is_a<GiNaC::add>(p)) return term(p), out;
+  for (std::size_t k = 0; k < p.nops(); ++k) term(p.op(k));
+  return out;
+}
+
 /// The inputs h can be solved for or reduced by, best first: linear with a constant coefficient, then linear with
 /// the smallest coefficient, then of the lowest degree. Only inputs in which h is a polynomial.
 std::vector<ex> pivots(const ex& h, const root_set& roots) {
@@ -227,9 +247,10 @@ std::optional<GiNaC::exmap> point_on(const std::vector<ex>& conditions, const st
     // A symbol in which e is linear, else quadratic; which of them, as `pick` says, so that points where the first
     // one's coefficient is 0 are drawn too.
     bool const polynomial = e.info(GiNaC::info_flags::rational_polynomial);
+    std::map<ex, int, GiNaC::ex_is_less> const all = polynomial ? degrees_of(e) : std::map<ex, int, GiNaC::ex_is_less>{};
     std::vector<std::pair<ex, int>> degrees;  // of the symbols not solved yet in which e is a polynomial
     for (const ex& s : inputs_in(e, none))
-      if (!solved(s) && (polynomial || e.is_polynomial(s))) degrees.emplace_back(s, e.degree(s));
+      if (!solved(s) && (polynomial || e.is_polynomial(s))) degrees.emplace_back(s, polynomial ? all.at(s) : e.degree(s));
     std::optional<ex> x;
     for (int wanted : {1, 2}) {
       std::vector<ex> candidates;

@@ -5,6 +5,8 @@
 // the write, not a SIGPIPE to the parent.
 #include "proofs/worker.hpp"
 
+#include "proofs/polynomial.hpp"
+
 #include "core/lang/error.hpp"
 
 #include <cln/malloc.h>
@@ -50,6 +52,14 @@ void write_all(int fd, const std::string& text) {
 void* throwing_malloc(std::size_t size) {
   if (void* p = std::malloc(size)) return p;
   throw std::bad_alloc();
+}
+
+/// The child's channel to the parent, for the one report made outside the work's own: memory running out where no
+/// exception can be thrown.
+int report_fd = -1;
+[[noreturn]] void out_of_memory_in_library() {
+  write_all(report_fd, "o\n");
+  _exit(0);
 }
 
 /// What the child does between fork and the work: tie its life to the parent's, let go of the terminal's
@@ -130,6 +140,8 @@ worker::worker(const job& work, const limits& l) : limits_(l), start_(std::chron
     ::close(in[1]);
     int const out = fds[1];
     become_worker(parent, l);
+    report_fd = out;
+    on_allocation_failure(out_of_memory_in_library);
     line_reader lines(in[0]);
     try {
       work([out](const std::string& message) { write_all(out, "m" + message + "\n"); }, [&] { return lines.next(); });

@@ -97,11 +97,12 @@ signals)
 suite slow
 vars A B C D E F G H I J : quat
 holds quick: A^B == A^B
-holds rebracketed: A^B^C^D^E^F^G^H^I^J == A^(B^(C^(D^(E^(F^(G^(H^(I^J))))))))
+holds rebracketed: A^B^C^D^E^F^G^H^I^J == A^(B^(C^(D^(E^(F^(G^(H^(I^J)))))))) given sumsq(A) == 1
 holds later: A == A
 EOF
   for sig in INT TERM; do
-    "$bin" run "$work/slow.mcv" --timeout 100 --max-terms 1e300 >out.txt 2>err.txt &  # expanded: slow
+    # With --max-terms 1e300, the case split expands the whole residual in GiNaC: minutes.
+    "$bin" run "$work/slow.mcv" --timeout 100 --max-terms 1e300 >out.txt 2>err.txt &
     pid=$!
     sleep 2
     kill -$sig $pid
@@ -169,8 +170,8 @@ limits)
     check 0 "prove.identity  numeric .*exceeded the memory limit of 100 MiB \(--max-memory\); holds at 8 exact random points" \
       "$bin" prove "$big" --vars 'a b c d : real' --max-memory 100M --trials 10 --max-terms 1e300
     refute "bad_alloc" "$bin" prove "$big" --vars 'a b c d : real' --max-memory 100M --trials 10 --max-terms 1e300
-    # Without it, the estimate of 5e120 terms declines the expansion before it starts.
-    check 0 "error probability <= \(200/2001\)\^8 = 9.96009e-09; not expanded: its residual would have about 5.16e\+120 terms" \
+    # Without it, the estimate of 5e120 terms lets FLINT expand only up to 100000 terms.
+    check 0 "error probability <= \(200/2001\)\^8 = 9.96009e-09; not expanded past --max-terms 100000 terms \(its residual is estimated at about 5.16e\+120\)" \
       "$bin" prove "$big" --vars 'a b c d : real' --trials 10
   fi
   check 2 "mathc-verify matrix: error: timed out after 1 s" \

@@ -197,9 +197,10 @@ TEST_CASE("the number of jobs does not change the results", "[proofs][runner]") 
   }
 }
 
-TEST_CASE("an expansion too large to try is not tried: exact random points decide, with their error bound",
+TEST_CASE("an expansion too large is stopped at --max-terms: exact random points decide, with their error bound",
           "[proofs][runner][method]") {
   // A^B^...^L == A^(B^(...^L)), 12 quaternions: 4^11 terms a component, hours of expansion; microseconds exactly.
+  // FLINT's expansion stops when a product passes 100000 terms.
   std::string names, left, right = "L";
   for (char c = 'A'; c <= 'L'; ++c) {
     names += std::string(names.empty() ? "" : " ") + c;
@@ -214,7 +215,7 @@ TEST_CASE("an expansion too large to try is not tried: exact random points decid
   CHECK(chain.got == verdict::numeric);  // never proved: no proof was tried
   REQUIRE(chain.message);
   CHECK_THAT(*chain.message, Catch::Contains("holds at 8 exact random points of [-1000, 1000], error probability <= (12/2001)^8"));
-  CHECK_THAT(*chain.message, Catch::Contains("not expanded: its residual would have about 8.39e+06 terms (more than 100000)"));
+  CHECK_THAT(*chain.message, Catch::Contains("not expanded past --max-terms 100000 terms (its residual is estimated at about 8.39e+06)"));
   CHECK(decide(s.identities[1], options).got == verdict::refuted);
 }
 

@@ -235,16 +235,16 @@ TEST_CASE("a common denominator without gcds: the same rational function, 0 only
     return GiNaC::abs(value_at(f->numerator / f->denominator) - value_at(e)) < 1e-12;
   };
   SECTION("fractions that cancel have the numerator 0") {
-    CHECK(over_common_denominator(x / (x + 1) + 1 / (x + 1) - 1)->numerator.is_zero());
-    CHECK(over_common_denominator(1 / (1 + 1 / x) - x / (x + 1))->numerator.is_zero());
-    CHECK(over_common_denominator(pow(x + y, -2) * (x + y) - 1 / (x + y))->numerator.is_zero());
-    CHECK(over_common_denominator(GiNaC::sin(x) / (x * x) - GiNaC::sin(x) * pow(x, -2))->numerator.is_zero());
+    CHECK(over_common_denominator(x / (x + 1) + 1 / (x + 1) - 1)->numerator.expand().is_zero());
+    CHECK(over_common_denominator(1 / (1 + 1 / x) - x / (x + 1))->numerator.expand().is_zero());
+    CHECK(over_common_denominator(pow(x + y, -2) * (x + y) - 1 / (x + y))->numerator.expand().is_zero());
+    CHECK(over_common_denominator(GiNaC::sin(x) / (x * x) - GiNaC::sin(x) * pow(x, -2))->numerator.expand().is_zero());
   }
   SECTION("fractions that do not cancel do not have it, and are the same function") {
     for (const ex& e : {1 / x - 1 / y, x / (x + 1) - 1, 1 / (1 + 1 / x) - 1, (x + y) / (x - y) + z / pow(x - y, 3),
                         pow(1 / (x + 1) - 1 / (y + 1), -2), GiNaC::sin(x / (y + 1)) / (x + 1) - 1}) {
       CAPTURE(e);
-      CHECK_FALSE(over_common_denominator(e)->numerator.is_zero());
+      CHECK_FALSE(over_common_denominator(e)->numerator.expand().is_zero());
       CHECK(same_function(e));
     }
   }
