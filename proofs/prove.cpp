@@ -120,16 +120,17 @@ std::optional<std::string> proof::condition() const {
 
 proof prove(const identity& id, double max_terms) {
   proof out;
-  // The estimate bounds the expansion, often far above it where terms combine (sumsq of a product with a repeated
-  // factor: 1800 terms, estimated at 131072). Above --max-terms, a part is expanded only by FLINT, stopped at
-  // --max-terms terms: exact random points decide in microseconds what a large expansion would take minutes or
-  // gigabytes for. Only for rational residuals, where the estimate is a product of sums.
+  // Every part is expanded by FLINT, stopped past --max-terms terms: exact random points decide in microseconds
+  // what a larger expansion would take minutes or gigabytes for. The estimate bounds the expansion, often far above
+  // it where terms combine (sumsq of a product with a repeated factor: 1800 terms, estimated at 131072); where it
+  // is above --max-terms, nothing without a limit is tried (GiNaC's expansion, normal()). Only for rational
+  // residuals, where the estimate is a product of sums.
   std::optional<size_estimate> const size = estimate_size(id);
   bool const large = size && size->degree && size->terms > max_terms;
   // `why`, with %1 the estimate and %2 the limit.
   auto decline = [&](std::string why) {
     char estimate[32], limit[32];
-    std::snprintf(estimate, sizeof estimate, "%.3g", size->terms);
+    std::snprintf(estimate, sizeof estimate, size ? "%.3g" : "unknown", size ? size->terms : 0.0);
     std::snprintf(limit, sizeof limit, "%.15g", max_terms);
     why.replace(why.find("%1"), 2, estimate);
     why.replace(why.find("%2"), 2, limit);

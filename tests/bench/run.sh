@@ -2,8 +2,9 @@
 # SPDX-License-Identifier: GPL-2.0-or-later
 # tests/bench/run.sh [BUILD]: every benchmark of docs/performance.md, each a ratio against its peer measured in
 # the same run: trials against a hand-written Eigen loop (mathc_bench), proofs against SymPy
-# (sympy_bench.py), the re-bracketing family by method (rebracketing.py), and `run --jobs 2` against
-# `--jobs 1`. The JSON of each goes to BUILD/bench/.
+# (sympy_bench.py), random dual-mode identities with a time limit and against SymPy (dual_bench.py), the
+# re-bracketing family by method (rebracketing.py), and `run --jobs 2` against `--jobs 1`. The JSON of each goes
+# to BUILD/bench/.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/../.."
 build=${1:-build}
@@ -17,10 +18,12 @@ $python - "$out/trials.json" <<'PY'
 import json, sys
 b = json.load(open(sys.argv[1]))["benchmarks"][0]
 print(f'trials: {b["suite_ns_per_trial"]:.0f} ns a trial through the suite evaluator, {b["loop_ns_per_trial"]:.0f} ns '
-      f'in the Eigen loop: {b["ratio"]:.2f}x')
+      f'in the Eigen loop drawing from the same distribution: {b["ratio"]:.2f}x '
+      f'({b["ratio_to_normals"]:.2f}x a loop drawing plain normals, {b["normals_loop_ns_per_trial"]:.0f} ns)')
 PY
 
 $python tests/bench/sympy_bench.py "$bin" "$out/sympy.json" proofs/*.mcv
+$python tests/bench/dual_bench.py "$bin" "$out"
 $python tests/bench/rebracketing.py "$bin" "$out/rebracketing.json"
 
 $python - "$bin" <<'PY'

@@ -11,6 +11,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <functional>
 #include <random>
 #include <sstream>
 
@@ -306,5 +307,55 @@ TEST_CASE("FLINT's gcd and factors agree with GiNaC's, and come back as the same
     CHECK(polynomial_factors(GiNaC::I * x + 1) == std::nullopt);
     CHECK(polynomial_gcd(1 / x, x) == std::nullopt);
     CHECK(polynomial_factors(ex(12))->empty());
+  }
+}
+
+TEST_CASE("FLINT's expansion: GiNaC's answer, each shared node once, stopped past its budget",
+          "[proofs][polynomial]") {
+  using status = polynomial_expansion::status;
+  std::mt19937 random(11);
+  auto pick = [&](int n) { return static_cast<int>(random() % static_cast<unsigned>(n)); };
+  // Random unexpanded trees of sums, products and small powers, with rational coefficients.
+  std::function<ex(int)> tree = [&](int depth) -> ex {
+    if (depth == 0 || pick(4) == 0) {
+      ex const leaves[] = {x, y, z, GiNaC::numeric(pick(7) - 3, 1 + pick(3))};
+      return leaves[pick(4)];
+    }
+    switch (pick(3)) {
+      case 0: return tree(depth - 1) + tree(depth - 1);
+      case 1: return tree(depth - 1) * tree(depth - 1);
+      default: return pow(tree(depth - 1), 1 + pick(3));
+    }
+  };
+  for (int round = 0; round < 60; ++round) {
+    ex const e = tree(4);
+    CAPTURE(e);
+    polynomial_expansion const x_e = expand_polynomial(e, 1000000);
+    REQUIRE(x_e.outcome == status::expanded);
+    CHECK((x_e.value - e.expand()).expand().is_zero());
+  }
+  SECTION("functions and roots are unknowns: 0 where it is 0 whatever they are, and only there") {
+    ex const s = GiNaC::sin(x), r = GiNaC::sqrt(y);
+    CHECK(expand_polynomial((s + r) * (s - r) - (s * s - r * r), 100).value.is_zero());
+    // sqrt(x*y) = sqrt(x)*sqrt(y) is a relation between them, not a polynomial 0.
+    CHECK_FALSE(expand_polynomial(GiNaC::sqrt(x * y) - GiNaC::sqrt(x) * r, 100).value.is_zero());
+    CHECK(expand_polynomial(GiNaC::I * x, 100).outcome == status::not_polynomial);
+  }
+  SECTION("a sum of a node with itself, 60 deep: linear in the nodes, not 2^60 paths") {
+    ex e = x - y;
+    for (int k = 0; k < 60; ++k) e = GiNaC::dynallocate<GiNaC::add>(GiNaC::exvector{e, e});
+    polynomial_expansion const x_e = expand_polynomial(e, 10);
+    REQUIRE(x_e.outcome == status::expanded);
+    CHECK((x_e.value - GiNaC::pow(2, 60) * (x - y)).expand().is_zero());
+  }
+  SECTION("stopped as soon as a step passes the budget, a power's included") {
+    ex const chain = pow(x + y + z + 1, 40);  // 12341 terms
+    CHECK(expand_polynomial(chain, 12341).outcome == status::expanded);
+    CHECK(expand_polynomial(chain, 12340).outcome == status::too_large);
+    CHECK(expand_polynomial(pow(x + y + z + 1, 100000), 1000).outcome == status::too_large);
+    // Past the budget in a step, even if the whole comes back small.
+    ex const written_out = pow(x, 4) + 4 * pow(x, 3) * y + 6 * x * x * y * y + 4 * x * pow(y, 3) + pow(y, 4);
+    CHECK(expand_polynomial(pow(x + y, 4) - written_out, 5).value.is_zero());
+    CHECK(expand_polynomial(pow(x + y, 4) - written_out, 4).outcome == status::too_large);
   }
 }
