@@ -30,6 +30,8 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type." FORCE)
 endif()
 
+include(GNUInstallDirs)
+
 # Dependencies come from Debian's packages; each failure names the package that provides it.
 find_package(Eigen3 3.3 NO_MODULE QUIET)
 if(NOT Eigen3_FOUND)
@@ -81,6 +83,40 @@ add_subdirectory(core)
 add_subdirectory(symbolic)
 add_subdirectory(proofs)
 add_subdirectory(cli)
+
+# Installed: the program, the libraries with their headers (under include/mathc, as core/quat.hpp), the suites,
+# the docs, and a CMake package: find_package(mathc) gives mathc::lang, mathc::core, mathc::symbolic and
+# mathc::proofs, their dependencies found by mathcConfig.cmake.
+include(CMakePackageConfigHelpers)
+install(TARGETS mathc-verify mathc_lang mathc_core mathc_symbolic mathc_proofs EXPORT mathcTargets
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+foreach(dir core symbolic proofs)
+  install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mathc/${dir} FILES_MATCHING PATTERN "*.hpp")
+endforeach()
+install(DIRECTORY proofs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/mathc-verify/proofs FILES_MATCHING PATTERN "*.mcv")
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES README.md LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
+set(mathc_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/mathc)
+install(EXPORT mathcTargets NAMESPACE mathc:: DESTINATION ${mathc_cmake_dir})
+file(WRITE ${PROJECT_BINARY_DIR}/mathcConfig.cmake [=[
+# mathcConfig.cmake: the libraries of mathc-verify, with the dependencies their users link too.
+include(CMakeFindDependencyMacro)
+find_dependency(Eigen3 3.3 NO_MODULE)
+find_dependency(PkgConfig)
+if(NOT TARGET PkgConfig::CLN)
+  pkg_check_modules(CLN REQUIRED QUIET IMPORTED_TARGET cln)
+endif()
+if(NOT TARGET PkgConfig::GINAC)
+  pkg_check_modules(GINAC REQUIRED QUIET IMPORTED_TARGET ginac)
+endif()
+find_dependency(nlohmann_json 3)
+include("${CMAKE_CURRENT_LIST_DIR}/mathcTargets.cmake")
+]=])
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/mathcConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/mathcConfig.cmake ${PROJECT_BINARY_DIR}/mathcConfigVersion.cmake
+  DESTINATION ${mathc_cmake_dir})
 
 if(MATHC_BUILD_TESTS)
   enable_testing()

@@ -9,8 +9,6 @@ add_library(mathc_cli cli.cpp command.cpp cmd_eval.cpp cmd_doctest.cpp doctest.c
   cmd_expand.cpp cmd_matrix.cpp cmd_classify.cpp cmd_diff.cpp json_output.cpp report.cpp classify_report.cpp suggest.cpp)
 add_library(mathc::cli ALIAS mathc_cli)
 target_link_libraries(mathc_cli PUBLIC mathc::core mathc::proofs PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
-# `run` and `list` fall back on the suites of the source tree when the current directory has no proofs/.
-target_compile_definitions(mathc_cli PRIVATE MATHC_PROOFS_DIR="${PROJECT_SOURCE_DIR}/proofs")
 mathc_setup_target(mathc_cli)
 mathc_precompile(mathc_cli <ginac/ginac.h> <Eigen/Core> <CLI/CLI.hpp>)
 
@@ -19,3 +17,7 @@ target_link_libraries(mathc-verify PRIVATE mathc::cli)
 # Symbols bound once at start, not lazily in every worker the runner forks.
 target_link_options(mathc-verify PRIVATE -Wl,-z,now)
 mathc_setup_target(mathc-verify)
+# The suites are found at ../share/mathc-verify/proofs beside the program, installed or not: in the build tree
+# (cli/mathc-verify), a link to the sources' proofs/.
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/mathc-verify)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/proofs ${PROJECT_BINARY_DIR}/share/mathc-verify/proofs SYMBOLIC)

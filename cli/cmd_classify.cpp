@@ -31,22 +31,16 @@ struct classify_settings : decision_settings {
   bool transpose = false;
 };
 
-/// FILE, or classify.mcv in ./proofs, then in the source tree's proofs/.
+/// FILE, or classify.mcv in the first directory of proofs_dirs() that has it.
 std::string suite_path(const std::string& named) {
   if (!named.empty()) return named;
-  std::vector<std::string> candidates{"proofs/classify.mcv"};
-#ifdef MATHC_PROOFS_DIR
-  candidates.push_back(std::string(MATHC_PROOFS_DIR) + "/classify.mcv");
-#endif
-  for (const auto& c : candidates)
-    if (std::ifstream(c)) return c;
-  throw error("no proofs/classify.mcv here or in " +
-#ifdef MATHC_PROOFS_DIR
-              std::string(MATHC_PROOFS_DIR)
-#else
-              std::string("the source tree")
-#endif
-              + ": name the suite file");
+  std::string tried;
+  for (const auto& dir : proofs_dirs()) {
+    std::string const candidate = dir + "/classify.mcv";
+    if (std::ifstream(candidate)) return candidate;
+    tried += (tried.empty() ? "" : ", ") + dir;
+  }
+  throw error("no classify.mcv in " + tried + ": name the suite file");
 }
 
 int classify_command(const classify_settings& s) {

@@ -4,6 +4,7 @@
 #include "cli/cli.hpp"
 #include "cli/command.hpp"
 #include "cli/json_output.hpp"
+#include "cli/run_options.hpp"
 
 #include "core/lang/error.hpp"
 #include "proofs/select.hpp"
@@ -68,11 +69,7 @@ json identity_json(const proofs::identity& id, bool expand) {
 int list_command(const list_settings& s) {
   std::ostream& out = std::cout;
   std::ostream& err = std::cerr;
-  std::vector<std::string> dirs{"proofs"};
-#ifdef MATHC_PROOFS_DIR
-  dirs.push_back(MATHC_PROOFS_DIR);
-#endif
-  proofs::loaded_suites const loaded = proofs::load_suites(proofs::suite_files(s.files, dirs));
+  proofs::loaded_suites const loaded = proofs::load_suites(proofs::suite_files(s.files, proofs_dirs()));
   for (const auto& e : loaded.errors) err << lang::render(e.diagnostic);
 
   std::vector<const proofs::identity*> const all = proofs::identities_of(loaded.suites);

@@ -15,7 +15,9 @@
 
 #include <unistd.h>
 
+#include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <functional>
 #include <iostream>
 #include <map>
@@ -177,10 +179,11 @@ proofs::run_options decision_options(const decision_settings& s) {
 }
 
 std::vector<std::string> proofs_dirs() {
+  if (char const* chosen = std::getenv("MATHC_PROOFS"); chosen && *chosen) return {chosen};
   std::vector<std::string> dirs{"proofs"};
-#ifdef MATHC_PROOFS_DIR
-  dirs.push_back(MATHC_PROOFS_DIR);
-#endif
+  std::error_code ec;
+  std::filesystem::path const self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) dirs.push_back((self.parent_path().parent_path() / "share" / "mathc-verify" / "proofs").string());
   return dirs;
 }
 

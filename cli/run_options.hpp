@@ -50,8 +50,9 @@ void add_variant_option(CLI::App& cmd, std::string& variant);
 std::shared_ptr<const lang::definitions> loaded_definitions(const std::vector<std::string>& loads,
                                                             const std::shared_ptr<const lang::definitions>& variant);
 
-/// Where `run`, `diff` and `list` look for suites when none is named: proofs/ under the current directory, then
-/// the source tree this program was built from.
+/// Where `run`, `diff`, `list` and `classify` look for suites when none is named: the directory $MATHC_PROOFS if it
+/// is set (and nothing else), else proofs/ under the current directory, then ../share/mathc-verify/proofs beside
+/// this program (an installed one, or the build tree's link to the sources' proofs/).
 std::vector<std::string> proofs_dirs();
 
 /// The `--load` files' functions merged, then `variant` (may be null); a lang::definitions_error when one does not

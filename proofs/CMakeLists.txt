@@ -20,7 +20,9 @@ add_library(mathc_proofs
   prove.cpp evidence.cpp judge.cpp runner.cpp worker.cpp wire.cpp
   verdict.cpp baseline.cpp select.cpp classify.cpp)
 add_library(mathc::proofs ALIAS mathc_proofs)
-target_include_directories(mathc_proofs PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_include_directories(mathc_proofs PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/mathc>)
+set_target_properties(mathc_proofs PROPERTIES EXPORT_NAME proofs)
 target_link_libraries(mathc_proofs PUBLIC mathc::symbolic nlohmann_json::nlohmann_json PRIVATE ${FLINT_LIBRARY} ${GMP_LIBRARY})
 target_include_directories(mathc_proofs PRIVATE ${FLINT_INCLUDE_DIR})
 mathc_setup_target(mathc_proofs)

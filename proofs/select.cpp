@@ -102,7 +102,7 @@ std::vector<std::string> suite_files(const std::vector<std::string>& named, cons
   std::string tried;
   for (const auto& dir : dirs) tried += (tried.empty() ? "" : ", ") + dir;
   throw selection_error("no suite files (*.mcv) in " + (tried.empty() ? std::string("any proofs directory") : tried) +
-                        ": name them, or run from the project's directory");
+                        ": name them, or set MATHC_PROOFS to a directory of them");
 }
 
 loaded_suites load_suites(const std::vector<std::string>& paths, const std::shared_ptr<const lang::definitions>& extra) {

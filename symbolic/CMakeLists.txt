@@ -4,7 +4,9 @@ add_library(mathc_symbolic
   quat.cpp format.cpp hamilton.cpp cb.cpp norm.cpp inverse.cpp det.cpp residual.cpp symbolic_backend.cpp
   print.cpp matrix.cpp)
 add_library(mathc::symbolic ALIAS mathc_symbolic)
-target_include_directories(mathc_symbolic PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_include_directories(mathc_symbolic PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/mathc>)
+set_target_properties(mathc_symbolic PROPERTIES EXPORT_NAME symbolic)
 target_link_libraries(mathc_symbolic PUBLIC mathc::core PkgConfig::GINAC PkgConfig::CLN)
 mathc_setup_target(mathc_symbolic)
 mathc_precompile(mathc_symbolic <ginac/ginac.h> <Eigen/Core>)

@@ -61,6 +61,10 @@ foreach(case aborts options signals limits numerics reproducible static)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hardening.sh $<TARGET_FILE:mathc-verify> ${case} ${memory_limit})
 endforeach()
 
+# Installed into a temporary prefix: find_package(mathc) from a small project, and the program run from elsewhere.
+add_test(NAME "mathc-verify: installed, found by find_package, run from anywhere"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install.sh ${PROJECT_BINARY_DIR})
+
 # The promises of the layout (docs/architecture.md): one printer, diagnostics with their place, the layers.
 foreach(case printer located layers)
   add_test(NAME "mathc-verify: architecture: ${case}"

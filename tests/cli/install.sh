@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-2.0-or-later
+# tests/cli/install.sh BUILD: installs the build into a temporary prefix, then, with only the prefix:
+#  - builds a small project with find_package(mathc) that computes a Hamilton product with mathc::core and with
+#    mathc::symbolic, runs it and checks what it prints;
+#  - moves the prefix, and runs the installed program from an empty folder: it finds its suites beside itself,
+#    and MATHC_PROOFS chooses others.
+set -euo pipefail
+build=$(cd "$1" && pwd)
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail() { echo "FAILED: $*"; exit 1; }
+
+cmake --install "$build" --prefix "$work/prefix" >/dev/null
+[ -x "$work/prefix/bin/mathc-verify" ] || fail "no bin/mathc-verify"
+[ -f "$work/prefix/lib/cmake/mathc/mathcConfig.cmake" ] || fail "no mathcConfig.cmake"
+[ -f "$work/prefix/include/mathc/core/hamilton.hpp" ] || fail "no headers"
+ls "$work/prefix/share/mathc-verify/proofs/"*.mcv >/dev/null || fail "no suites"
+
+mkdir "$work/consumer"
+cat >"$work/consumer/CMakeLists.txt" <<'EOF'
+cmake_minimum_required(VERSION 3.19)
+project(consumer LANGUAGES CXX)
+find_package(mathc 0.1 REQUIRED)
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE mathc::core mathc::symbolic)
+EOF
+cat >"$work/consumer/main.cpp" <<'EOF'
+#include "core/hamilton.hpp"
+#include "symbolic/hamilton.hpp"
+
+#include <iostream>
+
+int main() {
+  // i^j = k, numerically; and the first component of U^V over symbols.
+  mathc::num::quat const k = mathc::num::hamilton(mathc::num::quat(0, 1, 0, 0), mathc::num::quat(0, 0, 1, 0));
+  std::cout << k.transpose() << "\n";
+  GiNaC::symbol a("a"), b("b");
+  mathc::sym::quat const u{a, 0, 0, 0}, v{b, 0, 0, 0};
+  std::cout << mathc::sym::hamilton(u, v)[0] << "\n";
+}
+EOF
+cmake -S "$work/consumer" -B "$work/consumer/build" -DCMAKE_PREFIX_PATH="$work/prefix" >"$work/configure.log" 2>&1 ||
+  fail "find_package(mathc): $(tail -20 "$work/configure.log")"
+cmake --build "$work/consumer/build" >"$work/build.log" 2>&1 || fail "the consumer does not build: $(tail -20 "$work/build.log")"
+out=$("$work/consumer/build/consumer")
+# GiNaC orders a product's factors by hash, which varies from run to run.
+[ "$out" = "$(printf '0 0 0 1\na*b')" ] || [ "$out" = "$(printf '0 0 0 1\nb*a')" ] || fail "the consumer printed: $out"
+
+# Moved, and run from a folder with no proofs/: the suites beside the program.
+mv "$work/prefix" "$work/moved"
+mkdir "$work/empty"
+cd "$work/empty"
+"$work/moved/bin/mathc-verify" list >list.txt || fail "list: $(cat list.txt)"
+grep -q "^cb.transform " list.txt || fail "the installed suites are not found: $(head -3 list.txt)"
+"$work/moved/bin/mathc-verify" run --filter 'cb.*' --trials 20 >run.txt || fail "run: $(cat run.txt)"
+grep -q "identities: [0-9]* ok, 0 unexpected, 0 errors" run.txt || fail "run: $(tail -2 run.txt)"
+mkdir mine
+printf 'suite mine\nvars U : quat\nholds twice: U + U == 2*U\n' >mine/mine.mcv
+MATHC_PROOFS=$work/empty/mine "$work/moved/bin/mathc-verify" list >mine.txt
+[ "$(cut -d' ' -f1 mine.txt)" = "mine.twice" ] || fail "MATHC_PROOFS: $(cat mine.txt)"
+echo "installed, found by find_package, and the program finds its suites from anywhere"
