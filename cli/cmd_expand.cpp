@@ -70,7 +70,7 @@ std::optional<symbolic_result> evaluate_symbolically(const std::string& command,
   try {
     out.value = ev.evaluate(*expr);
   } catch (const lang::located_error& e) {
-    err << lang::render(file, e);
+    err << lang::render(file, lang::eval_error(proofs::with_vars_hint(e.what(), vars), e.span()));
     return std::nullopt;
   } catch (const error& e) {
     err << who << e.what() << "\n";

@@ -180,6 +180,16 @@ proof prove(const identity& id, double max_terms) {
     polynomial = x.value;
     return part::polynomial;
   };
+  // A thousandfold over the limit is more than the estimate was seen to overshoot (73-fold, on sumsq of a product
+  // with a repeated factor): not even FLINT is tried, as merely walking the residual's tree costs time and memory
+  // in proportion to its size (a product of 64 quaternions: 1.1 s and 186 MiB). Sides that cancel as written
+  // still do.
+  if (large && size->terms > 1000 * max_terms)
+    for (std::size_t k = 0; k < s.lhs.size(); ++k)
+      if (!(s.lhs.elements[k].re - s.rhs.elements[k].re).is_zero() ||
+          !(s.lhs.elements[k].im - s.rhs.elements[k].im).is_zero())
+        return decline("not expanded: its residual is estimated at about %1 terms, over a thousand times "
+                       "--max-terms %2");
   for (std::size_t k = 0; k < s.lhs.size(); ++k) {
     // Roots are replaced before anything is normal()ised: normal() rewrites the radicands inside roots.
     ex const re = s.lhs.elements[k].re - s.rhs.elements[k].re;

@@ -436,6 +436,14 @@ bindings parse_declarations(const std::string& vars) {
   }
 }
 
+std::string with_vars_hint(const std::string& message, const std::string& vars) {
+  std::string const undefined = "undefined name '";
+  if (message.rfind(undefined, 0) != 0 || vars.find_first_not_of(" \t") != std::string::npos) return message;
+  std::string const name = message.substr(undefined.size(), message.find('\'', undefined.size()) - undefined.size());
+  return message + ": declare the inputs with --vars, as in --vars '" + name +
+         " : quat' (the kinds are real, complex, quat and cquat)";
+}
+
 suite single_identity(const std::string& statement, const std::string& vars, quat_mode mode,
                       const std::shared_ptr<const lang::definitions>& extra) {
   // The same parser reads a suite made of the command line's pieces.
@@ -446,7 +454,7 @@ suite single_identity(const std::string& statement, const std::string& vars, qua
     for (const auto& id : s.identities) check_names(id);
     return s;
   } catch (const lang::parse_error& e) {
-    throw suite_error(e, file);
+    throw suite_error(lang::parse_error(with_vars_hint(e.what(), vars), e.span()), file);
   }
 }
 

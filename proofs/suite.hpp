@@ -90,8 +90,12 @@ void check_names(const identity& id);
 /// `let` lines, so that they follow a suite's rules exactly; a syntax error is a suite_error.
 bindings parse_declarations(const std::string& vars);
 
+/// `message` with a hint when it is an undefined name and no `--vars` were given: the inputs of a command line
+/// are declared there, not guessed.
+std::string with_vars_hint(const std::string& message, const std::string& vars);
+
 /// A one-identity suite for `mathc-verify prove 'LHS == RHS' --vars 'U V : quat; k : real'`; its syntax errors
-/// are suite_error, in the suite text built from the arguments (`<prove>`).
+/// are suite_error, in the suite text built from the arguments (`<prove>`), an undefined name with_vars_hint.
 /// `extra` (`--load`, `--variant`; may be null) is in force for it.
 suite single_identity(const std::string& statement, const std::string& vars, quat_mode mode,
                       const std::shared_ptr<const lang::definitions>& extra = nullptr);

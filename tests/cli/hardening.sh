@@ -170,8 +170,9 @@ limits)
     check 0 "prove.identity  numeric .*exceeded the memory limit of 100 MiB \(--max-memory\); holds at 8 exact random points" \
       "$bin" prove "$big" --vars 'a b c d : real' --max-memory 100M --trials 10 --max-terms 1e300
     refute "bad_alloc" "$bin" prove "$big" --vars 'a b c d : real' --max-memory 100M --trials 10 --max-terms 1e300
-    # Without it, the estimate of 5e120 terms lets FLINT expand only up to 100000 terms.
-    check 0 "error probability <= \(200/2001\)\^8 = 9.96009e-09; not expanded past --max-terms 100000 terms \(its residual is estimated at about 5.16e\+120\)" \
+    # Without it, the estimate of 5e120 terms, over a thousand times the limit, declines the expansion before it
+    # starts.
+    check 0 "error probability <= \(200/2001\)\^8 = 9.96009e-09; not expanded: its residual is estimated at about 5.16e\+120 terms, over a thousand times --max-terms 100000" \
       "$bin" prove "$big" --vars 'a b c d : real' --trials 10
   fi
   check 2 "mathc-verify matrix: error: timed out after 1 s" \

@@ -42,6 +42,13 @@ mathc_run_test("an unknown command names the nearest" 2
   "^mathc-verify: error: unknown command 'rnu'; did you mean 'run'\\? The commands: eval, doctest, run" rnu)
 mathc_run_test("an unknown option names the nearest, not a file" 2
   "^mathc-verify run: error: unknown option '--trails'; did you mean '--trials'\\?" run --trails 10 ${inputs}/small.mcv)
+mathc_run_test("prove without --vars says how to declare an undefined name" 2
+  "error: undefined name 'U': declare the inputs with --vars, as in --vars 'U : quat' \\(the kinds are real, complex, quat and cquat\\)"
+  prove "U^V == V^U")
+mathc_run_test("expand without --vars says how to declare an undefined name" 2
+  "error: undefined name 'U': declare the inputs with --vars, as in --vars 'U : quat'" expand "U^V")
+mathc_run_test("with --vars, an undefined name is only that" 2 "error: undefined name 'W'$"
+  prove "U^W == U" --vars "U : quat")
 mathc_run_test("an option written with = is known" 0 "^2 identities: 2 ok" run --trials=10 ${inputs}/small.mcv)
 mathc_run_test("run --baseline of a missing file is an error" 2 "cannot read baseline"
   run ${inputs}/small.mcv --baseline ${CMAKE_CURRENT_BINARY_DIR}/no-such-baseline.json)
