@@ -200,8 +200,8 @@ proof prove(const identity& id, double max_terms) {
     if (p_re == part::too_large || p_im == part::too_large)
       return decline("not expanded past --max-terms %2 terms (its residual is estimated at about %1)");
     if (large && (p_re == part::other || p_im == part::other))
-      return decline("not factored: its residual is not 0, and is estimated at about %1 terms (more than --max-terms "
-                     "%2)");
+      return decline("not factored: its residual was not shown to be 0, and is estimated at about %1 terms "
+                     "(more than --max-terms %2)");
     // A polynomial part is its own numerator: expanded already, with no gcd to cancel.
     auto numerator_of = [&](const ex& e, part p, const ex& polynomial) {
       if (p == part::vanishes) return ex(0);
