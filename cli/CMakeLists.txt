@@ -9,6 +9,14 @@ add_library(mathc_cli cli.cpp command.cpp cmd_eval.cpp cmd_doctest.cpp doctest.c
   cmd_expand.cpp cmd_matrix.cpp cmd_classify.cpp cmd_diff.cpp json_output.cpp report.cpp classify_report.cpp suggest.cpp)
 add_library(mathc::cli ALIAS mathc_cli)
 target_link_libraries(mathc_cli PUBLIC mathc::core mathc::proofs PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
+# --version names the commit: the file that says it is written at every build, and changes only with it.
+add_custom_target(mathc_version_info
+  COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/version_info.cpp
+          -DVERSION=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/version_info.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/version_info.cpp)
+add_dependencies(mathc_cli mathc_version_info)
+target_sources(mathc_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/version_info.cpp)
+target_include_directories(mathc_cli PRIVATE ${FLINT_INCLUDE_DIR})
 mathc_setup_target(mathc_cli)
 mathc_precompile(mathc_cli <ginac/ginac.h> <Eigen/Core> <CLI/CLI.hpp>)
 

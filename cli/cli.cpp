@@ -4,6 +4,7 @@
 #include "cli/command.hpp"
 #include "cli/option_checks.hpp"
 #include "cli/suggest.hpp"
+#include "cli/version.hpp"
 #include "core/lang/source.hpp"
 #include "proofs/runner.hpp"
 
@@ -92,7 +93,7 @@ int dispatch(int argc, char** argv) {
   CLI::App app{"mathc-verify: the Math-c quaternion algebra, executable and checkable"};
   app.require_subcommand(1);
   app.fallthrough();
-  app.set_version_flag("--version", "mathc-verify 0.1.0");
+  app.set_version_flag("--version", version_text());
   std::string max_input = std::to_string(lang::input_limit());
   app.add_option("--max-input", max_input,
                  "Bytes that one suite, definitions file, Markdown page or standard input may hold (K, M, G suffixes)")

@@ -35,6 +35,8 @@ mathc_cli_test("not invertible" 2 "error: qinv: \\[0 0 0 0\\] is not invertible"
   eval "qinv([0 0 0 0])")
 mathc_cli_test("a doctest mismatch exits 1" 1 "^  got:      ans = 4$"
   doctest ${CMAKE_CURRENT_SOURCE_DIR}/mismatch.md)
+mathc_cli_test("--version names the commit" 0 "^mathc-verify ${PROJECT_VERSION} \\(git ([0-9a-f]+(-dirty)?|unknown)\\)$" --version)
+mathc_cli_test("--version names the libraries" 0 "^GiNaC [0-9.]+, CLN [0-9.]+, FLINT [0-9.]+, Eigen [0-9.]+$" --version)
 mathc_cli_test("usage errors exit 2" 2 "^mathc-verify: error: unknown command 'frobnicate'. The commands: eval," frobnicate)
 mathc_cli_test("no command at all is a usage error" 2 "A subcommand is required")
 
