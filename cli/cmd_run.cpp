@@ -28,6 +28,8 @@ namespace mathc::cli {
 namespace {
 
 struct run_settings : engine_settings {
+  bool exit_first = false;
+  std::size_t durations = 0;
   std::string variant;
   std::string shard = "1/1";
   std::string format = "text";
@@ -35,11 +37,26 @@ struct run_settings : engine_settings {
   std::string replay;
 };
 
+/// The `n` slowest of `results`, slowest first, as pytest's --durations lists them.
+void write_durations(std::ostream& out, const std::vector<proofs::result>& results, std::size_t n) {
+  std::vector<const proofs::result*> slowest;
+  for (const auto& r : results) slowest.push_back(&r);
+  std::stable_sort(slowest.begin(), slowest.end(), [](const auto* a, const auto* b) { return a->seconds > b->seconds; });
+  slowest.resize(std::min(n, slowest.size()));
+  out << "slowest " << slowest.size() << ":\n";
+  for (const auto* r : slowest) {
+    char seconds[32];
+    std::snprintf(seconds, sizeof seconds, "%8.3f s  ", r->seconds);
+    out << seconds << proofs::qualified_name(*r) << "  " << proofs::to_string(r->got) << "\n";
+  }
+}
+
 int run_command(const run_settings& s) {
   std::ostream& out = std::cout;
   std::ostream& err = std::cerr;
   proofs::run_options options = decision_options(s);
   if (!s.replay.empty()) options.replay = s.replay;
+  options.exit_first = s.exit_first;
   proofs::shard const part = proofs::parse_shard(s.shard);
   auto const format = *cli::parse_report_format(s.format);  // CLI11 checked it
 
@@ -84,8 +101,9 @@ int run_command(const run_settings& s) {
   }
   meter.finish();
   rep.file_errors = loaded.errors;
+  bool const cut_short = rep.results.size() < chosen.size();  // -x stopped at an unexpected verdict
   if (before && !stopped_by) {
-    bool const whole = s.filters.empty() && part.count == 1;
+    bool const whole = s.filters.empty() && part.count == 1 && !cut_short;
     rep.baseline = proofs::baseline_comparison{s.baseline, proofs::compare(*before, rep.results, whole)};
   }
   // The replay line names the file when the suites were named, so it runs from anywhere.
@@ -99,7 +117,11 @@ int run_command(const run_settings& s) {
     return command + " --replay " + cli::shell_quote(r.counter->replay);
   };
   cli::write_report(out, rep, format, format == cli::report_format::text && cli::stdout_wants_colour());
+  if (s.durations > 0 && format == cli::report_format::text) write_durations(out, rep.results, s.durations);
   out << std::flush;
+  if (cut_short && !stopped_by)
+    err << "mathc-verify run: stopped at the first unexpected verdict (-x): " << rep.results.size() << " of "
+        << chosen.size() << " identities decided\n";
   if (stopped_by) {
     // What was decided is reported; a partial run writes no baseline.
     err << "mathc-verify run: interrupted by SIG" << ::sigabbrev_np(stopped_by) << ": " << rep.results.size() << " of "
@@ -107,7 +129,9 @@ int run_command(const run_settings& s) {
     return signal_status(stopped_by);
   }
 
-  if (!s.write_baseline.empty()) {
+  if (!s.write_baseline.empty() && cut_short) {
+    err << "mathc-verify run: not writing baseline " << s.write_baseline << ": the run stopped early (-x)\n";
+  } else if (!s.write_baseline.empty()) {
     if (!loaded.errors.empty()) {
       err << "mathc-verify run: error: not writing baseline " << s.write_baseline << ": " << loaded.errors.size()
           << " suite file" << (loaded.errors.size() == 1 ? "" : "s") << " did not parse\n";
@@ -219,6 +243,9 @@ action add_run_command(CLI::App& app) {
   cmd->add_option("--baseline", s->baseline, "Compare with a baseline file; a regression exits 1")->type_name("FILE");
   cmd->add_option("--write-baseline", s->write_baseline, "Record every verdict and condition in FILE (atomically)")
       ->type_name("FILE");
+  cmd->add_flag("-x,--exitfirst", s->exit_first, "Stop at the first identity whose verdict is not the expected one");
+  cmd->add_option("--durations", s->durations, "After the report, list the N slowest identities and their seconds")
+      ->type_name("N");
   cmd->add_option("--replay", s->replay, "Check a counterexample's inputs only, from a report's replay line")
       ->type_name("TOKEN");
   cmd->footer(

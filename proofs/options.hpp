@@ -16,10 +16,11 @@ struct run_options {
   std::uint64_t max_memory = std::uint64_t{2} << 30;  ///< bytes of address space for each identity's worker
   int jobs = 1;            ///< identities decided at once; results do not depend on it
   std::optional<std::string> replay;  ///< a counterexample token: check these inputs only, no search
-  /// A rational residual estimated to have more terms than this is decided at exact random points, not expanded
-  /// (proofs/prove.hpp): the chain A^B^...^N of 9 quaternions has 65536 terms a side, and takes longer than the
-  /// timeout to expand.
+  /// An expansion is stopped once a step of it has more terms than this, and exact random points decide instead
+  /// (proofs/prove.hpp): the chain A^B^...^N of 10 quaternions passes it, with 262144 terms a component.
   double max_terms = 100'000;
+  /// Stop at the first identity whose verdict is not the expected one (`-x`): run() returns what was decided.
+  bool exit_first = false;
 };
 
 }  // namespace mathc::proofs

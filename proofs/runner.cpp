@@ -155,7 +155,9 @@ std::vector<result> run(const std::vector<const identity*>& ids, const run_optio
       }
     }, bounds);
   };
+  bool first_unexpected = false;  // with exit_first: nothing more is given out, the workers are stopped
   auto finished = [&](std::size_t index, result r) {
+    first_unexpected = first_unexpected || (options.exit_first && !r.ok());
     results[index] = std::move(r);
     ++done;
     if (progress) progress(done, ids.size());
@@ -168,7 +170,7 @@ std::vector<result> run(const std::vector<const identity*>& ids, const run_optio
     return true;
   };
 
-  while (done < ids.size() && !stop_signal) {
+  while (done < ids.size() && !stop_signal && !first_unexpected) {
     // A worker per job while identities wait, each given the next one when it is free, follow-ups first.
     std::size_t idle = 0;
     for (const auto& s : slots) idle += !s.index;

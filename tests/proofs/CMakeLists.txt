@@ -25,6 +25,11 @@ mathc_run_test("run reports each identity and the seed" 0 "^2 identities: 2 ok, 
   run ${inputs}/small.mcv)
 mathc_run_test("run marks an unexpected verdict and exits 1" 1 "UNEXPECTED \\(expected holds\\)"
   run ${inputs}/wrong.mcv)
+mathc_run_test("run -x stops at the first unexpected verdict" 1
+  "stopped at the first unexpected verdict \\(-x\\): 1 of 3 identities decided"
+  run ${inputs}/wrong.mcv ${inputs}/small.mcv -x --jobs 1)
+mathc_run_test("run --durations lists the slowest" 0 "^ +[0-9]+\\.[0-9]{3} s  small\\.[a-z]+  [a-z]+$"
+  run ${inputs}/small.mcv --durations 1)
 mathc_run_test("a suite that does not parse names file, line and column" 2
   "unclosed.mcv:6:18: error: expected '\\)' to close '\\(', got '=='" run ${inputs}/unclosed.mcv ${inputs}/small.mcv)
 mathc_run_test("no identity of a suite that does not parse is reported" 2 "^2 identities: .* 1 suite file not run"
