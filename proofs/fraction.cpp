@@ -21,9 +21,11 @@ struct part {
 /// Thrown where a denominator's factor is the zero polynomial.
 struct nowhere_defined {};
 
+/// A power with an integer exponent small enough that the powers of its factors stay ints; any other is an atom.
 bool is_integer_power(const ex& e) {
   return GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<GiNaC::numeric>(e.op(1)) &&
-         GiNaC::ex_to<GiNaC::numeric>(e.op(1)).is_integer();
+         GiNaC::ex_to<GiNaC::numeric>(e.op(1)).is_integer() &&
+         GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(e.op(1))) < 1024;
 }
 
 /// Puts `f^power` into the denominator: a number into the numerator's coefficient instead.

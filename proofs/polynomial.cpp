@@ -9,6 +9,7 @@
 #include <flint/fmpz_mpoly.h>
 #include <flint/fmpz_mpoly_factor.h>
 
+#include <cstdint>
 #include <cstdlib>
 #include <map>
 #include <memory>
@@ -138,13 +139,16 @@ class ring {
           c *= GiNaC::ex_to<numeric>(f);
           return true;
         }
+        // A symbol the unexpanded form did not show (x^(y+1) expands to x*x^y) is not a polynomial's.
+        auto const symbol = GiNaC::is_a<GiNaC::power>(f) ? f.op(0) : f;
+        auto const at = symbols_.index.find(symbol);
+        if (!GiNaC::is_a<GiNaC::symbol>(symbol) || at == symbols_.index.end()) return false;
         if (GiNaC::is_a<GiNaC::symbol>(f)) {
-          exponents[symbols_.index.at(f)] += 1;
+          exponents[at->second] += 1;
           return true;
         }
-        if (GiNaC::is_a<GiNaC::power>(f) && GiNaC::is_a<GiNaC::symbol>(f.op(0)) && GiNaC::is_a<numeric>(f.op(1)) &&
-            GiNaC::ex_to<numeric>(f.op(1)).is_pos_integer()) {
-          exponents[symbols_.index.at(f.op(0))] += static_cast<ulong>(GiNaC::ex_to<numeric>(f.op(1)).to_long());
+        if (GiNaC::is_a<numeric>(f.op(1)) && GiNaC::ex_to<numeric>(f.op(1)).is_pos_integer()) {
+          exponents[at->second] += static_cast<ulong>(GiNaC::ex_to<numeric>(f.op(1)).to_long());
           return true;
         }
         return false;
@@ -247,16 +251,22 @@ class expander {
       fmpq_mpoly_set_fmpq(out->get(), q, ctx_);
       fmpq_clear(q);
     } else if (is_unknown(e)) {
-      fmpq_mpoly_gen(out->get(), static_cast<slong>(symbols_.index.at(e)), ctx_);
+      auto const at = symbols_.index.find(e);
+      if (at == symbols_.index.end()) throw not_polynomial{};  // not met walking the tree: never, but not a crash
+      fmpq_mpoly_gen(out->get(), static_cast<slong>(at->second), ctx_);
     } else if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e)) {
       bool const sum = GiNaC::is_a<GiNaC::add>(e);
       fmpq_mpoly_set_si(out->get(), sum ? 0 : 1, ctx_);
+      // The operands come in an order that changes from one process to the next, and so do the partial sums
+      // and products: the budget is for the node's whole value, which does not; a partial one is only stopped
+      // far past it, where it would run away.
       for (std::size_t k = 0; k < e.nops(); ++k) {
         poly& operand = expand(e.op(k));
         if (sum) fmpq_mpoly_add(out->get(), out->get(), operand.get(), ctx_);
         else fmpq_mpoly_mul(out->get(), out->get(), operand.get(), ctx_);
-        check(*out);
+        check(*out, runaway_);
       }
+      check(*out, max_terms_);
     } else if (GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<numeric>(e.op(1)) &&
                GiNaC::ex_to<numeric>(e.op(1)).is_pos_integer()) {
       poly& base = expand(e.op(0));
@@ -273,10 +283,10 @@ class expander {
         fmpq_mpoly_set(out->get(), base.get(), ctx_);
         for (ulong j = 1; j < power; ++j) {
           fmpq_mpoly_mul(out->get(), out->get(), base.get(), ctx_);
-          check(*out);
+          check(*out, max_terms_);
         }
       }
-      check(*out);
+      check(*out, max_terms_);
     } else {
       throw not_polynomial{};
     }
@@ -301,12 +311,13 @@ class expander {
   }
 
  private:
-  void check(poly& p) const {
-    if (static_cast<std::size_t>(fmpq_mpoly_length(p.get(), ctx_)) > max_terms_) throw too_large{};
+  void check(poly& p, std::size_t limit) const {
+    if (static_cast<std::size_t>(fmpq_mpoly_length(p.get(), ctx_)) > limit) throw too_large{};
   }
 
   symbol_index symbols_;
   std::size_t max_terms_;
+  std::size_t runaway_ = max_terms_ > SIZE_MAX / 64 ? SIZE_MAX : 64 * max_terms_;
   mutable fmpq_mpoly_ctx_t ctx_;
   // By node: GiNaC shares a subexpression used twice, and a tree walk would expand it as often as it is used.
   // Each entry holds its node, as op() may make a node anew (a product's power): freed, its address could be

@@ -22,7 +22,8 @@ std::optional<GiNaC::ex> polynomial_gcd(const GiNaC::ex& a, const GiNaC::ex& b);
 std::optional<std::vector<std::pair<GiNaC::ex, int>>> polynomial_factors(const GiNaC::ex& g);
 
 /// `e` expanded by FLINT (fmpq_mpoly), the shared subexpressions of its tree computed once, and stopped as soon
-/// as a sum or product in it has more than `max_terms` terms: an exact answer to whether the expansion is small,
+/// as a sum, product or power in it has more than `max_terms` terms (a partial sum or product, which depends on the
+/// operands' order, only at 64 times that): an exact answer to whether the expansion is small,
 /// where an estimate can only bound it. What is not a sum, a product, a rational number or a positive integer
 /// power (a function, a root, 1/x) is an unknown of its own, so that 0 is found only where it is 0 whatever
 /// their values.

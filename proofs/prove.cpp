@@ -119,6 +119,7 @@ std::optional<std::string> proof::condition() const {
 }
 
 proof prove(const identity& id, double max_terms) {
+  forget_factors();  // what an identity uses does not depend on those a worker decided before it
   proof out;
   // Every part is expanded by FLINT, stopped past --max-terms terms: exact random points decide in microseconds
   // what a larger expansion would take minutes or gigabytes for. The estimate bounds the expansion, often far above
@@ -176,7 +177,11 @@ proof prove(const identity& id, double max_terms) {
       return roots.vanishes(f->numerator.expand()) ? part::vanishes : part::other;
     }
     if (roots.vanishes(x.value)) return part::vanishes;
-    if (!f->denominator.is_equal(1) || roots.has_roots(x.value)) return part::other;
+    // Only a polynomial in the inputs is its own numerator: normal() may yet cancel what is inside a function
+    // (cos((k^2-1)/(k-1)) - cos(k+1)), which FLINT takes as two unknowns.
+    if (!f->denominator.is_equal(1) || roots.has_roots(x.value) ||
+        !x.value.info(GiNaC::info_flags::rational_polynomial))
+      return part::other;
     polynomial = x.value;
     return part::polynomial;
   };
@@ -278,8 +283,10 @@ proof prove(const identity& id, double max_terms) {
   if (with_roots) out.notes.push_back("the residual has square roots whose signs did not settle whether it is 0");
 
   ex common = numerators[0];
-  for (std::size_t k = 1; k < numerators.size(); ++k)
-    common = polynomial_gcd(common, numerators[k]).value_or(GiNaC::gcd(common, numerators[k]));
+  for (std::size_t k = 1; k < numerators.size(); ++k) {
+    std::optional<ex> const g = polynomial_gcd(common, numerators[k]);
+    common = g ? *g : GiNaC::gcd(common, numerators[k]);
+  }
   for (const ex& f : candidate_factors(common, roots)) {
     // Every component's numerator is a multiple of f, so the identity holds where f = 0 and it is defined; a
     // point of that kind shows the set is not empty, nor only where the identity is undefined.

@@ -162,10 +162,14 @@ std::vector<ex> factors_of(const ex& g) {
     }
   }
   std::vector<ex> out;
+  auto text = [](const ex& e) { return sym::print(e, sym::print_style::text, {}); };
   auto take = [&](ex f) {
     if (GiNaC::is_a<GiNaC::power>(f) && GiNaC::is_a<GiNaC::numeric>(f.op(1))) f = f.op(0);
     if (GiNaC::is_a<GiNaC::numeric>(f)) return;
     f = f.expand();
+    // Of f and -f, the one whose text comes first: the sign a factoring gives depends on the order of the symbols
+    // inside it, which changes from one process to the next.
+    if (text(-f) < text(f)) f = (-f).expand();
     for (const auto& seen : out)
       if ((seen - f).expand().is_zero() || (seen + f).expand().is_zero()) return;
     out.push_back(f);
@@ -177,21 +181,27 @@ std::vector<ex> factors_of(const ex& g) {
   }
   // GiNaC orders factors by hashes that change from one process to the next: by their text, so that the case
   // splits and the points drawn, and with them the reports, are the same in every run.
-  auto text = [](const ex& e) { return sym::print(e, sym::print_style::text, {}); };
   std::sort(out.begin(), out.end(), [&](const ex& a, const ex& b) { return text(a) < text(b); });
   return out;
 }
 
 }  // namespace
 
+namespace {
+
+// Factoring is the dearest step of a condition, and the same polynomial is factored again for every point drawn on
+// it and every branch of a split: a pure function, so its answers are kept (per thread, a bounded number).
+thread_local std::map<ex, std::vector<ex>, GiNaC::ex_is_less> known_factors;
+
+}  // namespace
+
 std::vector<ex> irreducible_factors(const ex& g) {
-  // Factoring is the dearest step of a condition, and the same polynomial is factored again for every point drawn
-  // on it and every branch of a split: a pure function, so its answers are kept (per thread, a bounded number).
-  thread_local std::map<ex, std::vector<ex>, GiNaC::ex_is_less> known;
-  if (auto const it = known.find(g); it != known.end()) return it->second;
-  if (known.size() >= 1024) known.clear();
-  return known[g] = factors_of(g);
+  if (auto const it = known_factors.find(g); it != known_factors.end()) return it->second;
+  if (known_factors.size() >= 1024) known_factors.clear();
+  return known_factors[g] = factors_of(g);
 }
+
+void forget_factors() { known_factors.clear(); }
 
 bool vanishes_on(const ex& n, const std::vector<ex>& conditions, const std::vector<ex>& nonzero, const root_set& roots,
                  int budget) {

@@ -32,6 +32,10 @@ bool vanishes_on(const GiNaC::ex& n, const std::vector<GiNaC::ex>& conditions, c
 /// factor it).
 std::vector<GiNaC::ex> irreducible_factors(const GiNaC::ex& g);
 
+/// Forgets the factors irreducible_factors() keeps (per thread, for the polynomials factored again and again
+/// while one identity is decided).
+void forget_factors();
+
 /// The components of the set: one irreducible factor of each condition, for each choice of them (at most `most`);
 /// none when a condition is a non-zero constant.
 std::vector<std::vector<GiNaC::ex>> components(const std::vector<GiNaC::ex>& conditions, std::size_t most = 16);

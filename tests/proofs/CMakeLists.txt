@@ -47,6 +47,15 @@ mathc_run_test("an unknown command names the nearest" 2
   "^mathc-verify: error: unknown command 'rnu'; did you mean 'run'\\? The commands: eval, doctest, run" rnu)
 mathc_run_test("an unknown option names the nearest, not a file" 2
   "^mathc-verify run: error: unknown option '--trails'; did you mean '--trials'\\?" run --trails 10 ${inputs}/small.mcv)
+# Found by review: each was a weaker verdict, a crash that came and went, or a verdict that changed between runs.
+mathc_run_test("a function's argument still cancels" 0 "^prove.identity  proved"
+  prove "cos((k1^2-1)/(k1-1)) == cos(k1+1)" --vars "k1 : real")
+mathc_run_test("a function's argument still cancels, in two inputs" 0 "^prove.identity  proved"
+  prove "cos(1/(1/k1+1/k2)) == cos(k1*k2/(k1+k2))" --vars "k1 k2 : real")
+mathc_run_test("a power with a symbolic exponent is not a polynomial's" 1 "^prove.identity  refuted"
+  prove "k1^(k2+1) == k1^k2" --vars "k1 k2 : real")
+mathc_run_test("the expansion limit is on whole nodes, whatever the operands' order" 0 "^prove.identity  proved"
+  prove "(k1+k2)*(k1-k2)*(k1^2+k2^2) == k1^4 - k2^4" --vars "k1 k2 : real" --max-terms 3)
 mathc_run_test("prove without --vars says how to declare an undefined name" 2
   "error: undefined name 'U': declare the inputs with --vars, as in --vars 'U : quat' \\(the kinds are real, complex, quat and cquat\\)"
   prove "U^V == V^U")
