@@ -3,6 +3,7 @@
 
 #include "cli/command.hpp"
 #include "cli/option_checks.hpp"
+#include "cli/report.hpp"
 #include "cli/suggest.hpp"
 #include "cli/version.hpp"
 #include "core/lang/source.hpp"
@@ -57,8 +58,8 @@ std::optional<std::string> unknown_word(const CLI::App& app, int argc, char** ar
   int k = 1;
   while (k < argc && argv[k][0] == '-') {
     std::string_view const arg = argv[k];
-    if (arg == "--max-input") ++k;
-    else if (!arg.starts_with("--max-input=")) return std::nullopt;  // --help, --version: CLI11's
+    if (arg == "--max-input" || arg == "--color") ++k;
+    else if (!arg.starts_with("--max-input=") && !arg.starts_with("--color=")) return std::nullopt;  // --help: CLI11's
     ++k;
   }
   if (k >= argc) return std::nullopt;
@@ -99,6 +100,10 @@ int dispatch(int argc, char** argv) {
                  "Bytes that one suite, definitions file, Markdown page or standard input may hold (K, M, G suffixes)")
       ->check(bytes_check())
       ->capture_default_str();
+  std::string colour = "auto";
+  app.add_option("--color", colour, "Colour the text report: auto (on a terminal, unless NO_COLOR is set), always, never")
+      ->check(CLI::IsMember({"auto", "always", "never"}))
+      ->capture_default_str();
 
   std::vector<std::pair<CLI::App*, action>> added;
   for (const command& c : commands()) {
@@ -117,6 +122,7 @@ int dispatch(int argc, char** argv) {
     return status == 0 ? exit_ok : exit_bad_input;
   }
   lang::set_input_limit(*parse_bytes(max_input));
+  set_colour_choice(*parse_colour_choice(colour));  // CLI11 checked it
 
   for (const auto& [sub, run] : added)
     if (sub->parsed()) return guarded(sub->get_name(), std::cerr, run);

@@ -254,7 +254,7 @@ action add_run_command(CLI::App& app) {
       "1 when some does not, 2 on bad usage or a suite file that does not parse; 130 or 143 when SIGINT or\n"
       "SIGTERM stopped it (the identities decided by then are reported, no baseline is written). Each identity\n"
       "is decided in a process of its own within --timeout and --max-memory. Colour only on a terminal,\n"
-      "never with NO_COLOR set. Limits and interruptions: docs/limits.md.\n"
+      "never with NO_COLOR set, unless --color always or never says. Limits and interruptions: docs/limits.md.\n"
       "Examples: mathc-verify run\n"
       "          mathc-verify run proofs/cb.mcv --filter 'cb.*' --format json\n"
       "          mathc-verify run --shard 2/4 --format junit > shard2.xml");

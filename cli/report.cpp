@@ -27,9 +27,27 @@ std::optional<report_format> parse_report_format(std::string_view name) {
   return std::nullopt;
 }
 
-bool use_colour(bool is_terminal, bool no_color_set) { return is_terminal && !no_color_set; }
+std::optional<colour_choice> parse_colour_choice(std::string_view name) {
+  if (name == "auto") return colour_choice::automatic;
+  if (name == "always") return colour_choice::always;
+  if (name == "never") return colour_choice::never;
+  return std::nullopt;
+}
 
-bool stdout_wants_colour() { return use_colour(::isatty(STDOUT_FILENO) == 1, std::getenv("NO_COLOR") != nullptr); }
+bool use_colour(colour_choice choice, bool is_terminal, bool no_color_set) {
+  if (choice != colour_choice::automatic) return choice == colour_choice::always;
+  return is_terminal && !no_color_set;
+}
+
+namespace {
+colour_choice process_colour = colour_choice::automatic;
+}  // namespace
+
+void set_colour_choice(colour_choice choice) { process_colour = choice; }
+
+bool stdout_wants_colour() {
+  return use_colour(process_colour, ::isatty(STDOUT_FILENO) == 1, std::getenv("NO_COLOR") != nullptr);
+}
 
 std::string shell_quote(std::string_view word) {
   bool const plain = !word.empty() && std::all_of(word.begin(), word.end(), [](char c) {

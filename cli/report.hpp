@@ -38,11 +38,21 @@ enum class report_format { text, json, junit };
 /// "text", "json" or "junit"; nullopt for anything else.
 std::optional<report_format> parse_report_format(std::string_view name);
 
-/// Whether to colour: only on a terminal, and never when the NO_COLOR environment variable is set, whatever its
-/// value (https://no-color.org). Takes both facts as parameters so tests can check each case.
-bool use_colour(bool is_terminal, bool no_color_set);
+/// `--color`: `auto`, `always` or `never`.
+enum class colour_choice { automatic, always, never };
 
-/// use_colour() for standard output in this process: isatty(1), getenv("NO_COLOR").
+/// "auto", "always" or "never"; nullopt for anything else.
+std::optional<colour_choice> parse_colour_choice(std::string_view name);
+
+/// Whether to colour: as `always` and `never` say; with `automatic`, only on a terminal, and never when the
+/// NO_COLOR environment variable is set, whatever its value (https://no-color.org). Takes the facts as
+/// parameters so tests can check each case.
+bool use_colour(colour_choice choice, bool is_terminal, bool no_color_set);
+
+/// The `--color` of this process; automatic until set.
+void set_colour_choice(colour_choice choice);
+
+/// use_colour() for standard output in this process: its --color, isatty(1), getenv("NO_COLOR").
 bool stdout_wants_colour();
 
 /// One line per identity, `suite.name  verdict  evidence`, the unexpected ones marked `UNEXPECTED (expected

@@ -110,10 +110,15 @@ TEST_CASE("the summary counts ok, unexpected and errors apart", "[proofs][report
 }
 
 TEST_CASE("colour only on a terminal, never with NO_COLOR", "[proofs][report][colour]") {
-  CHECK(cli::use_colour(true, false));
-  CHECK_FALSE(cli::use_colour(true, true));
-  CHECK_FALSE(cli::use_colour(false, false));
-  CHECK_FALSE(cli::use_colour(false, true));
+  using cli::colour_choice;
+  CHECK(cli::use_colour(colour_choice::automatic, true, false));
+  CHECK_FALSE(cli::use_colour(colour_choice::automatic, true, true));
+  CHECK_FALSE(cli::use_colour(colour_choice::automatic, false, false));
+  CHECK(cli::use_colour(colour_choice::always, false, true));  // --color always: piped, NO_COLOR set, still colour
+  CHECK_FALSE(cli::use_colour(colour_choice::never, true, false));
+  CHECK(cli::parse_colour_choice("auto") == colour_choice::automatic);
+  CHECK(cli::parse_colour_choice("colour") == std::nullopt);
+  CHECK_FALSE(cli::use_colour(colour_choice::automatic, false, true));
 
   SECTION("NO_COLOR set to any value, even empty, turns it off") {
     char const* saved = std::getenv("NO_COLOR");

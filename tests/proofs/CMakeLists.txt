@@ -63,6 +63,10 @@ mathc_run_test("expand without --vars says how to declare an undefined name" 2
   "error: undefined name 'U': declare the inputs with --vars, as in --vars 'U : quat'" expand "U^V")
 mathc_run_test("with --vars, an undefined name is only that" 2 "error: undefined name 'W'$"
   prove "U^W == U" --vars "U : quat")
+mathc_run_test("run --color always colours a report that is not on a terminal" 0 "small\\.transform +.\\[32mproved"
+  run ${inputs}/small.mcv --color always)
+mathc_run_test("--color before the command" 0 "small\\.transform +.\\[32mproved" --color=always run ${inputs}/small.mcv)
+mathc_run_test("--color takes auto, always or never" 2 "--color: sometimes not in \\{auto,always,never\\}" run ${inputs}/small.mcv --color sometimes)
 mathc_run_test("an option written with = is known" 0 "^2 identities: 2 ok" run --trials=10 ${inputs}/small.mcv)
 mathc_run_test("run --baseline of a missing file is an error" 2 "cannot read baseline"
   run ${inputs}/small.mcv --baseline ${CMAKE_CURRENT_BINARY_DIR}/no-such-baseline.json)
