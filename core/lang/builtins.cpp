@@ -90,6 +90,30 @@ std::string expected_shapes(const builtin_info& f) {
   return out;
 }
 
+std::string octave_hint(std::string_view name) {
+  struct hint {
+    std::string_view octave, instead;
+  };
+  static constexpr hint hints[] = {
+      {"conj", "Math-c's complex conjugate is cj(x)"},
+      {"norm", "a quaternion's norm is sqrt(sumsq(U))"},
+      {"disp", "a statement without ';' prints its value"},
+      {"end", "Math-c has no 'end' index: a quaternion's last element is U(3)"},
+  };
+  for (const auto& h : hints)
+    if (h.octave == name) return " (" + std::string(h.instead) + ")";
+  static constexpr std::string_view octave_functions[] = {"exp", "log", "tan", "acos", "asin", "atan", "atan2",
+                                                            "cosh", "sinh", "floor", "round", "mod", "zeros", "ones"};
+  for (auto f : octave_functions)
+    if (f == name) {
+      std::string list;
+      for (const auto& b : builtins)
+        if (b.overloads[0].mapping != m::statement) list += (list.empty() ? "" : ", ") + std::string(b.name);
+      return " ('" + std::string(name) + "' is Octave's; Math-c's built-ins are " + list + ")";
+    }
+  return "";
+}
+
 std::optional<constant> find_constant(std::string_view name) {
   if (name == "pi") return constant::pi;
   if (name == "x0") return constant::x0;

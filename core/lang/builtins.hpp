@@ -68,6 +68,10 @@ std::span<const builtin_info> all_builtins();
 /// "a quaternion (1x4 or 4x1) or a square matrix": the shapes `f` takes, for an error message.
 std::string expected_shapes(const builtin_info& f);
 
+/// For a name that Octave knows and Math-c does not (`conj`, `norm`, `disp`, `exp`, `end`), what Math-c offers
+/// instead, as a parenthesised hint to end an "undefined" message; empty for any other name.
+std::string octave_hint(std::string_view name);
+
 /// The constants the language predefines, unless a variable of the same name hides them.
 enum class constant { pi, x0, imaginary_unit };
 std::optional<constant> find_constant(std::string_view name);

@@ -337,7 +337,7 @@ class evaluator {
     }
     if (const auto* f = find_function(n.id)) return call_function(*f, {}, span, 1)[0];
     if (find_builtin(n.id)) throw eval_error("'" + n.id + "' is a function: call it with arguments", span);
-    throw eval_error("undefined name '" + n.id + "'", span);
+    throw eval_error("undefined name '" + n.id + "'" + octave_hint(n.id), span);
   }
 
   value eval(const unary& u, source_span) {
@@ -522,7 +522,7 @@ class evaluator {
     auto const info = find_builtin(c.callee);
     if (!info) {
       if (find_constant(c.callee)) throw eval_error("'" + c.callee + "' is a constant, not a function", c.callee_span);
-      throw eval_error("undefined function '" + c.callee + "'", c.callee_span);
+      throw eval_error("undefined function '" + c.callee + "'" + octave_hint(c.callee), c.callee_span);
     }
     if (info->overloads[0].mapping == mapping::statement)
       throw eval_error("QuaternionMode(...) is a statement: it has no value", c.callee_span);

@@ -97,6 +97,12 @@ class parser {
     throw parse_error("expected " + expected + ", got " + describe(got, text_), got.span);
   }
 
+  /// A ':' outside an argument: Octave's `1:4`, which Math-c has only as an index.
+  [[noreturn]] static void fail_range(const token& colon) {
+    throw parse_error("a range a:b is only an index in Math-c, as in q(1:3); write a vector's elements: [1 2 3 4]",
+                      colon.span);
+  }
+
   /// True if `t` can begin an expression (so, inside brackets, a new element).
   static bool starts_expression(const token& t) {
     switch (t.kind) {
@@ -419,6 +425,8 @@ statement parser::parse_statement() {
     s.silent = true;
   } else if (at(token_kind::comma)) {
     take();
+  } else if (at(token_kind::colon)) {
+    fail_range(peek());
   } else if (!at(token_kind::newline) && !at(token_kind::end)) {
     fail("';', ',' or end of line", peek());
   }
@@ -648,6 +656,8 @@ expr_ptr parser::parse_matrix() {
       row.push_back(parse_concat());
     } else if (t.kind == token_kind::comma) {
       fail("an expression", t);
+    } else if (t.kind == token_kind::colon) {
+      fail_range(t);
     } else {
       fail("']' to close '['", t);
     }

@@ -31,6 +31,20 @@ mathc_cli_test("an index out of range" 2 "error: V\\(4\\) but V has 4 elements, 
   STDIN out_of_range.m eval)
 mathc_cli_test("an undefined name" 2 "<eval>:1:5: error: undefined name 'W'"
   eval "1 + W")
+mathc_cli_test("Octave's conj names Math-c's cj" 2 "undefined function 'conj' \\(Math-c's complex conjugate is cj\\(x\\)\\)"
+  eval "conj(1+2i)")
+mathc_cli_test("Octave's norm names sqrt of sumsq" 2 "undefined function 'norm' \\(a quaternion's norm is sqrt\\(sumsq\\(U\\)\\)\\)"
+  eval "norm([1 2 3 4])")
+mathc_cli_test("Octave's disp says what prints" 2 "undefined function 'disp' \\(a statement without ';' prints its value\\)"
+  eval "disp(2)")
+mathc_cli_test("Octave's exp lists Math-c's built-ins" 2 "'exp' is Octave's; Math-c's built-ins are qinv, cinv, det, .*, imag\\)$"
+  eval "exp(1)")
+mathc_cli_test("Octave's end is not an index" 2 "undefined name 'end' \\(Math-c has no 'end' index"
+  STDIN octave_end.m eval)
+mathc_cli_test("Octave's 1:4 is only an index" 2 "^<eval>:1:6: error: a range a:b is only an index in Math-c, as in q\\(1:3\\)"
+  eval "x = 1:4")
+mathc_cli_test("Octave's [1:4] is only an index" 2 "^<eval>:1:3: error: a range a:b is only an index in Math-c"
+  eval "[1:4]")
 mathc_cli_test("not invertible" 2 "error: qinv: \\[0 0 0 0\\] is not invertible"
   eval "qinv([0 0 0 0])")
 mathc_cli_test("a doctest mismatch exits 1" 1 "^  got:      ans = 4$"
