@@ -6,7 +6,7 @@ if(NOT CLI11_FOUND)
 endif()
 
 add_library(mathc_cli cli.cpp command.cpp cmd_eval.cpp cmd_doctest.cpp doctest.cpp cmd_run.cpp cmd_prove.cpp cmd_list.cpp
-  cmd_expand.cpp cmd_matrix.cpp cmd_classify.cpp cmd_diff.cpp json_output.cpp report.cpp classify_report.cpp suggest.cpp)
+  cmd_expand.cpp cmd_matrix.cpp cmd_classify.cpp cmd_diff.cpp json_output.cpp report.cpp classify_report.cpp suggest.cpp cmd_repl.cpp repl.cpp line_editor.cpp)
 add_library(mathc::cli ALIAS mathc_cli)
 target_link_libraries(mathc_cli PUBLIC mathc::core mathc::proofs PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
 # --version names the commit: the file that says it is written at every build, and changes only with it.
@@ -17,6 +17,10 @@ add_custom_target(mathc_version_info
 add_dependencies(mathc_cli mathc_version_info)
 target_sources(mathc_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/version_info.cpp)
 target_include_directories(mathc_cli PRIVATE ${FLINT_INCLUDE_DIR})
+# The REPL's line editing: BSD libedit, not GNU readline, whose GPL-3 would change the licence of the program.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBEDIT REQUIRED IMPORTED_TARGET libedit)
+target_link_libraries(mathc_cli PRIVATE PkgConfig::LIBEDIT)
 mathc_setup_target(mathc_cli)
 mathc_precompile(mathc_cli <ginac/ginac.h> <Eigen/Core> <CLI/CLI.hpp>)
 

@@ -12,6 +12,7 @@
 #include <iostream>
 #include <memory>
 #include <ostream>
+#include <unistd.h>
 
 namespace mathc::cli {
 
@@ -34,8 +35,10 @@ action add_eval_command(CLI::App& app) {
   auto statements = std::make_shared<std::string>();
   auto* cmd = app.add_subcommand("eval", "Run Math-c statements and print what Math-c prints");
   cmd->add_option("statements", *statements, "Statements; read from standard input when omitted or '-'");
-  cmd->footer("Example: mathc-verify eval 'q = cos(pi/6) <-> sin(pi/6)*[0 0 1]; q^[0 1 0 0]^q°'");
+  cmd->footer("Example: mathc-verify eval 'q = cos(pi/6) <-> sin(pi/6)*[0 0 1]; q^[0 1 0 0]^q°'\n"
+              "Without statements on a terminal: the REPL (mathc-verify repl).");
   return [statements] {
+    if (statements->empty() && ::isatty(0)) return repl();
     if (statements->empty() || *statements == "-")
       return eval(lang::read_source(std::cin, "<stdin>").text, "<stdin>", std::cout, std::cerr);
     return eval(*statements, "<eval>", std::cout, std::cerr);

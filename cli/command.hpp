@@ -41,5 +41,9 @@ action add_diff_command(CLI::App& app);      // cli/cmd_diff.cpp
 action add_expand_command(CLI::App& app);    // cli/cmd_expand.cpp
 action add_matrix_command(CLI::App& app);    // cli/cmd_matrix.cpp
 action add_classify_command(CLI::App& app);  // cli/cmd_classify.cpp
+action add_repl_command(CLI::App& app);      // cli/cmd_repl.cpp
+
+/// `mathc-verify repl` on the standard streams (cli/cmd_repl.cpp); `eval` on a terminal without statements too.
+int repl();
 
 }  // namespace mathc::cli

@@ -6,19 +6,19 @@
 
 namespace mathc::num {
 
-std::string format_number(double x) {
+std::string format_number(double x, int digits) {
   if (x == 0) x = 0;  // -0 prints as 0, as Octave does
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%g", x);
+  char buffer[48];
+  std::snprintf(buffer, sizeof buffer, "%.*g", digits, x);
   return buffer;
 }
 
-std::string format_number(complex z) {
-  if (z.imag() == 0) return format_number(z.real());
-  std::string const imag = format_number(z.imag()) + "i";
+std::string format_number(complex z, int digits) {
+  if (z.imag() == 0) return format_number(z.real(), digits);
+  std::string const imag = format_number(z.imag(), digits) + "i";
   if (z.real() == 0) return imag;
   bool const explicit_sign = imag[0] != '-';  // nan and inf carry no sign either
-  return format_number(z.real()) + (explicit_sign ? "+" : "") + imag;
+  return format_number(z.real(), digits) + (explicit_sign ? "+" : "") + imag;
 }
 
 namespace {

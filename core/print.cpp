@@ -5,15 +5,15 @@
 
 namespace mathc::num {
 
-std::string format_assignment(const std::string& name, const Eigen::MatrixXcd& value) {
+std::string format_assignment(const std::string& name, const Eigen::MatrixXcd& value, int digits) {
   std::string out = name + " = ";
-  if (value.size() == 1) return out + num::format_number(value(0, 0));
+  if (value.size() == 1) return out + num::format_number(value(0, 0), digits);
   out += "[";
   for (Eigen::Index r = 0; r < value.rows(); ++r) {
     if (r) out += " ;\n";
     for (Eigen::Index c = 0; c < value.cols(); ++c) {
       if (c) out += ' ';
-      out += num::format_number(value(r, c));
+      out += num::format_number(value(r, c), digits);
     }
   }
   return out + "]";

@@ -3,6 +3,8 @@
 // on several lines (`cB = [3i ;` then `4+3i]`), numbers by core/format.hpp.
 #pragma once
 
+#include "core/format.hpp"
+
 #include <Eigen/Core>
 
 #include <string>
@@ -10,6 +12,6 @@
 namespace mathc::num {
 
 /// `name = ...`, without a final newline; rows after the first start a new line.
-std::string format_assignment(const std::string& name, const Eigen::MatrixXcd& value);
+std::string format_assignment(const std::string& name, const Eigen::MatrixXcd& value, int digits = short_digits);
 
 }  // namespace mathc::num

@@ -8,8 +8,17 @@ namespace mathc::num {
 std::string session::execute(const lang::statement& s) {
   lang::evaluator<numeric_backend> eval(backend_, scope_);
   std::string out;
-  for (const auto& [name, v] : eval.execute(s)) out += format_assignment(name, backend_.lane(v, 0)) + "\n";
+  for (const auto& [name, v] : eval.execute(s)) out += format_assignment(name, backend_.lane(v, 0), digits_) + "\n";
   return out;
+}
+
+bool session::clear(const std::string& name) {
+  if (name.empty()) {
+    bool const any = !scope_.variables.empty();
+    scope_.variables.clear();
+    return any;
+  }
+  return scope_.variables.erase(name) > 0;
 }
 
 }  // namespace mathc::num

@@ -5,6 +5,7 @@
 
 #include "core/lang/ast.hpp"
 #include "core/lang/evaluate.hpp"
+#include "core/format.hpp"
 #include "core/numeric_backend.hpp"
 #include "core/lang/source.hpp"
 
@@ -24,6 +25,13 @@ class session {
 
   const lang::scope<numeric_backend::value>& variables() const { return scope_; }
 
+  /// Forgets every variable (`name` empty) or one; false if there is no such variable. The mode is kept.
+  bool clear(const std::string& name = {});
+
+  /// Significant digits of what execute() prints: Math-c's 6 unless set.
+  void set_digits(int digits) { digits_ = digits; }
+  int digits() const { return digits_; }
+
  private:
   numeric_backend backend_ = finite_backend();
   static numeric_backend finite_backend() {
@@ -32,6 +40,7 @@ class session {
     return b;
   }
   lang::scope<numeric_backend::value> scope_;
+  int digits_ = short_digits;
 };
 
 }  // namespace mathc::num

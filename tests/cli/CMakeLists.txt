@@ -58,7 +58,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/expand.cmake)  # expand, matrix, classify an
 
 mathc_add_test(mathc_cli_tests cli
   LIBRARIES mathc::cli nlohmann_json::nlohmann_json
-  SOURCES eval_test.cpp doctest_test.cpp report_test.cpp classify_report_test.cpp suggest_test.cpp)
+  SOURCES eval_test.cpp doctest_test.cpp report_test.cpp classify_report_test.cpp suggest_test.cpp repl_test.cpp)
 # The JUnit report is also checked by a real XML parser when one is installed (Debian: libxml2-utils).
 find_program(MATHC_XMLLINT xmllint)
 if(MATHC_XMLLINT)
@@ -80,6 +80,16 @@ endforeach()
 # Installed into a temporary prefix: find_package(mathc) from a small project, and the program run from elsewhere.
 add_test(NAME "mathc-verify: installed, found by find_package, run from anywhere"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install.sh ${PROJECT_BINARY_DIR})
+
+# The REPL at a real terminal, a tmux pane (Debian: tmux); piped, through mathc_cli_test below.
+find_program(MATHC_TMUX tmux)
+if(MATHC_TMUX)
+  add_test(NAME "mathc-verify: repl at a terminal: prompt, completion, editing, history"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/repl.sh $<TARGET_FILE:mathc-verify>)
+endif()
+mathc_cli_test("repl not at a terminal goes on after an error" 2 "^ans = 6$" STDIN repl_session.m repl)
+mathc_cli_test("repl not at a terminal reports the error with its caret" 2 "^<input 2>:1:6: error: undefined name 'Q'$"
+  STDIN repl_session.m repl)
 
 # The promises of the layout (docs/architecture.md): one printer, diagnostics with their place, the layers.
 foreach(case printer located layers)

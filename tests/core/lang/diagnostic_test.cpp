@@ -192,7 +192,8 @@ TEST_CASE("parse errors of programs, rendered", "[core][lang][diagnostic][parser
        "V(1:3\n"
        "     ^\n"},
       {"x = a:b",
-       "<eval>:1:6: error: expected ';', ',' or end of line, got ':'\n"
+       "<eval>:1:6: error: a range a:b is only an index in Math-c, as in q(1:3); write a vector's elements: "
+       "[1 2 3 4]\n"
        "x = a:b\n"
        "     ^\n"},
       // Assignment targets: a name, an indexed name, or a row of names.

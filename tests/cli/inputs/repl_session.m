@@ -1,0 +1,4 @@
+a = 2
+qinv(Q)
+help sumsq
+a*3
