@@ -210,6 +210,8 @@ json result_json(const report& rep, const result& r) {
   if (r.counter) {
     j["first_found"] = inputs_json(r.counter->first_found);
     j["difference"] = r.counter->difference;
+    j["lhs"] = r.counter->sides.lhs.empty() ? json(nullptr) : json(r.counter->sides.lhs);
+    j["rhs"] = r.counter->sides.rhs.empty() ? json(nullptr) : json(r.counter->sides.rhs);
     j["exact"] = r.counter->exact;
     // Points solved onto a condition have values that are not doubles (1/3, sqrt(2)): their exact texts.
     json exact_inputs = json::object();
@@ -237,6 +239,7 @@ std::string case_text(const report& rep, const result& r) {
   std::string text = r.evidence();
   if (r.diagnostic) text += "\n" + source_excerpt(*r.diagnostic);
   if (r.counter && r.got != verdict::refuted) text += "\ncounterexample: " + format_counterexample(*r.counter);
+  if (r.counter && !format_sides(*r.counter).empty()) text += "\n" + format_sides(*r.counter);
   if (r.counter && !r.counter->first_found.empty()) {
     std::string const found = format_inputs(r.counter->first_found);
     if (found != format_inputs(r.counter->inputs)) text += "\nfirst found: " + found;
@@ -268,6 +271,7 @@ void write_text(std::ostream& out, const report& rep, bool colour) {
     if (r.diagnostic) out << indented(source_excerpt(*r.diagnostic), "    ");
     // A conditional's evidence is its condition; its counterexample, where the condition fails, goes below.
     if (r.counter && r.got != verdict::refuted) out << "    counterexample: " << format_counterexample(*r.counter) << "\n";
+    if (r.counter && !format_sides(*r.counter).empty()) out << indented(format_sides(*r.counter) + "\n", "    ");
     if (r.counter && !r.counter->first_found.empty()) {
       std::string const found = format_inputs(r.counter->first_found);
       if (found != format_inputs(r.counter->inputs)) out << "    first found: " << found << "\n";

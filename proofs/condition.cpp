@@ -101,7 +101,7 @@ counterexample counterexample_at(const identity& id, const exact_sample& s) {
   point shown;
   for (const auto& v : all)
     if (std::find(used.begin(), used.end(), v.name) != used.end()) shown.push_back(v);
-  return counterexample{shown, shown, s.value.difference, true, replay_token(id, all)};
+  return counterexample{shown, shown, s.value.difference, true, replay_token(id, all), s.value.sides};
 }
 
 }  // namespace mathc::proofs

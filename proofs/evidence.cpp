@@ -42,7 +42,8 @@ std::optional<counterexample> checked(const identity& id, const point& found, bo
   for (const point* p : {&small, &found}) {
     exact_result const e = exact_at(id, *p);
     if (e.defined && !e.zero) {
-      return counterexample{shown_inputs(id, *p), shown_inputs(id, found), e.difference, true, replay_token(id, *p)};
+      return counterexample{shown_inputs(id, *p), shown_inputs(id, found), e.difference, true, replay_token(id, *p),
+                            e.sides};
     }
   }
   return std::nullopt;
@@ -100,7 +101,8 @@ random_evaluation evaluate_randomly(const identity& id, std::uint64_t seed, int 
     if (!e.defined) continue;
     ++out.points;
     if (!e.zero) {
-      out.counter = counterexample{shown_inputs(id, p), shown_inputs(id, p), e.difference, true, replay_token(id, p)};
+      out.counter =
+          counterexample{shown_inputs(id, p), shown_inputs(id, p), e.difference, true, replay_token(id, p), e.sides};
       return out;
     }
   }

@@ -7,7 +7,11 @@
 #include "symbolic/residual.hpp"
 #include "symbolic/symbolic_backend.hpp"
 
+#include "core/format.hpp"
+
 #include <ginac/ginac.h>
+
+#include <sstream>
 
 
 namespace mathc::proofs {
@@ -18,12 +22,55 @@ using sym::symbolic_backend;
 /// A number free of symbols, as `expand` prints it.
 std::string print(const GiNaC::ex& e) { return sym::print(e, sym::print_style::text, {}); }
 
-/// `re`, `im*i`, or `re+im*i`.
+/// The imaginary part as Math-c writes it, as core/format.hpp prints a double's: `4i`, `-1i`, `3i/4` (not `3/4i`,
+/// which Math-c reads as 3/(4i)), `sqrt(2)*i`, `(1+sqrt(2))*i`.
+std::string print_imaginary(const GiNaC::ex& im) {
+  if (GiNaC::is_a<GiNaC::numeric>(im) && GiNaC::ex_to<GiNaC::numeric>(im).is_rational()) {
+    GiNaC::numeric const n = GiNaC::ex_to<GiNaC::numeric>(im);
+    std::string const over = n.is_integer() ? "" : "/" + print(n.denom());
+    return print(n.numer()) + "i" + over;
+  }
+  return (GiNaC::is_a<GiNaC::add>(im) ? "(" + print(im) + ")" : print(im)) + "*i";
+}
+
+/// `re`, `4i`, or `re+4i`: one number in Math-c's notation.
 std::string print(const GiNaC::ex& re, const GiNaC::ex& im) {
   if (im.is_zero()) return print(re);
-  std::string const i = print(im) + "*i";
+  std::string const i = print_imaginary(im);
   if (re.is_zero()) return i;
   return print(re) + (i[0] == '-' ? "" : "+") + i;
+}
+
+/// `x`, real and free of symbols, to 6 significant digits; past a double's range, as GiNaC writes a float
+/// (`1.1280882513e+446`).
+std::string decimal(const GiNaC::ex& x, int digits) {
+  GiNaC::ex const v = GiNaC::evalf(x);
+  if (GiNaC::is_a<GiNaC::numeric>(v) && GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(v)) < GiNaC::numeric(1e300))
+    return num::format_number(GiNaC::ex_to<GiNaC::numeric>(v).to_double(), digits);
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+/// `re+im i` as Math-c prints a number, to `digits` significant digits.
+std::string decimal(const GiNaC::ex& re, const GiNaC::ex& im, int digits = num::short_digits) {
+  if (im.is_zero()) return decimal(re, digits);
+  std::string const i = decimal(im, digits) + "i";
+  if (re.is_zero()) return i;
+  return decimal(re, digits) + (i[0] == '-' ? "" : "+") + i;
+}
+
+/// The sides' decimals, with the digits they need to differ where they do (-3 and -3000003/1000000 are -3 at 6).
+void add_decimals(const sides<symbolic_backend>& s, bool zero, sides_at& out) {
+  for (int digits = num::short_digits;; ++digits) {
+    out.lhs_decimal.clear();
+    out.rhs_decimal.clear();
+    for (std::size_t k = 0; k < s.lhs.size(); ++k) {
+      out.lhs_decimal.push_back(decimal(s.lhs.elements[k].re, s.lhs.elements[k].im, digits));
+      out.rhs_decimal.push_back(decimal(s.rhs.elements[k].re, s.rhs.elements[k].im, digits));
+    }
+    if (zero || out.lhs_decimal != out.rhs_decimal || digits == num::long_digits + 1) return;
+  }
 }
 
 /// Whether `e`, free of symbols, is 0: it is not only when that is shown, exactly or by a stable value at 60 and
@@ -42,9 +89,9 @@ exact_result evaluate_exactly(const identity& id, Input input) {
     s = evaluate_sides(backend, id, input);
   } catch (const lang::eval_error& e) {
     if (!e.domain()) throw;
-    return {false, false, false, {}, e.what()};
+    return {false, false, false, {}, e.what(), {}};
   } catch (const domain_error& e) {
-    return {false, false, false, {}, e.what()};
+    return {false, false, false, {}, e.what(), {}};
   }
   out.zero = true;
   for (std::size_t k = 0; k < s.lhs.size(); ++k) {
@@ -53,7 +100,13 @@ exact_result evaluate_exactly(const identity& id, Input input) {
     bool const zero = vanishes(re) && vanishes(im);
     out.zero = out.zero && zero;
     out.difference.push_back(zero ? "0" : print(re, im));
+    out.sides.difference_decimal.push_back(zero ? "0" : decimal(re, im));
+    const auto& l = s.lhs.elements[k];
+    const auto& r = s.rhs.elements[k];
+    out.sides.lhs.push_back(print(GiNaC::normal(l.re), GiNaC::normal(l.im)));
+    out.sides.rhs.push_back(print(GiNaC::normal(r.re), GiNaC::normal(r.im)));
   }
+  add_decimals(s, out.zero, out.sides);
   if (s.given_lhs) {
     for (std::size_t k = 0; k < s.given_lhs->size(); ++k)
       out.on_condition = out.on_condition && vanishes(s.given_lhs->elements[k].re - s.given_rhs->elements[k].re) &&

@@ -6,6 +6,7 @@
 
 #include "proofs/suite.hpp"
 #include "proofs/trial.hpp"
+#include "proofs/verdict.hpp"
 
 #include <ginac/ginac.h>
 
@@ -18,8 +19,9 @@ struct exact_result {
   bool defined = true;                  ///< false when the identity is undefined there (not invertible, ...)
   bool zero = false;                    ///< LHS - RHS is exactly 0
   bool on_condition = true;             ///< the `given` condition holds there exactly (true without one)
-  std::vector<std::string> difference;  ///< LHS - RHS, each element printed exactly (`-2`, `1/3`, `3*i`)
+  std::vector<std::string> difference;  ///< LHS - RHS, each element printed exactly (`-2`, `1/3`, `3i/4`)
   std::string reason;                   ///< why it is undefined
+  sides_at sides;                       ///< where defined: each side, and the decimals
 };
 
 /// LHS - RHS at `p`, exactly. Square roots of rationals stay exact (GiNaC's sqrt(2)); a difference that does

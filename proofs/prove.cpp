@@ -27,7 +27,7 @@ namespace {
 using GiNaC::ex;
 using sym::symbolic_backend;
 
-/// `sumsq(X) - sumsq(Y)` when `f` is that, up to sign, for two of the identity's quaternion inputs.
+/// `sumsq(X) - sumsq(Y)` or `sumsq(X) - c` when `f` is that, up to sign, for the identity's quaternion inputs.
 std::optional<std::string> recognise(const identity& id, const ex& f) {
   std::vector<std::pair<std::string, ex>> norms;
   for (const auto& b : id.scope)
@@ -40,6 +40,14 @@ std::optional<std::string> recognise(const identity& id, const ex& f) {
       } else {
         norms.emplace_back("real(" + b->name + ")", re);
         norms.emplace_back("imag(" + b->name + ")", im);
+      }
+    }
+  for (const auto& [x, nx] : norms)
+    for (int sign : {1, -1}) {
+      ex const c = (nx - sign * f).expand();  // f = ±(nx - c)
+      if (GiNaC::is_a<GiNaC::numeric>(c) && !c.is_zero()) {
+        GiNaC::numeric const n = GiNaC::ex_to<GiNaC::numeric>(c);
+        return "sumsq(" + x + ") " + (n.is_negative() ? "+ " : "- ") + sym::print(GiNaC::abs(n), sym::print_style::text, {});
       }
     }
   for (const auto& [x, nx] : norms)
@@ -291,18 +299,21 @@ proof prove(const identity& id, double max_terms) {
     // Every component's numerator is a multiple of f, so the identity holds where f = 0 and it is defined; a
     // point of that kind shows the set is not empty, nor only where the identity is undefined.
     std::vector<exact_sample> const on = samples_on(id, {f}, check_seed(id), 1, 12);
-    condition_factor const factor{sym::print(sym::with_leading_plus(f, inputs), sym::print_style::text, inputs),
-                                  GiNaC::is_a<GiNaC::add>(f) ? f.nops() : 1, recognise(id, f).value_or("")};
-    std::string const text = factor.reading.empty() ? factor.text : factor.reading;
+    ex const leading = sym::with_leading_plus(f, inputs);
+    std::string const text = sym::print(leading, sym::print_style::text, inputs);
+    std::string const math_c = sym::print(leading, sym::print_style::math_c, inputs);
+    condition_factor const factor{text, GiNaC::is_a<GiNaC::add>(f) ? f.nops() : 1,
+                                  recognise(id, f).value_or(math_c == text ? "" : math_c)};
+    std::string const shown = factor.reading.empty() ? factor.text : factor.reading;
     if (on.empty()) {
       out.notes.push_back("not a condition, as no point of it was found where the identity is defined: " +
-                          (factor.terms > 16 ? "a factor of " + std::to_string(factor.terms) + " terms" : text) +
+                          (factor.terms > 16 ? "a factor of " + std::to_string(factor.terms) + " terms" : shown) +
                           " = 0");
       continue;
     }
     if (!on[0].value.zero) {
       out.outcome = proof::status::error;
-      out.message = "internal error: " + text + " divides the residual, but at a point where it is 0 the residual is [" +
+      out.message = "internal error: " + shown + " divides the residual, but at a point where it is 0 the residual is [" +
                     joined(on[0].value.difference) + "]; please report it";
       return out;
     }

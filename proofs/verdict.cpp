@@ -4,6 +4,7 @@
 
 #include "core/format.hpp"
 
+#include <algorithm>
 #include <string_view>
 
 namespace mathc::proofs {
@@ -78,15 +79,43 @@ std::string format_inputs(const std::vector<input_value>& inputs) {
   return out;
 }
 
+namespace {
+
+/// `[a b c d]`, or `a` alone.
+std::string bracketed(const std::vector<std::string>& elements) {
+  if (elements.size() == 1) return elements[0];
+  std::string out = "[";
+  for (std::size_t k = 0; k < elements.size(); ++k) out += (k ? " " : "") + elements[k];
+  return out + "]";
+}
+
+/// An exact element longer than this gets its decimals beside it.
+constexpr std::size_t long_exact = 12;
+
+/// The exact value, then ` ≈ ` and its decimals when one of its elements is long.
+std::string exact_and_decimal(const std::vector<std::string>& exact, const std::vector<std::string>& decimal) {
+  bool const long_one =
+      decimal.size() == exact.size() &&
+      std::any_of(exact.begin(), exact.end(), [](const std::string& e) { return e.size() > long_exact; });
+  return bracketed(exact) + (long_one ? " ≈ " + bracketed(decimal) : "");
+}
+
+}  // namespace
+
 std::string format_counterexample(const counterexample& c) {
   std::string out = format_inputs(c.inputs);
-  if (!c.difference.empty()) {
-    std::string diff = "[";
-    for (std::size_t k = 0; k < c.difference.size(); ++k) diff += (k ? " " : "") + c.difference[k];
-    out += (out.empty() ? "gives " : " gives ") + diff + "]";
-  }
+  if (!c.difference.empty())
+    out += (out.empty() ? "gives lhs - rhs = " : " gives lhs - rhs = ") +
+           exact_and_decimal(c.difference, c.sides.difference_decimal);
   if (!c.exact) out += out.empty() ? "(not checked exactly)" : " (not checked exactly)";
   return out;
+}
+
+std::string format_sides(const counterexample& c) {
+  if (c.sides.lhs.empty()) return "";
+  std::string const lhs = "lhs = " + exact_and_decimal(c.sides.lhs, c.sides.lhs_decimal);
+  std::string const rhs = "rhs = " + exact_and_decimal(c.sides.rhs, c.sides.rhs_decimal);
+  return lhs.size() + rhs.size() > 100 ? lhs + "\n" + rhs : lhs + ", " + rhs;
 }
 
 namespace {
@@ -118,7 +147,7 @@ std::string shown_condition(const result& r) {
     std::string const& text = f.reading.empty() ? f.text : f.reading;
     bool const sum = f.reading.empty() ? f.terms > 1 : text.find_first_of("+-") != std::string::npos;
     std::string piece = r.condition_factors.size() > 1 && sum ? "(" + text + ")" : text;
-    if (f.reading.empty() && f.terms > shown_terms) {
+    if (f.terms > shown_terms) {
       piece = "F" + std::to_string(hidden.size() + 1);
       hidden.push_back(piece + " a factor of " + std::to_string(f.terms) + " terms");
     }

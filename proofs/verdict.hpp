@@ -42,19 +42,29 @@ struct input_value {
   std::vector<std::string> exact;
 };
 
+/// The two sides at a counterexample, each element exactly (`-2`, `1/3`, `3i/4`), and each side and LHS - RHS to
+/// 6 significant digits, for the reader of a long rational.
+struct sides_at {
+  std::vector<std::string> lhs, rhs;
+  std::vector<std::string> lhs_decimal, rhs_decimal, difference_decimal;
+};
+
 struct counterexample {
   std::vector<input_value> inputs;      ///< shrunk
   std::vector<input_value> first_found; ///< as the random search found it, before shrinking
-  std::vector<std::string> difference;  ///< LHS - RHS at the shrunk inputs, exact, per non-zero component
+  std::vector<std::string> difference;  ///< LHS - RHS at the shrunk inputs, exact, each component
   bool exact = false;                   ///< the difference was computed in exact rational arithmetic
   std::string replay;                   ///< a token for `--replay` that goes straight to the shrunk inputs
+  sides_at sides;                       ///< LHS and RHS there; empty for a counterexample not checked exactly
 };
 
 /// One factor of a condition, where LHS - RHS vanishes.
 struct condition_factor {
   std::string text;     ///< the polynomial in full, as `expand` prints it: `U0^2+U1^2-V0^2-V1^2`
   std::size_t terms = 1;
-  std::string reading;  ///< the same in Math-c where it is a difference of norms, `sumsq(U) - sumsq(V)`; else empty
+  /// The same in Math-c, as a report shows it: `sumsq(U) - sumsq(V)` for a difference of norms, else with the
+  /// components as Math-c names them, `U(0)^2+U(1)^2-1`; empty when that is the text (real inputs only).
+  std::string reading;
 
   friend bool operator==(const condition_factor& a, const condition_factor& b) {
     return a.text == b.text && a.terms == b.terms && a.reading == b.reading;
@@ -95,15 +105,20 @@ std::string format_input(const input_value& v);
 /// `U=[0 0 0 1] V=[0 1 0 0]`.
 std::string format_inputs(const std::vector<input_value>& inputs);
 
-/// `U=[1 0 0 0] V=[0 1 0 0] gives [2 0 0 0]`: the shrunk inputs and LHS - RHS there; `(not checked exactly)`
-/// after it when the difference was not computed in exact arithmetic.
+/// `U=[1 0 0 0] V=[0 1 0 0] gives lhs - rhs = [2 0 0 0]`: the shrunk inputs and LHS - RHS there (a scalar
+/// without brackets; `≈ [...]` after a long rational); `(not checked exactly)` after it when the difference was
+/// not computed in exact arithmetic.
 std::string format_counterexample(const counterexample& c);
+
+/// `lhs = [0 -1 0 0], rhs = [0 1 0 0]`: the two sides at a counterexample, each with `≈ [...]` after a long
+/// rational, on two lines when long; empty when they are not known.
+std::string format_sides(const counterexample& c);
 
 /// result::evidence() without the leading verdict: `U=[0 0 0 1] gives [0 2 0 0]`, `holds when U3 = 0`.
 std::string evidence_detail(const result& r);
 
-/// `U3 * (U1-U2) = 0`: a conditional's condition as the text reports show it, each factor as its reading where
-/// it has one, a factor of more than 16 terms named (`F1`) rather than printed.
+/// `U(3) * (U(1)-U(2)) = 0`: a conditional's condition as the text reports show it, each factor as its reading
+/// where it has one, a factor of more than 16 terms named (`F1`) rather than printed.
 std::string shown_condition(const result& r);
 
 /// `suite.name`, the key of a result in a baseline and what `--filter` matches.

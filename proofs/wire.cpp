@@ -72,7 +72,9 @@ std::string serialize(const result& r) {
                     {"first_found", inputs_json(r.counter->first_found)},
                     {"difference", r.counter->difference},
                     {"exact", r.counter->exact},
-                    {"replay", r.counter->replay}};
+                    {"replay", r.counter->replay},
+                    {"sides", {r.counter->sides.lhs, r.counter->sides.rhs, r.counter->sides.lhs_decimal,
+                               r.counter->sides.rhs_decimal, r.counter->sides.difference_decimal}}};
   // Invalid UTF-8 in a name or message is replaced rather than thrown on: the message must always get through.
   return j.dump(-1, ' ', false, json::error_handler_t::replace);
 }
@@ -109,7 +111,11 @@ result deserialize(const std::string& text) {
       const json& c = j.at("counter");
       r.counter = counterexample{inputs_from(c.at("inputs")), inputs_from(c.at("first_found")),
                                  c.at("difference").get<std::vector<std::string>>(), c.at("exact").get<bool>(),
-                                 c.at("replay").get<std::string>()};
+                                 c.at("replay").get<std::string>(), {}};
+      const json& s = c.at("sides");
+      using texts = std::vector<std::string>;
+      r.counter->sides = {s.at(0).get<texts>(), s.at(1).get<texts>(), s.at(2).get<texts>(), s.at(3).get<texts>(),
+                          s.at(4).get<texts>()};
     }
     return r;
   } catch (const json::exception& e) {

@@ -46,6 +46,18 @@ std::string tex_symbol(const std::string& name) {
   return tex_symbol(name.substr(0, split), name.substr(split));
 }
 
+/// `U(3)`, `real(z)`, `imag(A(0))`: the component of `v` that the symbol with this suffix (`3`, `i`, `i0`) names.
+std::string math_c_symbol(const variable& v, const std::string& suffix) {
+  switch (v.kind) {
+    case lang::input_kind::real: return v.name;
+    case lang::input_kind::complex: return (suffix == "r" ? "real(" : "imag(") + v.name + ")";
+    case lang::input_kind::quat: return v.name + "(" + suffix + ")";
+    case lang::input_kind::cquat:
+      return (suffix[0] == 'r' ? "real(" : "imag(") + v.name + "(" + suffix.substr(1) + "))";
+  }
+  return v.name + suffix;
+}
+
 template <class Printer>
 std::string ginac_print(const ex& x) {
   std::ostringstream out;
@@ -63,6 +75,7 @@ class printer {
         if (rank_.count(n)) continue;
         rank_.emplace(n, rank_.size());
         tex_.emplace(n, tex_symbol(v.name, n.substr(v.name.size())));
+        math_c_.emplace(n, math_c_symbol(v, n.substr(v.name.size())));
       }
   }
 
@@ -307,7 +320,8 @@ class printer {
 
   std::string number(const numeric& n) const {
     switch (style_) {
-      case print_style::text: return ginac_print<GiNaC::print_dflt>(n);
+      case print_style::text:
+      case print_style::math_c: return ginac_print<GiNaC::print_dflt>(n);
       case print_style::latex: return ginac_print<GiNaC::print_latex>(n);
       case print_style::c: {
         std::string s = ginac_print<GiNaC::print_csrc_double>(n);
@@ -335,6 +349,7 @@ class printer {
     bool const integer = is_a<numeric>(e) && ex_to<numeric>(e).is_integer();
     switch (style_) {
       case print_style::text:
+      case print_style::math_c:
         return base(b) + "^" + (integer ? str(e) : "(" + str(e) + ")");
       case print_style::latex:
         return base(b) + "^{" + str(e) + "}";
@@ -354,7 +369,8 @@ class printer {
     std::string args;
     for (std::size_t k = 0; k < f.nops(); ++k) args += (k ? ", " : "") + str(f.op(k));
     switch (style_) {
-      case print_style::text: return name + "(" + args + ")";
+      case print_style::text:
+      case print_style::math_c: return name + "(" + args + ")";
       case print_style::latex: {
         if (name == "abs") return "\\left|" + args + "\\right|";
         static const std::set<std::string> known{"sin", "cos", "tan", "exp", "log", "sinh", "cosh", "tanh"};
@@ -369,9 +385,12 @@ class printer {
   std::string atom(const ex& x) const {
     if (is_a<GiNaC::symbol>(x)) {
       std::string const n = ex_to<GiNaC::symbol>(x).get_name();
-      if (style_ != print_style::latex) return n;
-      auto const it = tex_.find(n);
-      return it != tex_.end() ? it->second : tex_symbol(n);
+      if (style_ == print_style::latex) {
+        auto const it = tex_.find(n);
+        return it != tex_.end() ? it->second : tex_symbol(n);
+      }
+      auto const it = math_c_.find(n);
+      return style_ == print_style::math_c && it != math_c_.end() ? it->second : n;
     }
     if (is_a<numeric>(x)) return number(ex_to<numeric>(x));
     if (is_a<GiNaC::add>(x) || is_a<GiNaC::mul>(x)) return str(x);
@@ -379,7 +398,8 @@ class printer {
     if (is_a<GiNaC::function>(x)) return function(x);
     if (is_a<GiNaC::constant>(x) && style_ == print_style::c && x.is_equal(GiNaC::Pi)) return "M_PI";
     switch (style_) {
-      case print_style::text: return ginac_print<GiNaC::print_dflt>(x);
+      case print_style::text:
+      case print_style::math_c: return ginac_print<GiNaC::print_dflt>(x);
       case print_style::latex: return ginac_print<GiNaC::print_latex>(x);
       case print_style::c: return ginac_print<GiNaC::print_csrc_double>(x);
     }
@@ -389,6 +409,7 @@ class printer {
   print_style style_;
   std::map<std::string, std::size_t> rank_;
   std::map<std::string, std::string> tex_;
+  std::map<std::string, std::string> math_c_;
 };
 
 /// Every part of the expansion, in print order: each element's re, then (complex) its im.

@@ -30,7 +30,9 @@ std::vector<std::string> symbol_names(const variable& v);
 /// The three printers of one expression. `text` is GiNaC's syntax (`^` for powers, reads back with GiNaC's
 /// parser), `latex` uses GiNaC's LaTeX for numbers and constants and `U_{0}` for the symbols, `c` is a C
 /// expression of doubles (GiNaC's print_csrc_double for numbers; `U0*U0` for small powers, `pow` otherwise).
-enum class print_style { text, latex, c };
+/// `math_c` is `text` with each symbol written as Math-c names its input's component, `U(3)`, `real(z)`,
+/// `imag(A(0))`: a condition a report prints can be pasted into a `given`.
+enum class print_style { text, latex, c, math_c };
 
 /// `x` printed with its terms in a fixed order: by total degree, highest first, then lexicographically by the
 /// degree of each symbol (the symbols of `variables` in their order first, any other after them by name), then

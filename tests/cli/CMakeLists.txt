@@ -54,6 +54,17 @@ mathc_cli_test("--version names the libraries" 0 "^GiNaC [0-9.]+, CLN [0-9.]+, F
 mathc_cli_test("usage errors exit 2" 2 "^mathc-verify: error: unknown command 'frobnicate'. The commands: eval," frobnicate)
 mathc_cli_test("no command at all is a usage error" 2 "A subcommand is required")
 
+# Evidence a person can read (docs/reports.md, "Text"): what `gives` is, both sides, Math-c's notation, decimals
+# beside long rationals (evidence.sh, for the replay tokens' `;`).
+add_test(NAME "mathc-verify: evidence shows both sides, in Math-c's notation"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/evidence.sh $<TARGET_FILE:mathc-verify>)
+mathc_cli_test("a scalar difference has no brackets" 1 "gives lhs - rhs = -1/12$"
+  prove "k/(k+3) == k/3" --vars "k : real" --replay "k=1")
+mathc_cli_test("a condition is written in Math-c" 1 "holds when U\\(3\\) \\* V\\(0\\) = 0"
+  prove "U*V == (x0*V)^(U*x0) + [0 0 0 2*U(3)*V(0)]" --vars "U V : quat")
+mathc_cli_test("the unit sphere reads sumsq(U) - 1" 1 "holds when sumsq\\(U\\) - 1 = 0"
+  prove "U^U° == x0" --vars "U : quat")
+
 include(${CMAKE_CURRENT_SOURCE_DIR}/expand.cmake)  # expand, matrix, classify and docs/expand.md
 
 mathc_add_test(mathc_cli_tests cli

@@ -31,13 +31,23 @@ printer)
   expected=$(for f in 'k + 1' 'k - 1' 'sumsq(U) - 2*U(0)*k'; do "$bin" expand --vars "$vars" "$f" | sed 's/^\[0\] = //'; done)
   [ "$(printf '%s\n' "$factors" | sort)" = "$(printf '%s\n' "$expected" | sort)" ] ||
     fail "prove printed the factors [$factors], expand prints the same polynomials as [$expected]"
-  # The condition of the text report is the same text (no factor has a Math-c reading here).
-  condition=$("$bin" prove --vars "$vars" "$statement" --format json | json_field "d['results'][0]['condition']")
+  # The text report shows each factor in Math-c, its reading (the components as U(0), ...), and that reading
+  # pasted into a `given` makes the identity proved: the reading is the same polynomial as the text.
+  readings=$("$bin" prove --vars "$vars" "$statement" --format json |
+             json_field "'\n'.join(f['reading'] or f['text'] for f in d['results'][0]['condition_factors'])")
   text=$("$bin" prove --vars "$vars" "$statement")
   case $text in
-  *"holds when $condition = 0"*) ;;
-  *) fail "the text report does not show the condition '$condition': $text" ;;
+  *"holds when (U(0)^2-2*U(0)*k+U(1)^2+U(2)^2+U(3)^2) * (k+1) * (k-1) = 0"*) ;;
+  *) fail "the text report does not show the condition in Math-c: $text" ;;
   esac
+  while IFS= read -r reading; do
+    case $text in *"$reading"*) ;; *) fail "the text report does not show the reading '$reading': $text" ;; esac
+    given=$("$bin" prove --vars "$vars" "$statement given $reading == 0")
+    case $given in
+    *"prove.identity  proved"*) ;;
+    *) fail "the reading '$reading' pasted into a given does not prove it: $given" ;;
+    esac
+  done <<<"$readings"
   ;;
 located)
   printf 'suite t\nvars U : quat\nholds shape: U*[1 2 3] == U\n' >"$work/t.mcv"

@@ -74,8 +74,8 @@ TEST_CASE("evidence is one line per verdict", "[proofs][verdict][evidence]") {
   auto const results = test::sample_results();
   CHECK(find(results, "transform").evidence() == "proved");
   CHECK(find(results, "equal_norms").evidence() == "proved where sumsq(A1) == sumsq(A2)");
-  CHECK(find(results, "associative").evidence() == "refuted: U=[1 0 0 0] V=[0 1 0 0] S=[0 1 0 0] gives [2 0 0 0]");
-  CHECK(find(results, "bogus").evidence() == "refuted: A=[1+2i 0 -1i 3] z=1i k=2 gives [-2+i 0 0 0]");
+  CHECK(find(results, "associative").evidence() == "refuted: U=[1 0 0 0] V=[0 1 0 0] S=[0 1 0 0] gives lhs - rhs = [2 0 0 0]");
+  CHECK(find(results, "bogus").evidence() == "refuted: A=[1+2i 0 -1i 3] z=1i k=2 gives lhs - rhs = [-2+i 0 0 0]");
   CHECK(find(results, "formula").evidence() == "conditional: holds when U3 = 0");
   CHECK(find(results, "qinv").evidence() ==
         "numeric: no counterexample in 1000 trials, not proved (timed out after 10 s)");
@@ -90,7 +90,7 @@ TEST_CASE("evidence is one line per verdict", "[proofs][verdict][evidence]") {
   SECTION("a counterexample not checked exactly says so") {
     auto r = find(results, "associative");
     r.counter->exact = false;
-    CHECK(r.evidence() == "refuted: U=[1 0 0 0] V=[0 1 0 0] S=[0 1 0 0] gives [2 0 0 0] (not checked exactly)");
+    CHECK(r.evidence() == "refuted: U=[1 0 0 0] V=[0 1 0 0] S=[0 1 0 0] gives lhs - rhs = [2 0 0 0] (not checked exactly)");
   }
   SECTION("an error without a reason still reads as one") {
     auto r = find(results, "det");
@@ -147,7 +147,7 @@ TEST_CASE("the text report has a line per identity and a summary with the seed",
     CHECK(lines[0].find("proved") != std::string::npos);
     CHECK(lines[0].back() != ' ');
     CHECK(lines[1].rfind("cb.associative", 0) == 0);
-    CHECK(lines[1].find("refuted      U=[1 0 0 0] V=[0 1 0 0] S=[0 1 0 0] gives [2 0 0 0]") != std::string::npos);
+    CHECK(lines[1].find("refuted      U=[1 0 0 0] V=[0 1 0 0] S=[0 1 0 0] gives lhs - rhs = [2 0 0 0]") != std::string::npos);
   }
   SECTION("columns line up") {
     auto const at = lines[0].find("proved");
@@ -352,7 +352,7 @@ TEST_CASE("the JUnit report is XML with a testcase per identity", "[proofs][repo
     auto const* failure = bogus->first("failure");
     REQUIRE(failure != nullptr);
     CHECK(failure->attr("message") == "expected holds, got refuted");
-    CHECK(failure->text == "refuted: A=[1+2i 0 -1i 3] z=1i k=2 gives [-2+i 0 0 0]");
+    CHECK(failure->text == "refuted: A=[1+2i 0 -1i 3] z=1i k=2 gives lhs - rhs = [-2+i 0 0 0]");
   }
   SECTION("the error verdict is an error") {
     auto const* det = suites[3]->all("testcase")[1];

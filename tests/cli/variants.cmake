@@ -10,7 +10,7 @@ mathc_cli_test("docs/variants.md runs as a doctest" 0 "doctest: [0-9]+ passed, 0
 
 # The shipped variants' diffs, as docs/variants.md shows them.
 mathc_cli_test("diff: cinv by the prose makes cinv_right proved" 0
-  "^inverse.cinv_right +conditional when U3 = 0 -> proved$"
+  "^inverse.cinv_right +conditional when U\\(3\\) = 0 -> proved$"
   diff --variant ${variants}/cinv_prose.variant ${suites}/inverse.mcv --trials 200)
 mathc_cli_test("diff: cinv by the prose, summary" 0
   "^variant cinv_prose: 11 identities, 3 changed, 0 broken; seed 20261213$"
@@ -21,7 +21,7 @@ mathc_cli_test("diff --format json" 0
 mathc_cli_test("diff --all shows unchanged identities" 0 "^inverse.qinv_left +proved -> proved$"
   diff --variant ${variants}/cinv_prose.variant ${suites}/inverse.mcv --trials 200 --all)
 mathc_cli_test("diff: the dual qinv with conjugates breaks the two-sided inverse" 1
-  "^cquat.dual_qinv_left +proved -> conditional when Ar0\\^2\\+Ar1\\^2\\+Ar2\\^2\\+Ar3\\^2-1 = 0  BROKEN \\(held before\\)$"
+  "^cquat.dual_qinv_left +proved -> conditional when sumsq\\(real\\(A\\)\\) - 1 = 0  BROKEN \\(held before\\)$"
   diff --variant ${variants}/dual_qinv_conjugate.variant ${suites}/cquat.mcv --trials 200)
 mathc_cli_test("diff: the default qinv as printed breaks the complex IK" 1
   "^ik.complex_solution_1 +proved -> refuted  BROKEN \\(held before\\)$"

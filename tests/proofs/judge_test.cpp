@@ -24,7 +24,7 @@ numeric_evidence trials(std::size_t n) {
 }
 
 counterexample exact_counter() {
-  return counterexample{{{"U", false, {{0, 0}, {0, 0}, {0, 0}, {1, 0}}, {}}}, {}, {"0", "0", "0", "2"}, true, "U=0,0,0,1"};
+  return counterexample{{{"U", false, {{0, 0}, {0, 0}, {0, 0}, {1, 0}}, {}}}, {}, {"0", "0", "0", "2"}, true, "U=0,0,0,1", {}};
 }
 
 proof with(proof::status s) {
