@@ -58,7 +58,7 @@ mathc_cli_test("no command at all is a usage error" 2 "A subcommand is required"
 # beside long rationals (evidence.sh, for the replay tokens' `;`).
 add_test(NAME "mathc-verify: evidence shows both sides, in Math-c's notation"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/evidence.sh $<TARGET_FILE:mathc-verify>)
-mathc_cli_test("a scalar difference has no brackets" 1 "gives lhs - rhs = -1/12$"
+mathc_cli_test("a scalar difference has no brackets" 1 "k=1 gives lhs - rhs = -1/12  UNEXPECTED"
   prove "k/(k+3) == k/3" --vars "k : real" --replay "k=1")
 mathc_cli_test("a condition is written in Math-c" 1 "holds when U\\(3\\) \\* V\\(0\\) = 0"
   prove "U*V == (x0*V)^(U*x0) + [0 0 0 2*U(3)*V(0)]" --vars "U V : quat")
