@@ -19,6 +19,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cctype>
+
 #include <functional>
 #include <iostream>
 #include <memory>
@@ -108,6 +110,7 @@ struct expand_settings {
   std::string mode = "default";
   std::string format = "text";
   std::string collect;
+  std::string name;  ///< --name: a C function or a named LaTeX matrix
   bool factor = false;
   limit_settings bounds;
 };
@@ -120,9 +123,21 @@ int expand_command(const expand_settings& s, std::ostream& out, std::ostream& er
   if (!s.collect.empty()) options.collect = s.collect;
   options.factor = s.factor;
   sym::expansion const e = sym::expansion_of(evaluated->value, options);
-  if (s.format == "latex") out << sym::to_latex(e);
+  bool identifier = !s.name.empty() && (std::isalpha(static_cast<unsigned char>(s.name[0])) || s.name[0] == '_');
+  for (char c : s.name) identifier = identifier && (std::isalnum(static_cast<unsigned char>(c)) || c == '_');
+  if (s.format == "c" && !s.name.empty() && !identifier) {
+    err << "mathc-verify expand: error: --name '" << s.name
+        << "' is not a C name (letters, digits and '_', not starting with a digit)\n";
+    return exit_bad_input;
+  }
+  if (!s.name.empty() && s.format != "c" && s.format != "latex") {
+    err << "mathc-verify expand: error: --name is for --format c (a function) or latex (a named matrix), not "
+        << s.format << "\n";
+    return exit_bad_input;
+  }
+  if (s.format == "latex") out << (s.name.empty() ? sym::to_latex(e) : sym::to_latex_matrix(e, s.name));
   else if (s.format == "json") out << expansion_json(e).dump() << "\n";
-  else if (s.format == "c") out << sym::to_c(e);
+  else if (s.format == "c") out << (s.name.empty() ? sym::to_c(e) : sym::to_c_function(e, s.name));
   else out << sym::to_text(e);
   return exit_ok;
 }
@@ -140,6 +155,9 @@ action add_expand_command(CLI::App& app) {
   auto* collect = cmd->add_option("--collect", s->collect, "Group the terms by the components of this input")
                       ->type_name("NAME");
   cmd->add_flag("--factor", s->factor, "Factor each component (and the common denominator)")->excludes(collect);
+  cmd->add_option("--name", s->name,
+                  "With --format c, a whole C function of this name; with latex, the value as one named matrix")
+      ->type_name("NAME");
   add_limit_options(*cmd, s->bounds, "the expansion");
   cmd->footer(
       "An input U : quat is [U0 U1 U2 U3], A : cquat is [Ar0+i*Ai0 ...], z : complex is zr+i*zi, k : real is k.\n"
@@ -147,7 +165,8 @@ action add_expand_command(CLI::App& app) {
       "print the same lines. A rational result is shown over a common denominator d; a complex one as its real\n"
       "(re) and imaginary (im) parts.\n"
       "Example: mathc-verify expand 'U*V' --vars 'U V : quat'\n"
-      "         mathc-verify expand 'qinv(U)' --vars 'U : quat' --format latex");
+      "         mathc-verify expand 'qinv(U)' --vars 'U : quat' --format latex\n"
+      "         mathc-verify expand 'U*V' --vars 'U V : quat' --format c --name cb_product");
   return [s] {
     return run_bounded("expand", s->bounds.limits(), [&](std::ostream& out, std::ostream& err) { return expand_command(*s, out, err); });
   };

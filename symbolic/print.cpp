@@ -634,6 +634,29 @@ std::string to_latex(const expansion& e) {
   return out + "\\end{align}\n";
 }
 
+std::string to_latex_matrix(const expansion& e, const std::string& name) {
+  printer const p = make_printer(e, print_style::latex);
+  auto const element = [&](std::size_t k) {
+    std::string const re = p.str(e.re[k]);
+    if (!e.complex || e.im[k].is_zero()) return re;
+    std::string const im = p.str(e.im[k]);
+    bool const sum = is_a<GiNaC::add>(e.im[k]);
+    std::string const i = (sum ? "\\left(" + im + "\\right)" : im) + " i";
+    if (e.re[k].is_zero()) return i;
+    return re + (i[0] == '-' ? " " : " + ") + i;
+  };
+  std::string out = name + " = ";
+  if (!e.denominator.is_equal(1)) out += "\\frac{1}{" + p.str(e.denominator) + "} ";
+  if (e.re.size() == 1) return out + element(0) + "\n";
+  out += "\\begin{pmatrix}\n";
+  for (std::size_t r = 0; r < e.rows; ++r) {
+    out += "  ";
+    for (std::size_t c = 0; c < e.cols; ++c) out += (c ? " & " : "") + element(c * e.rows + r);
+    out += r + 1 < e.rows ? " \\\\\n" : "\n";
+  }
+  return out + "\\end{pmatrix}\n";
+}
+
 expansion_texts texts_of(const expansion& e) {
   printer const p = make_printer(e, print_style::text);
   std::string const den = e.denominator.is_equal(1) ? "" : p.operand(e.denominator);
@@ -644,7 +667,11 @@ expansion_texts texts_of(const expansion& e) {
   return out;
 }
 
-std::string to_c(const expansion& e) {
+namespace {
+
+/// to_c()'s statements, writing component k's part (0 real, 1 imaginary) to `target(k, part)`.
+template <class Target>
+std::string c_statements(const expansion& e, Target target) {
   std::vector<ex> parts = parts_of(e);
   bool const has_denominator = !e.denominator.is_equal(1);
   ex denominator = e.denominator;
@@ -700,13 +727,69 @@ std::string to_c(const expansion& e) {
   std::string const d = denominator_name(e);
   if (has_denominator) out += "const double " + d + " = " + p.str(denominator) + ";\n";
   named.denominator = denominator;
-  for (std::size_t k = 0, j = 0; k < e.re.size(); ++k) {
-    for (int part = 0; part < (e.complex ? 2 : 1); ++part) {
-      std::string const target = e.complex ? (part ? "r_im" : "r_re") : "r";
-      out += target + "[" + std::to_string(k) + "] = " + component_text(p, named, parts[j++], d) + ";\n";
-    }
-  }
+  for (std::size_t k = 0, j = 0; k < e.re.size(); ++k)
+    for (int part = 0; part < (e.complex ? 2 : 1); ++part)
+      out += target(k, part) + " = " + component_text(p, named, parts[j++], d) + ";\n";
   return out;
+}
+
+}  // namespace
+
+std::string to_c(const expansion& e) {
+  return c_statements(e, [&](std::size_t k, int part) {
+    return std::string(e.complex ? (part ? "r_im" : "r_re") : "r") + "[" + std::to_string(k) + "]";
+  });
+}
+
+std::string to_c_function(const expansion& e, const std::string& name) {
+  // Only the components the result uses are unpacked: a C compiler warns of the others.
+  std::set<std::string> used, taken{name};
+  for (const ex& x : parts_of(e))
+    for (auto it = x.preorder_begin(); it != x.preorder_end(); ++it)
+      if (is_a<GiNaC::symbol>(*it)) used.insert(ex_to<GiNaC::symbol>(*it).get_name());
+  for (auto it = e.denominator.preorder_begin(); it != e.denominator.preorder_end(); ++it)
+    if (is_a<GiNaC::symbol>(*it)) used.insert(ex_to<GiNaC::symbol>(*it).get_name());
+  for (const auto& v : e.options.variables) {
+    taken.insert(v.name);
+    for (const auto& n : symbol_names(v)) taken.insert(n);
+  }
+  std::string result = "r";
+  while (taken.count(result)) result += "_";
+  std::vector<std::string> params, unpack;
+  for (const auto& v : e.options.variables) {
+    std::vector<std::string> const symbols = symbol_names(v);
+    switch (v.kind) {
+      case lang::input_kind::real: params.push_back("double " + v.name); continue;
+      case lang::input_kind::complex: params.push_back("const double " + v.name + "[2]"); break;
+      case lang::input_kind::quat: params.push_back("const double " + v.name + "[4]"); break;
+      case lang::input_kind::cquat: params.push_back("const double " + v.name + "[4][2]"); break;
+    }
+    std::string line;
+    for (std::size_t k = 0; k < symbols.size(); ++k) {
+      if (!used.count(symbols[k])) continue;
+      // A cquat's symbols are Ar0..Ar3 then Ai0..Ai3: element k % 4, part k / 4.
+      std::string const element = v.kind == lang::input_kind::cquat
+                                      ? "[" + std::to_string(k % 4) + "][" + std::to_string(k / 4) + "]"
+                                      : "[" + std::to_string(k) + "]";
+      line += (line.empty() ? "  const double " : ", ") + symbols[k] + " = " + v.name + element;
+    }
+    if (!line.empty()) unpack.push_back(line + ";");
+  }
+  bool const returned = !e.complex && e.re.size() == 1;
+  if (!returned)
+    params.push_back("double " + result + "[" + std::to_string(e.re.size()) + "]" + (e.complex ? "[2]" : ""));
+  std::string out = std::string(returned ? "double " : "void ") + name + "(";
+  for (std::size_t k = 0; k < params.size(); ++k) out += (k ? ", " : "") + params[k];
+  out += ") {\n";
+  for (const auto& line : unpack) out += line + "\n";
+  std::string const body = c_statements(e, [&](std::size_t k, int part) {
+    if (returned) return "const double " + result;
+    return result + "[" + std::to_string(k) + "]" + (e.complex ? "[" + std::to_string(part) + "]" : "");
+  });
+  std::istringstream lines(body);
+  for (std::string line; std::getline(lines, line);) out += "  " + line + "\n";
+  if (returned) out += "  return " + result + ";\n";
+  return out + "}\n";
 }
 
 }  // namespace mathc::sym

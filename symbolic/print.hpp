@@ -92,4 +92,15 @@ expansion_texts texts_of(const expansion& e);
 /// complex value), column-major.
 std::string to_c(const expansion& e);
 
+/// A complete C function `name` of the declared inputs, in their order, with the statements of to_c():
+///   double name(const double U[4])                             a real scalar, returned
+///   void name(const double U[4], const double V[4], double r[4])  r column-major
+/// A real input is `double k`, a complex one `const double z[2]` (real, imaginary), a cquat `const double A[4][2]`;
+/// a complex result is `double r[n][2]`.
+std::string to_c_function(const expansion& e, const std::string& name);
+
+/// LaTeX of the value as one object named `name`: `name = \begin{pmatrix} ... \end{pmatrix}` (a scalar bare, a
+/// common denominator as a fraction before the matrix); needs amsmath.
+std::string to_latex_matrix(const expansion& e, const std::string& name);
+
 }  // namespace mathc::sym

@@ -9,6 +9,20 @@ add_test(NAME "mathc-verify: docs/expand.md examples print what they show"
 mathc_cli_test("docs/expand.md transcripts run as doctests" 0 "doctest: [0-9]+ passed, 0 failed"
   doctest ${PROJECT_SOURCE_DIR}/docs/expand.md)
 
+# --name: a whole C function, compiled and held against the REPL; a named LaTeX matrix.
+find_program(MATHC_PYTHON3 python3)
+find_program(MATHC_CC NAMES cc gcc clang)
+if(MATHC_PYTHON3 AND MATHC_CC)
+  add_test(NAME "mathc-verify: expand --format c --name is a function that compiles and agrees with the REPL"
+           COMMAND ${MATHC_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/c_function.py $<TARGET_FILE:mathc-verify> ${MATHC_CC})
+endif()
+mathc_cli_test("expand --format latex --name writes a named pmatrix" 0 "^W = \\\\begin\\{pmatrix\\}$"
+  expand "U*V" --vars "U V : quat" --format latex --name W)
+mathc_cli_test("expand --name must be a C name for C" 2 "error: --name '2x' is not a C name"
+  expand "U" --vars "U : quat" --format c --name 2x)
+mathc_cli_test("expand --name is not for text" 2 "error: --name is for --format c \\(a function\\) or latex"
+  expand "U" --vars "U : quat" --name f)
+
 mathc_cli_test("expand prints the CB product in a fixed term order" 0 "^\\[1\\] = -U0\\*V1\\+U1\\*V0-U2\\*V3\\+U3\\*V2$"
   expand "U*V" --vars "U V : quat")
 mathc_cli_test("expand shows a common denominator once" 0 "^d = U0\\^2\\+U1\\^2\\+U2\\^2\\+U3\\^2$"
