@@ -19,6 +19,8 @@ option(MATHC_BUILD_BENCHMARKS "Build the Google Benchmark programs in tests/benc
 option(MATHC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer." OFF)
 option(MATHC_PCH "Precompile the heavy dependency headers (the sanitizer build uses it to build in half the time)." OFF)
 option(MATHC_FUZZ "Build the libFuzzer target in tests/fuzz (clang; implies MATHC_SANITIZE)." OFF)
+option(MATHC_NUMERIC_ONLY "Build and install only mathc::lang and mathc::core, the numeric algebra: Eigen is all they need."
+       OFF)
 if(MATHC_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "MATHC_FUZZ needs clang: cmake -DCMAKE_CXX_COMPILER=clang++ (Debian: clang, libclang-rt-14-dev)")
@@ -37,17 +39,19 @@ find_package(Eigen3 3.3 NO_MODULE QUIET)
 if(NOT Eigen3_FOUND)
   message(FATAL_ERROR "Eigen3 not found: install the Debian package libeigen3-dev")
 endif()
-find_package(PkgConfig QUIET)
-if(NOT PKG_CONFIG_FOUND)
-  message(FATAL_ERROR "pkg-config not found: install the Debian package pkg-config")
-endif()
-pkg_check_modules(CLN QUIET IMPORTED_TARGET cln)
-if(NOT CLN_FOUND)
-  message(FATAL_ERROR "CLN not found: install the Debian package libcln-dev")
-endif()
-pkg_check_modules(GINAC QUIET IMPORTED_TARGET ginac)
-if(NOT GINAC_FOUND)
-  message(FATAL_ERROR "GiNaC not found: install the Debian package libginac-dev")
+if(NOT MATHC_NUMERIC_ONLY)
+  find_package(PkgConfig QUIET)
+  if(NOT PKG_CONFIG_FOUND)
+    message(FATAL_ERROR "pkg-config not found: install the Debian package pkg-config")
+  endif()
+  pkg_check_modules(CLN QUIET IMPORTED_TARGET cln)
+  if(NOT CLN_FOUND)
+    message(FATAL_ERROR "CLN not found: install the Debian package libcln-dev")
+  endif()
+  pkg_check_modules(GINAC QUIET IMPORTED_TARGET ginac)
+  if(NOT GINAC_FOUND)
+    message(FATAL_ERROR "GiNaC not found: install the Debian package libginac-dev")
+  endif()
 endif()
 if(MATHC_BUILD_TESTS)
   find_package(Catch2 2.13 QUIET)
@@ -80,29 +84,40 @@ function(mathc_setup_target target)
 endfunction()
 
 add_subdirectory(core)
-add_subdirectory(symbolic)
-add_subdirectory(proofs)
-add_subdirectory(cli)
+if(NOT MATHC_NUMERIC_ONLY)
+  add_subdirectory(symbolic)
+  add_subdirectory(proofs)
+  add_subdirectory(cli)
+endif()
 
 # Installed: the program, the libraries with their headers (under include/mathc, as core/quat.hpp), the suites,
-# the docs, and a CMake package: find_package(mathc) gives mathc::lang, mathc::core, mathc::symbolic and
-# mathc::proofs, their dependencies found by mathcConfig.cmake.
+# the docs, the man page and bash completion, a CMake package and pkg-config files. find_package(mathc) gives
+# mathc::lang, mathc::core, mathc::symbolic and mathc::proofs, their dependencies found by mathcConfig.cmake;
+# pkg-config gives mathc (all four) and mathc-core (the numeric algebra). A numeric-only build installs
+# mathc::lang and mathc::core, their headers, mathc-core.pc, and a package that needs only Eigen.
 include(CMakePackageConfigHelpers)
-install(TARGETS mathc-verify mathc_lang mathc_core mathc_symbolic mathc_proofs EXPORT mathcTargets
-  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-foreach(dir core symbolic proofs)
-  install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mathc/${dir} FILES_MATCHING PATTERN "*.hpp")
-endforeach()
-install(DIRECTORY proofs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/mathc-verify/proofs FILES_MATCHING PATTERN "*.mcv")
-install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
-install(FILES README.md LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
 set(mathc_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/mathc)
-install(EXPORT mathcTargets NAMESPACE mathc:: DESTINATION ${mathc_cmake_dir})
-file(WRITE ${PROJECT_BINARY_DIR}/mathcConfig.cmake [=[
-# mathcConfig.cmake: the libraries of mathc-verify, with the dependencies their users link too.
-include(CMakeFindDependencyMacro)
+# The .pc files name their prefix relative to where they are: the installed tree can be moved, or packaged.
+set(mathc_pc_dir ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+file(RELATIVE_PATH mathc_pc_to_prefix /prefix/${mathc_pc_dir} /prefix)
+if(MATHC_NUMERIC_ONLY)
+  install(TARGETS mathc_lang mathc_core EXPORT mathcTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(DIRECTORY core/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mathc/core FILES_MATCHING PATTERN "*.hpp")
+  set(mathc_config_dependencies "find_dependency(Eigen3 3.3 NO_MODULE)")
+else()
+  install(TARGETS mathc-verify mathc_lang mathc_core mathc_symbolic mathc_proofs EXPORT mathcTargets
+    RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  foreach(dir core symbolic proofs)
+    install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mathc/${dir} FILES_MATCHING PATTERN "*.hpp")
+  endforeach()
+  install(DIRECTORY proofs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/mathc-verify/proofs FILES_MATCHING PATTERN "*.mcv")
+  install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
+  install(FILES README.md LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
+  install(FILES cli/mathc-verify.bash-completion DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
+          RENAME mathc-verify)
+  set(mathc_config_dependencies [=[
 find_dependency(Eigen3 3.3 NO_MODULE)
 find_dependency(PkgConfig)
 if(NOT TARGET PkgConfig::CLN)
@@ -111,12 +126,33 @@ endif()
 if(NOT TARGET PkgConfig::GINAC)
   pkg_check_modules(GINAC REQUIRED QUIET IMPORTED_TARGET ginac)
 endif()
-find_dependency(nlohmann_json 3)
-include("${CMAKE_CURRENT_LIST_DIR}/mathcTargets.cmake")
-]=])
+find_dependency(nlohmann_json 3)]=])
+  # pkg-config, the whole library: static archives, so FLINT and GMP, which proofs links, are named too.
+  configure_file(cli/mathc.pc.in ${PROJECT_BINARY_DIR}/mathc.pc @ONLY)
+  install(FILES ${PROJECT_BINARY_DIR}/mathc.pc DESTINATION ${mathc_pc_dir})
+endif()
+configure_file(core/mathc-core.pc.in ${PROJECT_BINARY_DIR}/mathc-core.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/mathc-core.pc DESTINATION ${mathc_pc_dir})
+install(EXPORT mathcTargets NAMESPACE mathc:: DESTINATION ${mathc_cmake_dir})
+file(WRITE ${PROJECT_BINARY_DIR}/mathcConfig.cmake
+  "# mathcConfig.cmake: the libraries of mathc-verify, with the dependencies their users link too.\n"
+  "include(CMakeFindDependencyMacro)\n${mathc_config_dependencies}\n"
+  "include(\"\${CMAKE_CURRENT_LIST_DIR}/mathcTargets.cmake\")\n")
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/mathcConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/mathcConfig.cmake ${PROJECT_BINARY_DIR}/mathcConfigVersion.cmake
   DESTINATION ${mathc_cmake_dir})
+
+# `cpack` in the build folder: a .deb of what is installed, whose dependencies are the Debian packages of the
+# shared libraries the program links (found by dpkg-shlibdeps, from dpkg-dev).
+set(CPACK_PACKAGE_NAME mathc-verify)
+set(CPACK_PACKAGE_CONTACT "mathc-verify developers")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Executable, checkable Math-c quaternion algebra: proofs, counterexamples, expansions")
+set(CPACK_GENERATOR DEB)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_SECTION math)
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+include(CPack)
 
 if(MATHC_BUILD_TESTS)
   enable_testing()
@@ -125,7 +161,7 @@ endif()
 if(MATHC_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
-if(MATHC_BUILD_BENCHMARKS)
+if(MATHC_BUILD_BENCHMARKS AND NOT MATHC_NUMERIC_ONLY)
   find_package(benchmark QUIET)
   if(benchmark_FOUND)
     add_subdirectory(tests/bench)

@@ -22,6 +22,13 @@ mathc_add_test(mathc_core_tests core
   LIBRARIES mathc::core
   SOURCES core/algebra_test.cpp core/examples_test.cpp core/errors_test.cpp)
 
+mathc_add_test(mathc_lang_tests lang
+  LIBRARIES mathc::core
+  SOURCES core/lang/lexer_test.cpp core/lang/parser_test.cpp core/lang/diagnostic_test.cpp core/lang/function_test.cpp)
+if(MATHC_NUMERIC_ONLY)  # the numeric algebra and the language alone
+  return()
+endif()
+
 mathc_add_test(mathc_symbolic_tests symbolic
   LIBRARIES mathc::symbolic nlohmann_json::nlohmann_json
   SOURCES symbolic/quat_test.cpp symbolic/hamilton_test.cpp symbolic/cb_test.cpp symbolic/inverse_test.cpp
@@ -33,9 +40,6 @@ if(MATHC_PDFLATEX)
   target_compile_definitions(mathc_symbolic_tests PRIVATE MATHC_PDFLATEX="${MATHC_PDFLATEX}")
 endif()
 
-mathc_add_test(mathc_lang_tests lang
-  LIBRARIES mathc::core
-  SOURCES core/lang/lexer_test.cpp core/lang/parser_test.cpp core/lang/diagnostic_test.cpp core/lang/function_test.cpp)
 
 add_subdirectory(cli)
 add_subdirectory(proofs)

@@ -91,6 +91,12 @@ endforeach()
 # Installed into a temporary prefix: find_package(mathc) from a small project, and the program run from elsewhere.
 add_test(NAME "mathc-verify: installed, found by find_package, run from anywhere"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install.sh ${PROJECT_BINARY_DIR})
+# A .deb from cpack, and a numeric-only build that needs Eigen alone (a build of its own: not again under the
+# sanitizers).
+if(NOT MATHC_SANITIZE)
+  add_test(NAME "mathc-verify: cpack makes a .deb; a numeric-only build needs Eigen alone"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+endif()
 
 # The REPL at a real terminal, a tmux pane (Debian: tmux); piped, through mathc_cli_test below.
 find_program(MATHC_TMUX tmux)

@@ -2,7 +2,8 @@
 # SPDX-License-Identifier: GPL-2.0-or-later
 # tests/cli/install.sh BUILD: installs the build into a temporary prefix, then, with only the prefix:
 #  - builds a small project with find_package(mathc) that computes a Hamilton product with mathc::core and with
-#    mathc::symbolic, runs it and checks what it prints;
+#    mathc::symbolic, runs it and checks what it prints; builds the same with pkg-config's mathc.pc;
+#  - reads the installed man page, and completes a command and an option with the installed bash completion;
 #  - moves the prefix, and runs the installed program from an empty folder: it finds its suites beside itself,
 #    and MATHC_PROOFS chooses others.
 set -euo pipefail
@@ -46,6 +47,32 @@ cmake --build "$work/consumer/build" >"$work/build.log" 2>&1 || fail "the consum
 out=$("$work/consumer/build/consumer")
 # GiNaC orders a product's factors by hash, which varies from run to run.
 [ "$out" = "$(printf '0 0 0 1\na*b')" ] || [ "$out" = "$(printf '0 0 0 1\nb*a')" ] || fail "the consumer printed: $out"
+
+# pkg-config: the same program, compiled by hand.
+export PKG_CONFIG_PATH="$work/prefix/lib/pkgconfig"
+pkg-config --exists mathc mathc-core || fail "no mathc.pc or mathc-core.pc: $(ls "$work/prefix/lib/pkgconfig" 2>&1)"
+# shellcheck disable=SC2046
+g++ "$work/consumer/main.cpp" -o "$work/by_pkg_config" $(pkg-config --cflags --libs mathc) ||
+  fail "the consumer does not build with pkg-config mathc: $(pkg-config --cflags --libs mathc)"
+out=$("$work/by_pkg_config")
+[ "$out" = "$(printf '0 0 0 1\na*b')" ] || [ "$out" = "$(printf '0 0 0 1\nb*a')" ] || fail "the pkg-config consumer printed: $out"
+
+# The man page has every command's options; the completion completes commands and a command's options.
+if command -v help2man >/dev/null; then
+  page="$work/prefix/share/man/man1/mathc-verify.1"
+  [ -f "$page" ] || fail "no man page"
+  for needle in 'SS repl' 'SS run' '\-\-trials' '\-\-exitfirst'; do
+    grep -q -- "$needle" "$page" || fail "the man page does not have $needle"
+  done
+fi
+completion="$work/prefix/share/bash-completion/completions/mathc-verify"
+[ -f "$completion" ] || fail "no bash completion"
+completions=$(bash -c '
+  source "$1"
+  COMP_WORDS=("$2" re); COMP_CWORD=1; _mathc_verify; echo "${COMPREPLY[*]}"
+  COMP_WORDS=("$2" run --tri); COMP_CWORD=2; _mathc_verify; echo "${COMPREPLY[*]}"
+  COMP_WORDS=("$2" run --color a); COMP_CWORD=3; _mathc_verify; echo "${COMPREPLY[*]}"' _ "$completion" "$work/prefix/bin/mathc-verify")
+[ "$completions" = "$(printf 'repl\n--trials\nauto always')" ] || fail "the completion offers: $completions"
 
 # Moved, and run from a folder with no proofs/: the suites beside the program.
 mv "$work/prefix" "$work/moved"
