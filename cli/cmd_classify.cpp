@@ -54,12 +54,9 @@ int classify_command(const classify_settings& s) {
     return exit_bad_input;
   }
   const proofs::suite& suite = loaded.suites.front();
-  std::vector<std::string> names;
-  for (const auto& id : suite.identities) names.push_back(proofs::qualified_name(id));
-
-  cli::progress_meter meter(err, names, ::isatty(STDERR_FILENO) == 1);
-  proofs::classification const c =
-      proofs::classify(suite, options, [&](std::size_t done, std::size_t total) { meter.update(done, total); });
+  cli::progress_meter meter(err, ::isatty(STDERR_FILENO) == 1 ? progress_style::line : progress_style::none);
+  proofs::classification const c = proofs::classify(
+      suite, options, [&](std::size_t done, std::size_t total, const proofs::result& r) { meter.update(done, total, r); });
   meter.finish();
   write_classification(out, c, *parse_classify_format(s.format), s.transpose);
   out << std::flush;

@@ -79,21 +79,19 @@ int diff_command(const diff_settings& s) {
     return exit_bad_input;
   }
   std::vector<const proofs::identity*> before_ids, after_ids;
-  std::vector<std::string> chosen_names;
   for (std::size_t k : chosen) {
     before_ids.push_back(all_before[k]);
     after_ids.push_back(all_after[k]);
-    chosen_names.push_back(names[k]);
   }
 
-  bool const terminal = ::isatty(STDERR_FILENO) == 1;
-  cli::progress_meter meter_before(err, chosen_names, terminal);
-  std::vector<proofs::result> const before =
-      proofs::run(before_ids, options, [&](std::size_t d, std::size_t t) { meter_before.update(d, t); });
+  auto const style = ::isatty(STDERR_FILENO) == 1 ? progress_style::line : progress_style::none;
+  cli::progress_meter meter_before(err, style);
+  std::vector<proofs::result> const before = proofs::run(
+      before_ids, options, [&](std::size_t d, std::size_t t, const proofs::result& r) { meter_before.update(d, t, r); });
   meter_before.finish();
-  cli::progress_meter meter_after(err, chosen_names, terminal);
-  std::vector<proofs::result> const after =
-      proofs::run(after_ids, options, [&](std::size_t d, std::size_t t) { meter_after.update(d, t); });
+  cli::progress_meter meter_after(err, style);
+  std::vector<proofs::result> const after = proofs::run(
+      after_ids, options, [&](std::size_t d, std::size_t t, const proofs::result& r) { meter_after.update(d, t, r); });
   meter_after.finish();
 
   std::vector<change> changes;

@@ -47,13 +47,11 @@ int prove_command(const prove_settings& s) {
   std::vector<proofs::suite> one;
   one.push_back(proofs::single_identity(s.statement, s.vars, mode, loaded_definitions(s.loads, variant)));
   std::vector<const proofs::identity*> const ids = proofs::identities_of(one);
-  std::vector<std::string> names;
-  for (const auto* id : ids) names.push_back(proofs::qualified_name(*id));
-
-  cli::progress_meter meter(err, names, ::isatty(STDERR_FILENO) == 1);
+  cli::progress_meter meter(err, ::isatty(STDERR_FILENO) == 1 ? progress_style::line : progress_style::none);
   cli::report rep;
   rep.seed = options.seed;
-  rep.results = proofs::run(ids, options, [&](std::size_t done, std::size_t total) { meter.update(done, total); });
+  rep.results = proofs::run(
+      ids, options, [&](std::size_t done, std::size_t total, const proofs::result& r) { meter.update(done, total, r); });
   meter.finish();
   rep.replay_command = [&](const proofs::result& r) {
     std::string command = "mathc-verify prove " + cli::shell_quote(s.statement);

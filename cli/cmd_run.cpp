@@ -74,11 +74,7 @@ int run_command(const run_settings& s) {
     return exit_bad_input;
   }
   std::vector<const proofs::identity*> chosen;
-  std::vector<std::string> chosen_names;
-  for (std::size_t k : proofs::select(names, s.filters, part)) {
-    chosen.push_back(all[k]);
-    chosen_names.push_back(names[k]);
-  }
+  for (std::size_t k : proofs::select(names, s.filters, part)) chosen.push_back(all[k]);
   if (options.replay && chosen.size() != 1) {
     err << "mathc-verify run: error: --replay checks one identity, and " << chosen.size()
         << " are selected: add --filter SUITE.NAME\n";
@@ -89,12 +85,13 @@ int run_command(const run_settings& s) {
   std::optional<proofs::baseline> before;
   if (!s.baseline.empty()) before = proofs::read_baseline(s.baseline);
 
-  cli::progress_meter meter(err, chosen_names, ::isatty(STDERR_FILENO) == 1);
+  cli::progress_meter meter(err, cli::progress_style_for_terminals());
   cli::report rep;
   rep.seed = options.seed;
   int stopped_by = 0;
   try {
-    rep.results = proofs::run(chosen, options, [&](std::size_t done, std::size_t total) { meter.update(done, total); });
+    rep.results = proofs::run(
+        chosen, options, [&](std::size_t done, std::size_t total, const proofs::result& r) { meter.update(done, total, r); });
   } catch (const proofs::interrupted& e) {
     stopped_by = e.signal();
     rep.results = e.decided();

@@ -416,17 +416,31 @@ void write_junit(std::ostream& out, const report& rep) {
   out << "</testsuites>\n";
 }
 
-progress_meter::progress_meter(std::ostream& out, std::vector<std::string> names, bool enabled, double delay)
-    : out_(out), names_(std::move(names)), enabled_(enabled), delay_(delay), start_(std::chrono::steady_clock::now()) {}
+progress_style progress_style_for_terminals() {
+  if (const char* chosen = std::getenv("MATHC_PROGRESS")) {
+    std::string_view const c = chosen;
+    if (c == "none") return progress_style::none;
+    if (c == "line") return progress_style::line;
+    if (c == "stream") return progress_style::stream;
+  }
+  if (::isatty(STDOUT_FILENO) != 1) return progress_style::stream;
+  return ::isatty(STDERR_FILENO) == 1 ? progress_style::line : progress_style::none;
+}
 
-void progress_meter::update(std::size_t done, std::size_t total) {
-  if (!enabled_) return;
+progress_meter::progress_meter(std::ostream& out, progress_style style, double delay)
+    : out_(out), style_(style), delay_(delay), start_(std::chrono::steady_clock::now()) {}
+
+void progress_meter::update(std::size_t done, std::size_t total, const result& r) {
+  std::string const counted = "[" + std::to_string(done) + "/" + std::to_string(total) + "] " + qualified_name(r);
+  if (style_ == progress_style::stream) {
+    out_ << counted << "  " << to_string(r.got) << (r.ok() ? "" : "  UNEXPECTED") << "\n" << std::flush;
+    return;
+  }
+  if (style_ != progress_style::line) return;
   std::chrono::duration<double> const elapsed = std::chrono::steady_clock::now() - start_;
   if (elapsed.count() < delay_) return;
   // \r and "erase to the end of the line" keep it to one line however long the previous name was.
-  out_ << "\r\033[K[" << done << "/" << total << "]";
-  if (done >= 1 && done <= names_.size()) out_ << " " << names_[done - 1];
-  out_ << std::flush;
+  out_ << "\r\033[K" << counted << std::flush;
   shown_ = true;
 }
 

@@ -71,21 +71,30 @@ void write_junit(std::ostream& out, const report& r);
 
 void write_report(std::ostream& out, const report& r, report_format format, bool colour);
 
-/// Progress of a run on one terminal line, `[12/40] cb.transform`, shown only once the run has taken more than
-/// `delay` seconds, and only when `enabled` (the CLI enables it when standard error is a terminal).
+/// How a run shows its progress on standard error while it decides.
+enum class progress_style {
+  none,
+  line,    ///< one terminal line, `[12/40] cb.transform`, rewritten as results come in
+  stream,  ///< a line per result in the order decided, `[12/40] cb.transform  proved`: for a log
+};
+
+/// `line` when standard error is a terminal and standard output too; `stream` when standard output is not a
+/// terminal (the report comes at the end, in a stable order; the stream shows the run as it goes); else none.
+/// $MATHC_PROGRESS set to none, line or stream chooses instead.
+progress_style progress_style_for_terminals();
+
+/// A run's progress in `style`; the line is shown only once the run has taken more than `delay` seconds.
 class progress_meter {
  public:
-  /// `names[k]` is the `suite.name` of the k-th identity decided.
-  progress_meter(std::ostream& out, std::vector<std::string> names, bool enabled, double delay = 1.0);
-  /// The run has decided `done` of `total`; a runner's progress callback.
-  void update(std::size_t done, std::size_t total);
+  progress_meter(std::ostream& out, progress_style style, double delay = 1.0);
+  /// A runner's progress callback: `r` is the `done`-th of `total` decided.
+  void update(std::size_t done, std::size_t total, const result& r);
   /// Clears the line, if one was shown.
   void finish();
 
  private:
   std::ostream& out_;
-  std::vector<std::string> names_;
-  bool enabled_;
+  progress_style style_;
   double delay_;
   bool shown_ = false;
   std::chrono::steady_clock::time_point start_;

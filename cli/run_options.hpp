@@ -20,7 +20,7 @@ namespace mathc::cli {
 struct decision_settings {
   std::size_t trials = 1000;
   std::string seed = std::to_string(proofs::default_seed);
-  int jobs = 1;
+  int jobs = 0;  // one per core
   limit_settings bounds;
   double max_terms = proofs::run_options{}.max_terms;
 };

@@ -116,7 +116,7 @@ classification tabulate(std::vector<result> results, std::uint64_t seed) {
 }
 
 classification classify(const suite& s, const run_options& options,
-                        const std::function<void(std::size_t, std::size_t)>& progress) {
+                        const progress_callback& progress) {
   std::vector<const identity*> ids;
   for (const auto& id : s.identities) ids.push_back(&id);
   return tabulate(run(ids, options, progress), options.seed);

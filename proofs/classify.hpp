@@ -49,7 +49,7 @@ classification tabulate(std::vector<result> results, std::uint64_t seed);
 /// Decides every identity of `s` with the runner (`options.jobs` at a time, `options.timeout` per proof) and
 /// tabulates them.
 classification classify(const suite& s, const run_options& options,
-                        const std::function<void(std::size_t, std::size_t)>& progress = {});
+                        const progress_callback& progress = {});
 
 /// Every cell's verdict meets the file's expectation.
 bool all_ok(const classification& c);

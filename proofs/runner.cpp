@@ -134,7 +134,7 @@ bool has_final(const std::vector<std::string>& messages) {
 result decide(const identity& id, const run_options& options) { return decide_stages(id, options, stages::all, {}); }
 
 std::vector<result> run(const std::vector<const identity*>& ids, const run_options& options,
-                        const std::function<void(std::size_t, std::size_t)>& progress) {
+                        const progress_callback& progress) {
   signal_watch const watch;
   std::vector<std::optional<result>> results(ids.size());
   std::vector<slot> slots;
@@ -160,7 +160,7 @@ std::vector<result> run(const std::vector<const identity*>& ids, const run_optio
     first_unexpected = first_unexpected || (options.exit_first && !r.ok());
     results[index] = std::move(r);
     ++done;
-    if (progress) progress(done, ids.size());
+    if (progress) progress(done, ids.size(), *results[index]);
   };
   auto assign = [&](slot& s, std::size_t index, std::optional<follow_up> follow) {
     if (!s.process.send((follow ? "E" : "") + std::to_string(index))) return false;

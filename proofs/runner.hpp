@@ -34,12 +34,15 @@ class interrupted : public std::runtime_error {
   std::vector<result> decided_;
 };
 
+/// Called as each result comes in, in the order decided: `done` of `total` are decided, `r` last.
+using progress_callback = std::function<void(std::size_t done, std::size_t total, const result& r)>;
+
 /// Decides each identity, `options.jobs` at a time, each in a worker process (proofs/worker.hpp) stopped after
 /// `options.timeout` seconds or `options.max_memory` bytes; what the trials found still decides one whose proof
-/// did not finish. `progress(done, total)` is called as results come in. Results are in the order of `ids`.
+/// did not finish. `progress` is called as results come in. Results are in the order of `ids`.
 /// SIGINT or SIGTERM meanwhile stops the workers and throws `interrupted`. With `options.exit_first`, the first
 /// result that is not the expected verdict stops them too, and the identities not decided are left out.
 std::vector<result> run(const std::vector<const identity*>& ids, const run_options& options,
-                        const std::function<void(std::size_t, std::size_t)>& progress = {});
+                        const progress_callback& progress = {});
 
 }  // namespace mathc::proofs

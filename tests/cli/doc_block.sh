@@ -5,6 +5,8 @@
 # and its standard output is exactly the lines that follow the `$` line up to the closing code fence.
 # With `--line 'ARGS'` instead of ARGS..., the arguments are read from that text as a shell would, quotes and all.
 set -u
+# What a terminal shows: a run's progress, streamed when the output is not a terminal, is not part of it.
+export MATHC_PROGRESS=none
 doc=$1 status=$2 binary=$3
 shift 3
 if [ "${1:-}" = --line ]; then

@@ -13,6 +13,8 @@
 #   | product | ...
 #   <!-- end -->
 set -u
+# What a terminal shows: a run's progress, streamed when the output is not a terminal, is not part of it.
+export MATHC_PROGRESS=none
 update=0
 if [ "${1:-}" = "--update" ]; then update=1; shift; fi
 exe=$1 dir=$2

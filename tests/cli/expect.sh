@@ -4,6 +4,8 @@
 # input when given) and passes when it exits with STATUS and its output, stdout and stderr together, matches the
 # extended regular expression PATTERN.
 set -u
+# What a terminal shows: a run's progress, streamed when the output is not a terminal, is not part of it.
+export MATHC_PROGRESS=none
 status=$1 pattern=$2
 shift 2
 input=/dev/null

@@ -101,8 +101,9 @@ holds rebracketed: A^B^C^D^E^F^G^H^I^J == A^(B^(C^(D^(E^(F^(G^(H^(I^J)))))))) gi
 holds later: A == A
 EOF
   for sig in INT TERM; do
-    # With --max-terms 1e300, the case split expands the whole residual in GiNaC: minutes.
-    "$bin" run "$work/slow.mcv" --timeout 100 --max-terms 1e300 >out.txt 2>err.txt &
+    # With --max-terms 1e300, the case split expands the whole residual in GiNaC: minutes. One worker, so that
+    # `later` waits behind it.
+    "$bin" run "$work/slow.mcv" --jobs 1 --timeout 100 --max-terms 1e300 >out.txt 2>err.txt &
     pid=$!
     sleep 2
     kill -$sig $pid

@@ -441,24 +441,38 @@ TEST_CASE("shell quoting of replay commands", "[proofs][report]") {
   CHECK(cli::shell_quote("") == "''");
 }
 
-TEST_CASE("progress shows on one line once a run has taken its delay", "[proofs][report][progress]") {
+TEST_CASE("progress shows on one line once a run has taken its delay, or as a stream", "[proofs][report][progress]") {
   std::ostringstream out;
-  SECTION("enabled, past the delay") {
-    cli::progress_meter meter(out, {"cb.transform", "cb.associative"}, true, 0);
-    meter.update(1, 2);
-    meter.update(2, 2);
+  proofs::result transform, associative;
+  transform.suite = associative.suite = "cb";
+  transform.name = "transform";
+  transform.got = proofs::verdict::proved;
+  associative.name = "associative";
+  associative.got = proofs::verdict::proved;  // expected holds by default: unexpected for `fails`
+  associative.expected = proofs::expectation::fails;
+  SECTION("a line, past the delay: the one just decided, whichever it is") {
+    cli::progress_meter meter(out, cli::progress_style::line, 0);
+    meter.update(1, 2, associative);
+    meter.update(2, 2, transform);
     meter.finish();
-    CHECK(out.str() == "\r\033[K[1/2] cb.transform\r\033[K[2/2] cb.associative\r\033[K");
+    CHECK(out.str() == "\r\033[K[1/2] cb.associative\r\033[K[2/2] cb.transform\r\033[K");
   }
-  SECTION("not before the delay") {
-    cli::progress_meter meter(out, {"cb.transform"}, true, 3600);
-    meter.update(1, 1);
+  SECTION("a stream, a line per result in the order decided, from the start") {
+    cli::progress_meter meter(out, cli::progress_style::stream, 3600);
+    meter.update(1, 2, associative);
+    meter.update(2, 2, transform);
+    meter.finish();
+    CHECK(out.str() == "[1/2] cb.associative  proved  UNEXPECTED\n[2/2] cb.transform  proved\n");
+  }
+  SECTION("a line not before the delay") {
+    cli::progress_meter meter(out, cli::progress_style::line, 3600);
+    meter.update(1, 1, transform);
     meter.finish();
     CHECK(out.str().empty());
   }
-  SECTION("not when disabled (standard error is not a terminal)") {
-    cli::progress_meter meter(out, {"cb.transform"}, false, 0);
-    meter.update(1, 1);
+  SECTION("nothing with none") {
+    cli::progress_meter meter(out, cli::progress_style::none, 0);
+    meter.update(1, 1, transform);
     meter.finish();
     CHECK(out.str().empty());
   }
