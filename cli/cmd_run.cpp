@@ -6,6 +6,7 @@
 #include "cli/run_options.hpp"
 #include "cli/suggest.hpp"
 
+#include "cli/last_failed.hpp"
 #include "proofs/baseline.hpp"
 #include "cli/report.hpp"
 #include "proofs/runner.hpp"
@@ -34,6 +35,7 @@ struct run_settings : engine_settings {
   std::string shard = "1/1";
   std::string format = "text";
   std::string baseline, write_baseline;
+  bool last_failed = false;
   std::string replay;
 };
 
@@ -75,6 +77,17 @@ int run_command(const run_settings& s) {
   }
   std::vector<const proofs::identity*> chosen;
   for (std::size_t k : proofs::select(names, s.filters, part)) chosen.push_back(all[k]);
+  std::string const cache = last_failed_path(!s.baseline.empty() ? s.baseline : s.write_baseline);
+  std::set<std::string> const failed_before = read_last_failed(cache);
+  if (s.last_failed) {
+    std::vector<const proofs::identity*> failed;
+    for (const auto* id : chosen)
+      if (failed_before.count(proofs::qualified_name(*id))) failed.push_back(id);
+    if (failed.empty())
+      err << "mathc-verify run: no identity failed last time (" << cache << "): deciding all " << chosen.size() << "\n";
+    else
+      chosen = std::move(failed);
+  }
   if (options.replay && chosen.size() != 1) {
     err << "mathc-verify run: error: --replay checks one identity, and " << chosen.size()
         << " are selected: add --filter SUITE.NAME\n";
@@ -119,6 +132,7 @@ int run_command(const run_settings& s) {
   if (cut_short && !stopped_by)
     err << "mathc-verify run: stopped at the first unexpected verdict (-x): " << rep.results.size() << " of "
         << chosen.size() << " identities decided\n";
+  if (!stopped_by && !options.replay) write_last_failed(cache, failed_before, rep.results);
   if (stopped_by) {
     // What was decided is reported; a partial run writes no baseline.
     err << "mathc-verify run: interrupted by SIG" << ::sigabbrev_np(stopped_by) << ": " << rep.results.size() << " of "
@@ -241,6 +255,9 @@ action add_run_command(CLI::App& app) {
   cmd->add_option("--write-baseline", s->write_baseline, "Record every verdict and condition in FILE (atomically)")
       ->type_name("FILE");
   cmd->add_flag("-x,--exitfirst", s->exit_first, "Stop at the first identity whose verdict is not the expected one");
+  cmd->add_flag("--lf,--last-failed", s->last_failed,
+                "Decide only the identities that failed last time (all when none did); the names are kept in\n"
+                "FILE.lastfailed beside --baseline/--write-baseline FILE, else in .mathc-verify-lastfailed");
   cmd->add_option("--durations", s->durations, "After the report, list the N slowest identities and their seconds")
       ->type_name("N");
   cmd->add_option("--replay", s->replay, "Check a counterexample's inputs only, from a report's replay line")

@@ -91,6 +91,9 @@ endforeach()
 # Installed into a temporary prefix: find_package(mathc) from a small project, and the program run from elsewhere.
 add_test(NAME "mathc-verify: installed, found by find_package, run from anywhere"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install.sh ${PROJECT_BINARY_DIR})
+# run --last-failed and its cache.
+add_test(NAME "mathc-verify: run --last-failed decides what failed last time"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/last_failed.sh $<TARGET_FILE:mathc-verify>)
 # A .deb from cpack, and a numeric-only build that needs Eigen alone (a build of its own: not again under the
 # sanitizers).
 if(NOT MATHC_SANITIZE)
