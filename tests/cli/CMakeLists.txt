@@ -117,6 +117,10 @@ foreach(case printer located layers)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/architecture.sh $<TARGET_FILE:mathc-verify> ${PROJECT_SOURCE_DIR} ${case})
 endforeach()
 
+# Every `$ ...` example of docs/repl.md prints exactly what the page shows.
+add_test(NAME "mathc-verify: docs/repl.md examples print what they show"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/doc_commands.sh $<TARGET_FILE:mathc-verify> ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_SOURCE_DIR}/docs/repl.md)
 # Every `$ mathc-verify ...` example of docs/suites.md prints exactly what the page shows.
 add_test(NAME "mathc-verify: docs/suites.md examples print what they show"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/doc_commands.sh $<TARGET_FILE:mathc-verify> ${PROJECT_SOURCE_DIR}
