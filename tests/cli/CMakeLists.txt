@@ -99,6 +99,8 @@ add_test(NAME "mathc-verify: run --last-failed decides what failed last time"
 if(NOT MATHC_SANITIZE)
   add_test(NAME "mathc-verify: cpack makes a .deb; a numeric-only build needs Eigen alone"
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+  # cpack first brings the build up to date (its preinstall step): not while other tests run the program.
+  set_tests_properties("mathc-verify: cpack makes a .deb; a numeric-only build needs Eigen alone" PROPERTIES RUN_SERIAL TRUE)
 endif()
 
 # The REPL at a real terminal, a tmux pane (Debian: tmux); piped, through mathc_cli_test below.
