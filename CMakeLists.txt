@@ -100,6 +100,11 @@ set(mathc_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/mathc)
 # The .pc files name their prefix relative to where they are: the installed tree can be moved, or packaged.
 set(mathc_pc_dir ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 file(RELATIVE_PATH mathc_pc_to_prefix /prefix/${mathc_pc_dir} /prefix)
+# Libraries built with the sanitizers need them at the link of whatever uses them.
+set(mathc_pc_link_options "")
+if(MATHC_SANITIZE)
+  set(mathc_pc_link_options " -fsanitize=address,undefined,float-cast-overflow")
+endif()
 if(MATHC_NUMERIC_ONLY)
   install(TARGETS mathc_lang mathc_core EXPORT mathcTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
   install(DIRECTORY core/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mathc/core FILES_MATCHING PATTERN "*.hpp")
