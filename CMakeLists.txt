@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-2.0-or-later
 # mathc-verify: the Math-c quaternion algebra, numeric (Eigen) and symbolic (GiNaC), checked against itself.
 cmake_minimum_required(VERSION 3.19)
-project(mathc-verify VERSION 0.1.0 LANGUAGES CXX)
+project(mathc-verify VERSION 0.1.0 LANGUAGES C CXX)  # C: the bridge to Calcium, whose headers are C only
 
 if(CMAKE_SOURCE_DIR STREQUAL CMAKE_BINARY_DIR)
   message(FATAL_ERROR "in-source builds are not supported: use cmake -S . -B build")
@@ -51,6 +51,25 @@ if(NOT MATHC_NUMERIC_ONLY)
   pkg_check_modules(GINAC QUIET IMPORTED_TARGET ginac)
   if(NOT GINAC_FOUND)
     message(FATAL_ERROR "GiNaC not found: install the Debian package libginac-dev")
+  endif()
+  # FLINT's multivariate polynomials, for the gcds and factors of proofs (proofs/polynomial.hpp); Arb's balls and
+  # Calcium's exact numbers, for the certified decisions about constants (symbolic/certified.hpp). Debian ships
+  # no CMake package for them.
+  find_path(FLINT_INCLUDE_DIR flint/fmpz_mpoly_factor.h)
+  find_library(FLINT_LIBRARY flint)
+  find_library(GMP_LIBRARY gmp)  # FLINT's inline functions call GMP's
+  if(NOT FLINT_INCLUDE_DIR OR NOT FLINT_LIBRARY OR NOT GMP_LIBRARY)
+    message(FATAL_ERROR "FLINT not found: install the Debian package libflint-dev")
+  endif()
+  find_path(ARB_INCLUDE_DIR arb.h)
+  find_library(ARB_LIBRARY NAMES flint-arb arb)
+  if(NOT ARB_INCLUDE_DIR OR NOT ARB_LIBRARY)
+    message(FATAL_ERROR "Arb not found: install the Debian package libflint-arb-dev")
+  endif()
+  find_path(CALCIUM_INCLUDE_DIR ca.h PATH_SUFFIXES calcium)
+  find_library(CALCIUM_LIBRARY calcium)
+  if(NOT CALCIUM_INCLUDE_DIR OR NOT CALCIUM_LIBRARY)
+    message(FATAL_ERROR "Calcium not found: install the Debian package libcalcium-dev")
   endif()
 endif()
 if(MATHC_BUILD_TESTS)

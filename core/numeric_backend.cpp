@@ -46,9 +46,11 @@ num::cquat complexified(const num::quat& q) { return q.cast<complex>(); }
 
 }  // namespace
 
-std::optional<complex> numeric_backend::as_constant(const element& e) const {
+std::optional<double> numeric_backend::as_integer(const element& e) const {
   if (e.size() == 0 || !(e == e(0)).all()) return std::nullopt;
-  return e(0);
+  complex const k = e(0);
+  if (k.imag() != 0 || std::floor(k.real()) != k.real()) throw error(num::format_number(k) + " is not an integer");
+  return k.real();
 }
 
 numeric_backend::element numeric_backend::divide(const element& a, const element& b) const {

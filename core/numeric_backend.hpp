@@ -31,7 +31,8 @@ class numeric_backend {
 
   element constant(std::complex<double> c) const { return element::Constant(lanes_, c); }
   element pi() const { return constant(std::acos(-1.0)); }
-  std::optional<std::complex<double>> as_constant(const element& e) const;
+  /// The double every trial holds, when it is the same integer in all (the numeric semantics: 1 + 1e-20 is 1).
+  std::optional<double> as_integer(const element& e) const;
 
   element add(const element& a, const element& b) const { return a + b; }
   element subtract(const element& a, const element& b) const { return a - b; }

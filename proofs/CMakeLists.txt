@@ -4,14 +4,6 @@ find_package(nlohmann_json 3 QUIET)
 if(NOT nlohmann_json_FOUND)
   message(FATAL_ERROR "nlohmann_json not found: install the Debian package nlohmann-json3-dev")
 endif()
-# FLINT's multivariate polynomials, for the gcds and factors of proofs (proofs/polynomial.hpp). Debian ships no
-# CMake package for it.
-find_path(FLINT_INCLUDE_DIR flint/fmpz_mpoly_factor.h)
-find_library(FLINT_LIBRARY flint)
-find_library(GMP_LIBRARY gmp)  # FLINT's inline functions call GMP's
-if(NOT FLINT_INCLUDE_DIR OR NOT FLINT_LIBRARY OR NOT GMP_LIBRARY)
-  message(FATAL_ERROR "FLINT not found: install the Debian package libflint-dev")
-endif()
 # cli/ and tests/ link it by name too; an imported target is otherwise seen only in this directory.
 set_target_properties(nlohmann_json::nlohmann_json PROPERTIES IMPORTED_GLOBAL TRUE)
 

@@ -5,6 +5,7 @@
 #include "proofs/shrink.hpp"
 #include "proofs/sides.hpp"
 #include "proofs/variety.hpp"
+#include "symbolic/certified.hpp"
 #include "symbolic/symbolic_backend.hpp"
 
 #include <algorithm>
@@ -24,7 +25,7 @@ std::vector<ex> condition_equations(const identity& id) {
   for (std::size_t k = 0; k < s.given_lhs->size(); ++k)
     for (const ex& d : {s.given_lhs->elements[k].re - s.given_rhs->elements[k].re,
                         s.given_lhs->elements[k].im - s.given_rhs->elements[k].im}) {
-      ex const n = GiNaC::numer(GiNaC::normal(d)).expand();
+      ex const n = sym::without_zero_coefficients(GiNaC::numer(GiNaC::normal(d)));
       if (!n.is_zero()) out.push_back(n);
     }
   return out;
@@ -59,9 +60,17 @@ std::vector<exact_sample> samples_on(const identity& id, const std::vector<ex>& 
       int const kind = a % 4;
       int const range = kind == 0 ? 3 : kind == 1 ? 4 : kind == 2 ? 20 : 1000;
       std::uniform_int_distribution<int> draw(-range, range);
-      std::optional<GiNaC::exmap> const p = point_on(
-          part, symbols, [&](const ex&) { return kind == 1 ? ex(GiNaC::numeric(draw(rng), 5)) : ex(draw(rng)); },
-          static_cast<unsigned>(rng()));
+      auto drawn = [&](const ex&) { return kind == 1 ? ex(GiNaC::numeric(draw(rng), 5)) : ex(draw(rng)); };
+      std::optional<GiNaC::exmap> p = point_on(part, symbols, drawn, static_cast<unsigned>(rng()));
+      // A set of a lower dimension (sumsq(U) = 0, Motzkin's polynomial = 0): univariate roots, with values
+      // drawn from 0, 1, -1, 2, -2 mostly, as such sets lie on coordinate planes and at small integers. Finding
+      // no root is cheap, so it is tried a few times.
+      std::discrete_distribution<int> small({8, 3, 3, 1, 1, 1});
+      for (int tries = 0; !p && kind == 0 && tries < 8; ++tries)
+        p = point_by_roots(part, symbols, [&](const ex& s) {
+          int const k = small(rng);
+          return k == 5 ? drawn(s) : ex(k == 0 ? 0 : k == 1 ? 1 : k == 2 ? -1 : k == 3 ? 2 : -2);
+        }, static_cast<unsigned>(rng()));
       if (!p) continue;
       bool const is_rational = is_rational_point(*p);
       if (!is_rational && other.size() >= count) continue;

@@ -4,6 +4,8 @@
 #include "core/lang/backend.hpp"
 #include "core/lang/error.hpp"
 #include "proofs/sides.hpp"
+#include "symbolic/format.hpp"
+#include "symbolic/symbolic_backend.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -13,6 +15,17 @@ namespace {
 
 /// No exponent is expanded beyond this: past it the bound is no use, and the products would overflow.
 constexpr double max_exponent = 1e6;
+
+/// A constant's value is kept only while its numerator and denominator have at most this many bits: past it,
+/// the value is unknown, which costs a bound (an exponent) and never gives a wrong one.
+constexpr long max_value_bits = 4096;
+
+std::optional<GiNaC::numeric> bounded(const GiNaC::numeric& v) {
+  GiNaC::numeric const re = v.real(), im = v.imag();
+  for (const GiNaC::numeric& part : {re, im})
+    if (part.numer().int_length() > max_value_bits || part.denom().int_length() > max_value_bits) return std::nullopt;
+  return v;
+}
 
 /// Term counts past this are all "too many": the estimate stays finite.
 double capped(double terms) { return std::min(terms, 1e300); }
@@ -73,16 +86,20 @@ degree degree_backend::input() const {
   return fresh(e);
 }
 
+// A literal's value is the exact rational the symbolic backend reads it as: (1e16+1) - 1e16 is 1, not 0.
 degree degree_backend::constant(std::complex<double> c) const {
   degree e;
-  e.value = c;
+  e.value = sym::decimal_value(c.real()) + GiNaC::I * sym::decimal_value(c.imag());
   return fresh(e);
 }
 
-degree degree_backend::pi() const { return constant(std::acos(-1.0)); }
+degree degree_backend::pi() const { return fresh(degree{}); }  // a constant, of no rational value
 
-std::optional<std::complex<double>> degree_backend::as_constant(const degree& e) const {
-  return e.constant() ? e.value : std::nullopt;
+std::optional<double> degree_backend::as_integer(const degree& e) const {
+  if (!e.constant()) return std::nullopt;
+  if (!e.value) throw error("a constant whose exact value the degree bound does not follow");
+  if (!e.value->is_integer()) throw error(sym::format_number(*e.value) + " is not an integer");
+  return e.value->to_double();
 }
 
 // p/P + q/Q over the least common multiple L of P and Q: (p*(L/P) + q*(L/Q))/L.
@@ -93,7 +110,7 @@ degree degree_backend::add(const degree& a, const degree& b) const {
   for (auto [factor, power] : b.denominator) out.denominator[factor] = std::max(out.denominator[factor], power);
   std::size_t const l = denominator_degree(out);
   out.numerator = std::max(a.numerator + l - denominator_degree(a), b.numerator + l - denominator_degree(b));
-  if (a.value && b.value) out.value = *a.value + *b.value;
+  if (a.value && b.value) out.value = bounded(*a.value + *b.value);
   out.terms = a.constant() ? b.terms : b.constant() ? a.terms : capped(a.terms + b.terms);
   return fresh(out);
 }
@@ -112,7 +129,7 @@ degree degree_backend::multiply(const degree& a, const degree& b) const {
   out.numerator = a.numerator + b.numerator;
   out.denominator = a.denominator;
   for (auto [factor, power] : b.denominator) out.denominator[factor] += power;
-  if (a.value && b.value) out.value = *a.value * *b.value;
+  if (a.value && b.value) out.value = bounded(*a.value * *b.value);
   out.terms = capped(a.terms * b.terms);
   return fresh(out);
 }
@@ -123,7 +140,7 @@ degree degree_backend::reciprocal(const degree& a) const {
   if (!a.rational) return unbounded(a.terms);
   if (a.constant()) {
     degree out;
-    if (a.value) out.value = 1.0 / *a.value;
+    if (a.value && !a.value->is_zero()) out.value = a.value->inverse();
     return fresh(out);
   }
   auto [it, added] = state_->reciprocals.try_emplace(a.id, 0);
@@ -141,19 +158,22 @@ degree degree_backend::power(const degree& a, const degree& b, bool) const {
   if (!a.rational || !b.rational) return unbounded(capped(a.terms * b.terms));
   if (a.constant() && b.constant()) {
     degree out;
-    if (a.value && b.value) out.value = std::pow(*a.value, *b.value);
+    if (a.value && b.value && b.value->is_integer() && GiNaC::abs(*b.value) <= max_value_bits &&
+        !(a.value->is_zero() && b.value->is_negative()))
+      out.value = bounded(a.value->power(*b.value));
     return fresh(out);
   }
-  auto const k = as_constant(b);
-  if (!k || k->imag() != 0 || std::floor(k->real()) != k->real() || std::abs(k->real()) > max_exponent)
+  // Only an exponent known exactly to be an integer bounds the degree: with e = (1e16+1) - 1e16, k^e is k.
+  if (!b.constant() || !b.value || !b.value->is_integer() || GiNaC::abs(*b.value) > max_exponent)
     return unbounded(capped(a.terms * b.terms));  // k^y, k^0.5: not rational in the inputs
-  auto const n = static_cast<std::size_t>(std::abs(k->real()));
+  double const k = b.value->to_double();
+  auto const n = static_cast<std::size_t>(std::abs(k));
   degree out;
   out.numerator = a.numerator * n;
   out.terms = capped(std::pow(a.terms, static_cast<double>(n)));
   for (auto [factor, power] : a.denominator) out.denominator[factor] = power * n;
   out = fresh(out);
-  return k->real() < 0 ? reciprocal(out) : out;
+  return k < 0 ? reciprocal(out) : out;
 }
 
 degree_backend::quat4 degree_backend::bilinear(const quat4& a, const quat4& b) const {

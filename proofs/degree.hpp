@@ -11,6 +11,8 @@
 #include "core/lang/value.hpp"
 #include "proofs/suite.hpp"
 
+#include <ginac/ginac.h>
+
 #include <array>
 #include <complex>
 #include <cstddef>
@@ -29,7 +31,7 @@ struct degree {
   bool rational = true;   ///< false: not a rational function of the inputs (a root, a cosine): no bound
   std::size_t numerator = 0;
   std::map<std::size_t, std::size_t> denominator;  ///< factor id -> multiplicity
-  std::optional<std::complex<double>> value;       ///< a constant's value, where it is known
+  std::optional<GiNaC::numeric> value;             ///< a constant's exact (complex) rational value, where known
   /// About how many terms the numerator has once expanded: an estimate for choosing a method, not a bound any
   /// verdict rests on (a sum adds them, a product multiplies them).
   double terms = 1;
@@ -57,7 +59,7 @@ class degree_backend {
 
   element constant(std::complex<double> c) const;
   element pi() const;
-  std::optional<std::complex<double>> as_constant(const element& e) const;
+  std::optional<double> as_integer(const element& e) const;
 
   element add(const element& a, const element& b) const;
   element subtract(const element& a, const element& b) const;

@@ -83,11 +83,15 @@ numeric_evidence gather(const identity& id, const run_options& options) {
   return out;
 }
 
-random_evaluation evaluate_randomly(const identity& id, std::uint64_t seed, int range, int attempts) {
+random_evaluation evaluate_randomly(const identity& id, std::uint64_t seed, int range, int attempts, bool fractions) {
   random_evaluation out;
   out.set_size = static_cast<std::size_t>(2 * range + 1);
   std::mt19937_64 rng(seed);
-  std::uniform_int_distribution<int> draw(-range, range);
+  std::uniform_int_distribution<int> whole(-range, range), halvings(1, 3);
+  auto draw = [&](std::mt19937_64& r) {
+    double const n = whole(r);
+    return fractions ? std::ldexp(n, -halvings(r)) : n;
+  };
   for (int attempt = 0; attempt < attempts; ++attempt) {
     point p;
     for (const auto& b : id.scope) {
@@ -119,11 +123,20 @@ std::optional<random_evaluation> exact_points(const identity& id, const run_opti
   if (!pr || pr->outcome == proof::status::declined || not_evaluated) {
     random_evaluation e = evaluate_randomly(id, seed + 2, 1000, 8);
     if (!e.counter) e.degree = numerator_degree_bound(id);
+    if (!e.counter && !e.degree) {
+      random_evaluation const f = evaluate_randomly(id, seed + 4, 16, 12, true);
+      if (f.counter) return f;
+    }
     return e;
   }
   if (pr->outcome == proof::status::zero || pr->counter) return std::nullopt;
   random_evaluation e = evaluate_randomly(id, seed + 1, 3, 40);
   if (!e.counter) e = evaluate_randomly(id, seed + 3, 1000, 12);
+  if (!e.counter && !numerator_degree_bound(id)) {
+    // Not rational: a function such as sin(pi*k) may vanish at every integer and nowhere else.
+    random_evaluation const f = evaluate_randomly(id, seed + 4, 16, 12, true);
+    if (f.counter) return f;
+  }
   return e;
 }
 
@@ -132,8 +145,10 @@ std::string schwartz_zippel_note(const random_evaluation& e) {
                      std::to_string(e.set_size / 2) + ", " + std::to_string(e.set_size / 2) + "]";
   auto const d = e.degree;
   if (!d) return note + " (no degree bound: the identity is not rational, so no error probability)";
-  double const p = std::pow(static_cast<double>(*d) / static_cast<double>(e.set_size), static_cast<double>(e.points));
-  return note + ", error probability <= (" + std::to_string(*d) + "/" + std::to_string(e.set_size) + ")^" +
+  // A bound of 0 (a constant residual) is true but reads as certainty: 1 is as valid, and never claims more.
+  std::size_t const degree = std::max<std::size_t>(*d, 1);
+  double const p = std::pow(static_cast<double>(degree) / static_cast<double>(e.set_size), static_cast<double>(e.points));
+  return note + ", error probability <= (" + std::to_string(degree) + "/" + std::to_string(e.set_size) + ")^" +
          std::to_string(e.points) + " = " + num::format_number(std::min(p, 1.0));
 }
 

@@ -40,8 +40,10 @@ struct random_evaluation {
 };
 
 
-/// `attempts` points with integer components in [-range, range], from `seed`.
-random_evaluation evaluate_randomly(const identity& id, std::uint64_t seed, int range, int attempts);
+/// `attempts` points with integer components in [-range, range], from `seed`; with `fractions`, each component
+/// divided by 2, 4 or 8 (exact in a double): sin(pi*k) is 0 at every integer k.
+random_evaluation evaluate_randomly(const identity& id, std::uint64_t seed, int range, int attempts,
+                                    bool fractions = false);
 
 /// The exact random points the verdict needs beside the trials and the proof: none when replaying, when a
 /// counterexample is known, for an identity with a `given` condition, or when the proof settled it (0, or an

@@ -41,15 +41,11 @@ std::string print(const GiNaC::ex& re, const GiNaC::ex& im) {
   return print(re) + (i[0] == '-' ? "" : "+") + i;
 }
 
-/// `x`, real and free of symbols, to 6 significant digits; past a double's range, as GiNaC writes a float
-/// (`1.1280882513e+446`).
+/// `x`, real and free of symbols, to 6 significant digits, from a certified ball (GiNaC's evalf() rounds
+/// (1 + sqrt(2)*1e-150)^1e150 to 1); past a double's range, in Arb's notation (`1.12809e+446`).
 std::string decimal(const GiNaC::ex& x, int digits) {
-  GiNaC::ex const v = GiNaC::evalf(x);
-  if (GiNaC::is_a<GiNaC::numeric>(v) && GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(v)) < GiNaC::numeric(1e300))
-    return num::format_number(GiNaC::ex_to<GiNaC::numeric>(v).to_double(), digits);
-  std::ostringstream out;
-  out << v;
-  return out.str();
+  if (std::optional<double> const d = sym::to_double(x)) return num::format_number(*d, digits);
+  return sym::approximate(x);
 }
 
 /// `re+im i` as Math-c prints a number, to `digits` significant digits.
@@ -73,16 +69,20 @@ void add_decimals(const sides<symbolic_backend>& s, bool zero, sides_at& out) {
   }
 }
 
-/// Whether `e`, free of symbols, is 0: it is not only when that is shown, exactly or by a stable value at 60 and
-/// 120 digits (sym::sign_of). The rounding of a cancellation that is exactly 0 shrinks as digits are added.
-bool vanishes(const GiNaC::ex& e) {
-  std::optional<int> const s = sym::sign_of(e);
-  return !s || *s == 0;
+/// Whether `e`, free of symbols, is 0, certified (symbolic/certified.hpp); nullopt when that is undecided.
+std::optional<bool> vanishes(const GiNaC::ex& e) { return sym::is_zero_constant(e); }
+
+/// A point at which a decision about a constant was undecided is not used: it is neither a counterexample nor a
+/// confirmation, and the reason names the constant.
+exact_result undecided(const GiNaC::ex& e, const char* what) {
+  return {false, false, false, {}, std::string("whether ") + what + " " + print(e) + " is 0 cannot be decided (about " +
+                                       sym::approximate(e) + ")", {}};
 }
+
+exact_result compare_exactly(const sides<symbolic_backend>& s);
 
 template <class Input>
 exact_result evaluate_exactly(const identity& id, Input input) {
-  exact_result out;
   symbolic_backend backend;
   sides<symbolic_backend> s;
   try {
@@ -93,11 +93,25 @@ exact_result evaluate_exactly(const identity& id, Input input) {
   } catch (const domain_error& e) {
     return {false, false, false, {}, e.what(), {}};
   }
+  try {
+    return compare_exactly(s);
+  } catch (const std::bad_alloc&) {
+    throw;
+  } catch (const std::exception& e) {  // a step of GiNaC or CLN that failed decides nothing at this point
+    return {false, false, false, {}, std::string("the exact evaluation failed: ") + e.what(), {}};
+  }
+}
+
+exact_result compare_exactly(const sides<symbolic_backend>& s) {
+  exact_result out;
   out.zero = true;
   for (std::size_t k = 0; k < s.lhs.size(); ++k) {
     GiNaC::ex const re = GiNaC::normal(s.lhs.elements[k].re - s.rhs.elements[k].re);
     GiNaC::ex const im = GiNaC::normal(s.lhs.elements[k].im - s.rhs.elements[k].im);
-    bool const zero = vanishes(re) && vanishes(im);
+    std::optional<bool> const re_zero = vanishes(re), im_zero = vanishes(im);
+    if (!re_zero) return undecided(re, "LHS - RHS");
+    if (!im_zero) return undecided(im, "LHS - RHS");
+    bool const zero = *re_zero && *im_zero;
     out.zero = out.zero && zero;
     out.difference.push_back(zero ? "0" : print(re, im));
     out.sides.difference_decimal.push_back(zero ? "0" : decimal(re, im));
@@ -108,9 +122,14 @@ exact_result evaluate_exactly(const identity& id, Input input) {
   }
   add_decimals(s, out.zero, out.sides);
   if (s.given_lhs) {
-    for (std::size_t k = 0; k < s.given_lhs->size(); ++k)
-      out.on_condition = out.on_condition && vanishes(s.given_lhs->elements[k].re - s.given_rhs->elements[k].re) &&
-                         vanishes(s.given_lhs->elements[k].im - s.given_rhs->elements[k].im);
+    for (std::size_t k = 0; k < s.given_lhs->size(); ++k) {
+      for (const GiNaC::ex& g : {GiNaC::ex(s.given_lhs->elements[k].re - s.given_rhs->elements[k].re),
+                                 GiNaC::ex(s.given_lhs->elements[k].im - s.given_rhs->elements[k].im)}) {
+        std::optional<bool> const on = vanishes(g);
+        if (!on) return undecided(g, "the condition's");
+        out.on_condition = out.on_condition && *on;
+      }
+    }
   }
   return out;
 }
@@ -135,7 +154,7 @@ exact_result exact_at(const identity& id, const GiNaC::exmap& values) {
     for (auto& e : v.elements) {
       e.re = e.re.subs(values);
       e.im = e.im.subs(values);
-      if (!GiNaC::is_a<GiNaC::numeric>(GiNaC::evalf(e.re)) || !GiNaC::is_a<GiNaC::numeric>(GiNaC::evalf(e.im)))
+      if (!sym::is_constant(e.re) || !sym::is_constant(e.im))
         throw error("exact_at: no value for a component of " + b.name);
     }
     return v;

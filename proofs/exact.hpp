@@ -24,8 +24,8 @@ struct exact_result {
   sides_at sides;                       ///< where defined: each side, and the decimals
 };
 
-/// LHS - RHS at `p`, exactly. Square roots of rationals stay exact (GiNaC's sqrt(2)); a difference that does
-/// not normalise to 0 is not 0 only when it evaluates to the same clear magnitude at 60 and at 120 digits.
+/// LHS - RHS at `p`, exactly. Square roots of rationals stay exact (GiNaC's sqrt(2)); whether a difference is 0
+/// is certified (symbolic/certified.hpp), and a point where that is undecided is not defined, its reason saying so.
 exact_result exact_at(const identity& id, const point& p);
 
 /// The same at the point where each input component's symbol (sym::symbolic_input's: U0, Ar1, k) has the exact

@@ -13,6 +13,7 @@
 #include "proofs/roots.hpp"
 #include "proofs/sides.hpp"
 #include "proofs/variety.hpp"
+#include "symbolic/certified.hpp"
 #include "symbolic/print.hpp"
 #include "symbolic/symbolic_backend.hpp"
 
@@ -67,9 +68,19 @@ std::uint64_t check_seed(const identity& id) { return identity_seed(0x5ec0d, id)
 /// inputs are 0).
 std::vector<ex> candidate_factors(const ex& g, const root_set& roots) {
   std::vector<ex> out;
-  for (const ex& f : irreducible_factors(g))
-    if (!roots.has_roots(f) && f.info(GiNaC::info_flags::rational_polynomial) && form_of(f) == sign_form::indefinite)
+  auto take = [&](const ex& f) {
+    if (f.info(GiNaC::info_flags::rational_polynomial) && form_of(f) == sign_form::indefinite &&
+        std::none_of(out.begin(), out.end(), [&](const ex& o) { return o.is_equal(f) || o.is_equal(-f); }))
       out.push_back(f);
+  };
+  for (const ex& f : irreducible_factors(g)) {
+    if (!roots.has_roots(f)) {
+      take(f);
+    } else if (std::optional<ex> const p = roots.equivalent_polynomial(f)) {
+      // A root factor that vanishes exactly where a polynomial does: sqrt(s) - 1 is the condition s - 1.
+      for (const ex& q : irreducible_factors(*p)) take(q);
+    }
+  }
   return out;
 }
 
@@ -126,7 +137,9 @@ std::optional<std::string> proof::condition() const {
   return text;
 }
 
-proof prove(const identity& id, double max_terms) {
+namespace {
+
+proof prove_unguarded(const identity& id, double max_terms) {
   forget_factors();  // what an identity uses does not depend on those a worker decided before it
   proof out;
   // Every part is expanded by FLINT, stopped past --max-terms terms: exact random points decide in microseconds
@@ -207,6 +220,22 @@ proof prove(const identity& id, double max_terms) {
     // Roots are replaced before anything is normal()ised: normal() rewrites the radicands inside roots.
     ex const re = s.lhs.elements[k].re - s.rhs.elements[k].re;
     ex const im = s.lhs.elements[k].im - s.rhs.elements[k].im;
+    std::string const label = s.lhs.size() == 1 ? "" : "[" + std::to_string(k) + "] = ";
+    // A constant part is decided by certified arithmetic (symbolic/certified.hpp), not by the methods for
+    // polynomials and roots, which would take its roots for unknowns of unknown sign.
+    if (sym::is_constant(re) && sym::is_constant(im)) {
+      std::optional<bool> const re_zero = sym::is_zero_constant(re), im_zero = sym::is_zero_constant(im);
+      if (re_zero == true && im_zero == true) continue;
+      if (!re_zero || !im_zero) {
+        out.outcome = proof::status::unknown;
+        out.notes.push_back("whether the constant " + label + sym::print(re_zero ? im : re, sym::print_style::text, inputs) +
+                      " is 0 cannot be decided (about " + sym::approximate(re_zero ? im : re) + ")");
+        return out;
+      }
+      numerators.push_back(1);
+      out.residual.push_back(label + sym::print(*re_zero ? GiNaC::I * im : re, sym::print_style::text, inputs));
+      continue;
+    }
     ex poly_re, poly_im;
     part const p_re = examine(re, poly_re), p_im = examine(im, poly_im);
     if (p_re == part::vanishes && p_im == part::vanishes) continue;
@@ -222,7 +251,6 @@ proof prove(const identity& id, double max_terms) {
       shown = polynomial;
       return polynomial;
     };
-    std::string const label = s.lhs.size() == 1 ? "" : "[" + std::to_string(k) + "] = ";
     ex const n_re = numerator_of(re, p_re, poly_re);
     ex const shown_re = shown;
     ex const n_im = numerator_of(im, p_im, poly_im);
@@ -243,12 +271,20 @@ proof prove(const identity& id, double max_terms) {
     for (std::size_t k = 0; k < s.given_lhs->size(); ++k)
       for (const ex& d : {s.given_lhs->elements[k].re - s.given_rhs->elements[k].re,
                           s.given_lhs->elements[k].im - s.given_rhs->elements[k].im}) {
-        ex const g = fraction(d);
+        ex const g = roots.has_roots(d) ? fraction(d) : sym::without_zero_coefficients(fraction(d));
         if (g.is_zero()) continue;
         if (!roots.has_roots(g) && form_of(g) == sign_form::definite) {
           out.message = "the condition has no real solution: " +
                         sym::print(roots.restore(g), sym::print_style::text, inputs) + " is never 0";
           return out;
+        }
+        if (!roots.has_roots(g) && form_of(g) == sign_form::semidefinite) {
+          // On the reals, a sum of even monomials of one sign is 0 only where each monomial is: sumsq(U) = 0 is
+          // U0 = U1 = U2 = U3 = 0, which the case split (over the complex points) would not see.
+          ex const terms = g.expand();
+          for (std::size_t t = 0; t < (GiNaC::is_a<GiNaC::add>(terms) ? terms.nops() : 1); ++t)
+            conditions.push_back(GiNaC::is_a<GiNaC::add>(terms) ? terms.op(t) : terms);
+          continue;
         }
         conditions.push_back(g);
       }
@@ -276,9 +312,10 @@ proof prove(const identity& id, double max_terms) {
         return out;
       }
     if (on.empty()) {
-      // Neither a proof nor a single point of evidence: a `numeric` would pass on nothing.
-      out.outcome = proof::status::error;
-      out.message = "not proved on the condition, and no real point of it was found where the identity is defined";
+      // Neither a proof nor a point of evidence; but no real point found is not none there: `numeric`, as the
+      // judge says (proofs/judge.hpp), with the reason, and never a pass under --strict.
+      out.notes.push_back("not proved on the condition, and no real point of it was found where the identity is "
+                          "defined");
       return out;
     }
     out.notes.push_back("the residual was not shown to vanish where the condition holds; it is 0 at " +
@@ -323,6 +360,23 @@ proof prove(const identity& id, double max_terms) {
   std::sort(out.condition_factors.begin(), out.condition_factors.end(),
             [](const condition_factor& a, const condition_factor& b) { return a.text < b.text; });
   return out;
+}
+
+}  // namespace
+
+proof prove(const identity& id, double max_terms) {
+  try {
+    return prove_unguarded(id, max_terms);
+  } catch (const std::bad_alloc&) {
+    throw;  // the worker reports it as the memory limit
+  } catch (const std::exception& e) {
+    // A step of GiNaC, CLN or FLINT that failed (prem() on a non-polynomial) proves and refutes nothing: the
+    // identity is still decided by its trials and exact points, and the failed step is said.
+    proof out;
+    out.outcome = proof::status::unknown;
+    out.notes.push_back(std::string("the symbolic proof stopped: ") + e.what());
+    return out;
+  }
 }
 
 }  // namespace mathc::proofs

@@ -94,13 +94,28 @@ bool root_set::factor_vanishes(const ex& h, std::size_t depth) const {
   return vanishes((GiNaC::pow(a, 2) * GiNaC::numer(r) - GiNaC::pow(b, 2) * GiNaC::denom(r)).expand(), depth);
 }
 
+std::optional<ex> root_set::equivalent_polynomial(const ex& h) const {
+  auto const outermost = std::find_if(roots_.rbegin(), roots_.rend(), [&](const root& r) { return h.has(r.t); });
+  if (outermost == roots_.rend() || !h.is_polynomial(outermost->t) || h.degree(outermost->t) != 1) return std::nullopt;
+  ex const a = h.coeff(outermost->t, 1), b = h.coeff(outermost->t, 0);
+  if (!((nonnegative(a) && nonnegative(-b)) || (nonnegative(-a) && nonnegative(b)))) return std::nullopt;
+  ex const r = GiNaC::normal(outermost->radicand);
+  ex const p = (GiNaC::pow(a, 2) * GiNaC::numer(r) - GiNaC::pow(b, 2) * GiNaC::denom(r)).expand();
+  if (has_roots(p)) return std::nullopt;
+  return p;
+}
+
 bool root_set::nonnegative_terms(const ex& e) const {
+  // A radicand is >= 0 wherever its root is defined, as a root is: k*sqrt(k) >= 0.
+  auto is_radicand = [&](const ex& f) {
+    return std::any_of(roots_.begin(), roots_.end(), [&](const root& r) { return r.radicand.is_equal(f); });
+  };
   auto factor_ok = [&](const ex& f) {
-    if (GiNaC::is_a<GiNaC::symbol>(f)) return is_root(f);
-    if (!GiNaC::is_a<GiNaC::power>(f) || !GiNaC::is_a<GiNaC::numeric>(f.op(1))) return false;
+    if (GiNaC::is_a<GiNaC::symbol>(f)) return is_root(f) || is_radicand(f);
+    if (!GiNaC::is_a<GiNaC::power>(f) || !GiNaC::is_a<GiNaC::numeric>(f.op(1))) return is_radicand(f);
     GiNaC::numeric const k = GiNaC::ex_to<GiNaC::numeric>(f.op(1));
     if (!k.is_pos_integer()) return false;
-    if (is_root(f.op(0))) return true;
+    if (is_root(f.op(0)) || is_radicand(f.op(0))) return true;
     return k.is_even() && GiNaC::is_a<GiNaC::symbol>(f.op(0));
   };
   auto term_ok = [&](const ex& term) {

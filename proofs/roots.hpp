@@ -49,6 +49,11 @@ class root_set : public GiNaC::map_function {
   /// nullopt when h is not linear in its outermost root.
   std::optional<GiNaC::ex> without_roots(GiNaC::ex h) const;
 
+  /// A polynomial free of roots that vanishes exactly where `h` does, where the roots are defined: for
+  /// h = a*t + b with a*t and -b provably of one sign, a^2*p - b^2*q (t^2 = p/q), as sqrt(s) - 1 is 0 exactly
+  /// where s - 1 is. Nullopt when h is not of that form, or an inner root is left.
+  std::optional<GiNaC::ex> equivalent_polynomial(const GiNaC::ex& h) const;
+
   /// The same set with `x` replaced by `value` in every radicand; nullopt when `value` has a root in it and a
   /// radicand has x: a radicand would then hold roots of its own, and t^2 = radicand would no longer say what t is.
   std::optional<root_set> substituted(const GiNaC::ex& x, const GiNaC::ex& value) const;

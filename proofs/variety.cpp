@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "proofs/variety.hpp"
 
+#include "symbolic/certified.hpp"
+
 #include "proofs/definite.hpp"
 #include "proofs/polynomial.hpp"
 #include "symbolic/print.hpp"
@@ -295,6 +297,77 @@ std::optional<GiNaC::exmap> point_on(const std::vector<ex>& conditions, const st
       return std::nullopt;  // the drawn values make the equation degenerate; another draw will do
     }
   }
+  return point;
+}
+
+namespace {
+
+/// The real roots of the factors of `u` of degree 1 and 2, and of the form a*x^d + c, `u` a polynomial in `x`
+/// alone with exact coefficients; signs certified (symbolic/certified.hpp).
+std::vector<ex> real_roots(const ex& u, const ex& x) {
+  std::vector<ex> out;
+  for (const ex& f : irreducible_factors(u)) {
+    if (!f.is_polynomial(x)) continue;
+    int const d = f.degree(x);
+    ex const a = f.coeff(x, 2), b = f.coeff(x, 1), c = f.coeff(x, 0);
+    if (d == 1) {
+      if (sym::sign_of(b).value_or(0) != 0) out.push_back(GiNaC::normal(-c / b));
+    } else if (d == 2 && sym::sign_of(a).value_or(0) != 0) {
+      ex const disc = (b * b - 4 * a * c).expand();
+      std::optional<int> const sd = sym::sign_of(disc);
+      if (!sd || *sd < 0) continue;
+      for (int sign : {1, -1}) out.push_back(GiNaC::normal((-b + sign * GiNaC::sqrt(disc)) / (2 * a)));
+      if (*sd == 0) out.pop_back();
+    } else if (d >= 3 && (f - f.coeff(x, d) * GiNaC::pow(x, d) - f.coeff(x, 0)).expand().is_zero()) {
+      // a*x^d + c: the real d-th roots of -c/a (k^3 = 2 at 2^(1/3)).
+      ex const r = GiNaC::normal(-f.coeff(x, 0) / f.coeff(x, d));
+      std::optional<int> const sr = sym::sign_of(r);
+      if (!sr) continue;
+      ex const root = GiNaC::pow(*sr < 0 ? ex(-r) : r, GiNaC::numeric(1, d));
+      if (d % 2 == 1) out.push_back(*sr < 0 ? ex(-root) : root);
+      else if (*sr > 0) out.insert(out.end(), {root, -root});
+      else if (*sr == 0) out.push_back(0);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::optional<GiNaC::exmap> point_by_roots(const std::vector<ex>& conditions, const std::vector<ex>& symbols,
+                                           const std::function<ex(const ex&)>& draw, unsigned pick) {
+  root_set const none;
+  GiNaC::exmap point;
+  std::vector<ex> pending = conditions;
+  while (!pending.empty()) {
+    // The condition with the fewest unknowns left: `U(3) == -1` before `U(1)^2 == U(3)*U(2)^2`.
+    std::size_t best = 0, fewest = SIZE_MAX;
+    std::vector<ex> unknowns;
+    for (std::size_t k = 0; k < pending.size(); ++k) {
+      std::vector<ex> left;
+      for (const ex& s : inputs_in(pending[k].subs(point), none))
+        if (!point.count(s)) left.push_back(s);
+      if (left.size() < fewest) fewest = left.size(), best = k, unknowns = left;
+    }
+    ex e = pending[best].subs(point);
+    pending.erase(pending.begin() + static_cast<std::ptrdiff_t>(best));
+    if (!e.info(GiNaC::info_flags::rational_polynomial)) e = GiNaC::numer(GiNaC::normal(e));
+    e = e.expand();
+    if (unknowns.empty()) {
+      if (sym::is_zero_constant(e) != true) return std::nullopt;  // the drawn values miss this condition
+      continue;
+    }
+    pick = pick * 1103515245u + 12345u;
+    ex const x = unknowns[(pick >> 4) % unknowns.size()];
+    if (!e.is_polynomial(x)) return std::nullopt;
+    for (const ex& s : unknowns)
+      if (!s.is_equal(x)) point[s] = draw(s);
+    std::vector<ex> const roots = real_roots(e.subs(point).expand(), x);
+    if (roots.empty()) return std::nullopt;
+    point[x] = roots[(pick >> 12) % roots.size()];
+  }
+  for (const ex& s : symbols)
+    if (!point.count(s)) point[s] = draw(s);
   return point;
 }
 

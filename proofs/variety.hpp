@@ -48,6 +48,14 @@ std::vector<std::vector<GiNaC::ex>> components(const std::vector<GiNaC::ex>& con
 std::optional<GiNaC::exmap> point_on(const std::vector<GiNaC::ex>& conditions, const std::vector<GiNaC::ex>& symbols,
                                      const std::function<GiNaC::ex(const GiNaC::ex&)>& draw, unsigned pick = 0);
 
+/// An exact real point of the set by univariate roots, for sets point_on() misses (a point where a sum of squares
+/// is 0, a condition of degree 4 in each input such as Motzkin's): the conditions, fewest unknowns first, each with
+/// all its unknowns but one drawn (`draw`), the last solved from the real roots of the factors of what is left
+/// of degree 1 or 2, or of the form a*x^d + c, one of them chosen by `pick`. Nullopt when the drawn values leave no real root.
+std::optional<GiNaC::exmap> point_by_roots(const std::vector<GiNaC::ex>& conditions,
+                                           const std::vector<GiNaC::ex>& symbols,
+                                           const std::function<GiNaC::ex(const GiNaC::ex&)>& draw, unsigned pick = 0);
+
 /// Whether every value of `p` is rational.
 bool is_rational_point(const GiNaC::exmap& p);
 

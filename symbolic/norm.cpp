@@ -59,11 +59,11 @@ GiNaC::ex heronf(const GiNaC::ex& a, const GiNaC::ex& b, const GiNaC::ex& c) {
     throw domain_error("heronf: sides " + format_number(a) + ", " + format_number(b) + ", " + format_number(c) +
                        " form no triangle");
   };
-  // Decided exactly, or at 60 and 120 digits for sides with roots in them (sqrt(977), 1, 1); where neither decides
+  // Certified (symbolic/certified.hpp), for sides with roots in them too (sqrt(977), 1, 1); where that cannot decide
   // (a degenerate triangle whose cancellation does not normal()ise to 0), the point is not used.
   std::optional<int> const sign = sign_of(radicand);
   if (sign == -1) no_triangle();
-  if (!sign && GiNaC::is_a<GiNaC::numeric>(GiNaC::evalf(radicand)))
+  if (!sign && is_constant(radicand))
     throw domain_error("heronf: whether sides " + format_number(a) + ", " + format_number(b) + ", " +
                        format_number(c) + " form a triangle cannot be decided");
   return GiNaC::sqrt(radicand);

@@ -3,6 +3,8 @@
 // Twin: core/quat.cpp.
 #include "symbolic/quat.hpp"
 
+#include "symbolic/certified.hpp"
+
 #include "core/lang/error.hpp"
 #include "symbolic/format.hpp"
 
@@ -79,6 +81,7 @@ cquat from_numeric(const num::cquat& a) {
 }
 
 double to_numeric(const GiNaC::ex& x) {
+  if (std::optional<double> const d = to_double(x)) return *d;  // certified where a ball is found
   GiNaC::ex const value = x.evalf();
   if (GiNaC::is_a<GiNaC::numeric>(value)) {
     GiNaC::numeric const& n = GiNaC::ex_to<GiNaC::numeric>(value);

@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // symbolic/residual.cpp: GiNaC::normal() per component; no expand(), which normal() already does to numerators.
+#include "core/lang/error.hpp"
+#include "symbolic/format.hpp"
 #include "symbolic/residual.hpp"
 
 #include <exception>
@@ -45,16 +47,6 @@ bool is_nonzero_somewhere(const GiNaC::ex& x) {
   }
 }
 
-/// e as a number at `digits` significant digits, or nullopt when it is not a real number.
-std::optional<GiNaC::numeric> value_at(const GiNaC::ex& e, int digits) {
-  long const saved = GiNaC::Digits;
-  GiNaC::Digits = digits;
-  GiNaC::ex const v = GiNaC::evalf(e);
-  GiNaC::Digits = saved;
-  if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real()) return std::nullopt;
-  return GiNaC::ex_to<GiNaC::numeric>(v);
-}
-
 bool has_symbols(const GiNaC::ex& e) {
   GiNaC::exset symbols;
   collect_symbols(e, symbols);
@@ -63,43 +55,16 @@ bool has_symbols(const GiNaC::ex& e) {
 
 }  // namespace
 
-namespace {
-
-/// The sign of `e` from its values at 60 and 120 digits when they agree to 6 digits, else nullopt.
-std::optional<int> stable_sign(const GiNaC::ex& e) {
-  auto const coarse = value_at(e, 60), fine = value_at(e, 120);
-  if (!coarse || !fine || fine->is_zero()) return std::nullopt;
-  // Compared in CLN's floats: a value such as 1e-400 does not underflow to 0 there.
-  if (GiNaC::abs(*coarse - *fine) > GiNaC::numeric(1, 1000000) * GiNaC::abs(*fine)) return std::nullopt;
-  return fine->is_negative() ? -1 : 1;
-}
-
-}  // namespace
-
-std::optional<int> sign_of(const GiNaC::ex& x) {
-  if (has_symbols(x)) return std::nullopt;
-  if (GiNaC::is_a<GiNaC::numeric>(x) && GiNaC::ex_to<GiNaC::numeric>(x).is_rational())
-    return x.is_zero() ? 0 : GiNaC::ex_to<GiNaC::numeric>(x).is_negative() ? -1 : 1;
-  // As written first: normal() can expand (sqrt(2)-1)^200 into a + b*sqrt(2) with a, b near 1e76, whose
-  // difference no number of digits near 60 resolves.
-  if (std::optional<int> const s = stable_sign(x)) return s;
-  GiNaC::ex const n = GiNaC::normal(x);
-  if (n.is_zero()) return 0;
-  if (GiNaC::is_a<GiNaC::numeric>(n) && GiNaC::ex_to<GiNaC::numeric>(n).is_rational())
-    return GiNaC::ex_to<GiNaC::numeric>(n).is_negative() ? -1 : 1;
-  return stable_sign(n);
-}
-
 bool is_exactly_zero(const GiNaC::ex& x) {
   if (has_symbols(x)) return sym::is_zero(x);
-  return sign_of(x) == 0;
+  return is_zero_constant(x) == true;
 }
 
 bool is_zero(const GiNaC::ex& x) {
   if (GiNaC::is_a<GiNaC::numeric>(x)) return x.is_zero();
   if (!has_symbols(x)) {
-    std::optional<int> const s = sign_of(x);
-    return !s || *s == 0;
+    if (std::optional<bool> const zero = is_zero_constant(x)) return *zero;
+    throw domain_error("whether " + format_number(x) + " is 0 cannot be decided (about " + approximate(x) + ")");
   }
   if (is_nonzero_somewhere(x)) return false;
   return GiNaC::normal(x).is_zero();

@@ -9,6 +9,7 @@
 #include "core/lang/error.hpp"
 #include "core/format.hpp"
 #include "symbolic/cb.hpp"
+#include "symbolic/certified.hpp"
 #include "symbolic/det.hpp"
 #include "symbolic/format.hpp"
 #include "symbolic/hamilton.hpp"
@@ -81,7 +82,7 @@ ex shortest_decimal(double x) {
   return negative ? ex(-value) : ex(value);
 }
 
-ex exact_constant(double x) { return shortest_decimal(x); }
+
 
 bool has_symbol(const ex& e) {
   if (GiNaC::is_a<GiNaC::symbol>(e)) return true;
@@ -90,13 +91,8 @@ bool has_symbol(const ex& e) {
   return false;
 }
 
-/// The value of an expression free of symbols, if it evaluates to a real number.
-std::optional<double> real_constant(const ex& e) {
-  if (has_symbol(e)) return std::nullopt;
-  ex const v = e.evalf();
-  if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real()) return std::nullopt;
-  return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
-}
+/// The value of an expression free of symbols, for messages: from a certified ball (sym::to_double).
+std::optional<double> real_constant(const ex& e) { return sym::to_double(e); }
 
 bool is_integer(const ex& e) { return GiNaC::is_a<GiNaC::numeric>(e) && GiNaC::ex_to<GiNaC::numeric>(e).is_integer(); }
 
@@ -140,14 +136,26 @@ GiNaC::matrix ginac_matrix(const symbolic_backend::value& m, bool real) {
 
 }  // namespace
 
+GiNaC::numeric decimal_value(double x) { return GiNaC::ex_to<GiNaC::numeric>(shortest_decimal(x)); }
+
 element symbolic_backend::constant(std::complex<double> c) const {
-  return {exact_constant(c.real()), exact_constant(c.imag())};
+  return {shortest_decimal(c.real()), shortest_decimal(c.imag())};
 }
 
-std::optional<std::complex<double>> symbolic_backend::as_constant(const element& e) const {
-  auto const re = real_constant(e.re), im = real_constant(e.im);
-  if (!re || !im) return std::nullopt;
-  return std::complex<double>(*re, *im);
+std::optional<double> symbolic_backend::as_integer(const element& e) const {
+  if (!sym::is_constant(e.re) || !sym::is_constant(e.im)) return std::nullopt;
+  std::optional<bool> const real = sym::is_zero_constant(e.im);
+  if (!real) throw error("whether " + sym::format_number(e.im) + " is 0 cannot be decided");
+  if (!*real) throw error(sym::format_number(e) + " is not real");
+  sym::integer_decision const k = sym::decide_integer(e.re);
+  switch (k.what) {
+    case sym::integer_decision::kind::integer: return k.value.to_double();
+    case sym::integer_decision::kind::not_integer:
+      throw error(sym::format_number(e.re) + " is not an integer (about " + sym::approximate(e.re) + ")");
+    case sym::integer_decision::kind::undecided: break;
+  }
+  throw error("whether " + sym::format_number(e.re) + " is an integer cannot be decided (about " +
+              sym::approximate(e.re) + ")");
 }
 
 element symbolic_backend::add(const element& a, const element& b) const { return {a.re + b.re, a.im + b.im}; }
@@ -173,12 +181,20 @@ element symbolic_backend::power(const element& a, const element& b, bool complex
   if (!complex_kind || (a.im.is_zero() && b.im.is_zero())) {
     ex const& base = a.re;
     ex const& exponent = b.re;
-    auto const base_value = real_constant(base), exponent_value = real_constant(exponent);
-    std::optional<int> const base_sign = sym::sign_of(base);  // exact: -1e-400 is negative, not -0.0
-    if (base_value && sym::is_zero(base) && exponent_value && *exponent_value < 0) throw domain_error("division by zero");
-    if (base_value && !base_sign && !is_integer(exponent))
-      throw domain_error("^: the sign of " + sym::format_number(base) + " cannot be decided");
-    if (base_value && base_sign == -1 && !is_integer(exponent)) {
+    auto const base_value = real_constant(base), exponent_value = real_constant(exponent);  // for messages
+    // Signs of constants are certified (symbolic/certified.hpp): -1e-400 is negative, not -0.0.
+    bool const base_constant = sym::is_constant(base);
+    std::optional<int> const base_sign = base_constant ? sym::sign_of(base) : std::nullopt;
+    if (base_constant && !base_sign && (!is_integer(exponent) || GiNaC::ex_to<GiNaC::numeric>(exponent).is_negative()))
+      throw domain_error("^: the sign of " + sym::format_number(base) + " cannot be decided (about " +
+                         sym::approximate(base) + ")");
+    if (base_sign == 0 && sym::is_constant(exponent)) {
+      std::optional<int> const exponent_sign = sym::sign_of(exponent);
+      if (!exponent_sign)
+        throw domain_error("^: the sign of the exponent " + sym::format_number(exponent) + " cannot be decided");
+      if (*exponent_sign < 0) throw domain_error("division by zero");
+    }
+    if (base_sign == -1 && !is_integer(exponent)) {
       if (!complex_kind)
         throw domain_error("^: " + num::format_number(*base_value) + "^" +
                            (exponent_value ? num::format_number(*exponent_value) : sym::format_number(exponent)) +
@@ -188,7 +204,7 @@ element symbolic_backend::power(const element& a, const element& b, bool complex
       ex const magnitude = GiNaC::pow(-base, exponent);
       return {magnitude * GiNaC::cos(GiNaC::Pi * exponent), magnitude * GiNaC::sin(GiNaC::Pi * exponent)};
     }
-    if (!complex_kind || base_value || is_integer(exponent)) {
+    if (!complex_kind || base_constant || is_integer(exponent)) {
       check_power_size(base, exponent);
       return real_element(GiNaC::pow(base, exponent));
     }
@@ -216,24 +232,27 @@ element symbolic_backend::real(const element& a) const { return real_element(a.r
 
 element symbolic_backend::imag(const element& a) const { return real_element(a.im); }
 
+// |x| = sqrt(x^2): the roots method then knows it (t >= 0, t^2 = x^2), where GiNaC's abs() is opaque to it.
 element symbolic_backend::abs(const element& a) const {
-  if (a.im.is_zero()) return real_element(GiNaC::abs(a.re));
+  if (a.im.is_zero()) return real_element(GiNaC::sqrt(a.re * a.re));
   return real_element(GiNaC::sqrt(a.re * a.re + a.im * a.im));
 }
 
 element symbolic_backend::sqrt(const element& a, bool complex_kind) const {
-  // Signs of constants are decided exactly (sym::sign_of), never from a double: -1e-400 is negative.
-  auto const re = real_constant(a.re);
+  // Signs of constants are certified (symbolic/certified.hpp), never read from a double: -1e-400 is negative.
+  auto const re = real_constant(a.re);  // for messages
   if (!complex_kind) {
     std::optional<int> const sign = sym::sign_of(a.re);
     if (sign == -1)
       throw domain_error("sqrt: " + (re ? num::format_number(*re) : sym::format_number(a.re)) +
                          " is negative (a complex argument gives the complex root)");
-    if (re && !sign) throw domain_error("sqrt: the sign of " + sym::format_number(a.re) + " cannot be decided");
+    if (!sign && sym::is_constant(a.re))
+      throw domain_error("sqrt: the sign of " + sym::format_number(a.re) + " cannot be decided (about " +
+                         sym::approximate(a.re) + ")");
     return real_element(GiNaC::sqrt(a.re));
   }
-  auto const im = real_constant(a.im);
-  if (!re || !im) throw error("sqrt: the complex root of a symbolic value is not supported symbolically");
+  if (!sym::is_constant(a.re) || !sym::is_constant(a.im))
+    throw error("sqrt: the complex root of a symbolic value is not supported symbolically");
   std::optional<int> const re_sign = sym::sign_of(a.re), im_sign = sym::sign_of(a.im);
   if (!re_sign || !im_sign)
     throw domain_error("sqrt: the signs of " + sym::format_number(a.re) + " and " + sym::format_number(a.im) +

@@ -36,8 +36,9 @@ class symbolic_backend {
   element constant(std::complex<double> c) const;
   /// GiNaC's Pi, so that cos(pi/6) is sqrt(3)/2; a literal 3.141592653589793 stays the rational it reads as.
   element pi() const { return {GiNaC::Pi, 0}; }
-  /// The value when the element has no symbol in it (evalf() of each part), nullopt otherwise.
-  std::optional<std::complex<double>> as_constant(const element& e) const;
+  /// The integer a constant element provably is (symbolic/certified.hpp): 2^60*(sqrt(2)^2 - 2) + 1 is 1, and
+  /// 1 + 1e-20 is not an integer. Nullopt when the element has a symbol in it.
+  std::optional<double> as_integer(const element& e) const;
 
   element add(const element& a, const element& b) const;
   element subtract(const element& a, const element& b) const;
@@ -89,6 +90,10 @@ class symbolic_backend {
   std::vector<element> inverse(const value& square) const;
   element determinant(const value& square) const;
 };
+
+/// The exact rational a literal reads as: the shortest decimal that reads back as the double `x` (1e-150 is
+/// 10^-150, 0.1 is 1/10). !!! A NaN or an infinity has no value: a mathc::error.
+GiNaC::numeric decimal_value(double x);
 
 /// The symbolic value of the declared variable `name` (docs/suites.md, "Symbols"): a real k is the
 /// 1x1 {k, 0}; a complex z the complex 1x1 {zr, zi}; a quat U the 1x4 [U0 U1 U2 U3]; a cquat A the complex 1x4

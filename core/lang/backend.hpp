@@ -27,8 +27,10 @@ concept backend = requires(const B& b, const typename B::element& e, const typen
   // Constants: a literal's double, and the named ones exactly (the symbolic backend's pi is Pi).
   { b.constant(c) } -> std::same_as<typename B::element>;
   { b.pi() } -> std::same_as<typename B::element>;
-  /// The same value in every trial, if it is one.
-  { b.as_constant(e) } -> std::same_as<std::optional<std::complex<double>>>;
+  /// The integer the element is, the same in every trial and exactly (an index, a mode), as a double; nullopt
+  /// when it is not a constant. A constant that is not an integer, or not provably one, throws mathc::error
+  /// saying which.
+  { b.as_integer(e) } -> std::same_as<std::optional<double>>;
   // Scalars. `complex` is the kind: a real-kind power with no real value is an error.
   { b.add(e, e) } -> std::same_as<typename B::element>;
   { b.subtract(e, e) } -> std::same_as<typename B::element>;

@@ -175,13 +175,18 @@ class evaluator {
     if (c.args.size() != 1)
       throw eval_error("QuaternionMode takes 1 argument, got " + std::to_string(c.args.size()), c.callee_span);
     value const a = evaluate(*c.args[0]);
-    auto const k = a.is_scalar() ? backend_.as_constant(a.elements[0]) : std::nullopt;
-    if (!k || k->imag() != 0)
+    std::optional<double> k;
+    try {
+      if (a.is_scalar()) k = backend_.as_integer(a.elements[0]);
+    } catch (const error& err) {
+      throw eval_error(std::string("QuaternionMode: expected 0 (default) or 1 (dual): ") + err.what(), c.args[0]->span);
+    }
+    if (!k)
       throw eval_error("QuaternionMode: expected 0 (default) or 1 (dual), got a " + shape_of(a) +
                            (a.is_scalar() ? " value that is not a constant" : " value"),
                        c.args[0]->span);
     try {
-      env_->mode = quaternion_mode(k->real());
+      env_->mode = quaternion_mode(*k);
     } catch (const error& err) {
       throw eval_error(err.what(), c.args[0]->span);
     }
@@ -636,16 +641,20 @@ class evaluator {
 
   long integer_of(const expr& e) {
     value const v = evaluate(e);
-    auto const k = v.is_scalar() ? backend_.as_constant(v.elements[0]) : std::nullopt;
-    if (!k || k->imag() != 0 || std::floor(k->real()) != k->real())
-      throw eval_error("an index must be an integer constant, got a " + shape_of(v) + " value", e.span);
-    if (std::abs(k->real()) > max_index) {
+    std::optional<double> k;
+    try {
+      if (v.is_scalar()) k = backend_.as_integer(v.elements[0]);
+    } catch (const error& err) {
+      throw eval_error(std::string("an index must be an integer constant: ") + err.what(), e.span);
+    }
+    if (!k) throw eval_error("an index must be an integer constant, got a " + shape_of(v) + " value", e.span);
+    if (std::abs(*k) > max_index) {
       // Checked before the conversion to long, which is undefined out of its range.
       char text[32];
-      std::snprintf(text, sizeof text, "%g", k->real());
+      std::snprintf(text, sizeof text, "%g", *k);
       throw eval_error(std::string("index ") + text + " is out of range", e.span);
     }
-    return static_cast<long>(k->real());
+    return static_cast<long>(*k);
   }
 
   value shaped(std::size_t rows, std::size_t cols, bool complex) const {

@@ -102,10 +102,11 @@ mathc_verdict_example("refuted exactly on a condition" 1
   "prove 'B*x0 == 1.000001*B given B(3) == 0' --vars 'B : quat'")
 mathc_verdict_example("conditional on a sphere" 1 "prove 'U^U° == x0' --vars 'U : quat'")
 mathc_verdict_example("proved given the sphere" 0 "prove 'U^U° == x0 given sumsq(U) == 1' --vars 'U : quat'")
-mathc_verdict_example("numeric where roots are not settled" 0 "prove 'sqrt(k^2) == abs(k)' --vars 'k : real'")
+mathc_verdict_example("numeric where a condition is not used as a sign" 0 "prove 'sqrt(k^2) == k given k == abs(k)' --vars 'k : real'")
 mathc_verdict_example("a condition without real points is an error" 1
   "prove 'U == x0 given sumsq(U) == -1' --vars 'U : quat'")
 mathc_verdict_example("a large expansion is decided at exact random points" 0
   "prove 'A^B^C^D^E^F^G^H^I^J^K^L == A^(B^(C^(D^(E^(F^(G^(H^(I^(J^(K^L))))))))))' --vars 'A B C D E F G H I J K L : quat'")
 mathc_verdict_example("proved on several conditions" 0
   "prove 'U == V given U(0) == V(0) and [U(1) U(2) U(3)] == [V(1) V(2) V(3)]' --vars 'U V : quat'")
+add_subdirectory(redteam)

@@ -181,10 +181,15 @@ TEST_CASE("roots under a solved condition: no false proof, no false refutation",
     CHECK(r.got != verdict::refuted);
     CHECK(r.got != verdict::conditional);
   }
-  SECTION("no evidence at all is an error, not a pass") {
+  SECTION("a condition solved by a real root of higher degree: k^3 = 2 at 2^(1/3), where k^2 is not 2") {
     result const r = decide_one("vars k : real\nholds cubic: k^2 == 2 given k^3 == 2\n");
-    CHECK(r.got == verdict::error);
+    CHECK(r.got == verdict::refuted);
     CHECK_FALSE(r.ok());
+  }
+  SECTION("no real point found is not no real point: numeric, never error, and never proved") {
+    // k^5 - k - 1 has one real root, about 1.1673, which no radical expresses.
+    result const r = decide_one("vars k : real\nholds quintic: k == 1 given k^5 - k - 1 == 0\n");
+    CHECK(r.got == verdict::numeric);
   }
 }
 
