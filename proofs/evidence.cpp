@@ -121,8 +121,12 @@ std::optional<random_evaluation> exact_points(const identity& id, const run_opti
   // Where the sides could not be evaluated symbolically, exact values may say why, where they are located.
   bool const not_evaluated = pr && pr->outcome == proof::status::error && !pr->counter;
   if (!pr || pr->outcome == proof::status::declined || not_evaluated) {
-    random_evaluation e = evaluate_randomly(id, seed + 2, 1000, 8);
-    if (!e.counter) e.degree = numerator_degree_bound(id);
+    // The set grows with the degree bound, so that the bound says something: a residual of degree 2001 may vanish
+    // at every integer of [-1000, 1000].
+    std::optional<std::size_t> const degree = numerator_degree_bound(id);
+    int const range = degree ? static_cast<int>(std::clamp<std::size_t>(50 * *degree, 1000, 1 << 20)) : 1000;
+    random_evaluation e = evaluate_randomly(id, seed + 2, range, 8);
+    if (!e.counter) e.degree = degree;
     if (!e.counter && !e.degree) {
       random_evaluation const f = evaluate_randomly(id, seed + 4, 16, 12, true);
       if (f.counter) return f;

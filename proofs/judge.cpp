@@ -66,6 +66,10 @@ result judge(const identity& id, const run_options& options, numeric_evidence ev
       r.got = r.condition && !id.given_lhs ? verdict::conditional : verdict::refuted;
     }
   }
+  if (r.trials == 0 && r.skipped > 0 && r.got == verdict::proved)
+    notes.insert(notes.begin() + 1, "every trial, in doubles, is undefined where the exact values are defined: "
+                                    "Math-c's doubles and the exact values disagree, and the verdict is about the "
+                                    "exact values");
   if (r.trials == 0 && r.skipped > 0 && r.got != verdict::proved && !ev.counter) {
     r.got = verdict::error;
     notes.insert(notes.begin(), "undefined at every input tried");

@@ -103,12 +103,14 @@ void apply_check(const identity& id, bool on_condition, proof& out) {
                   format_inputs(c.counter->inputs) + " it is exactly [" + joined(c.counter->difference) +
                   "]; a step of the prover is unsound: please report it";
   } else if (c.points == 0 && on_condition) {
-    out.outcome = proof::status::error;
-    out.message = "no real point of the condition was found where the identity is defined; a condition without "
-                  "one proves nothing";
-  } else if (c.points == 0) {
+    // Not found is not none: a condition is said to have no real point only where that is shown (definite).
     out.outcome = proof::status::unknown;
-    out.notes.push_back("the symbolic proof could not be checked: no integer point was found where it is defined");
+    out.notes.push_back("the symbolic proof could not be checked: no real point of the condition was found where "
+                        "the identity is defined, and a condition without one proves nothing");
+  } else if (c.points == 0) {
+    // Defined at no exact point (k/(cos(k)^2 + sin(k)^2 - 1)): what trials in doubles see there is rounding.
+    out.outcome = proof::status::error;
+    out.message = "undefined at every exact point tried; where the trials in doubles found values, they are rounding";
   } else {
     out.notes.push_back("checked exactly at " + plural(c.points, "random point") + (on_condition ? " on the condition" : ""));
   }

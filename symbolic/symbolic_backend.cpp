@@ -150,8 +150,9 @@ std::optional<double> symbolic_backend::as_integer(const element& e) const {
   sym::integer_decision const k = sym::decide_integer(e.re);
   switch (k.what) {
     case sym::integer_decision::kind::integer: return k.value.to_double();
-    case sym::integer_decision::kind::not_integer:
-      throw error(sym::format_number(e.re) + " is not an integer (about " + sym::approximate(e.re) + ")");
+    case sym::integer_decision::kind::not_integer:  // a rational says it all; a root needs its value beside it
+      throw error(sym::format_number(e.re) + " is not an integer" +
+                  (GiNaC::is_a<GiNaC::numeric>(e.re) ? "" : " (about " + sym::approximate(e.re) + ")"));
     case sym::integer_decision::kind::undecided: break;
   }
   throw error("whether " + sym::format_number(e.re) + " is an integer cannot be decided (about " +

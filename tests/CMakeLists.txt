@@ -33,7 +33,8 @@ mathc_add_test(mathc_symbolic_tests symbolic
   LIBRARIES mathc::symbolic nlohmann_json::nlohmann_json
   SOURCES symbolic/quat_test.cpp symbolic/hamilton_test.cpp symbolic/cb_test.cpp symbolic/inverse_test.cpp
           symbolic/det_test.cpp symbolic/norm_test.cpp symbolic/errors_test.cpp symbolic/differential_test.cpp
-          symbolic/evaluate_test.cpp symbolic/print_test.cpp symbolic/matrix_test.cpp symbolic/function_test.cpp)
+          symbolic/evaluate_test.cpp symbolic/print_test.cpp symbolic/matrix_test.cpp symbolic/function_test.cpp
+          symbolic/certified_test.cpp)
 # expand's LaTeX is also compiled by pdflatex when it is installed (Debian: texlive-latex-base).
 find_program(MATHC_PDFLATEX pdflatex)
 if(MATHC_PDFLATEX)

@@ -159,7 +159,7 @@ limits)
     "$bin" expand '(U^V^U^V^U^V)^(U^V^U^V^U^V)^(U^V^U^V^U^V)' --vars 'U V : quat' --factor --timeout 1
   # A proof that times out: a new worker draws the exact random points the verdict then rests on, and the time
   # is both workers'.
-  check 0 "prove.identity  numeric .*not proved \(timed out after 1 s; holds at 8 exact random points of \[-1000, 1000\], error probability <= \(200/2001\)\^8" \
+  check 0 "prove.identity  numeric .*not proved \(timed out after 1 s; holds at 8 exact random points of \[-10000, 10000\], error probability <= \(200/20001\)\^8" \
     "$bin" prove '(a+b+c+d)^200 == (a+b+c+d)^199*a + (a+b+c+d)^199*(b+c+d)' --vars 'a b c d : real' --trials 10 \
     --max-terms 1e300 --timeout 1
   if [ "$memory_limit" = enforced ]; then
@@ -173,7 +173,7 @@ limits)
     refute "bad_alloc" "$bin" prove "$big" --vars 'a b c d : real' --max-memory 100M --trials 10 --max-terms 1e300
     # Without it, the estimate of 5e120 terms, over a thousand times the limit, declines the expansion before it
     # starts.
-    check 0 "error probability <= \(200/2001\)\^8 = 9.96009e-09; not expanded: its residual is estimated at about 5.16e\+120 terms, over a thousand times --max-terms 100000" \
+    check 0 "error probability <= \(200/20001\)\^8 = 9.996e-17; not expanded: its residual is estimated at about 5.16e\+120 terms, over a thousand times --max-terms 100000" \
       "$bin" prove "$big" --vars 'a b c d : real' --trials 10
   fi
   check 2 "mathc-verify matrix: error: timed out after 1 s" \

@@ -3,7 +3,7 @@
 mathc_add_test(mathc_proofs_tests proofs
   LIBRARIES mathc::proofs nlohmann_json::nlohmann_json
   SOURCES baseline_test.cpp select_test.cpp engine_test.cpp variant_test.cpp
-          classify_test.cpp method_test.cpp soundness_test.cpp judge_test.cpp degree_test.cpp)
+          classify_test.cpp method_test.cpp soundness_test.cpp constants_test.cpp judge_test.cpp degree_test.cpp)
 target_compile_definitions(mathc_proofs_tests PRIVATE MATHC_CLASSIFY_SUITE="${PROJECT_SOURCE_DIR}/proofs/classify.mcv"
                                                    MATHC_SUITES_DIR="${PROJECT_SOURCE_DIR}/proofs")
 
@@ -103,6 +103,8 @@ mathc_verdict_example("refuted exactly on a condition" 1
 mathc_verdict_example("conditional on a sphere" 1 "prove 'U^U° == x0' --vars 'U : quat'")
 mathc_verdict_example("proved given the sphere" 0 "prove 'U^U° == x0 given sumsq(U) == 1' --vars 'U : quat'")
 mathc_verdict_example("numeric where a condition is not used as a sign" 0 "prove 'sqrt(k^2) == k given k == abs(k)' --vars 'k : real'")
+mathc_verdict_example("an index that is not an integer exactly is a located error" 1
+  "prove 'U(1 + 1e-20) == U(1)' --vars 'U : quat'")
 mathc_verdict_example("a condition without real points is an error" 1
   "prove 'U == x0 given sumsq(U) == -1' --vars 'U : quat'")
 mathc_verdict_example("a large expansion is decided at exact random points" 0

@@ -234,7 +234,7 @@ TEST_CASE("a symbolic proof that runs too long is stopped, the numeric evidence 
   REQUIRE(r[0].message);
   CHECK_THAT(*r[0].message, Catch::Contains("timed out after"));
   // The second opinion: exact values at random points, with the Schwartz-Zippel bound.
-  CHECK_THAT(*r[0].message, Catch::Contains("exact random points of [-1000, 1000], error probability <= (64/2001)^"));
+  CHECK_THAT(*r[0].message, Catch::Contains("exact random points of [-3200, 3200], error probability <= (64/6401)^"));
 }
 
 TEST_CASE("suite syntax errors carry their place", "[proofs][suite]") {

@@ -1,0 +1,121 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// tests/proofs/constants_test.cpp: identities whose verdict turns on a decision about a constant (zero, sign,
+// integer, degree) or on the real points of a condition, each with the outcome established by hand and at 400
+// digits (tests/proofs/redteam/ has 311 more, with mpmath's truth). With X = (1 + sqrt(2)*1e-150)^(1e150 + 0.5),
+// about exp(sqrt(2)) = 4.11325, which CLN's floats at 60 and 120 digits take for 1.
+#include "proofs/degree.hpp"
+#include "proofs/runner.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <memory>
+
+using namespace mathc;
+using namespace mathc::proofs;
+
+namespace {
+
+std::string const X = "(1 + sqrt(2)*1e-150)^(1e150 + 0.5)";
+
+result decide_one(const std::string& vars, const std::string& identity, std::size_t trials = 300) {
+  std::string const body = "suite t\n" + (vars.empty() ? "" : "vars " + vars + "\n") + "holds it: " + identity + "\n";
+  suite const s = parse_suite(std::make_shared<lang::source_file>(lang::source_file{"t.mcv", body}));
+  REQUIRE(s.identities.size() == 1);
+  run_options options;
+  options.trials = trials;
+  return decide(s.identities[0], options);
+}
+
+bool mentions(const result& r, const std::string& text) { return r.message && r.message->find(text) != std::string::npos; }
+
+}  // namespace
+
+TEST_CASE("the sign of a constant that rounds to another is certified", "[proofs][constants]") {
+  // X - 2 is about 2.11325: its root is real and not 0, and |X - 2| is X - 2.
+  CHECK(decide_one("", "real(sqrt(" + X + " - 2 + 0i)) == 0").got == verdict::refuted);
+  CHECK(decide_one("", "abs(" + X + " - 2) == " + X + " - 2").got == verdict::proved);
+  CHECK(decide_one("", "unitV(" + X + " - 2) == 1").got == verdict::proved);
+  // X - 1 is not 0: no division by zero.
+  result const divided = decide_one("k : real", "k/(" + X + " - 1) == k/(" + X + " - 1)");
+  CHECK(divided.got == verdict::proved);
+  // And a value printed beside the exact one is the ball's, not evalf()'s 1.
+  result const printed = decide_one("", X + " == 4");
+  REQUIRE(printed.got == verdict::refuted);
+  REQUIRE(printed.counter);
+  CHECK(printed.counter->sides.lhs_decimal == std::vector<std::string>{"4.11325"});
+}
+
+TEST_CASE("an index is an integer exactly, or a located error", "[proofs][constants]") {
+  // ((1+sqrt(11))*(sqrt(11)-1) - 10)*2^60 + 1 is exactly 1.
+  std::string const one = "U(((1+sqrt(11))*(sqrt(11)-1) - 10)*2^60 + 1)";
+  CHECK(decide_one("U : quat", one + " == U(1)").got == verdict::proved);
+  result const zero = decide_one("U : quat", one + " == U(0)");
+  CHECK(zero.got == verdict::conditional);
+  CHECK(zero.condition == std::optional<std::string>("U0-U1"));
+  // The same index with its sum written in the other order: the same verdict in every process.
+  CHECK(decide_one("U : quat", "U(1 + 2^60*((sqrt(11)-1)*(1+sqrt(11)) - 10)) == U(1)").got == verdict::proved);
+  // 1 + 1e-20 is not an integer, though its double is 1.
+  result const near = decide_one("U : quat", "U(1 + 1e-20) == U(1)");
+  CHECK(near.got == verdict::error);
+  CHECK(mentions(near, "is not an integer"));
+  REQUIRE(near.diagnostic);
+  CHECK(near.diagnostic->where().line == 3);
+  CHECK(near.diagnostic->where().column == 13);  // after `holds it: U(`
+}
+
+TEST_CASE("a degree bound follows the exact value of an exponent", "[proofs][constants]") {
+  // e = (1e16+1) - 1e16 is exactly 1 (0 in doubles): (k-1)^e*(k+1)^e + 1e30 is 1e30 + k^2 - 1, not 1e30.
+  result const r = decide_one("k : real", "1e30 + (k-1)^((1e16+1) - 1e16)*(k+1)^((1e16+1) - 1e16) == 1e30");
+  CHECK(r.got == verdict::conditional);
+  CHECK(r.condition == std::optional<std::string>("(k+1) * (k-1)"));
+  // The bound itself: degree 2, not 0.
+  suite const s = parse_suite(std::make_shared<lang::source_file>(lang::source_file{
+      "t.mcv", "suite t\nvars k : real\nholds it: (k-1)^((1e16+1) - 1e16)*(k+1)^((1e16+1) - 1e16) == 0\n"}));
+  CHECK(numerator_degree_bound(s.identities[0]) == std::optional<std::size_t>(2));
+}
+
+TEST_CASE("a failed step of GiNaC is not a verdict", "[proofs][constants]") {
+  // prem() refused the non-polynomial abs(sqrt(k)); abs(x) is now sqrt(x^2), and the identity is proved.
+  CHECK(decide_one("k : real", "abs(sqrt(k)) == sqrt(k)").got == verdict::proved);
+  CHECK(decide_one("k : real", "abs(k) == sqrt(k^2)").got == verdict::proved);
+  CHECK(decide_one("k : real", "abs(k) == k").got == verdict::refuted);
+}
+
+TEST_CASE("real points of conditions of a lower dimension are found", "[proofs][constants][given]") {
+  CHECK(decide_one("U : quat", "U(0) == 0 given sumsq(U) == 0").got == verdict::proved);
+  CHECK(decide_one("U : quat", "U(0) == 1 given sumsq(U) == 0").got == verdict::refuted);
+  // Motzkin's polynomial is 0 only where |k1| = |k2| = 1.
+  std::string const motzkin = " given k1^4*k2^2 + k1^2*k2^4 - 3*k1^2*k2^2 + 1 == 0";
+  CHECK(decide_one("k1 k2 : real", "k1 == 1" + motzkin).got == verdict::refuted);
+  CHECK(decide_one("k1 k2 : real", "k1^2 == 1" + motzkin).got != verdict::refuted);
+  // Where U(3) = -1, U(1)^2 = -U(2)^2 only at U(1) = U(2) = 0.
+  CHECK(decide_one("U : quat", "U(1) == 1 given U(1)^2 == U(3)*U(2)^2 and U(3) == -1").got == verdict::refuted);
+  CHECK(decide_one("U : quat", "U(1) == 0 given U(1)^2 == U(3)*U(2)^2 and U(3) == -1").got != verdict::error);
+  // The coefficient sqrt(3 + 2*sqrt(2)) - 1 - sqrt(2) is exactly 0: the condition holds everywhere.
+  CHECK(decide_one("U : quat", "U*x0 == U given U(3)*(sqrt(3 + 2*sqrt(2)) - 1 - sqrt(2)) == 0").got ==
+        verdict::refuted);
+  CHECK(decide_one("U : quat", "U(0) == U(0) given abs(U(0)) == U(0)").got != verdict::error);
+}
+
+TEST_CASE("a root factor of a residual gives its polynomial condition", "[proofs][constants]") {
+  // sqrt(s) = 1 exactly where s = 1: the identity holds on U(3) = 0 and on the unit sphere.
+  result const r = decide_one("U : quat", "sqrt(sumsq(U))*U(3) == U(3)");
+  CHECK(r.got == verdict::conditional);
+  REQUIRE(r.condition);
+  CHECK(r.condition->find("U3") != std::string::npos);
+  CHECK(r.condition->find("U0^2+U1^2+U2^2+U3^2-1") != std::string::npos);
+  // The sign of k follows from sqrt(k) being defined.
+  CHECK(decide_one("k : real", "sqrt(k^3) == k*sqrt(k)").got == verdict::proved);
+}
+
+TEST_CASE("false identities whose residual is a tiny constant are refuted", "[proofs][constants]") {
+  CHECK(decide_one("", "(sqrt(1e300 + 1) - 1e150)*1e150 == 0").got == verdict::refuted);
+  // (1+sqrt(2))^100 + (1-sqrt(2))^100 is an integer 5e-39 from (1+sqrt(2))^100.
+  CHECK(decide_one("", "(1+sqrt(2))^100 == (1+sqrt(2))^100 + (1-sqrt(2))^100").got == verdict::refuted);
+  // 0 at every integer k; not at k = 1/2.
+  CHECK(decide_one("k : real", "1e-20*sin(pi*k) + k^2 + 1 == k^2 + 1").got == verdict::refuted);
+  // True constants stay true.
+  CHECK(decide_one("", "sqrt(3 + 2*sqrt(2)) == 1 + sqrt(2)").got == verdict::proved);
+  CHECK(decide_one("", "cos(1)^2 + sin(1)^2 == 1").got == verdict::proved);
+  CHECK(decide_one("", "(sqrt(1e300 + 1) - 1e150)*(sqrt(1e300 + 1) + 1e150) == 1").got == verdict::proved);
+}
