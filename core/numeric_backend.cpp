@@ -13,6 +13,7 @@
 #include <Eigen/LU>
 
 #include <cmath>
+#include <limits>
 
 namespace mathc::num {
 namespace {
@@ -49,8 +50,12 @@ num::cquat complexified(const num::quat& q) { return q.cast<complex>(); }
 std::optional<double> numeric_backend::as_integer(const element& e) const {
   if (e.size() == 0 || !(e == e(0)).all()) return std::nullopt;
   complex const k = e(0);
-  if (k.imag() != 0 || std::floor(k.real()) != k.real()) throw error(num::format_number(k) + " is not an integer");
-  return k.real();
+  // Within 4 units in the last place of an integer, the value is taken for it: the rounding of a constant that is
+  // one exactly, (0.1 + 0.2)*10 or sqrt(3)^2. The exact evaluation, which verdicts rest on, decides for itself.
+  double const nearest = std::nearbyint(k.real());
+  if (k.imag() != 0 || std::abs(k.real() - nearest) > 4 * std::numeric_limits<double>::epsilon() * std::abs(nearest))
+    throw error(num::format_number(k) + " is not an integer");
+  return nearest;
 }
 
 numeric_backend::element numeric_backend::divide(const element& a, const element& b) const {

@@ -31,7 +31,8 @@ class numeric_backend {
 
   element constant(std::complex<double> c) const { return element::Constant(lanes_, c); }
   element pi() const { return constant(std::acos(-1.0)); }
-  /// The double every trial holds, when it is the same integer in all (the numeric semantics: 1 + 1e-20 is 1).
+  /// The integer every trial holds, when it is the same in all: the numeric semantics, where 1 + 1e-20 is 1, and
+  /// a value within 4 ulps of an integer is that integer ((0.1 + 0.2)*10 is 3).
   std::optional<double> as_integer(const element& e) const;
 
   element add(const element& a, const element& b) const { return a + b; }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "proofs/condition.hpp"
 
+#include "proofs/definite.hpp"
 #include "proofs/roots.hpp"
 #include "proofs/shrink.hpp"
 #include "proofs/sides.hpp"
@@ -25,8 +26,17 @@ std::vector<ex> condition_equations(const identity& id) {
   for (std::size_t k = 0; k < s.given_lhs->size(); ++k)
     for (const ex& d : {s.given_lhs->elements[k].re - s.given_rhs->elements[k].re,
                         s.given_lhs->elements[k].im - s.given_rhs->elements[k].im}) {
+      // A sum of squares is 0 where each square is (proofs/definite.hpp): its points are those of the bases.
+      if (std::optional<std::vector<ex>> const parts = vanishing_parts(d)) {
+        out.insert(out.end(), parts->begin(), parts->end());
+        continue;
+      }
       ex const n = sym::without_zero_coefficients(GiNaC::numer(GiNaC::normal(d)));
-      if (!n.is_zero()) out.push_back(n);
+      if (std::optional<std::vector<ex>> const parts = vanishing_parts(n)) {
+        out.insert(out.end(), parts->begin(), parts->end());
+      } else if (!n.is_zero()) {
+        out.push_back(n);
+      }
     }
   return out;
 }
@@ -49,6 +59,12 @@ std::vector<exact_sample> samples_on(const identity& id, const std::vector<ex>& 
     if (!polynomial) return {};
     equations.push_back(*polynomial);
   }
+  // Equations linear in an input first: solving `a - b` before `a^2 + b^2 - 1` leaves a quadratic in one input,
+  // the other order a root that no later equation is a polynomial in.
+  auto linear = [&](const ex& g) {
+    return std::any_of(symbols.begin(), symbols.end(), [&](const ex& s) { return g.is_polynomial(s) && g.degree(s) == 1; });
+  };
+  std::stable_sort(equations.begin(), equations.end(), [&](const ex& a, const ex& b) { return linear(a) && !linear(b); });
   std::vector<std::vector<ex>> const parts = equations.empty() ? std::vector<std::vector<ex>>{{}} : components(equations);
   std::mt19937_64 rng(seed);
   std::vector<exact_sample> out;

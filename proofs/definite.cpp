@@ -70,4 +70,35 @@ sign_form form_of(const ex& f) {
   return (constant.is_positive() ? 1 : -1) == sign ? sign_form::definite : sign_form::indefinite;
 }
 
+std::optional<std::vector<ex>> vanishing_parts(const ex& g) {
+  std::vector<ex> out;
+  int sign = 0;
+  for (std::size_t k = 0; k < (GiNaC::is_a<GiNaC::add>(g) ? g.nops() : 1); ++k) {
+    ex const term = GiNaC::is_a<GiNaC::add>(g) ? g.op(k) : g;
+    GiNaC::numeric coefficient = 1;
+    ex bases = 1;
+    bool has_base = false;
+    for (std::size_t j = 0; j < (GiNaC::is_a<GiNaC::mul>(term) ? term.nops() : 1); ++j) {
+      ex const f = GiNaC::is_a<GiNaC::mul>(term) ? term.op(j) : term;
+      if (GiNaC::is_a<GiNaC::numeric>(f)) {
+        if (!GiNaC::ex_to<GiNaC::numeric>(f).is_rational()) return std::nullopt;
+        coefficient *= GiNaC::ex_to<GiNaC::numeric>(f);
+      } else if (GiNaC::is_a<GiNaC::power>(f) && GiNaC::is_a<GiNaC::numeric>(f.op(1)) &&
+                 GiNaC::ex_to<GiNaC::numeric>(f.op(1)).is_pos_integer() &&
+                 GiNaC::ex_to<GiNaC::numeric>(f.op(1)).is_even() && f.op(0).info(GiNaC::info_flags::rational_polynomial)) {
+        bases *= f.op(0);
+        has_base = true;
+      } else {
+        return std::nullopt;
+      }
+    }
+    int const s = coefficient.is_negative() ? -1 : 1;
+    if (!has_base || coefficient.is_zero() || (sign != 0 && s != sign)) return std::nullopt;  // a constant: not this
+    sign = s;
+    out.push_back(bases.expand());
+  }
+  if (out.size() < 2 && (out.empty() || out[0].is_equal(g))) return std::nullopt;
+  return out;
+}
+
 }  // namespace mathc::proofs

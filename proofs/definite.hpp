@@ -6,6 +6,9 @@
 
 #include <ginac/ginac.h>
 
+#include <optional>
+#include <vector>
+
 namespace mathc::proofs {
 
 enum class sign_form {
@@ -18,5 +21,11 @@ enum class sign_form {
 
 /// The form of `f`, a polynomial with rational coefficients (expanded here).
 sign_form form_of(const GiNaC::ex& f);
+
+/// When `g`, as written, is a sum of terms of one sign, each a rational times a product of even powers (of inputs,
+/// or of polynomials: (U0 - U1)^2 + (U2 - 1)^2, sumsq(U), (k^2 - 2)^2): on the reals g = 0 exactly where every term
+/// is 0, and a term is 0 where one of its bases is. The conditions that say so, one per term, the product of its
+/// bases; nullopt for any other g.
+std::optional<std::vector<GiNaC::ex>> vanishing_parts(const GiNaC::ex& g);
 
 }  // namespace mathc::proofs

@@ -280,13 +280,15 @@ proof prove_unguarded(const identity& id, double max_terms) {
                         sym::print(roots.restore(g), sym::print_style::text, inputs) + " is never 0";
           return out;
         }
-        if (!roots.has_roots(g) && form_of(g) == sign_form::semidefinite) {
-          // On the reals, a sum of even monomials of one sign is 0 only where each monomial is: sumsq(U) = 0 is
-          // U0 = U1 = U2 = U3 = 0, which the case split (over the complex points) would not see.
-          ex const terms = g.expand();
-          for (std::size_t t = 0; t < (GiNaC::is_a<GiNaC::add>(terms) ? terms.nops() : 1); ++t)
-            conditions.push_back(GiNaC::is_a<GiNaC::add>(terms) ? terms.op(t) : terms);
-          continue;
+        // On the reals, a sum of squares is 0 only where each square is: sumsq(U) = 0 is U0 = U1 = U2 = U3 = 0,
+        // which the case split (over the complex points) would not see. As written, or once expanded.
+        if (!roots.has_roots(g)) {
+          std::optional<std::vector<ex>> parts = vanishing_parts(d);
+          if (!parts) parts = vanishing_parts(g);
+          if (parts) {
+            conditions.insert(conditions.end(), parts->begin(), parts->end());
+            continue;
+          }
         }
         conditions.push_back(g);
       }

@@ -83,6 +83,12 @@ class case_split {
       ex const e = roots.reduce(c);
       if (e.is_zero()) continue;
       if (!roots.has_roots(e) && form_of(e) == sign_form::definite) return true;  // no real point here
+      if (!roots.has_roots(e)) {
+        if (std::optional<std::vector<ex>> const parts = vanishing_parts(e)) {  // U1^2 + U2^2 = 0: U1 = U2 = 0
+          g.insert(g.end(), parts->begin(), parts->end());
+          continue;
+        }
+      }
       g.push_back(e);
     }
     if (g.empty()) return false;

@@ -13,3 +13,5 @@ target_link_libraries(mathc_symbolic PUBLIC mathc::core PkgConfig::GINAC PkgConf
 target_include_directories(mathc_symbolic SYSTEM PRIVATE ${CALCIUM_INCLUDE_DIR} ${ARB_INCLUDE_DIR} ${FLINT_INCLUDE_DIR})
 mathc_setup_target(mathc_symbolic)
 mathc_precompile(mathc_symbolic <ginac/ginac.h> <Eigen/Core>)
+# The precompiled headers are C++; the bridge to Calcium is C.
+set_source_files_properties(exact_constant.c PROPERTIES SKIP_PRECOMPILE_HEADERS ON)

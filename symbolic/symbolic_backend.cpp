@@ -177,7 +177,14 @@ element symbolic_backend::divide(const element& a, const element& b) const {
   return {(a.re * b.re + a.im * b.im) / magnitude2, (a.im * b.re - a.re * b.im) / magnitude2};
 }
 
-element symbolic_backend::power(const element& a, const element& b, bool complex_kind) const {
+element symbolic_backend::power(const element& a, const element& b_written, bool complex_kind) const {
+  // A constant exponent that is an integer exactly is that integer ((1+sqrt(11))*(sqrt(11)-1) - 8 is 2): the
+  // power of a negative base is then real, and the degree rule applies.
+  element b = b_written;
+  if (sym::is_constant(b.re) && !GiNaC::is_a<GiNaC::numeric>(b.re) && b.im.is_zero()) {
+    sym::integer_decision const k = sym::decide_integer(b.re);
+    if (k.what == sym::integer_decision::kind::integer) b.re = k.value;
+  }
   if (b.re.is_zero() && b.im.is_zero()) return real_element(1);  // x^0 = 1, 0^0 included, as std::pow
   if (!complex_kind || (a.im.is_zero() && b.im.is_zero())) {
     ex const& base = a.re;
