@@ -94,6 +94,12 @@ bool root_set::factor_vanishes(const ex& h, std::size_t depth) const {
   return vanishes((GiNaC::pow(a, 2) * GiNaC::numer(r) - GiNaC::pow(b, 2) * GiNaC::denom(r)).expand(), depth);
 }
 
+std::optional<ex> root_set::linear_root(const ex& h) const {
+  auto const outermost = std::find_if(roots_.rbegin(), roots_.rend(), [&](const root& r) { return h.has(r.t); });
+  if (outermost == roots_.rend() || !h.is_polynomial(outermost->t) || h.degree(outermost->t) != 1) return std::nullopt;
+  return ex(outermost->t);
+}
+
 std::optional<ex> root_set::equivalent_polynomial(const ex& h) const {
   auto const outermost = std::find_if(roots_.rbegin(), roots_.rend(), [&](const root& r) { return h.has(r.t); });
   if (outermost == roots_.rend() || !h.is_polynomial(outermost->t) || h.degree(outermost->t) != 1) return std::nullopt;

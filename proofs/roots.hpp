@@ -54,6 +54,9 @@ class root_set : public GiNaC::map_function {
   /// where s - 1 is. Nullopt when h is not of that form, or an inner root is left.
   std::optional<GiNaC::ex> equivalent_polynomial(const GiNaC::ex& h) const;
 
+  /// The outermost root of `h` when `h` is linear in it, nullopt otherwise.
+  std::optional<GiNaC::ex> linear_root(const GiNaC::ex& h) const;
+
   /// The same set with `x` replaced by `value` in every radicand; nullopt when `value` has a root in it and a
   /// radicand has x: a radicand would then hold roots of its own, and t^2 = radicand would no longer say what t is.
   std::optional<root_set> substituted(const GiNaC::ex& x, const GiNaC::ex& value) const;

@@ -156,12 +156,24 @@ class condition_solver {
     std::vector<bool> solved(symbols_.size(), false);
     for (const auto& ways : equations_) {
       bool done = false;
-      for (const auto& s : ways) {
-        if (solved[s.symbol]) continue;  // it would undo an earlier equation
-        if (solve(s, p)) {
-          solved[s.symbol] = done = true;
-          break;
+      // Where no component solves it (sumsq(U) = 1 at a point whose other components are larger than 1), the
+      // components not solved yet are halved, toward the condition's points near 0, before the point is given up:
+      // a condition keeps its trials instead of discarding half of them.
+      for (int shrink = 0; !done && shrink < 8; ++shrink) {
+        for (const auto& s : ways) {
+          if (solved[s.symbol]) continue;  // it would undo an earlier equation
+          if (solve(s, p)) {
+            solved[s.symbol] = done = true;
+            break;
+          }
         }
+        if (!done)
+          for (std::size_t k = 0; k < symbols_.size(); ++k)
+            if (!solved[k]) {
+              const auto& r = symbols_[k];
+              complex& z = p[r.input].components[r.component];
+              z = r.imaginary ? complex(z.real(), z.imag() / 2) : complex(z.real() / 2, z.imag());
+            }
       }
       if (!done) return false;
     }

@@ -113,7 +113,24 @@ class case_split {
     if (excluded(h)) return true;
     std::vector<ex> const rest(g.begin() + 1, g.end());
     std::vector<ex> const candidates = pivots(h, roots);
+    // A root t in which h = a*t + b is linear is solved for as an input is: where a != 0, t = -b/a
+    // (`given k == abs(k)` makes sqrt(k^2) k), and where a = 0, a = b = 0 is a case of its own.
+    auto by_root = [&]() {
+      std::optional<ex> const t = roots.linear_root(h);
+      if (!t) return false;
+      ex const lead = h.coeff(*t, 1), solution = -h.coeff(*t, 0) / lead;
+      auto at = [&](const ex& e) { return GiNaC::numer(GiNaC::normal(roots.reduce(e).subs(*t == solution))).expand(); };
+      std::vector<ex> solved;
+      for (const ex& e : rest) solved.push_back(at(e));
+      if (!holds(at(n), solved, nonzero, roots)) return false;
+      if (GiNaC::is_a<GiNaC::numeric>(lead)) return true;
+      std::vector<ex> degenerate = rest;
+      degenerate.push_back(lead);
+      degenerate.push_back(h.coeff(*t, 0));
+      return holds(n, degenerate, nonzero, roots);
+    };
     if (candidates.empty() && roots.has_roots(h)) {
+      if (by_root()) return true;
       // Only roots to solve for: their square, whose zeros include h's, is a weaker condition, so what holds on
       // it holds on h = 0.
       std::optional<ex> const squared = roots.without_roots(h);
@@ -148,7 +165,7 @@ class case_split {
       degenerate.push_back((h - lead * GiNaC::pow(x, d)).expand());
       return holds(n, degenerate, nonzero, roots);
     }
-    return false;
+    return roots.has_roots(h) && by_root();  // every input under a root that its solution has: the root instead
   }
 
  private:

@@ -102,7 +102,7 @@ mathc_verdict_example("refuted exactly on a condition" 1
   "prove 'B*x0 == 1.000001*B given B(3) == 0' --vars 'B : quat'")
 mathc_verdict_example("conditional on a sphere" 1 "prove 'U^U° == x0' --vars 'U : quat'")
 mathc_verdict_example("proved given the sphere" 0 "prove 'U^U° == x0 given sumsq(U) == 1' --vars 'U : quat'")
-mathc_verdict_example("numeric where a condition is not used as a sign" 0 "prove 'sqrt(k^2) == k given k == abs(k)' --vars 'k : real'")
+mathc_verdict_example("numeric where a condition is not used as a sign" 0 "prove 'k == 0 given sqrt(k) == -k' --vars 'k : real'")
 mathc_verdict_example("an index that is not an integer exactly is a located error" 1
   "prove 'U(1 + 1e-20) == U(1)' --vars 'U : quat'")
 mathc_verdict_example("a condition without real points is an error" 1

@@ -119,3 +119,22 @@ TEST_CASE("false identities whose residual is a tiny constant are refuted", "[pr
   CHECK(decide_one("", "cos(1)^2 + sin(1)^2 == 1").got == verdict::proved);
   CHECK(decide_one("", "(sqrt(1e300 + 1) - 1e150)*(sqrt(1e300 + 1) + 1e150) == 1").got == verdict::proved);
 }
+
+TEST_CASE("a condition linear in a root is solved for it; trials on a sphere keep their inputs", "[proofs][given]") {
+  CHECK(decide_one("k : real", "sqrt(k^2) == k given k == abs(k)").got == verdict::proved);
+  CHECK(decide_one("k : real", "sqrt(k^2) == -k given k + abs(k) == 0").got == verdict::proved);
+  CHECK(decide_one("k : real", "sqrt(k^2) == 1 given k == abs(k)").got == verdict::refuted);
+  // Half of the normal draws have no real solution of sumsq(U) = 1 for any one component: they are moved toward
+  // it, not thrown away.
+  result const sphere = decide_one("U : quat", "U^U° == x0 given sumsq(U) == 1", 1000);
+  CHECK(sphere.got == verdict::proved);
+  CHECK(sphere.trials >= 800);
+}
+
+TEST_CASE("sums of squares as conditions are the zeros of each square", "[proofs][given]") {
+  CHECK(decide_one("a b : real", "2*a*b == 1 given (a^2 + b^2 - 1)^2 + (a - b)^2 == 0").got == verdict::proved);
+  CHECK(decide_one("a b : real", "a + b == sqrt(2) given (a^2 + b^2 - 1)^2 + (a - b)^2 == 0").got == verdict::refuted);
+  CHECK(decide_one("k : real", "k^2 == 2 given (k^2 - 2)^2 == 0").got == verdict::proved);
+  // k^3 = 2 has the one real point 2^(1/3), where k^2 is not 2.
+  CHECK(decide_one("k : real", "k^2 == 2 given k^3 == 2").got == verdict::refuted);
+}
