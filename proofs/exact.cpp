@@ -81,6 +81,21 @@ exact_result undecided(const GiNaC::ex& e, const char* what) {
 
 exact_result compare_exactly(const sides<symbolic_backend>& s);
 
+/// Whether `e` has a power above 64 of something other than a number: normal() would expand it, and
+/// (1+sqrt(2))^3000*(sqrt(2)-1)^3000 into millions of terms.
+bool has_large_power(const GiNaC::ex& e) {
+  if (GiNaC::is_a<GiNaC::power>(e) && !GiNaC::is_a<GiNaC::numeric>(e.op(0)) && GiNaC::is_a<GiNaC::numeric>(e.op(1)) &&
+      GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(e.op(1))) > 64)
+    return true;
+  for (std::size_t k = 0; k < e.nops(); ++k)
+    if (has_large_power(e.op(k))) return true;
+  return false;
+}
+
+/// A value free of symbols in a simpler form for its text (sqrt(8)/2 is sqrt(2)), where normal() is cheap; the
+/// decision whether it is 0 is certified either way.
+GiNaC::ex tidy(const GiNaC::ex& e) { return has_large_power(e) ? e : GiNaC::normal(e); }
+
 template <class Input>
 exact_result evaluate_exactly(const identity& id, Input input) {
   symbolic_backend backend;
@@ -106,8 +121,8 @@ exact_result compare_exactly(const sides<symbolic_backend>& s) {
   exact_result out;
   out.zero = true;
   for (std::size_t k = 0; k < s.lhs.size(); ++k) {
-    GiNaC::ex const re = GiNaC::normal(s.lhs.elements[k].re - s.rhs.elements[k].re);
-    GiNaC::ex const im = GiNaC::normal(s.lhs.elements[k].im - s.rhs.elements[k].im);
+    GiNaC::ex const re = tidy(s.lhs.elements[k].re - s.rhs.elements[k].re);
+    GiNaC::ex const im = tidy(s.lhs.elements[k].im - s.rhs.elements[k].im);
     std::optional<bool> const re_zero = vanishes(re), im_zero = vanishes(im);
     if (!re_zero) return undecided(re, "LHS - RHS");
     if (!im_zero) return undecided(im, "LHS - RHS");
@@ -117,8 +132,8 @@ exact_result compare_exactly(const sides<symbolic_backend>& s) {
     out.sides.difference_decimal.push_back(zero ? "0" : decimal(re, im));
     const auto& l = s.lhs.elements[k];
     const auto& r = s.rhs.elements[k];
-    out.sides.lhs.push_back(print(GiNaC::normal(l.re), GiNaC::normal(l.im)));
-    out.sides.rhs.push_back(print(GiNaC::normal(r.re), GiNaC::normal(r.im)));
+    out.sides.lhs.push_back(print(tidy(l.re), tidy(l.im)));
+    out.sides.rhs.push_back(print(tidy(r.re), tidy(r.im)));
   }
   add_decimals(s, out.zero, out.sides);
   if (s.given_lhs) {

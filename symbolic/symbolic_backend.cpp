@@ -150,9 +150,14 @@ std::optional<double> symbolic_backend::as_integer(const element& e) const {
   sym::integer_decision const k = sym::decide_integer(e.re);
   switch (k.what) {
     case sym::integer_decision::kind::integer: return k.value.to_double();
-    case sym::integer_decision::kind::not_integer:  // a rational says it all; a root needs its value beside it
+    case sym::integer_decision::kind::not_integer: {  // a rational says it all; a root needs its value beside it
+      std::optional<double> const d = sym::to_double(e.re);
+      bool const rounds_to_integer = d && std::floor(*d) == *d;  // Math-c's doubles disagree: say so
       throw error(sym::format_number(e.re) + " is not an integer" +
-                  (GiNaC::is_a<GiNaC::numeric>(e.re) ? "" : " (about " + sym::approximate(e.re) + ")"));
+                  (GiNaC::is_a<GiNaC::numeric>(e.re) ? "" : " (about " + sym::approximate(e.re) + ")") +
+                  (rounds_to_integer ? "; in doubles it is " + num::format_number(*d) + ", but verdicts are about "
+                                       "exact values" : ""));
+    }
     case sym::integer_decision::kind::undecided: break;
   }
   throw error("whether " + sym::format_number(e.re) + " is an integer cannot be decided (about " +

@@ -118,6 +118,9 @@ TEST_CASE("false identities whose residual is a tiny constant are refuted", "[pr
   CHECK(decide_one("", "sqrt(3 + 2*sqrt(2)) == 1 + sqrt(2)").got == verdict::proved);
   CHECK(decide_one("", "cos(1)^2 + sin(1)^2 == 1").got == verdict::proved);
   CHECK(decide_one("", "(sqrt(1e300 + 1) - 1e150)*(sqrt(1e300 + 1) + 1e150) == 1").got == verdict::proved);
+  // Decided by Calcium in QQ(sqrt(2)); normal() would expand each power into thousands of terms first.
+  CHECK(decide_one("", "(1+sqrt(2))^3000*(sqrt(2)-1)^3000 == 1").got == verdict::proved);
+  CHECK(decide_one("", "(1+sqrt(2))^3000*(sqrt(2)-1)^3000 == 1 + 1e-100").got == verdict::refuted);
 }
 
 TEST_CASE("a condition linear in a root is solved for it; trials on a sphere keep their inputs", "[proofs][given]") {
