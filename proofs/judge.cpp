@@ -39,9 +39,17 @@ result judge(const identity& id, const run_options& options, numeric_evidence ev
     r.got = ev.counter ? verdict::refuted : r.trials ? verdict::numeric : verdict::error;
   } else if (pr->outcome == proof::status::error) {
     notes.insert(notes.begin(), pr->message);
-    // A second check that disagreed is an error whatever else was found; otherwise an exact counterexample stands.
-    if (pr->counter) ev.counter = pr->counter;
-    r.got = refuted_numerically && !pr->counter ? verdict::refuted : verdict::error;
+    // A second check that disagreed is an error whatever else was found; otherwise an exact counterexample stands,
+    // and where the sides could not be taken symbolically (a complex root of an input), exact random points are
+    // evidence as they are for a proof that did not finish.
+    if (pr->counter) {
+      ev.counter = pr->counter;
+      r.got = verdict::error;
+    } else {
+      if (!refuted_numerically && points && points->counter) ev.counter = points->counter;
+      else if (!refuted_numerically && points && points->points) notes.insert(notes.begin(), schwartz_zippel_note(*points));
+      r.got = ev.counter ? verdict::refuted : points && points->points && r.trials ? verdict::numeric : verdict::error;
+    }
   } else if (pr->outcome == proof::status::zero) {
     if (refuted_numerically) {
       r.got = verdict::error;
