@@ -54,6 +54,9 @@ TEST_CASE("an index is an integer exactly, or a located error", "[proofs][consta
   CHECK(zero.condition == std::optional<std::string>("U0-U1"));
   // The same index with its sum written in the other order: the same verdict in every process.
   CHECK(decide_one("U : quat", "U(1 + 2^60*((sqrt(11)-1)*(1+sqrt(11)) - 10)) == U(1)").got == verdict::proved);
+  // Exactly 3, and 3.0000000000000004 in doubles: the trials take it for 3 (within 4 ulps), the exact path knows.
+  CHECK(decide_one("U : quat", "U((0.1 + 0.2)*10) == U(3)").got == verdict::proved);
+  CHECK(decide_one("U : quat", "U(sqrt(3)^2) == U(3)").got == verdict::proved);
   // 1 + 1e-20 is not an integer, though its double is 1.
   result const near = decide_one("U : quat", "U(1 + 1e-20) == U(1)");
   CHECK(near.got == verdict::error);
