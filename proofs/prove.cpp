@@ -176,6 +176,7 @@ proof prove_unguarded(const identity& id, double max_terms) {
 
   std::vector<sym::variable> const inputs = variables_of(id);  // the term order of every text printed
   root_set roots;
+  for (const ex& f : backend.nonnegative()) roots.assume_nonnegative(roots(f));  // radicands, wherever defined
   std::vector<ex> numerators;    // of each non-zero real and imaginary part, roots reduced
   std::vector<ex> denominators;  // of every part, of the sides and of the condition: where one is 0, nothing is defined
   ex shown;  // the last part fraction() took, over its denominator, for the residual's text

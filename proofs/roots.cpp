@@ -112,10 +112,7 @@ std::optional<ex> root_set::equivalent_polynomial(const ex& h) const {
 }
 
 bool root_set::nonnegative_terms(const ex& e) const {
-  // A radicand is >= 0 wherever its root is defined, as a root is: k*sqrt(k) >= 0.
-  auto is_radicand = [&](const ex& f) {
-    return std::any_of(roots_.begin(), roots_.end(), [&](const root& r) { return r.radicand.is_equal(f); });
-  };
+  auto is_radicand = [&](const ex& f) { return known_nonnegative(f); };
   auto factor_ok = [&](const ex& f) {
     if (GiNaC::is_a<GiNaC::symbol>(f)) return is_root(f) || is_radicand(f);
     if (!GiNaC::is_a<GiNaC::power>(f) || !GiNaC::is_a<GiNaC::numeric>(f.op(1))) return is_radicand(f);
@@ -147,9 +144,16 @@ bool root_set::nonnegative_terms(const ex& e) const {
   return true;
 }
 
+// A radicand is >= 0 wherever its root is defined, as a root is: k*sqrt(k) >= 0.
+bool root_set::known_nonnegative(const ex& f) const {
+  if (std::any_of(roots_.begin(), roots_.end(), [&](const root& r) { return r.radicand.is_equal(f); })) return true;
+  ex const expanded = f.expand();
+  return std::any_of(nonnegative_.begin(), nonnegative_.end(), [&](const ex& n) { return n.is_equal(expanded); });
+}
+
 bool root_set::nonnegative(const ex& e) const {
   ex const expanded = e.expand();
-  if (nonnegative_terms(expanded)) return true;
+  if (nonnegative_terms(expanded) || known_nonnegative(expanded)) return true;
   if (!expanded.info(GiNaC::info_flags::polynomial)) return false;
   ex const factored = GiNaC::factor(expanded);
   if (!GiNaC::is_a<GiNaC::mul>(factored)) return false;
@@ -157,7 +161,8 @@ bool root_set::nonnegative(const ex& e) const {
     ex const f = factored.op(k);
     bool const even_power = GiNaC::is_a<GiNaC::power>(f) && GiNaC::is_a<GiNaC::numeric>(f.op(1)) &&
                             GiNaC::ex_to<GiNaC::numeric>(f.op(1)).is_even();
-    if (!even_power && !nonnegative_terms(f.expand())) return false;
+    bool const known = known_nonnegative(GiNaC::is_a<GiNaC::power>(f) ? f.op(0) : f);
+    if (!even_power && !known && !nonnegative_terms(f.expand())) return false;
   }
   return true;
 }
@@ -182,6 +187,7 @@ std::optional<root_set> root_set::substituted(const ex& x, const ex& value) cons
     if (value_has_roots) return std::nullopt;
     r.radicand = GiNaC::normal(r.radicand.subs(x == value));
   }
+  for (auto& n : out.nonnegative_) n = GiNaC::normal(n.subs(x == value)).expand();
   return out;
 }
 

@@ -54,6 +54,10 @@ class root_set : public GiNaC::map_function {
   /// where s - 1 is. Nullopt when h is not of that form, or an inner root is left.
   std::optional<GiNaC::ex> equivalent_polynomial(const GiNaC::ex& h) const;
 
+  /// Notes that `e` (in the inputs and the roots) is >= 0 wherever the roots are defined: a radicand the
+  /// evaluation took the root of, though the root itself may have gone (sqrt(k)*sqrt(k) is k).
+  void assume_nonnegative(const GiNaC::ex& e) { nonnegative_.push_back(e.expand()); }
+
   /// The outermost root of `h` when `h` is linear in it, nullopt otherwise.
   std::optional<GiNaC::ex> linear_root(const GiNaC::ex& h) const;
 
@@ -74,7 +78,10 @@ class root_set : public GiNaC::map_function {
   bool factor_vanishes(const GiNaC::ex& h, std::size_t depth) const;
   bool nonnegative_terms(const GiNaC::ex& e) const;
 
+  bool known_nonnegative(const GiNaC::ex& f) const;
+
   std::vector<root> roots_;
+  std::vector<GiNaC::ex> nonnegative_;  ///< assume_nonnegative()'s, expanded
   std::map<GiNaC::ex, GiNaC::ex, GiNaC::ex_is_less> replaced_;  ///< operator()'s answers, by node
 };
 

@@ -219,6 +219,7 @@ element symbolic_backend::power(const element& a, const element& b_written, bool
     }
     if (!complex_kind || base_constant || is_integer(exponent)) {
       check_power_size(base, exponent);
+      if (!base_constant && !is_integer(exponent)) nonnegative_->push_back(base);
       return real_element(GiNaC::pow(base, exponent));
     }
   }
@@ -262,6 +263,7 @@ element symbolic_backend::sqrt(const element& a, bool complex_kind) const {
     if (!sign && sym::is_constant(a.re))
       throw domain_error("sqrt: the sign of " + sym::format_number(a.re) + " cannot be decided (about " +
                          sym::approximate(a.re) + ")");
+    if (!sym::is_constant(a.re)) nonnegative_->push_back(a.re);
     return real_element(GiNaC::sqrt(a.re));
   }
   if (!sym::is_constant(a.re) || !sym::is_constant(a.im))

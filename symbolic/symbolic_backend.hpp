@@ -18,6 +18,7 @@
 
 #include <array>
 #include <complex>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string_view>
@@ -39,6 +40,11 @@ class symbolic_backend {
   /// The integer a constant element provably is (symbolic/certified.hpp): 2^60*(sqrt(2)^2 - 2) + 1 is 1, and
   /// 1 + 1e-20 is not an integer. Nullopt when the element has a symbol in it.
   std::optional<double> as_integer(const element& e) const;
+
+  /// The radicands of the real square roots, and the bases of the real fractional powers, of values with symbols
+  /// taken so far: each is >= 0 wherever what was evaluated is defined, as a real root of a negative value is a
+  /// domain error. A proof's sign arguments use them: k*sqrt(k) >= 0, and sqrt(k)*sqrt(k) is k only for k >= 0.
+  const std::vector<GiNaC::ex>& nonnegative() const { return *nonnegative_; }
 
   element add(const element& a, const element& b) const;
   element subtract(const element& a, const element& b) const;
@@ -89,6 +95,8 @@ class symbolic_backend {
   /// !!! inverse: a determinant that normal()s to 0 is a mathc::domain_error ("inv: the NxN matrix is singular").
   std::vector<element> inverse(const value& square) const;
   element determinant(const value& square) const;
+
+  std::shared_ptr<std::vector<GiNaC::ex>> nonnegative_ = std::make_shared<std::vector<GiNaC::ex>>();
 };
 
 /// The exact rational a literal reads as: the shortest decimal that reads back as the double `x` (1e-150 is

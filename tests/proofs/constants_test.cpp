@@ -107,8 +107,13 @@ TEST_CASE("a root factor of a residual gives its polynomial condition", "[proofs
   REQUIRE(r.condition);
   CHECK(r.condition->find("U3") != std::string::npos);
   CHECK(r.condition->find("U0^2+U1^2+U2^2+U3^2-1") != std::string::npos);
-  // The sign of k follows from sqrt(k) being defined.
+  // The sign of k follows from sqrt(k) being defined, also where the root itself has gone (sqrt(k)*sqrt(k) is k).
   CHECK(decide_one("k : real", "sqrt(k^3) == k*sqrt(k)").got == verdict::proved);
+  CHECK(decide_one("k : real", "sqrt(k)*sqrt(k) == abs(k)").got == verdict::proved);
+  CHECK(decide_one("k : real", "k^(1/2)*k^(1/2) == abs(k)").got == verdict::proved);
+  CHECK(decide_one("k : real", "sqrt(k - 1)*sqrt(k - 1) == abs(k - 1)").got == verdict::proved);
+  CHECK(decide_one("k : real", "sqrt(k)^2 == -k").got == verdict::conditional);
+  CHECK(decide_one("k : real", "sqrt(k^2) == k").got == verdict::refuted);
 }
 
 TEST_CASE("false identities whose residual is a tiny constant are refuted", "[proofs][constants]") {

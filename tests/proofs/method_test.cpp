@@ -214,15 +214,15 @@ TEST_CASE("exact points on a condition", "[proofs][variety]") {
   }
 }
 
-TEST_CASE("signs of constants: exact, or stable at 60 and 120 digits", "[proofs][exact]") {
+TEST_CASE("signs of constants: certified (symbolic/certified.hpp)", "[proofs][exact]") {
   using mathc::sym::sign_of;
   CHECK(sign_of(GiNaC::numeric(-1, 10)) == -1);
   CHECK(sign_of(-pow(GiNaC::numeric(10), -400)) == -1);  // no underflow to -0.0
   CHECK(sign_of(GiNaC::sqrt(ex(2)) - GiNaC::numeric(14142, 10000)) == 1);
   CHECK(sign_of(ex(0)) == 0);
-  // 0, though normal() does not see it: no sign can be read from the rounding of the cancellation.
-  CHECK_FALSE(sign_of(GiNaC::sqrt(ex(8)) / 2 - GiNaC::sqrt(ex(2))).value_or(0) != 0);
-  CHECK_FALSE(sign_of(pow(GiNaC::numeric(10), 45) * (pow(GiNaC::cos(ex(2)), 2) + pow(GiNaC::sin(ex(2)), 2) - 1)).value_or(0) != 0);
+  // 0, though normal() does not see it: shown 0 exactly (Calcium), never read from the rounding of a cancellation.
+  CHECK(sign_of(GiNaC::sqrt(ex(8)) / 2 - GiNaC::sqrt(ex(2))) == 0);
+  CHECK(sign_of(pow(GiNaC::numeric(10), 45) * (pow(GiNaC::cos(ex(2)), 2) + pow(GiNaC::sin(ex(2)), 2) - 1)) == 0);
   CHECK(sign_of(pow(GiNaC::numeric(10), -130) * GiNaC::sqrt(ex(2))) == 1);  // small, and not 0
   CHECK_FALSE(sign_of(x + 1));  // not a constant
 }
