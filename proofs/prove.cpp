@@ -274,7 +274,8 @@ proof prove_unguarded(const identity& id, double max_terms) {
     for (std::size_t k = 0; k < s.given_lhs->size(); ++k)
       for (const ex& d : {s.given_lhs->elements[k].re - s.given_rhs->elements[k].re,
                           s.given_lhs->elements[k].im - s.given_rhs->elements[k].im}) {
-        ex const g = roots.has_roots(d) ? fraction(d) : sym::without_zero_coefficients(fraction(d));
+        // A term whose constant coefficient is exactly 0 (sqrt(3 + 2*sqrt(2)) - 1 - sqrt(2)) is no condition.
+        ex const g = fraction(sym::without_zero_coefficients(d));
         if (g.is_zero()) continue;
         if (!roots.has_roots(g) && form_of(g) == sign_form::definite) {
           out.message = "the condition has no real solution: " +
@@ -305,8 +306,9 @@ proof prove_unguarded(const identity& id, double max_terms) {
     return out;
   }
 
-  if (!conditions.empty()) {
-    // Not shown to vanish on the condition: an exact point on it where it does not is a counterexample.
+  if (s.given_lhs) {
+    // Not shown to vanish on the condition: an exact point on it where it does not is a counterexample. (With no
+    // equation left, as where every coefficient of the condition is 0, any exact point is on it.)
     out.outcome = proof::status::unknown;
     // As many points as the draws give: the ones where it fails may lie on a small piece of the condition.
     std::vector<exact_sample> const on = samples_on(id, condition_equations(id), check_seed(id), 40, 40);

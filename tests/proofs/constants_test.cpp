@@ -98,6 +98,11 @@ TEST_CASE("real points of conditions of a lower dimension are found", "[proofs][
   CHECK(decide_one("U : quat", "U*x0 == U given U(3)*(sqrt(3 + 2*sqrt(2)) - 1 - sqrt(2)) == 0").got ==
         verdict::refuted);
   CHECK(decide_one("U : quat", "U(0) == U(0) given abs(U(0)) == U(0)").got != verdict::error);
+  // cos(1)^2 + sin(1)^2 - 1 is 0 too (Calcium), and a condition 0 == 1 left by a zero coefficient has no point.
+  CHECK(decide_one("U : quat", "U*x0 == U given U(3)*(cos(1)^2 + sin(1)^2 - 1) == 0").got == verdict::refuted);
+  result const none = decide_one("k : real", "k == 7 given k*(sqrt(3 + 2*sqrt(2)) - 1 - sqrt(2)) == 1");
+  CHECK(none.got == verdict::error);
+  CHECK(mentions(none, "no real solution"));
 }
 
 TEST_CASE("a root factor of a residual gives its polynomial condition", "[proofs][constants]") {
