@@ -179,6 +179,10 @@ proof prove_unguarded(const identity& id, double max_terms) {
   for (const ex& f : backend.nonnegative()) roots.assume_nonnegative(roots(f));  // radicands, wherever defined
   std::vector<ex> numerators;    // of each non-zero real and imaginary part, roots reduced
   std::vector<ex> denominators;  // of every part, of the sides and of the condition: where one is 0, nothing is defined
+  for (const ex& d : backend.nonzero()) {  // and every divisor, though GiNaC may have cancelled it
+    ex const n = GiNaC::numer(GiNaC::normal(roots(d)));
+    if (!GiNaC::is_a<GiNaC::numeric>(n)) denominators.push_back(n);
+  }
   ex shown;  // the last part fraction() took, over its denominator, for the residual's text
   auto fraction = [&](const ex& e) {
     auto const [n, d] = roots.reduced_fraction(e);

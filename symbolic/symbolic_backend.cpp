@@ -176,9 +176,13 @@ element symbolic_backend::multiply(const element& a, const element& b) const {
 element symbolic_backend::divide(const element& a, const element& b) const {
   // A constant not shown to be non-zero counts as 0 for the refusal, and as possibly non-zero for the formula.
   if (sym::is_zero(b.im) && sym::is_zero(b.re)) throw domain_error("division by zero");
-  if (sym::is_exactly_zero(b.im)) return {a.re / b.re, a.im / b.re};
+  if (sym::is_exactly_zero(b.im)) {
+    if (!sym::is_constant(b.re)) nonzero_->push_back(b.re);
+    return {a.re / b.re, a.im / b.re};
+  }
   // (ar + i ai) / (br + i bi) = ((ar br + ai bi) + i (ai br - ar bi)) / (br^2 + bi^2)
   ex const magnitude2 = b.re * b.re + b.im * b.im;
+  if (!sym::is_constant(magnitude2)) nonzero_->push_back(magnitude2);
   return {(a.re * b.re + a.im * b.im) / magnitude2, (a.im * b.re - a.re * b.im) / magnitude2};
 }
 

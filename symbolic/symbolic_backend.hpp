@@ -45,6 +45,9 @@ class symbolic_backend {
   /// taken so far: each is >= 0 wherever what was evaluated is defined, as a real root of a negative value is a
   /// domain error. A proof's sign arguments use them: k*sqrt(k) >= 0, and sqrt(k)*sqrt(k) is k only for k >= 0.
   const std::vector<GiNaC::ex>& nonnegative() const { return *nonnegative_; }
+  /// The divisors with symbols taken so far (a complex one as its |b|^2): each is not 0 wherever what was
+  /// evaluated is defined, though GiNaC may have cancelled it (1/U(0) - 1/U(0) is 0).
+  const std::vector<GiNaC::ex>& nonzero() const { return *nonzero_; }
 
   element add(const element& a, const element& b) const;
   element subtract(const element& a, const element& b) const;
@@ -97,6 +100,7 @@ class symbolic_backend {
   element determinant(const value& square) const;
 
   std::shared_ptr<std::vector<GiNaC::ex>> nonnegative_ = std::make_shared<std::vector<GiNaC::ex>>();
+  std::shared_ptr<std::vector<GiNaC::ex>> nonzero_ = std::make_shared<std::vector<GiNaC::ex>>();
 };
 
 /// The exact rational a literal reads as: the shortest decimal that reads back as the double `x` (1e-150 is

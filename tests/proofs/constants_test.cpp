@@ -140,6 +140,8 @@ TEST_CASE("a condition linear in a root is solved for it; trials on a sphere kee
   CHECK(decide_one("k : real", "sqrt(k^2) == k given k == abs(k)").got == verdict::proved);
   CHECK(decide_one("k : real", "sqrt(k^2) == -k given k + abs(k) == 0").got == verdict::proved);
   CHECK(decide_one("k : real", "sqrt(k^2) == 1 given k == abs(k)").got == verdict::refuted);
+  // Where it is defined U(0) is not 0, though GiNaC cancels 1/U(0) - 1/U(0): on U(1)*U(0) = 0, U(1) is 0.
+  CHECK(decide_one("U : quat", "1/U(0) == 1/U(0) + U(1) given U(1)*U(0) == 0").got == verdict::proved);
   // Half of the normal draws have no real solution of sumsq(U) = 1 for any one component: they are moved toward
   // it, not thrown away.
   result const sphere = decide_one("U : quat", "U^U° == x0 given sumsq(U) == 1", 1000);
