@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // symbolic/residual.cpp: GiNaC::normal() per component; no expand(), which normal() already does to numerators.
+#include "symbolic/residual.hpp"
+
 #include "core/lang/error.hpp"
 #include "symbolic/format.hpp"
-#include "symbolic/residual.hpp"
 
 #include <exception>
 
