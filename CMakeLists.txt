@@ -22,8 +22,9 @@ option(MATHC_FUZZ "Build the libFuzzer target in tests/fuzz (clang; implies MATH
 option(MATHC_NUMERIC_ONLY "Build and install only mathc::lang and mathc::core, the numeric algebra: Eigen is all they need."
        OFF)
 if(MATHC_FUZZ)
-  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-    message(FATAL_ERROR "MATHC_FUZZ needs clang: cmake -DCMAKE_CXX_COMPILER=clang++ (Debian: clang, libclang-rt-14-dev)")
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR NOT CMAKE_C_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "MATHC_FUZZ needs clang: cmake -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ "
+                        "(Debian: clang, libclang-rt-14-dev)")
   endif()
   set(MATHC_SANITIZE ON)
 endif()
