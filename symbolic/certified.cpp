@@ -384,10 +384,9 @@ integer_decision decide_integer(const GiNaC::ex& x) {
   if (GiNaC::is_a<GiNaC::numeric>(x) || has_symbol(x)) return {};
   for (slong prec = first_precision; prec <= max_precision_bits; prec *= 2) {
     ball b;
-    if (to_ball(b.get(), x, prec) != reading::ball) {
-      if (prec > first_precision) break;
-      continue;  // a sign too close to call at this precision inside x: try more
-    }
+    reading const r = to_ball(b.get(), x, prec);
+    if (r == reading::imprecise) continue;  // a sign inside x too close to call at this precision: try more
+    if (r != reading::ball) break;
     arf_t low, high, ceiling;
     arf_init(low);
     arf_init(high);
