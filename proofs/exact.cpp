@@ -12,6 +12,7 @@
 #include <ginac/ginac.h>
 
 #include <sstream>
+#include <unordered_set>
 
 
 namespace mathc::proofs {
@@ -83,13 +84,19 @@ exact_result compare_exactly(const sides<symbolic_backend>& s);
 
 /// Whether `e` has a power above 64 of something other than a number: normal() would expand it, and
 /// (1+sqrt(2))^3000*(sqrt(2)-1)^3000 into millions of terms.
-bool has_large_power(const GiNaC::ex& e) {
+bool has_large_power(const GiNaC::ex& e, std::unordered_set<const GiNaC::basic*>& seen) {
+  if (e.nops() == 0 || !seen.insert(&GiNaC::ex_to<GiNaC::basic>(e)).second) return false;  // shared nodes once
   if (GiNaC::is_a<GiNaC::power>(e) && !GiNaC::is_a<GiNaC::numeric>(e.op(0)) && GiNaC::is_a<GiNaC::numeric>(e.op(1)) &&
       GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(e.op(1))) > 64)
     return true;
   for (std::size_t k = 0; k < e.nops(); ++k)
-    if (has_large_power(e.op(k))) return true;
+    if (has_large_power(e.op(k), seen)) return true;
   return false;
+}
+
+bool has_large_power(const GiNaC::ex& e) {
+  std::unordered_set<const GiNaC::basic*> seen;
+  return has_large_power(e, seen);
 }
 
 /// A value free of symbols in a simpler form for its text (sqrt(8)/2 is sqrt(2)), where normal() is cheap; the

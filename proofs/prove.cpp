@@ -2,6 +2,7 @@
 #include "proofs/prove.hpp"
 
 #include "proofs/degree.hpp"
+#include "proofs/evidence.hpp"
 
 #include "core/lang/error.hpp"
 #include "core/lang/diagnostic.hpp"
@@ -21,6 +22,8 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <set>
+#include <unordered_set>
 
 namespace mathc::proofs {
 namespace {
@@ -84,6 +87,24 @@ std::vector<ex> candidate_factors(const ex& g, const root_set& roots) {
   return out;
 }
 
+/// Whether `e` has a power whose exponent has inputs in it (k^(m + 1/2), (-1)^k): such a power behaves at integer
+/// points as it does nowhere else. Each shared node is visited once: the sides are small graphs of large trees.
+bool integers_special(const ex& e, std::unordered_set<const GiNaC::basic*>& seen) {
+  if (!seen.insert(&GiNaC::ex_to<GiNaC::basic>(e)).second) return false;
+  if (GiNaC::is_a<GiNaC::power>(e) && !sym::is_constant(e.op(1))) return true;
+  for (std::size_t k = 0; k < e.nops(); ++k)
+    if (integers_special(e.op(k), seen)) return true;
+  return false;
+}
+
+bool integers_are_special(const sides<symbolic_backend>& s) {
+  std::unordered_set<const GiNaC::basic*> seen;
+  for (const auto* side : {&s.lhs, &s.rhs})
+    for (const auto& e : side->elements)
+      if (integers_special(e.re, seen) || integers_special(e.im, seen)) return true;
+  return false;
+}
+
 std::string joined(const std::vector<std::string>& parts) {
   std::string out;
   for (const auto& p : parts) out += (out.empty() ? "" : ", ") + p;
@@ -94,8 +115,8 @@ std::string plural(std::size_t n, const char* word) { return std::to_string(n) +
 
 /// The second check applied to a proof: an unsound step is an error; a `given` without a real point where the
 /// identity is defined proves nothing.
-void apply_check(const identity& id, bool on_condition, proof& out) {
-  exact_check const c = check_exactly(id, on_condition);
+void apply_check(const identity& id, bool on_condition, bool fractions, proof& out) {
+  exact_check const c = check_exactly(id, on_condition, fractions);
   if (c.counter) {
     out.outcome = proof::status::error;
     out.counter = c.counter;
@@ -118,7 +139,7 @@ void apply_check(const identity& id, bool on_condition, proof& out) {
 
 }  // namespace
 
-exact_check check_exactly(const identity& id, bool on_condition) {
+exact_check check_exactly(const identity& id, bool on_condition, bool fractions) {
   std::vector<exact_sample> const points = on_condition ? samples_on(id, condition_equations(id), check_seed(id), 2, 30)
                                                         : samples(id, check_seed(id), 3, 30);
   exact_check out;
@@ -126,8 +147,14 @@ exact_check check_exactly(const identity& id, bool on_condition) {
   for (const auto& s : points)
     if (!s.value.zero) {
       out.counter = counterexample_at(id, s);
-      break;
+      return out;
     }
+  if (on_condition || !fractions) return out;
+  // A step may hold at integers only (k^(m + 1/2) taken for a root of k >= 0 is one at m = 1/2, k < 0): where
+  // integers are special, fractions are tried as well.
+  random_evaluation const halves = evaluate_randomly(id, check_seed(id) + 1, 6, 4, true);
+  out.points += halves.points;
+  out.counter = halves.counter;
   return out;
 }
 
@@ -176,12 +203,16 @@ proof prove_unguarded(const identity& id, double max_terms) {
 
   std::vector<sym::variable> const inputs = variables_of(id);  // the term order of every text printed
   root_set roots;
-  for (const ex& f : backend.nonnegative()) roots.assume_nonnegative(roots(f));  // radicands, wherever defined
+  for (const ex& f : std::set<ex, GiNaC::ex_is_less>(backend.nonnegative().begin(), backend.nonnegative().end()))
+    roots.assume_nonnegative(roots(f));  // radicands, wherever defined
   std::vector<ex> numerators;    // of each non-zero real and imaginary part, roots reduced
   std::vector<ex> denominators;  // of every part, of the sides and of the condition: where one is 0, nothing is defined
-  for (const ex& d : backend.nonzero()) {  // and every divisor, though GiNaC may have cancelled it
-    ex const n = GiNaC::numer(GiNaC::normal(roots(d)));
-    if (!GiNaC::is_a<GiNaC::numeric>(n)) denominators.push_back(n);
+  if (s.given_lhs) {  // and every divisor, though GiNaC may have cancelled it: for the case split, which reads them
+    std::set<ex, GiNaC::ex_is_less> const divisors(backend.nonzero().begin(), backend.nonzero().end());
+    for (const ex& d : divisors) {
+      ex const n = GiNaC::numer(GiNaC::normal(roots(d)));
+      if (!GiNaC::is_a<GiNaC::numeric>(n)) denominators.push_back(n);
+    }
   }
   ex shown;  // the last part fraction() took, over its denominator, for the residual's text
   auto fraction = [&](const ex& e) {
@@ -306,7 +337,7 @@ proof prove_unguarded(const identity& id, double max_terms) {
   if (vanishes) {
     out.outcome = proof::status::zero;
     out.residual.clear();
-    apply_check(id, !conditions.empty(), out);
+    apply_check(id, !conditions.empty(), integers_are_special(s), out);
     return out;
   }
 

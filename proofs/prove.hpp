@@ -45,11 +45,12 @@ struct proof {
 proof prove(const identity& id, double max_terms = run_options{}.max_terms);
 
 /// The second check of a proof: LHS - RHS evaluated exactly at 3 random integer points where the identity is
-/// defined, or with `on_condition` at 2 exact points of each component of its `given` condition.
+/// defined, or with `on_condition` at 2 exact points of each component of its `given` condition; with `fractions`
+/// (an identity with a power whose exponent has inputs in it), at 4 more draws of halves, quarters and eighths.
 struct exact_check {
   std::size_t points = 0;                 ///< where it was evaluated
   std::optional<counterexample> counter;  ///< the first point where it is not 0
 };
-exact_check check_exactly(const identity& id, bool on_condition);
+exact_check check_exactly(const identity& id, bool on_condition, bool fractions = false);
 
 }  // namespace mathc::proofs

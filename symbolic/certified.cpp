@@ -14,6 +14,7 @@
 #include <deque>
 #include <sstream>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 namespace mathc::sym {
@@ -21,11 +22,18 @@ namespace {
 
 using GiNaC::ex;
 
-bool has_symbol(const ex& e) {
+/// Each shared node once: an expression can be a small graph of a large tree (nested inverses share denominators).
+bool has_symbol(const ex& e, std::unordered_set<const GiNaC::basic*>& seen) {
   if (GiNaC::is_a<GiNaC::symbol>(e)) return true;
+  if (e.nops() == 0 || !seen.insert(&GiNaC::ex_to<GiNaC::basic>(e)).second) return false;
   for (std::size_t k = 0; k < e.nops(); ++k)
-    if (has_symbol(e.op(k))) return true;
+    if (has_symbol(e.op(k), seen)) return true;
   return false;
+}
+
+bool has_symbol(const ex& e) {
+  std::unordered_set<const GiNaC::basic*> seen;
+  return has_symbol(e, seen);
 }
 
 const GiNaC::numeric* rational(const ex& e) {

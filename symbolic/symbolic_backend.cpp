@@ -223,7 +223,10 @@ element symbolic_backend::power(const element& a, const element& b_written, bool
     }
     if (!complex_kind || base_constant || is_integer(exponent)) {
       check_power_size(base, exponent);
-      if (!base_constant && !is_integer(exponent)) nonnegative_->push_back(base);
+      // Only a constant exponent that is not an integer makes a negative base undefined: k^(m + 1/2) is -1 at
+      // k = -1, m = 1/2.
+      if (!base_constant && GiNaC::is_a<GiNaC::numeric>(exponent) && !is_integer(exponent))
+        nonnegative_->push_back(base);
       return real_element(GiNaC::pow(base, exponent));
     }
   }
