@@ -70,9 +70,6 @@ void add_decimals(const sides<symbolic_backend>& s, bool zero, sides_at& out) {
   }
 }
 
-/// Whether `e`, free of symbols, is 0, certified (symbolic/certified.hpp); nullopt when that is undecided.
-std::optional<bool> vanishes(const GiNaC::ex& e) { return sym::is_zero_constant(e); }
-
 /// A point at which a decision about a constant was undecided is not used: it is neither a counterexample nor a
 /// confirmation, and the reason names the constant.
 exact_result undecided(const GiNaC::ex& e, const char* what) {
@@ -130,7 +127,7 @@ exact_result compare_exactly(const sides<symbolic_backend>& s) {
   for (std::size_t k = 0; k < s.lhs.size(); ++k) {
     GiNaC::ex const re = tidy(s.lhs.elements[k].re - s.rhs.elements[k].re);
     GiNaC::ex const im = tidy(s.lhs.elements[k].im - s.rhs.elements[k].im);
-    std::optional<bool> const re_zero = vanishes(re), im_zero = vanishes(im);
+    std::optional<bool> const re_zero = sym::is_zero_constant(re), im_zero = sym::is_zero_constant(im);
     if (!re_zero) return undecided(re, "LHS - RHS");
     if (!im_zero) return undecided(im, "LHS - RHS");
     bool const zero = *re_zero && *im_zero;
@@ -147,7 +144,7 @@ exact_result compare_exactly(const sides<symbolic_backend>& s) {
     for (std::size_t k = 0; k < s.given_lhs->size(); ++k) {
       for (const GiNaC::ex& g : {GiNaC::ex(s.given_lhs->elements[k].re - s.given_rhs->elements[k].re),
                                  GiNaC::ex(s.given_lhs->elements[k].im - s.given_rhs->elements[k].im)}) {
-        std::optional<bool> const on = vanishes(g);
+        std::optional<bool> const on = sym::is_zero_constant(g);
         if (!on) return undecided(g, "the condition's");
         out.on_condition = out.on_condition && *on;
       }

@@ -83,31 +83,33 @@ bool root_set::vanishes(const ex& n, std::size_t depth) const {
 // a and b (inner to t) and of p/q (inner too) but not t, so the recursion ends: eliminating an inner root first
 // could bring t back through its radicand.
 bool root_set::factor_vanishes(const ex& h, std::size_t depth) const {
+  std::optional<ex> const squared = squared_of_one_sign(h);
+  return squared && vanishes(*squared, depth);
+}
+
+const root_set::root* root_set::outermost_linear(const ex& h) const {
   auto const outermost = std::find_if(roots_.rbegin(), roots_.rend(), [&](const root& r) { return h.has(r.t); });
-  if (outermost == roots_.rend()) return false;
-  const root& it = *outermost;
-  if (!h.is_polynomial(it.t) || h.degree(it.t) != 1) return false;
-  ex const a = h.coeff(it.t, 1), b = h.coeff(it.t, 0);
-  bool const same_sign = (nonnegative(a) && nonnegative(-b)) || (nonnegative(-a) && nonnegative(b));
-  if (!same_sign) return false;
-  ex const r = GiNaC::normal(it.radicand);
-  return vanishes((GiNaC::pow(a, 2) * GiNaC::numer(r) - GiNaC::pow(b, 2) * GiNaC::denom(r)).expand(), depth);
+  if (outermost == roots_.rend() || !h.is_polynomial(outermost->t) || h.degree(outermost->t) != 1) return nullptr;
+  return &*outermost;
+}
+
+std::optional<ex> root_set::squared_of_one_sign(const ex& h) const {
+  const root* t = outermost_linear(h);
+  if (!t) return std::nullopt;
+  ex const a = h.coeff(t->t, 1), b = h.coeff(t->t, 0);
+  if (!((nonnegative(a) && nonnegative(-b)) || (nonnegative(-a) && nonnegative(b)))) return std::nullopt;
+  ex const r = GiNaC::normal(t->radicand);
+  return (GiNaC::pow(a, 2) * GiNaC::numer(r) - GiNaC::pow(b, 2) * GiNaC::denom(r)).expand();
 }
 
 std::optional<ex> root_set::linear_root(const ex& h) const {
-  auto const outermost = std::find_if(roots_.rbegin(), roots_.rend(), [&](const root& r) { return h.has(r.t); });
-  if (outermost == roots_.rend() || !h.is_polynomial(outermost->t) || h.degree(outermost->t) != 1) return std::nullopt;
-  return ex(outermost->t);
+  const root* t = outermost_linear(h);
+  return t ? std::optional<ex>(t->t) : std::nullopt;
 }
 
 std::optional<ex> root_set::equivalent_polynomial(const ex& h) const {
-  auto const outermost = std::find_if(roots_.rbegin(), roots_.rend(), [&](const root& r) { return h.has(r.t); });
-  if (outermost == roots_.rend() || !h.is_polynomial(outermost->t) || h.degree(outermost->t) != 1) return std::nullopt;
-  ex const a = h.coeff(outermost->t, 1), b = h.coeff(outermost->t, 0);
-  if (!((nonnegative(a) && nonnegative(-b)) || (nonnegative(-a) && nonnegative(b)))) return std::nullopt;
-  ex const r = GiNaC::normal(outermost->radicand);
-  ex const p = (GiNaC::pow(a, 2) * GiNaC::numer(r) - GiNaC::pow(b, 2) * GiNaC::denom(r)).expand();
-  if (has_roots(p)) return std::nullopt;
+  std::optional<ex> const p = squared_of_one_sign(h);
+  if (!p || has_roots(*p)) return std::nullopt;
   return p;
 }
 

@@ -79,6 +79,11 @@ class root_set : public GiNaC::map_function {
   bool nonnegative_terms(const GiNaC::ex& e) const;
 
   bool known_nonnegative(const GiNaC::ex& f) const;
+  /// The outermost root of `h` when `h` is linear in it, else null.
+  const root* outermost_linear(const GiNaC::ex& h) const;
+  /// For h = a*t + b (t = outermost_linear(h)) with a*t and -b provably of one sign, a^2*p - b^2*q (t^2 = p/q),
+  /// which is 0 exactly where h is; nullopt otherwise.
+  std::optional<GiNaC::ex> squared_of_one_sign(const GiNaC::ex& h) const;
 
   std::vector<root> roots_;
   std::vector<GiNaC::ex> nonnegative_;  ///< assume_nonnegative()'s, expanded

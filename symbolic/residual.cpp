@@ -48,22 +48,16 @@ bool is_nonzero_somewhere(const GiNaC::ex& x) {
   }
 }
 
-bool has_symbols(const GiNaC::ex& e) {
-  GiNaC::exset symbols;
-  collect_symbols(e, symbols);
-  return !symbols.empty();
-}
-
 }  // namespace
 
 bool is_exactly_zero(const GiNaC::ex& x) {
-  if (has_symbols(x)) return sym::is_zero(x);
+  if (!is_constant(x)) return sym::is_zero(x);
   return is_zero_constant(x) == true;
 }
 
 bool is_zero(const GiNaC::ex& x) {
   if (GiNaC::is_a<GiNaC::numeric>(x)) return x.is_zero();
-  if (!has_symbols(x)) {
+  if (!!is_constant(x)) {
     if (std::optional<bool> const zero = is_zero_constant(x)) return *zero;
     throw domain_error("whether " + format_number(x) + " is 0 cannot be decided (about " + approximate(x) + ")");
   }

@@ -84,13 +84,6 @@ ex shortest_decimal(double x) {
 
 
 
-bool has_symbol(const ex& e) {
-  if (GiNaC::is_a<GiNaC::symbol>(e)) return true;
-  for (std::size_t k = 0; k < e.nops(); ++k)
-    if (has_symbol(e.op(k))) return true;
-  return false;
-}
-
 /// The value of an expression free of symbols, for messages: from a certified ball (sym::to_double).
 std::optional<double> real_constant(const ex& e) { return sym::to_double(e); }
 

@@ -42,6 +42,21 @@ if(MATHC_PDFLATEX)
 endif()
 
 
+# Debian's python3 with SymPy and mpmath (python3-sympy), for the second opinion and the red-team corpus: the
+# tests that need them are left out without it.
+find_program(MATHC_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT MATHC_PYTHON3)
+  find_program(MATHC_PYTHON3 python3)
+endif()
+set(MATHC_SYMPY OFF)
+if(MATHC_PYTHON3)
+  execute_process(COMMAND ${MATHC_PYTHON3} -c "import sympy, mpmath" RESULT_VARIABLE sympy_status
+                  OUTPUT_QUIET ERROR_QUIET)
+  if(sympy_status EQUAL 0)
+    set(MATHC_SYMPY ON)
+  endif()
+endif()
+
 add_subdirectory(cli)
 add_subdirectory(proofs)
 add_subdirectory(second_opinion)

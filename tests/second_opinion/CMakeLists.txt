@@ -1,15 +1,7 @@
 # SPDX-License-Identifier: GPL-2.0-or-later
 # The second opinion: SymPy and mpmath re-decide every identity of proofs/ from `list --format json --expand`, and
 # a disagreement with mathc-verify's verdict fails (sympy_decide.py). Debian's python3-sympy brings both.
-find_program(MATHC_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
-if(NOT MATHC_PYTHON3)
-  find_program(MATHC_PYTHON3 python3)
-endif()
-if(MATHC_PYTHON3)
-  execute_process(COMMAND ${MATHC_PYTHON3} -c "import sympy, mpmath" RESULT_VARIABLE sympy_status
-                  OUTPUT_QUIET ERROR_QUIET)
-endif()
-if(NOT MATHC_PYTHON3 OR NOT sympy_status EQUAL 0)
+if(NOT MATHC_SYMPY)
   message(STATUS "SymPy not found: the second opinion is not among the tests (Debian: python3-sympy)")
   return()
 endif()

@@ -2,15 +2,7 @@
 # The red-team corpus (identities.txt): truth.py establishes each line's truth with mpmath at 400 digits, without
 # mathc-verify; redteam.py runs mathc-verify on every line and fails on a false proof, a false refutation or a
 # conditional whose condition does not hold. Debian's python3-sympy brings mpmath and SymPy.
-find_program(MATHC_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
-if(NOT MATHC_PYTHON3)
-  find_program(MATHC_PYTHON3 python3)
-endif()
-if(MATHC_PYTHON3)
-  execute_process(COMMAND ${MATHC_PYTHON3} -c "import sympy, mpmath" RESULT_VARIABLE redteam_status
-                  OUTPUT_QUIET ERROR_QUIET)
-endif()
-if(NOT MATHC_PYTHON3 OR NOT redteam_status EQUAL 0)
+if(NOT MATHC_SYMPY)
   message(STATUS "mpmath or SymPy not found: the red-team corpus is not among the tests (Debian: python3-sympy)")
   return()
 endif()
