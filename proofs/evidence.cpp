@@ -114,6 +114,18 @@ random_evaluation evaluate_randomly(const identity& id, std::uint64_t seed, int 
 }
 
 
+namespace {
+
+/// `e`, or, where it found no counterexample, one at points of halves, quarters and eighths: an identity that is not
+/// rational (sin(pi*k)) may hold at every integer and nowhere else.
+random_evaluation or_at_fractions(const identity& id, std::uint64_t seed, random_evaluation e) {
+  if (e.counter) return e;
+  random_evaluation f = evaluate_randomly(id, seed + 4, 16, 12, true);
+  return f.counter ? f : e;
+}
+
+}  // namespace
+
 std::optional<random_evaluation> exact_points(const identity& id, const run_options& options,
                                               const numeric_evidence& ev, const std::optional<proof>& pr) {
   if (options.replay || ev.counter || id.given_lhs) return std::nullopt;
@@ -127,21 +139,12 @@ std::optional<random_evaluation> exact_points(const identity& id, const run_opti
     int const range = degree ? static_cast<int>(std::clamp<std::size_t>(50 * *degree, 1000, 1 << 20)) : 1000;
     random_evaluation e = evaluate_randomly(id, seed + 2, range, 8);
     if (!e.counter) e.degree = degree;
-    if (!e.counter && !e.degree) {
-      random_evaluation const f = evaluate_randomly(id, seed + 4, 16, 12, true);
-      if (f.counter) return f;
-    }
-    return e;
+    return degree ? e : or_at_fractions(id, seed, std::move(e));
   }
   if (pr->outcome == proof::status::zero || pr->counter) return std::nullopt;
   random_evaluation e = evaluate_randomly(id, seed + 1, 3, 40);
   if (!e.counter) e = evaluate_randomly(id, seed + 3, 1000, 12);
-  if (!e.counter && !numerator_degree_bound(id)) {
-    // Not rational: a function such as sin(pi*k) may vanish at every integer and nowhere else.
-    random_evaluation const f = evaluate_randomly(id, seed + 4, 16, 12, true);
-    if (f.counter) return f;
-  }
-  return e;
+  return numerator_degree_bound(id) ? e : or_at_fractions(id, seed, std::move(e));
 }
 
 std::string schwartz_zippel_note(const random_evaluation& e) {
