@@ -37,24 +37,48 @@ long const max_complex_exponent = 4096;
 double const max_exact_bits = double(1 << 24);
 long const max_symbolic_exponent = 1 << 16;
 
+/// An upper bound on the bits of the rational numbers GiNaC computes at once when it evaluates a power of `e`:
+/// the numbers, powers and products it multiplies out eagerly (`(2^1277777 * 2^(13/25))^1.5` raises 2^1277777).
+/// A sum is not multiplied out until it is expanded, so it counts nothing.
+double eager_bits(const ex& e) {
+  if (GiNaC::is_a<GiNaC::numeric>(e)) {
+    GiNaC::numeric const n = GiNaC::ex_to<GiNaC::numeric>(e);
+    double bits = 0;
+    for (const GiNaC::numeric& part : {n.real(), n.imag()})
+      if (part.is_rational() && !part.is_zero() && GiNaC::abs(part) != 1)
+        bits = std::max(bits, double(std::max(part.numer().int_length(), part.denom().int_length())));
+    return bits;
+  }
+  if (GiNaC::is_a<GiNaC::power>(e)) {
+    ex const exponent = e.op(1);
+    if (!GiNaC::is_a<GiNaC::numeric>(exponent) || !GiNaC::ex_to<GiNaC::numeric>(exponent).is_rational()) return 0;
+    return eager_bits(e.op(0)) * GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(exponent)).to_double();
+  }
+  double bits = 0;
+  if (GiNaC::is_a<GiNaC::mul>(e))
+    for (const ex& factor : e) bits += eager_bits(factor);
+  return bits;
+}
+
 /// Throws when `base^exponent` is a power too large to compute exactly. A rational exponent counts as well as an
 /// integer one: GiNaC computes 2^(p/q) through the integer power 2^floor(p/q), found by the fuzzer as
-/// `2^255555555555.5`.
+/// `2^255555555555.5`, and distributes it over a product, `(2^1277777.52)^1277777.5`.
 void check_power_size(const ex& base, const ex& exponent) {
   if (!GiNaC::is_a<GiNaC::numeric>(exponent) || !GiNaC::ex_to<GiNaC::numeric>(exponent).is_rational()) return;
   GiNaC::numeric const n = GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(exponent));
-  if (GiNaC::is_a<GiNaC::numeric>(base) && GiNaC::ex_to<GiNaC::numeric>(base).is_rational()) {
-    GiNaC::numeric const b = GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(base));
-    if (b.is_zero() || b == 1) return;
-    double const bits = std::max(b.numer().int_length(), b.denom().int_length());
-    if (n.to_double() * bits <= max_exact_bits) return;
+  if (n.to_double() * eager_bits(base) > max_exact_bits) {
     auto brief = [](const ex& x) {  // 1e+300, not its 301 digits
-      std::string const exact = sym::format_number(x);
-      return exact.size() <= 20 ? exact : num::format_number(GiNaC::ex_to<GiNaC::numeric>(x).to_double());
+      if (eager_bits(x) <= 64) {
+        std::string const exact = sym::format_number(x);
+        if (exact.size() <= 20) return exact;
+      }
+      std::optional<double> const value = sym::to_double(x);
+      if (value && std::isfinite(*value)) return num::format_number(*value);
+      return "(a number of " + num::format_number(eager_bits(x)) + " bits)";
     };
     throw error("^: " + brief(base) + "^" + brief(exponent) + " has more than 2^24 bits, too many to compute exactly");
   }
-  if (n.is_integer() && n > max_symbolic_exponent)
+  if (!GiNaC::is_a<GiNaC::numeric>(base) && n.is_integer() && n > max_symbolic_exponent)
     throw error("^: a power above " + std::to_string(max_symbolic_exponent) + " is too large to expand exactly");
 }
 
@@ -229,6 +253,8 @@ element symbolic_backend::power(const element& a, const element& b_written, bool
   if (GiNaC::abs(n) > max_complex_exponent)
     throw error("^: an integer power above " + std::to_string(max_complex_exponent) +
                 " of a complex value is not supported symbolically");
+  check_power_size(a.re, n);
+  check_power_size(a.im, n);
   long k = std::labs(n.to_long());
   element result = real_element(1), square = a;
   for (; k > 0; k >>= 1) {

@@ -155,6 +155,11 @@ limits)
   check 2 "<expand>:1:1: error: \^: 1e\+300\^1e\+300 has more than 2\^24 bits" "$bin" expand '1e300^1e300'
   # Found by the fuzzer: a non-integer exponent goes through the integer power below it.
   check 2 "<expand>:1:2: error: \^: 2\^2.55556e\+11 has more than 2\^24 bits" "$bin" expand '-2^255555555555.55555555555'
+  # ... and distributes it over a product: (2^1277777 * 2^(13/25))^1277777.5 raises 2^1277777.
+  check 2 "<expand>:1:2: error: \^: \(a number of 1.27778e\+06 bits\)\^1.27778e\+06 has more than 2\^24 bits" \
+    "$bin" expand '-2^1277777.52^1277777.555555555555555555555555555555'
+  check 2 "<expand>:1:1: error: \^: \(a number of 1e\+06 bits\)\^4000 has more than 2\^24 bits" \
+    "$bin" expand '(2^1000000+3*i)^4000'
   check 2 "mathc-verify expand: error: timed out after 1 s" \
     "$bin" expand '(U^V^U^V^U^V)^(U^V^U^V^U^V)^(U^V^U^V^U^V)' --vars 'U V : quat' --factor --timeout 1
   # A proof that times out: a new worker draws the exact random points the verdict then rests on, and the time
