@@ -8,10 +8,16 @@
 #include "cli/version.hpp"
 #include "core/lang/source.hpp"
 #include "proofs/runner.hpp"
+#include "proofs/suite.hpp"
 
 #include <CLI/CLI.hpp>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -58,8 +64,10 @@ std::optional<std::string> unknown_word(const CLI::App& app, int argc, char** ar
   int k = 1;
   while (k < argc && argv[k][0] == '-') {
     std::string_view const arg = argv[k];
-    if (arg == "--max-input" || arg == "--color") ++k;
-    else if (!arg.starts_with("--max-input=") && !arg.starts_with("--color=")) return std::nullopt;  // --help: CLI11's
+    bool const takes_value = arg == "--max-input" || arg == "--color" || arg == "--allow-load";
+    if (takes_value) ++k;
+    else if (!arg.starts_with("--max-input=") && !arg.starts_with("--color=") && !arg.starts_with("--allow-load="))
+      return std::nullopt;  // --help: CLI11's
     ++k;
   }
   if (k >= argc) return std::nullopt;
@@ -90,6 +98,32 @@ std::optional<std::string> unknown_word(const CLI::App& app, int argc, char** ar
   return std::nullopt;
 }
 
+/// Whether file descriptors 0, 1 and 2 were all open. Each closed one is opened on /dev/null, so that no file
+/// the command opens later (a baseline, a cache) gets its number and receives the report.
+bool standard_streams_open() {
+  bool all = true;
+  for (int fd = 0; fd <= 2; ++fd) {
+    if (::fcntl(fd, F_GETFD) != -1 || errno != EBADF) continue;
+    all = all && fd != 1;
+    int const null = ::open("/dev/null", O_RDWR);
+    if (null >= 0 && null != fd) {
+      ::dup2(null, fd);
+      ::close(null);
+    }
+  }
+  return all;
+}
+
+/// Why standard output did not receive everything written to it (`> /dev/full`, a closed pipe, `>&-`), if so.
+std::optional<std::string> output_lost(bool stdout_closed) {
+  if (stdout_closed) return std::string("standard output is closed");
+  errno = 0;  // what the failing write of the flush leaves is the reason
+  std::cout.flush();
+  bool const failed = std::fflush(stdout) != 0 || std::ferror(stdout) || !std::cout;
+  if (!failed) return std::nullopt;
+  return std::string(errno ? std::strerror(errno) : "a write to standard output failed");
+}
+
 int dispatch(int argc, char** argv) {
   CLI::App app{"mathc-verify: the Math-c quaternion algebra, executable and checkable"};
   app.require_subcommand(1);
@@ -104,6 +138,12 @@ int dispatch(int argc, char** argv) {
   app.add_option("--color", colour, "Colour the text report: auto (on a terminal, unless NO_COLOR is set), always, never")
       ->check(CLI::IsMember({"auto", "always", "never"}))
       ->capture_default_str();
+
+  std::vector<std::string> load_folders;
+  app.add_option("--allow-load", load_folders,
+                 "A folder whose .m files a suite's `load` may read, besides the suite's own (repeatable)")
+      ->type_name("FOLDER")
+      ->check(CLI::ExistingDirectory);
 
   std::vector<std::pair<CLI::App*, action>> added;
   for (const command& c : commands()) {
@@ -123,6 +163,7 @@ int dispatch(int argc, char** argv) {
   }
   lang::set_input_limit(*parse_bytes(max_input));
   set_colour_choice(*parse_colour_choice(colour));  // CLI11 checked it
+  proofs::allow_loads_from(load_folders);
 
   for (const auto& [sub, run] : added)
     if (sub->parsed()) return guarded(sub->get_name(), std::cerr, run);
@@ -133,9 +174,19 @@ int dispatch(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   std::set_terminate(on_terminate);
+  bool const stdout_closed = !standard_streams_open();
+  // A reader that goes away (`run | head -1`) is a write error to report, not a signal that ends the run before
+  // the baseline it asked for is written.
+  std::signal(SIGPIPE, SIG_IGN);
   // Each command reports its own errors; what escapes one is still a message and exit 2.
   try {
-    return dispatch(argc, argv);
+    int const status = dispatch(argc, argv);
+    if (std::optional<std::string> const lost = output_lost(stdout_closed)) {
+      std::cerr << "mathc-verify" << (argc > 1 && argv[1][0] != '-' ? std::string(" ") + argv[1] : "")
+                << ": error: cannot write the output: " << *lost << "\n";
+      return exit_bad_input;
+    }
+    return status;
   } catch (const proofs::interrupted& e) {
     std::cerr << "mathc-verify: interrupted by SIG" << ::sigabbrev_np(e.signal()) << "\n";
     return signal_status(e.signal());

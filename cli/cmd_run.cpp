@@ -7,6 +7,7 @@
 #include "cli/suggest.hpp"
 
 #include "cli/last_failed.hpp"
+#include "core/lang/files.hpp"
 #include "proofs/baseline.hpp"
 #include "cli/report.hpp"
 #include "proofs/runner.hpp"
@@ -94,7 +95,14 @@ int run_command(const run_settings& s) {
     return exit_bad_input;
   }
 
-  // Read the baseline before the run, so a missing one fails at once rather than after it.
+  // Read the baseline before the run, so a missing one fails at once rather than after it; likewise refuse to
+  // replace anything but a regular file.
+  if (!s.write_baseline.empty()) try {
+      lang::check_replaceable(s.write_baseline);
+    } catch (const lang::file_error& e) {
+      err << "mathc-verify run: error: cannot write baseline " << s.write_baseline << ": " << e.what() << "\n";
+      return exit_bad_input;
+    }
   std::optional<proofs::baseline> before;
   if (!s.baseline.empty()) before = proofs::read_baseline(s.baseline);
 
@@ -132,7 +140,11 @@ int run_command(const run_settings& s) {
   if (cut_short && !stopped_by)
     err << "mathc-verify run: stopped at the first unexpected verdict (-x): " << rep.results.size() << " of "
         << chosen.size() << " identities decided\n";
-  if (!stopped_by && !options.replay) write_last_failed(cache, failed_before, rep.results);
+  if (!stopped_by && !options.replay) try {
+      write_last_failed(cache, failed_before, rep.results);
+    } catch (const lang::file_error& e) {
+      err << "mathc-verify run: warning: cannot write the failure cache " << cache << ": " << e.what() << "\n";
+    }
   if (stopped_by) {
     // What was decided is reported; a partial run writes no baseline.
     err << "mathc-verify run: interrupted by SIG" << ::sigabbrev_np(stopped_by) << ": " << rep.results.size() << " of "

@@ -64,11 +64,13 @@ std::string default_replay_command(const result& r) {
   return "mathc-verify run --filter " + shell_quote(qualified_name(r)) + " --replay " + shell_quote(r.counter->replay);
 }
 
-std::string xml_escape(std::string_view text, bool attribute) {
+std::string xml_escape(std::string_view raw, bool attribute) {
+  // lang::printable leaves no character XML 1.0 forbids but newline and tab: no control, no U+FFFE, no
+  // malformed UTF-8.
+  std::string const text = lang::printable(raw);
   std::string out;
   out.reserve(text.size());
   for (char c : text) {
-    auto const u = static_cast<unsigned char>(c);
     switch (c) {
       case '&': out += "&amp;"; break;
       case '<': out += "&lt;"; break;
@@ -77,10 +79,7 @@ std::string xml_escape(std::string_view text, bool attribute) {
       case '\'': out += "&apos;"; break;
       case '\t': out += attribute ? "&#9;" : "\t"; break;
       case '\n': out += attribute ? "&#10;" : "\n"; break;
-      case '\r': out += attribute ? "&#13;" : "\r"; break;
-      default:
-        // XML 1.0 allows no other character below U+0020, not even as a reference.
-        out += (u < 0x20 || u == 0x7f) ? '?' : c;
+      default: out += c;
     }
   }
   return out;
@@ -260,7 +259,7 @@ void write_text(std::ostream& out, const report& rep, bool colour) {
     verdict_width = std::max(verdict_width, std::string(to_string(r.got)).size());
   }
   for (const auto& r : rep.results) {
-    std::string const detail = evidence_detail(r);
+    std::string const detail = lang::printable(evidence_detail(r));  // a message may quote a hostile suite
     std::string line = pad(qualified_name(r), name_width) + "  ";
     std::string const name = to_string(r.got);
     line += paint(name, verdict_colour(r), colour) + std::string(verdict_width - name.size(), ' ');

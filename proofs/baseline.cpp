@@ -3,22 +3,14 @@
 #include "proofs/baseline.hpp"
 
 #include "core/lang/diagnostic.hpp"
+#include "core/lang/files.hpp"
 #include "core/lang/source.hpp"
 
 #include <ginac/ginac.h>
 #include <nlohmann/json.hpp>
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <signal.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
-#include <filesystem>
 #include <set>
 #include <string_view>
 
@@ -40,20 +32,6 @@ std::optional<expectation> parse_expectation(std::string_view s) {
   for (expectation e : {expectation::holds, expectation::fails})
     if (s == to_string(e)) return e;
   return std::nullopt;
-}
-
-/// Writes all of `text` to `fd`, retrying short writes.
-bool write_all(int fd, const std::string& text) {
-  std::size_t done = 0;
-  while (done < text.size()) {
-    ssize_t const n = ::write(fd, text.data() + done, text.size() - done);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      return false;
-    }
-    done += static_cast<std::size_t>(n);
-  }
-  return true;
 }
 
 std::string condition_text(const std::optional<std::string>& c) { return c ? *c : std::string("(none)"); }
@@ -110,25 +88,6 @@ std::string baseline_change::describe() const {
   return out;
 }
 
-namespace {
-
-/// Removes the `PATH.tmp.PID` files of writers that no longer run.
-void remove_stale_temporaries(const std::string& path) {
-  namespace fs = std::filesystem;
-  fs::path const target(path);
-  std::string const prefix = target.filename().string() + ".tmp.";
-  std::error_code ec;
-  fs::path const dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
-  for (const auto& entry : fs::directory_iterator(dir, ec)) {
-    std::string const name = entry.path().filename().string();
-    if (name.rfind(prefix, 0) != 0) continue;
-    std::string const pid = name.substr(prefix.size());
-    if (pid.empty() || pid.find_first_not_of("0123456789") != std::string::npos || pid.size() > 9) continue;
-    if (::kill(static_cast<pid_t>(std::stol(pid)), 0) != 0 && errno == ESRCH) fs::remove(entry.path(), ec);
-  }
-}
-
-}  // namespace
 
 void write_baseline(const std::string& path, const std::vector<result>& results, std::uint64_t seed) {
   json identities = json::object();
@@ -141,37 +100,10 @@ void write_baseline(const std::string& path, const std::vector<result>& results,
   json const doc{{"format", format_tag}, {"version", format_version}, {"seed", seed}, {"identities", identities}};
   std::string const text = doc.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
 
-  // The file is made unnamed (O_TMPFILE) beside the target, so a run killed while writing leaves nothing behind;
-  // it gets a name only for the instant before the rename, which is atomic on one file system. The pid keeps two
-  // runs writing the same baseline apart, and lets a later run remove a name a killed one left.
-  remove_stale_temporaries(path);
-  std::string const temporary = path + ".tmp." + std::to_string(::getpid());
-  auto fail = [&](int e) { return baseline_error("cannot write baseline " + path + ": " + std::strerror(e)); };
-  std::string const dir = std::filesystem::path(path).parent_path().string();
-  int fd = ::open(dir.empty() ? "." : dir.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0666);
-  bool const unnamed = fd >= 0;
-  if (!unnamed) fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
-  if (fd < 0) throw fail(errno);
-  bool written = write_all(fd, text) && ::fsync(fd) == 0;
-  int failure = errno;
-  if (written && unnamed) {
-    std::string const self = "/proc/self/fd/" + std::to_string(fd);
-    ::unlink(temporary.c_str());
-    written = ::linkat(AT_FDCWD, self.c_str(), AT_FDCWD, temporary.c_str(), AT_SYMLINK_FOLLOW) == 0;
-    failure = errno;
-  }
-  if (::close(fd) != 0 && written) {
-    written = false;
-    failure = errno;
-  }
-  if (!written) {
-    ::unlink(temporary.c_str());
-    throw fail(failure);
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    int const e = errno;
-    ::unlink(temporary.c_str());
-    throw fail(e);
+  try {
+    lang::replace_file(path, text);  // whole or not at all, never through a planted link
+  } catch (const lang::file_error& e) {
+    throw baseline_error("cannot write baseline " + path + ": " + e.what());
   }
 }
 

@@ -71,8 +71,8 @@ baseline_entry entry_of(const result& r);
 /// same only when it is the same text.
 bool same_condition(const std::optional<std::string>& a, const std::optional<std::string>& b);
 
-/// Writes every result's verdict and condition to `path`. The file is written as `path.tmp.<pid>` and renamed
-/// onto `path`, so a reader sees the old file or the whole new one, never a part. Throws baseline_error.
+/// Writes every result's verdict and condition to `path` by lang::replace_file, so a reader sees the old file or
+/// the whole new one, and a link, FIFO or device at `path` is refused. Throws baseline_error.
 void write_baseline(const std::string& path, const std::vector<result>& results, std::uint64_t seed = 0);
 
 /// Reads a baseline file. Throws baseline_error when it is missing or is not a baseline.

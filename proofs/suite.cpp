@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <optional>
 #include <type_traits>
 #include <cctype>
 #include <filesystem>
@@ -16,6 +17,32 @@
 
 namespace mathc::proofs {
 namespace {
+
+std::vector<std::filesystem::path>& extra_load_folders() {
+  static std::vector<std::filesystem::path> folders;
+  return folders;
+}
+
+/// Whether `inside` is `folder` or below it; both are canonical paths.
+bool is_within(const std::filesystem::path& inside, const std::filesystem::path& folder) {
+  auto const [end, _] = std::mismatch(folder.begin(), folder.end(), inside.begin(), inside.end());
+  return end == folder.end();
+}
+
+/// Why a suite in `suite_folder` may not load `file`, if it may not: it must be a `.m` file that, links
+/// resolved, lies in the suite's folder or an --allow-load folder.
+std::optional<std::string> load_refusal(const std::filesystem::path& file, const std::filesystem::path& suite_folder) {
+  namespace fs = std::filesystem;
+  if (file.extension() != ".m") return "a suite loads only Math-c definitions, files named *.m";
+  std::error_code ec;
+  fs::path const target = fs::weakly_canonical(file, ec);
+  if (ec) return std::string(ec.message());
+  std::vector<fs::path> allowed{fs::weakly_canonical(suite_folder.empty() ? "." : suite_folder, ec)};
+  for (const auto& f : extra_load_folders()) allowed.push_back(f);
+  for (const auto& folder : allowed)
+    if (!folder.empty() && is_within(target, folder)) return std::nullopt;
+  return "outside the suite's folder (--allow-load FOLDER allows another)";
+}
 
 bool is_name_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || (c & 0x80); }
 
@@ -39,11 +66,20 @@ class line_reader {
            file_.text[pos_] == '#';
   }
 
-  /// A name at the cursor, or "" (the cursor does not move then).
+  /// A name at the cursor, or "" (the cursor does not move then). Its bytes above 0x7F must be well-formed
+  /// UTF-8 and no noncharacter (U+FFFE, U+FFFF): a name reaches every report, and XML allows neither.
   std::string word() {
     skip_space();
     std::size_t const b = pos_;
     while (pos_ < end_ && is_name_char(file_.text[pos_])) ++pos_;
+    for (std::size_t k = b; k < pos_;) {
+      std::size_t const n = lang::utf8_length(file_.text, k);
+      bool const noncharacter = n == 3 && file_.text.compare(k, 2, "\xEF\xBF") == 0 &&
+                                (static_cast<unsigned char>(file_.text[k + 2]) & 0xFE) == 0xBE;
+      if (n == 0 || noncharacter)
+        throw lang::parse_error(n == 0 ? "invalid UTF-8 in a name" : "a noncharacter in a name", {k, std::max<std::size_t>(n, 1)});
+      k += n;
+    }
     return file_.text.substr(b, pos_ - b);
   }
 
@@ -217,8 +253,11 @@ class suite_parser {
     while (!path.empty() && std::isspace(static_cast<unsigned char>(path.back()))) path.pop_back();
     lang::source_span const path_at{begin, std::max<std::size_t>(path.size(), 1)};
     if (path.empty()) in.fail("a file to load");
+    std::filesystem::path const folder = std::filesystem::path(file_->name).parent_path();
     std::filesystem::path full(path);
-    if (full.is_relative()) full = std::filesystem::path(file_->name).parent_path() / full;
+    if (full.is_relative()) full = folder / full;
+    if (std::optional<std::string> const why = load_refusal(full, folder))
+      throw lang::parse_error("cannot load '" + full.string() + "': " + *why, path_at);
     std::shared_ptr<const lang::definitions> loaded;
     try {
       loaded = lang::load_definitions(full.string(), lang::definitions_kind::functions);
@@ -328,6 +367,15 @@ std::string identity::statement() const {
   std::string out = slice(*lhs, *rhs);
   if (given_lhs) out += " given " + slice(*given_lhs, *given_rhs);
   return out;
+}
+
+void allow_loads_from(std::vector<std::string> folders) {
+  std::vector<std::filesystem::path>& out = extra_load_folders();
+  out.clear();
+  for (const auto& f : folders) {
+    std::error_code ec;
+    out.push_back(std::filesystem::weakly_canonical(f, ec));
+  }
 }
 
 suite parse_suite(std::shared_ptr<const lang::source_file> file) { return suite_parser(std::move(file)).parse(); }

@@ -6,7 +6,7 @@
 //   vars r = [2 4 3 0]                        an input fixed to a constant
 //   let q = unitV(W)                          a derived input
 //   mode dual                                 QuaternionMode for what follows
-//   load lib.m                                user functions, from a file relative to the suite's
+//   load lib.m                                user functions, from a .m file in the suite's folder
 //   holds NAME: LHS == RHS [given P == Q]     an identity and its expected verdict
 #pragma once
 
@@ -67,6 +67,10 @@ class suite_error : public lang::diagnosed_error {
   suite_error(const lang::parse_error& e, std::shared_ptr<const lang::source_file> file)
       : lang::diagnosed_error(lang::diagnostic_of(std::move(file), e)) {}
 };
+
+/// Folders, besides its own, from which a suite's `load` may read (`--allow-load`). A suite someone else wrote
+/// may load only `.m` files inside its own folder: not `/proc/self/environ`, not `~/.netrc` (docs/security.md).
+void allow_loads_from(std::vector<std::string> folders);
 
 /// Parses a suite; a syntax error is a lang::parse_error with its span in `file`. A `load`ed file that cannot be
 /// read is a parse_error at the `load` line; one that does not parse, a lang::definitions_error.

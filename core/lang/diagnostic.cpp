@@ -28,7 +28,37 @@ std::size_t step(std::string_view text, std::size_t at, long count, std::size_t 
   return at;
 }
 
+constexpr const char* replacement = "\xEF\xBF\xBD";  // U+FFFD
+
+/// Whether the well-formed `n`-byte sequence at `at` may be shown as it is.
+bool shown_as_is(std::string_view text, std::size_t at, std::size_t n) {
+  auto const u = static_cast<unsigned char>(text[at]);
+  if (n == 1) return u >= 0x20 ? u != 0x7F : u == '\n' || u == '\t';
+  if (n == 2) return !(u == 0xC2 && static_cast<unsigned char>(text[at + 1]) < 0xA0);  // C1 controls
+  if (n == 3) return !(text.compare(at, 2, "\xEF\xBF") == 0 && (static_cast<unsigned char>(text[at + 2]) & 0xFE) == 0xBE);
+  return true;
+}
+
 }  // namespace
+
+std::string printable(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t k = 0; k < text.size();) {
+    std::size_t const n = utf8_length(text, k);
+    if (n == 0) {
+      // One U+FFFD per byte that starts a malformed sequence, none for a stray continuation byte: the caret line
+      // counts columns so.
+      if (!is_continuation(text[k])) out += replacement;
+      ++k;
+      continue;
+    }
+    if (shown_as_is(text, k, n)) out.append(text.substr(k, n));
+    else out += replacement;
+    k += n;
+  }
+  return out;
+}
 
 std::string render(const source_file& file, source_span span, const std::string& message) {
   std::string_view const text = file.text;
@@ -45,8 +75,8 @@ std::string render(const source_file& file, source_span span, const std::string&
   std::string_view line = text.substr(line_begin, line_end - line_begin);
   if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
 
-  std::string out = file.name + ":" + std::to_string(where.line) + ":" + std::to_string(where.column) +
-                    ": error: " + message + "\n";
+  std::string out = printable(file.name) + ":" + std::to_string(where.line) + ":" + std::to_string(where.column) +
+                    ": error: " + printable(message) + "\n";
   // A long line (a generated identity, a megabyte of input) is cut to an excerpt around the place, marked `...`.
   std::size_t const full_end = line_begin + line.size();
   std::size_t shown_begin = line_begin, shown_end = full_end;
@@ -57,17 +87,9 @@ std::string render(const source_file& file, source_span span, const std::string&
   std::string_view const excerpt = text.substr(shown_begin, shown_end - shown_begin);
   std::string const lead = shown_begin > line_begin ? "..." : "";
   out += lead;
-  // Bytes that are not UTF-8 are shown as U+FFFD, one column each as the caret line counts them.
-  for (std::size_t k = 0; k < excerpt.size();) {
-    std::size_t const n = utf8_length(excerpt, k);
-    if (n == 0) {
-      if (!is_continuation(excerpt[k])) out += "\xEF\xBF\xBD";
-      ++k;
-    } else {
-      out.append(excerpt.substr(k, n));
-      k += n;
-    }
-  }
+  // Bytes that are not UTF-8, and control characters, are shown as U+FFFD, one column each as the caret line
+  // counts them; a tab stays, so that the caret lines up.
+  out += printable(excerpt);
   if (shown_end < full_end) out += "...";
   out += '\n';
   out += std::string(lead.size(), ' ');
@@ -96,7 +118,7 @@ location diagnostic::where() const { return file ? locate(file->text, span.offse
 
 std::string render(const diagnostic& d) {
   if (d.file) return render(*d.file, d.span, d.message);
-  return (d.name.empty() ? "" : d.name + ": ") + "error: " + d.message + "\n";
+  return (d.name.empty() ? "" : printable(d.name) + ": ") + "error: " + printable(d.message) + "\n";
 }
 
 }  // namespace mathc::lang

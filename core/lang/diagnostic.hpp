@@ -10,6 +10,7 @@
 
 #include <memory>
 #include <string>
+#include <string_view>
 
 namespace mathc::lang {
 
@@ -86,6 +87,11 @@ class call_error : public eval_error {
 /// `file:line:col: error: message`, then the source line and a caret under the span's first byte with `~` under
 /// the rest of the span on that line; tabs in the line are copied so the caret aligns. Ends with a newline.
 std::string render(const source_file& file, source_span span, const std::string& message);
+
+/// `text` with every byte that is not well-formed UTF-8, every control character but newline and tab (an escape
+/// sequence, a carriage return) and the noncharacters U+FFFE and U+FFFF replaced by U+FFFD: what a diagnostic or
+/// report may show of a file someone else wrote, on a terminal or in XML.
+std::string printable(std::string_view text);
 inline std::string render(const source_file& file, const located_error& e) { return render(file, e.span(), e.what()); }
 
 /// With a file, as above; else `name: error: message` or `error: message`, ending with a newline.

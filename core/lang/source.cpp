@@ -2,15 +2,10 @@
 // core/lang/source.cpp: spans and the line and column of an offset.
 #include "core/lang/diagnostic.hpp"
 #include "core/lang/source.hpp"
-
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
+#include "core/lang/files.hpp"
 
 #include <algorithm>
 #include <atomic>
-#include <cerrno>
-#include <cstring>
 #include <istream>
 
 namespace mathc::lang {
@@ -58,9 +53,18 @@ namespace {
 
 std::atomic<std::size_t> limit{std::size_t{16} << 20};
 
-read_error too_large(const std::string& name) {
-  return read_error(name, "larger than the input limit of " + std::to_string(input_limit()) +
-                              " bytes (--max-input sets it)");
+std::string too_large_message() {
+  return "larger than the input limit of " + std::to_string(input_limit()) + " bytes (--max-input sets it)";
+}
+
+/// Refuses a text with a NUL byte: it is not Math-c source (`/proc/self/environ`, a binary), and no line of it
+/// may be echoed in a diagnostic.
+source_file checked_text(source_file file) {
+  std::size_t const nul = file.text.find('\0');
+  if (nul == std::string::npos) return file;
+  location const at = locate(file.text, nul);
+  throw read_error(file.name, "not Math-c source: a NUL byte at line " + std::to_string(at.line) + ", column " +
+                                  std::to_string(at.column));
 }
 
 }  // namespace
@@ -69,44 +73,24 @@ std::size_t input_limit() { return limit.load(); }
 void set_input_limit(std::size_t bytes) { limit.store(bytes); }
 
 source_file read_source(const std::string& path) {
-  auto fail = [&](int e) { return read_error(path, std::string("cannot read the file: ") + std::strerror(e)); };
-  int const fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) throw fail(errno);
-  struct stat info {};
-  if (::fstat(fd, &info) == 0 && S_ISDIR(info.st_mode)) {
-    ::close(fd);
-    throw fail(EISDIR);
+  std::string const too_large = too_large_message();
+  try {
+    return checked_text({path, read_file(path, input_limit(), too_large)});
+  } catch (const file_error& e) {
+    std::string const why = e.what();
+    throw read_error(path, why == too_large ? why : "cannot read the file: " + why);
   }
-  source_file out{path, {}};
-  char buffer[1 << 16];
-  for (;;) {
-    ssize_t const n = ::read(fd, buffer, sizeof buffer);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) {
-      int const e = errno;
-      ::close(fd);
-      throw fail(e);
-    }
-    if (n == 0) break;
-    if (out.text.size() + static_cast<std::size_t>(n) > input_limit()) {
-      ::close(fd);
-      throw too_large(path);
-    }
-    out.text.append(buffer, static_cast<std::size_t>(n));
-  }
-  ::close(fd);
-  return out;
 }
 
 source_file read_source(std::istream& in, const std::string& name) {
   source_file out{name, {}};
   char buffer[1 << 16];
   while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
-    if (out.text.size() + static_cast<std::size_t>(in.gcount()) > input_limit()) throw too_large(name);
+    if (out.text.size() + static_cast<std::size_t>(in.gcount()) > input_limit()) throw read_error(name, too_large_message());
     out.text.append(buffer, static_cast<std::size_t>(in.gcount()));
   }
   if (in.bad()) throw read_error(name, "cannot read it");
-  return out;
+  return checked_text(std::move(out));
 }
 
 }  // namespace mathc::lang

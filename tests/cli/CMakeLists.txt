@@ -88,6 +88,12 @@ foreach(case aborts options signals limits numerics reproducible static)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hardening.sh $<TARGET_FILE:mathc-verify> ${case} ${memory_limit})
 endforeach()
 
+# What a suite, baseline, cache or output someone else prepared can make the binary do (security.sh).
+foreach(case writes reads output reports)
+  add_test(NAME "mathc-verify: security: ${case}"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/security.sh $<TARGET_FILE:mathc-verify> ${case})
+endforeach()
+
 # Installed into a temporary prefix: find_package(mathc) from a small project, and the program run from elsewhere.
 add_test(NAME "mathc-verify: installed, found by find_package, run from anywhere"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install.sh ${PROJECT_BINARY_DIR})

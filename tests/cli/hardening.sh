@@ -8,46 +8,13 @@ set -u
 bin=$1
 case_name=$2
 memory_limit=${3:-enforced}
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work" || exit 1
 failures=0
 
-# check STATUS PATTERN COMMAND...: COMMAND exits with STATUS and its output (stdout and stderr) matches PATTERN.
-check() {
-  local status=$1 pattern=$2
-  shift 2
-  local output got
-  output=$(timeout 120 "$@" 2>&1 </dev/null)
-  got=$?
-  if [ "$got" != "$status" ] || ! printf '%s\n' "$output" | grep -Eq -- "$pattern"; then
-    echo "FAILED: $* (exit $got, expected $status; pattern: $pattern)"
-    printf '%s\n' "$output" | head -c 2000
-    echo
-    failures=$((failures + 1))
-  fi
-}
-
-# refute PATTERN COMMAND...: the output of COMMAND does not match PATTERN.
-refute() {
-  local pattern=$1
-  shift
-  local output
-  output=$(timeout 120 "$@" 2>&1 </dev/null)
-  if printf '%s\n' "$output" | grep -Eq -- "$pattern"; then
-    echo "FAILED: $* printed what it must not: $pattern"
-    printf '%s\n' "$output" | head -c 2000
-    failures=$((failures + 1))
-  fi
-}
-
-fail() {
-  echo "FAILED: $*"
-  failures=$((failures + 1))
-}
-
-# The processes whose command line holds this run's work directory: workers left behind.
-leftovers() { pgrep -f -- "$work" | grep -v "^$$\$" || true; }
+. "$here/checks.sh"
 
 cat >quick.mcv <<'EOF'
 suite quick
@@ -59,16 +26,19 @@ EOF
 case $case_name in
 aborts)
   # Defect 1: every failure to read is a message and exit 2, never `terminate` (exit 134).
-  check 2 "cannot read baseline .*: cannot read the file: Is a directory" "$bin" run quick.mcv --baseline "$work"
+  check 2 "cannot read baseline .*: cannot read the file: not a regular file \(a folder\)" "$bin" run quick.mcv --baseline "$work"
   printf '{"format": "mathc-verify-baseline", "version": 1, "identities": {"a": 1e999999}}' >huge.json
   check 2 "baseline huge.json is not JSON: .*number overflow" "$bin" run quick.mcv --baseline huge.json
   printf '{"format": "mathc-verify-baseline", "version": 1, "seed": 1e400, "identities": {}}' >seed.json
   check 2 "baseline seed.json is not JSON" "$bin" run quick.mcv --baseline seed.json
-  check 2 "/dev/zero: error: larger than the input limit of 16777216 bytes" "$bin" run /dev/zero
-  check 2 "/dev/zero: error: larger than the input limit" "$bin" run quick.mcv --load /dev/zero
-  check 2 "/dev/zero: error: larger than the input limit" "$bin" doctest /dev/zero
+  # Files are regular files within the input limit: a device is refused before a byte is read.
+  check 2 "/dev/zero: error: cannot read the file: not a regular file \(a character device\)" "$bin" run /dev/zero
+  check 2 "/dev/zero: error: cannot read the file: not a regular file" "$bin" run quick.mcv --load /dev/zero
+  check 2 "/dev/zero: error: cannot read the file: not a regular file" "$bin" doctest /dev/zero
+  head -c 20000000 /dev/zero | tr '\0' ' ' >big.mcv
+  check 2 "big.mcv: error: larger than the input limit of 16777216 bytes" "$bin" run big.mcv
+  check 2 "big.mcv: error: larger than the input limit of 1024 bytes" "$bin" run quick.mcv --max-input 1K --load big.mcv
   check 2 "<stdin>: error: larger than the input limit of 65536 bytes" bash -c "'$bin' --max-input 64K eval </dev/zero"
-  check 2 "larger than the input limit of 1024 bytes" "$bin" run quick.mcv --max-input 1K --load /dev/zero
   check 2 "expected a size above 0" "$bin" --max-input 0 eval 1
   refute "terminate called|Aborted" "$bin" run quick.mcv --baseline "$work"
   ;;
@@ -105,7 +75,7 @@ EOF
     # `later` waits behind it.
     "$bin" run "$work/slow.mcv" --jobs 1 --timeout 100 --max-terms 1e300 >out.txt 2>err.txt &
     pid=$!
-    sleep 2
+    wait_for grep -q "slow.quick  *proved" err.txt || fail "SIG$sig: slow.quick was never decided"
     kill -$sig $pid
     wait $pid
     status=$?
@@ -114,19 +84,17 @@ EOF
     grep -q "slow.quick  *proved" out.txt || fail "SIG$sig: the decided identity is not reported: $(cat out.txt)"
     grep -q "1 identities: 1 ok" out.txt || fail "SIG$sig: no partial summary: $(cat out.txt)"
     grep -q "interrupted by SIG$sig: 1 of 3 identities decided" err.txt || fail "SIG$sig: $(cat err.txt)"
-    sleep 0.5
-    [ -z "$(leftovers)" ] || fail "SIG$sig: workers left running: $(leftovers)"
+    wait_for no_leftovers || fail "SIG$sig: workers left running: $(leftovers)"
   done
   # kill -9 of the runner: its workers die with it, and `| cat` ends.
   start=$(date +%s)
-  ( "$bin" run "$work/slow.mcv" --timeout 100 --max-terms 1e300 | cat >/dev/null ) &
+  ( "$bin" run "$work/slow.mcv" --timeout 100 --max-terms 1e300 2>progress.txt | cat >/dev/null ) &
   pipeline=$!
-  sleep 2
+  wait_for grep -q "slow.quick  *proved" progress.txt || fail "kill -9: slow.quick was never decided"
   pkill -9 -o -f -- "run $work/slow.mcv" || true
   wait $pipeline
-  (( $(date +%s) - start < 20 )) || fail "run | cat did not end after kill -9"
-  sleep 0.5
-  [ -z "$(leftovers)" ] || fail "kill -9: workers left running: $(leftovers)"
+  (( $(date +%s) - start < 120 )) || fail "run | cat did not end after kill -9"
+  wait_for no_leftovers || fail "kill -9: workers left running: $(leftovers)"
   # kill -9 while the baseline is written: the old baseline or the new one, never a temporary left behind.
   "$bin" run quick.mcv --write-baseline base.json >/dev/null || fail "cannot write a baseline"
   for k in $(seq 30); do
@@ -140,8 +108,7 @@ EOF
   python3 -c "import json; json.load(open('base.json'))" 2>/dev/null || /usr/bin/python3 -c "import json; json.load(open('base.json'))" ||
     fail "base.json is not JSON after kill -9"
   ls base.json.tmp.* >/dev/null 2>&1 && fail "temporaries left: $(ls base.json.tmp.*)"
-  sleep 0.5
-  [ -z "$(leftovers)" ] || fail "baseline: workers left running: $(leftovers)"
+  wait_for no_leftovers || fail "baseline: workers left running: $(leftovers)"
   ;;
 limits)
   # Defect 4: --timeout bounds everything done for an identity, expand and matrix included; exact arithmetic

@@ -24,9 +24,9 @@ start() {
   expect_line '^>> ?$'
 }
 
-# Waits up to 10 s for a line of the pane matching the extended regular expression $1.
+# Waits up to 60 s (a loaded machine) for a line of the pane matching the extended regular expression $1.
 expect_line() {
-  for _ in $(seq 100); do
+  for _ in $(seq 600); do
     tmux_ capture-pane -p -t repl | grep -Eq -- "$1" && return 0
     sleep 0.1
   done
@@ -72,7 +72,7 @@ expect_line '^  Wide +1x1 real$'
 type_line 'help sumsq'
 expect_line '^sumsq\(x\): the sum of the squared magnitudes of the elements$'
 type_line 'exit'
-for _ in $(seq 100); do
+for _ in $(seq 600); do
   [ "$(tmux_ display-message -p -t repl '#{pane_dead}')" = 1 ] && break
   sleep 0.1
 done

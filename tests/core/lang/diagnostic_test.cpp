@@ -310,7 +310,7 @@ TEST_CASE("parse errors of a single expression, rendered", "[core][lang][diagnos
        "  ^\n"},
       {"a \x01",
        "<eval>:1:3: error: unexpected character '\\x01'\n"
-       "a \x01\n"
+       "a \xEF\xBF\xBD\n"
        "  ^\n"},
   };
   for (const auto& c : table) {
