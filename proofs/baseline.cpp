@@ -6,10 +6,12 @@
 #include "core/lang/files.hpp"
 #include "core/lang/source.hpp"
 
-#include <ginac/ginac.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cstdint>
+#include <functional>
+#include <optional>
 #include <cctype>
 #include <set>
 #include <string_view>
@@ -38,21 +40,144 @@ std::string condition_text(const std::optional<std::string>& c) { return c ? *c 
 
 }  // namespace
 
+namespace {
+
+/// Arithmetic modulo the prime 2^61 - 1.
+constexpr std::uint64_t prime = (std::uint64_t{1} << 61) - 1;
+std::uint64_t add_mod(std::uint64_t a, std::uint64_t b) { return (a + b) % prime; }
+std::uint64_t mul_mod(std::uint64_t a, std::uint64_t b) {
+  return static_cast<std::uint64_t>(static_cast<unsigned __int128>(a) * b % prime);
+}
+std::uint64_t pow_mod(std::uint64_t a, std::uint64_t n) {
+  std::uint64_t r = 1;
+  for (; n; n >>= 1, a = mul_mod(a, a))
+    if (n & 1) r = mul_mod(r, a);
+  return r;
+}
+
+/// The value modulo `prime` of a polynomial text as the engine prints a condition (`2*U3 - V0^2`, `(a+b)*c`,
+/// `1/2*k`) with each name replaced by a value drawn from its hash and `salt`; nullopt for any other text. A
+/// baseline may come from anyone, so the reader is bounded: linear time, brackets at most 200 deep, integer
+/// exponents of any size by square-and-multiply; no number grows, so `2^(2^30)` costs what `2^30` does.
+class modular_reader {
+ public:
+  modular_reader(std::string_view text, std::uint64_t salt) : text_(text), salt_(salt) {}
+
+  std::optional<std::uint64_t> value() {
+    std::optional<std::uint64_t> const v = sum(0);
+    skip_space();
+    if (!v || at_ != text_.size()) return std::nullopt;
+    return v;
+  }
+
+ private:
+  static constexpr int max_depth = 200;
+
+  void skip_space() {
+    while (at_ < text_.size() && text_[at_] == ' ') ++at_;
+  }
+  bool eat(char c) {
+    skip_space();
+    if (at_ < text_.size() && text_[at_] == c) return ++at_, true;
+    return false;
+  }
+
+  std::optional<std::uint64_t> sum(int depth) {
+    if (depth > max_depth) return std::nullopt;
+    bool negative = eat('-');
+    std::optional<std::uint64_t> total = std::uint64_t{0};
+    for (;;) {
+      std::optional<std::uint64_t> const t = product(depth);
+      if (!t) return std::nullopt;
+      total = add_mod(*total, negative ? (prime - *t) % prime : *t);
+      if (eat('+')) negative = false;
+      else if (eat('-')) negative = true;
+      else return total;
+    }
+  }
+
+  std::optional<std::uint64_t> product(int depth) {
+    std::optional<std::uint64_t> v = power(depth);
+    while (v) {
+      if (eat('*')) {
+        std::optional<std::uint64_t> const f = power(depth);
+        if (!f) return std::nullopt;
+        v = mul_mod(*v, *f);
+      } else if (eat('/')) {
+        std::optional<std::uint64_t> const d = power(depth);
+        if (!d || *d == 0) return std::nullopt;
+        v = mul_mod(*v, pow_mod(*d, prime - 2));
+      } else {
+        return v;
+      }
+    }
+    return v;
+  }
+
+  std::optional<std::uint64_t> power(int depth) {
+    std::optional<std::uint64_t> const base = atom(depth);
+    if (!base || !eat('^')) return base;
+    // The exponent: an integer, or a bracketed one, `^(-1)`: the value of a power is reduced modulo prime - 1.
+    bool const bracketed = eat('(');
+    bool const negative = eat('-');
+    std::optional<std::uint64_t> const n = integer(prime - 1);
+    if (!n || (bracketed && !eat(')'))) return std::nullopt;
+    if (negative && *base == 0) return std::nullopt;
+    std::uint64_t const p = pow_mod(*base, *n);
+    return negative ? pow_mod(p, prime - 2) : p;
+  }
+
+  std::optional<std::uint64_t> atom(int depth) {
+    skip_space();
+    if (eat('(')) {
+      std::optional<std::uint64_t> const v = sum(depth + 1);
+      if (!v || !eat(')')) return std::nullopt;
+      return v;
+    }
+    if (at_ < text_.size() && std::isdigit(static_cast<unsigned char>(text_[at_]))) return integer(prime);
+    std::size_t const begin = at_;
+    while (at_ < text_.size() && (std::isalnum(static_cast<unsigned char>(text_[at_])) || text_[at_] == '_')) ++at_;
+    if (at_ == begin) return std::nullopt;
+    if (at_ < text_.size() && text_[at_] == '(') return std::nullopt;  // a function: not a polynomial
+    std::uint64_t const h = std::hash<std::string_view>{}(text_.substr(begin, at_ - begin));
+    return (h ^ (salt_ * 0x9E3779B97F4A7C15ULL)) % prime;
+  }
+
+  /// Decimal digits, reduced modulo `modulus`.
+  std::optional<std::uint64_t> integer(std::uint64_t modulus) {
+    skip_space();
+    std::size_t const begin = at_;
+    std::uint64_t v = 0;
+    for (; at_ < text_.size() && std::isdigit(static_cast<unsigned char>(text_[at_])); ++at_)
+      v = static_cast<std::uint64_t>((static_cast<unsigned __int128>(v) * 10 + (text_[at_] - '0')) % modulus);
+    if (at_ == begin) return std::nullopt;
+    return v;
+  }
+
+  std::string_view text_;
+  std::uint64_t salt_;
+  std::size_t at_ = 0;
+};
+
+}  // namespace
+
 bool same_condition(const std::optional<std::string>& a, const std::optional<std::string>& b) {
   if (!a || !b) return !a && !b;
   if (*a == *b) return true;
-  // One reader for both, so that a name is one symbol in the two.
-  GiNaC::parser reader;
-  try {
-    GiNaC::ex const p = reader(*a), q = reader(*b);
-    if (p.is_zero() || q.is_zero()) return false;
-    // f = 0 and c*f = 0 are one condition.
-    return GiNaC::is_a<GiNaC::numeric>(GiNaC::normal(p / q));
-  } catch (const std::exception&) {
-    return false;  // not a condition this version prints (an older baseline's): only the same text is the same
+  // f = 0 and c*f = 0 (c a nonzero constant) are one condition: their values at random points have one ratio.
+  // Eight points make a false match less likely than 8 * degree / 2^61 each.
+  std::optional<std::uint64_t> ratio;
+  for (std::uint64_t salt = 1; salt <= 8; ++salt) {
+    std::optional<std::uint64_t> const p = modular_reader(*a, salt).value(), q = modular_reader(*b, salt).value();
+    if (!p || !q) return false;  // not a condition this version prints: only the same text is the same
+    if (*p == 0 && *q == 0) continue;
+    if (*p == 0 || *q == 0) return false;
+    std::uint64_t const r = mul_mod(*p, pow_mod(*q, prime - 2));
+    if (ratio && *ratio != r) return false;
+    ratio = r;
   }
+  return ratio.has_value();
 }
-
 
 baseline_entry entry_of(const result& r) { return baseline_entry{r.expected, r.got, r.ok(), r.condition}; }
 

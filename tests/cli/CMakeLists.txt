@@ -89,7 +89,7 @@ foreach(case aborts options signals limits numerics reproducible static)
 endforeach()
 
 # What a suite, baseline, cache or output someone else prepared can make the binary do (security.sh).
-foreach(case writes reads output reports)
+foreach(case writes reads baselines output reports)
   add_test(NAME "mathc-verify: security: ${case}"
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/security.sh $<TARGET_FILE:mathc-verify> ${case})
 endforeach()

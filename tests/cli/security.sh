@@ -51,6 +51,30 @@ writes)
   intact "the baseline's temporary"
   python3 -c "import json; json.load(open('base.json'))" || fail "base.json is not JSON"
   ;;
+baselines)
+  # A hostile baseline's conditions are compared in linear time with bounded depth: no crash, no stall.
+  cat >cond.mcv <<'EOF'
+suite cond
+vars U V : quat
+holds x0_right: U*x0 == U
+EOF
+  "$bin" run cond.mcv --trials 10 --write-baseline base.json >/dev/null
+  grep -q '"condition": "U3"' base.json || fail "no condition to tamper with: $(cat base.json)"
+  deep="$(printf '(%.0s' $(seq 20000))U3$(printf ')%.0s' $(seq 20000))"
+  for hostile in "$deep" '2^(2^30)*U3' '2^1073741824*U3' '2*U3'; do
+    python3 -c "
+import json, sys
+d = json.load(open('base.json'))
+d['identities']['cond.x0_right']['condition'] = sys.argv[1]
+json.dump(d, open('hostile.json', 'w'))" "$hostile"
+    # A nonzero constant factor, however large, does not change where a condition holds.
+    if [ "$hostile" = '2*U3' ] || [ "$hostile" = '2^1073741824*U3' ]; then
+      check 1 "baseline hostile.json: 0 changed, 0 regressed" timeout 20 "$bin" run cond.mcv --trials 10 --baseline hostile.json
+    else
+      check 1 "cond.x0_right: condition .* -> U3" timeout 20 "$bin" run cond.mcv --trials 10 --baseline hostile.json
+    fi
+  done
+  ;;
 reads)
   # A suite loads only .m files in its own folder (or an --allow-load one); nothing else reaches a report.
   mkdir -p shared/sub

@@ -262,6 +262,15 @@ TEST_CASE("conditions compare by their polynomial, not GiNaC's term order", "[pr
   CHECK_FALSE(same("not ) a condition", "not ) a  condition"));
   CHECK(proofs::same_condition(std::nullopt, std::nullopt));
   CHECK_FALSE(proofs::same_condition(std::string("U3"), std::nullopt));
+  CHECK(same("x^(-1) * (x^2 - x)", "x - 1"));
+  CHECK(same("1/2*k - 1/2", "k - 1"));
+  // A baseline from anyone: deep brackets and vast powers are read in linear time, with no recursion limit hit.
+  CHECK(same("2^(1073741824) * k", "k * 2^1073741824"));
+  CHECK_FALSE(same("2^1073741824 * k", "2^1073741823 * k + 1"));
+  std::string const deep = std::string(20000, '(') + "k" + std::string(20000, ')');
+  CHECK_FALSE(same(deep.c_str(), "k"));
+  std::string const shallow = std::string(150, '(') + "k" + std::string(150, ')');
+  CHECK(same(shallow.c_str(), "2*k"));
 
   proofs::baseline before;
   auto results = test::sample_results();
