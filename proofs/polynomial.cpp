@@ -372,6 +372,9 @@ polynomial_expansion expand_polynomial(const ex& e, std::size_t max_terms) {
   return out;
 }
 
-void on_allocation_failure(void (*handler)()) { allocation_failure = handler; }
+void on_allocation_failure(void (*handler)()) {
+  allocation_failure = handler;
+  use_checked_allocator();  // now, as Arb and Calcium (symbolic/certified.hpp) allocate through FLINT too
+}
 
 }  // namespace mathc::proofs

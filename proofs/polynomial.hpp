@@ -38,9 +38,9 @@ struct polynomial_expansion {
 };
 polynomial_expansion expand_polynomial(const GiNaC::ex& e, std::size_t max_terms);
 
-/// What a failed allocation inside FLINT or GMP calls. An exception cannot unwind through their C frames safely,
-/// so a worker process ends itself there, reporting the memory limit (proofs/worker.cpp); without a handler,
-/// std::bad_alloc is thrown, the best that can be done.
+/// What a failed allocation inside FLINT or GMP (and so Arb and Calcium) calls, from now on. An exception cannot
+/// unwind through their C frames safely, so a worker process ends itself there, reporting the memory limit
+/// (proofs/worker.cpp); without a handler, std::bad_alloc is thrown, the best that can be done.
 void on_allocation_failure(void (*handler)());
 
 }  // namespace mathc::proofs

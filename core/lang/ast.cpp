@@ -94,43 +94,48 @@ void dump_to(const expr& root, std::string& out) {
   }
 }
 
-/// Moves the children of `e` into `out`, leaving `e` a leaf.
-void detach_children(expr& e, std::vector<expr_ptr>& out) {
+/// Pushes the children of `e` onto the stack `top` (linked through expr::doomed_next), leaving `e` a leaf.
+void detach_children(expr& e, expr_ptr& top) {
+  auto push = [&top](expr_ptr& child) {
+    if (!child) return;
+    child->doomed_next = std::move(top);
+    top = std::move(child);
+  };
   struct visitor {
-    std::vector<expr_ptr>& out;
+    decltype(push)& to_stack;
     void operator()(number&) {}
     void operator()(name&) {}
-    void operator()(unary& u) { out.push_back(std::move(u.operand)); }
+    void operator()(unary& u) { to_stack(u.operand); }
     void operator()(binary& b) {
-      out.push_back(std::move(b.lhs));
-      out.push_back(std::move(b.rhs));
+      to_stack(b.lhs);
+      to_stack(b.rhs);
     }
-    void operator()(conjugate& c) { out.push_back(std::move(c.operand)); }
+    void operator()(conjugate& c) { to_stack(c.operand); }
     void operator()(range& r) {
-      out.push_back(std::move(r.first));
-      out.push_back(std::move(r.last));
+      to_stack(r.first);
+      to_stack(r.last);
     }
     void operator()(call& c) {
-      for (auto& arg : c.args) out.push_back(std::move(arg));
+      for (auto& arg : c.args) to_stack(arg);
     }
     void operator()(matrix& m) {
       for (auto& row : m.rows)
-        for (auto& element : row) out.push_back(std::move(element));
+        for (auto& element : row) to_stack(element);
     }
   };
-  std::visit(visitor{out}, e.node);
+  std::visit(visitor{push}, e.node);
 }
 
 }  // namespace
 
 expr::~expr() {
-  std::vector<expr_ptr> pending;
-  detach_children(*this, pending);
-  while (!pending.empty()) {
-    expr_ptr e = std::move(pending.back());
-    pending.pop_back();
-    // Once its children are detached, destroying `e` recurses no further.
-    if (e) detach_children(*e, pending);
+  expr_ptr top = std::move(doomed_next);
+  detach_children(*this, top);
+  while (top) {
+    expr_ptr e = std::move(top);
+    top = std::move(e->doomed_next);
+    // Once its children are on the stack, destroying `e` frees only its own storage.
+    detach_children(*e, top);
   }
 }
 

@@ -70,8 +70,12 @@ struct expr {
   expr() = default;
   expr(expr&&) = default;
   expr& operator=(expr&&) = default;
-  /// Destroys the subtree with a worklist, not recursion: a 100,000-term chain `1+1+...` is 100,000 deep.
+  /// Destroys the subtree with neither recursion nor allocation: a 10^7-term chain `1+1+...` is 10^7 deep, and
+  /// it may be destroyed while unwinding from std::bad_alloc. The nodes waiting to be destroyed form a stack
+  /// linked through `doomed_next`.
   ~expr();
+
+  expr_ptr doomed_next;  ///< used by ~expr only
 };
 
 /// `EXPR`: evaluated and printed as `ans = ...`.

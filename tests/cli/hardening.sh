@@ -135,6 +135,16 @@ limits)
     "$bin" prove '(a+b+c+d)^200 == (a+b+c+d)^199*a + (a+b+c+d)^199*(b+c+d)' --vars 'a b c d : real' --trials 10 \
     --max-terms 1e300 --timeout 1
   if [ "$memory_limit" = enforced ]; then
+    # Arb and Calcium allocate through FLINT, whose failed allocation aborted a worker (signal 6) until the
+    # checked allocator was installed as the worker starts.
+    for m in 20M 24M 28M; do
+      refute "signal 6|Aborted" "$bin" run "$here/../../proofs/cquat.mcv" --filter cquat.det_reduces --max-memory $m
+    done
+    # A syntax tree of 8 million nodes, inside the input limit, runs out of address space: a message, exit 2,
+    # as its destructor neither allocates nor recurses.
+    head -c 16000000 /dev/zero | tr '\0' '+' | sed 's/+/1+/g' | head -c 16000000 >ones.m
+    echo 1 >>ones.m
+    check 2 "mathc-verify: error: out of memory" bash -c "ulimit -v 1000000; '$bin' eval <ones.m"
     check 2 "mathc-verify expand: error: exceeded the memory limit of 100 MiB \(--max-memory\)" \
       "$bin" expand '(a+b+c+d)^200' --vars 'a b c d : real' --max-memory 100M
     # The proof runs out of memory (--max-terms lets it try); the trials and exact random points still decide,
