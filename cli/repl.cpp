@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "cli/repl.hpp"
 
+#include "cli/cli.hpp"
 #include "cli/line_editor.hpp"
 #include "core/lang/builtins.hpp"
 #include "core/lang/diagnostic.hpp"
@@ -184,6 +185,29 @@ std::vector<std::string> interpreter::completions(std::string_view prefix) const
   return out;
 }
 
+namespace {
+
+lang::read_error too_long(std::size_t line_number, const std::string& what) {
+  return lang::read_error("<stdin>:" + std::to_string(line_number), what + " longer than the input limit of " +
+                                                                         std::to_string(lang::input_limit()) +
+                                                                         " bytes (--max-input sets it)");
+}
+
+/// The next line of `in`, without its newline; nullopt at the end of the input. Throws lang::read_error when a
+/// line is longer than the input limit: `repl < /dev/zero` has no newline to stop at.
+std::optional<std::string> bounded_line(std::istream& in, std::size_t line_number) {
+  std::string line;
+  std::streambuf* const buffer = in.rdbuf();
+  for (int c = buffer->sbumpc();; c = buffer->sbumpc()) {
+    if (c == std::char_traits<char>::eof()) return line.empty() ? std::nullopt : std::optional<std::string>(line);
+    if (c == '\n') return line;
+    if (line.size() >= lang::input_limit()) throw too_long(line_number, "a line");
+    line.push_back(static_cast<char>(c));
+  }
+}
+
+}  // namespace
+
 int run_repl(std::istream& in, std::ostream& out, std::ostream& err, bool terminal, const std::string& history_file) {
   interpreter session;
   std::optional<line_editor> editor;
@@ -191,17 +215,26 @@ int run_repl(std::istream& in, std::ostream& out, std::ostream& err, bool termin
     editor.emplace(history_file, [&](std::string_view prefix) { return session.completions(prefix); });
     out << "mathc-verify: Math-c at a prompt. 'help' lists what you can type; Ctrl-D ends.\n";
   }
+  std::size_t line_number = 0;
   auto const read = [&](const char* prompt) -> std::optional<std::string> {
-    if (editor) return editor->read(prompt);
-    std::string line;
-    if (!std::getline(in, line)) return std::nullopt;
+    ++line_number;
+    std::optional<std::string> line = editor ? editor->read(prompt) : bounded_line(in, line_number);
+    if (line && line->size() > lang::input_limit()) throw too_long(line_number, "a line");
     return line;
   };
   bool failed = false, quit = false;
   std::string pending;  // the lines of an input still open
   reply r;
   while (!quit) {
-    auto const line = read(pending.empty() ? ">> " : ".. ");
+    std::optional<std::string> line;
+    try {
+      line = read(pending.empty() ? ">> " : ".. ");
+      // An input left open (a bracket never closed) is bounded as a whole, too.
+      if (line && pending.size() + line->size() > lang::input_limit()) throw too_long(line_number, "an input");
+    } catch (const lang::read_error& e) {
+      err << e.rendered();
+      return exit_bad_input;
+    }
     if (!line) break;
     if (editor) editor->remember(*line);
     pending += pending.empty() ? *line : "\n" + *line;

@@ -39,6 +39,12 @@ aborts)
   check 2 "big.mcv: error: larger than the input limit of 16777216 bytes" "$bin" run big.mcv
   check 2 "big.mcv: error: larger than the input limit of 1024 bytes" "$bin" run quick.mcv --max-input 1K --load big.mcv
   check 2 "<stdin>: error: larger than the input limit of 65536 bytes" bash -c "'$bin' --max-input 64K eval </dev/zero"
+  # The REPL reads a line at a time, each within the input limit: /dev/zero has no newline to stop at.
+  check 2 "<stdin>:1: error: a line longer than the input limit of 16777216 bytes" bash -c "'$bin' repl </dev/zero"
+  check 2 "<stdin>:2: error: a line longer than the input limit of 1024 bytes" \
+    bash -c "{ echo 1+1; head -c 2000 /dev/zero | tr '\\0' 1; } | '$bin' --max-input 1K repl"
+  check 2 "<stdin>:3: error: an input longer than the input limit of 1024 bytes" \
+    bash -c "{ echo '['; printf '1 %.0s' \$(seq 300); echo; printf '1 %.0s' \$(seq 300); } | '$bin' --max-input 1K repl"
   check 2 "expected a size above 0" "$bin" --max-input 0 eval 1
   refute "terminate called|Aborted" "$bin" run quick.mcv --baseline "$work"
   ;;
