@@ -98,6 +98,60 @@ std::optional<std::string> unknown_word(const CLI::App& app, int argc, char** ar
   return std::nullopt;
 }
 
+/// An option of `cmd` or of the command line as a whole named `name` (`-j`, `--vars`), or null.
+const CLI::Option* find_option(const CLI::App& cmd, const std::string& name) {
+  for (const CLI::App* a = &cmd; a; a = a->get_parent())
+    if (const CLI::Option* o = a->get_option_no_throw(name)) return o;
+  return nullptr;
+}
+
+/// argv with each argument that CLI11 would take for options though it is Math-c (`expand '-hU'` printed the
+/// help, `eval -x0` was "not expected") written `--NAME=ARG`, NAME being the command's positional that also has
+/// a long form (`expression`, `statements`, `identity`).
+std::vector<std::string> math_arguments(const CLI::App& app, int argc, char** argv) {
+  std::vector<std::string> args(argv, argv + argc);
+  std::size_t k = 1;
+  while (k < args.size() && args[k].starts_with("-")) k += args[k].find('=') == std::string::npos ? 2 : 1;
+  if (k >= args.size()) return args;
+  const CLI::App* cmd = nullptr;
+  for (const CLI::App* sub : app.get_subcommands({}))
+    if (sub->get_name() == args[k]) cmd = sub;
+  if (!cmd) return args;
+  std::string alias;
+  for (const CLI::Option* o : cmd->get_options())
+    if (o->get_positional() && !o->get_lnames().empty()) alias = "--" + o->get_lnames().front();
+  if (alias.empty()) return args;
+  bool value_next = false;
+  for (std::size_t j = k + 1; j < args.size(); ++j) {
+    std::string& arg = args[j];
+    if (arg == "--") break;
+    if (value_next || arg.size() < 2 || arg[0] != '-') {
+      value_next = false;
+      continue;
+    }
+    bool is_option = false;
+    if (arg.starts_with("--")) {
+      const CLI::Option* o = find_option(*cmd, arg.substr(0, arg.find('=')));
+      is_option = o != nullptr;
+      value_next = o && o->get_expected_max() != 0 && arg.find('=') == std::string::npos;
+    } else if (const CLI::Option* o = find_option(*cmd, arg.substr(0, 2))) {
+      // `-j4` and `-j 4` are options; a flag only alone, or in a cluster of flags (`-xq`).
+      if (o->get_expected_max() != 0) {
+        is_option = true;
+        value_next = arg.size() == 2;
+      } else {
+        is_option = true;
+        for (std::size_t c = 2; c < arg.size() && is_option; ++c) {
+          const CLI::Option* f = find_option(*cmd, std::string("-") + arg[c]);
+          is_option = f && f->get_expected_max() == 0;
+        }
+      }
+    }
+    if (!is_option) arg = alias + "=" + arg;
+  }
+  return args;
+}
+
 /// Whether file descriptors 0, 1 and 2 were all open. Each closed one is opened on /dev/null, so that no file
 /// the command opens later (a baseline, a cache) gets its number and receives the report.
 bool standard_streams_open() {
@@ -155,8 +209,11 @@ int dispatch(int argc, char** argv) {
     std::cerr << *message;
     return exit_bad_input;
   }
+  std::vector<std::string> args = math_arguments(app, argc, argv);
+  args.erase(args.begin());                 // the program's name
+  std::reverse(args.begin(), args.end());  // CLI11 takes them last first
   try {
-    app.parse(argc, argv);
+    app.parse(args);
   } catch (const CLI::ParseError& e) {
     int const status = app.exit(e);
     return status == 0 ? exit_ok : exit_bad_input;

@@ -34,7 +34,7 @@ int eval(const std::string& text, const std::string& source_name, std::ostream& 
 action add_eval_command(CLI::App& app) {
   auto statements = std::make_shared<std::string>();
   auto* cmd = app.add_subcommand("eval", "Run Math-c statements and print what Math-c prints");
-  cmd->add_option("statements", *statements, "Statements; read from standard input when omitted or '-'");
+  cmd->add_option("statements,--statements", *statements, "Statements; read from standard input when omitted or '-'");
   cmd->footer("Example: mathc-verify eval 'q = cos(pi/6) <-> sin(pi/6)*[0 0 1]; q^[0 1 0 0]^q°'\n"
               "Without statements on a terminal: the REPL (mathc-verify repl).");
   return [statements] {

@@ -147,7 +147,7 @@ int expand_command(const expand_settings& s, std::ostream& out, std::ostream& er
 action add_expand_command(CLI::App& app) {
   auto s = std::make_shared<expand_settings>();
   auto* cmd = app.add_subcommand("expand", "Print each component of an expression over symbolic inputs, expanded");
-  cmd->add_option("expression", s->expression, "A Math-c expression, 'U*V'")->required();
+  cmd->add_option("expression,--expression", s->expression, "A Math-c expression, 'U*V'")->required();
   add_input_options(*cmd, s->vars, s->mode);
   cmd->add_option("--format", s->format, "text, latex (an align environment), json or c (C statements)")
       ->check(CLI::IsMember({"text", "latex", "json", "c"}))

@@ -9,6 +9,9 @@
 #include "cli/input_options.hpp"
 #include "cli/option_checks.hpp"
 
+#include "core/lang/diagnostic.hpp"
+#include "core/lang/parser.hpp"
+
 #include "symbolic/matrix.hpp"
 
 #include <CLI/CLI.hpp>
@@ -17,7 +20,9 @@
 #include <functional>
 #include <iostream>
 #include <memory>
+#include <new>
 #include <optional>
+#include <sstream>
 
 namespace mathc::cli {
 
@@ -32,8 +37,50 @@ struct matrix_settings {
   limit_settings bounds;
 };
 
+/// `message` placed at the whole expression, as evaluate_symbolically() places its errors: `<matrix>:1:1: error:
+/// MESSAGE`, the expression and a caret under it.
+void render_at_expression(const std::string& text, const std::string& message, std::ostream& err) {
+  lang::source_file const file{"<matrix>", text};
+  try {
+    lang::expr_ptr const e = lang::parse_expression(file);
+    err << lang::render(file, e->span, message);
+  } catch (const lang::located_error&) {  // it parsed once; in case it does not again
+    err << "mathc-verify matrix: error: " << message << "\n";
+  }
+}
+
+/// True when evaluating `vars` alone, before any expression, makes GiNaC throw: then that is where it failed.
+bool declarations_fail(const std::string& vars, const std::string& mode) {
+  std::ostringstream discarded;
+  try {
+    evaluate_symbolically("matrix", "0", vars, mode, discarded);
+  } catch (const error&) {
+    return false;
+  } catch (const std::bad_alloc&) {
+    throw;
+  } catch (const std::exception&) {
+    return true;
+  }
+  return false;
+}
+
 int matrix_command(const matrix_settings& s, std::ostream& out, std::ostream& err) {
-  auto const evaluated = evaluate_symbolically("matrix", s.expression, s.vars, s.mode, err);
+  std::optional<symbolic_result> evaluated;
+  try {
+    evaluated = evaluate_symbolically("matrix", s.expression, s.vars, s.mode, err);
+  } catch (const error&) {
+    throw;
+  } catch (const std::bad_alloc&) {
+    throw;
+  } catch (const std::exception& e) {
+    // GiNaC's own exception (`power::eval(): division by zero`), which the evaluator does not place: it is
+    // worded as ours, and placed at --vars or at the whole expression.
+    if (declarations_fail(s.vars, s.mode))
+      err << "mathc-verify matrix: error: --vars: " << sym::symbolic_failure(e) << "\n";
+    else
+      render_at_expression(s.expression, sym::symbolic_failure(e), err);
+    return exit_bad_input;
+  }
   if (!evaluated) return exit_bad_input;
   const auto& vars = evaluated->variables;
   auto const wrt = std::find_if(vars.begin(), vars.end(), [&](const sym::variable& v) { return v.name == s.wrt; });
@@ -42,10 +89,16 @@ int matrix_command(const matrix_settings& s, std::ostream& out, std::ostream& er
         << " (declare it with --vars)\n";
     return exit_bad_input;
   }
-  sym::linear_map const m = sym::matrix_of(evaluated->value, *wrt, s.expression);
-  if (s.format == "latex") out << sym::to_latex(m, vars);
-  else if (s.format == "json") out << matrix_json(m, vars).dump() << "\n";
-  else out << sym::to_text(m, vars);
+  std::optional<sym::linear_map> m;
+  try {
+    m = sym::matrix_of(evaluated->value, *wrt, s.expression);
+  } catch (const sym::no_value& e) {
+    render_at_expression(s.expression, e.what(), err);
+    return exit_bad_input;
+  }
+  if (s.format == "latex") out << sym::to_latex(*m, vars);
+  else if (s.format == "json") out << matrix_json(*m, vars).dump() << "\n";
+  else out << sym::to_text(*m, vars);
   return exit_ok;
 }
 
@@ -54,7 +107,7 @@ int matrix_command(const matrix_settings& s, std::ostream& out, std::ostream& er
 action add_matrix_command(CLI::App& app) {
   auto s = std::make_shared<matrix_settings>();
   auto* cmd = app.add_subcommand("matrix", "Print the matrix M with EXPR = M·V of an expression linear in V");
-  cmd->add_option("expression", s->expression, "A Math-c expression linear in the input --wrt, 'U*V'")->required();
+  cmd->add_option("expression,--expression", s->expression, "A Math-c expression linear in the input --wrt, 'U*V'")->required();
   cmd->add_option("--wrt", s->wrt, "The input V the expression is linear in")->type_name("NAME")->required();
   add_input_options(*cmd, s->vars, s->mode);
   cmd->add_option("--format", s->format, "text (a table), latex (a bmatrix) or json")

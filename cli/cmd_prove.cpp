@@ -71,7 +71,7 @@ int prove_command(const prove_settings& s) {
 action add_prove_command(CLI::App& app) {
   auto s = std::make_shared<prove_settings>();
   auto* cmd = app.add_subcommand("prove", "Decide one identity with the engine of `run`, and report it the same way");
-  cmd->add_option("identity", s->statement, "The identity, 'LHS == RHS' or 'LHS == RHS given P == Q'")->required();
+  cmd->add_option("identity,--identity", s->statement, "The identity, 'LHS == RHS' or 'LHS == RHS given P == Q'")->required();
   add_input_options(*cmd, s->vars, s->mode);
   add_decision_options(*cmd, *s, "all the work on the identity: trials, exact checks, proof", false);
   add_load_option(*cmd, s->loads);

@@ -191,7 +191,7 @@ void add_decision_options(CLI::App& cmd, decision_settings& s, const std::string
   cmd.add_option("--max-terms", s.max_terms,
                  "Expand a rational residual of up to about N terms; a larger one is decided at exact random points")
       ->type_name("N")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_check())
       ->capture_default_str();
   if (jobs)
     cmd.add_option("--jobs,-j", s.jobs, "Identities decided at once (0: one per core); results do not depend on it")
@@ -271,7 +271,8 @@ action add_run_command(CLI::App& app) {
                 "Decide only the identities that failed last time (all when none did); the names are kept in\n"
                 "FILE.lastfailed beside --baseline/--write-baseline FILE, else in .mathc-verify-lastfailed");
   cmd->add_option("--durations", s->durations, "After the report, list the N slowest identities and their seconds")
-      ->type_name("N");
+      ->type_name("N")
+      ->check(count_check(max_trials));
   cmd->add_option("--replay", s->replay, "Check a counterexample's inputs only, from a report's replay line")
       ->type_name("TOKEN");
   cmd->footer(

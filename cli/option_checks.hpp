@@ -37,18 +37,35 @@ inline CLI::Validator count_check(std::uint64_t max) {
       "0.." + std::to_string(max));
 }
 
-/// A duration in seconds: a finite number above 0 (not `nan`, `inf`, 0 or negative).
+/// `text` as a decimal number above 0 (`10`, `1.5`, `1e300`): not `nan`, `inf`, `0x10` (which strtod reads
+/// as 16), 0, negative, or beyond the range of a double.
+inline std::optional<double> parse_positive(const std::string& text) {
+  if (text.empty() || text.find_first_not_of("0123456789.eE+-") != std::string::npos) return std::nullopt;
+  char* end = nullptr;
+  errno = 0;
+  double const v = std::strtod(text.c_str(), &end);
+  if (*end != '\0' || errno == ERANGE || !std::isfinite(v) || v <= 0) return std::nullopt;
+  return v;
+}
+
+/// A duration in seconds: parse_positive.
 inline CLI::Validator seconds_check() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
-        char* end = nullptr;
-        errno = 0;
-        double const v = std::strtod(text.c_str(), &end);
-        if (text.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v) || v <= 0)
-          return "expected a number of seconds above 0, got '" + text + "'";
-        return {};
+        if (parse_positive(text)) return {};
+        return "expected a number of seconds above 0, got '" + text + "'";
       },
       "SECONDS > 0");
+}
+
+/// A positive size such as --max-terms: parse_positive.
+inline CLI::Validator positive_check() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        if (parse_positive(text)) return {};
+        return "expected a number above 0, got '" + text + "'";
+      },
+      "N > 0");
 }
 
 /// A size in bytes with an optional K, M or G suffix (powers of 1024): `2G`, `512M`, `65536`.

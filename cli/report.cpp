@@ -144,6 +144,7 @@ void write_baseline_text(std::ostream& out, const baseline_comparison& b, bool c
   for (const auto& c : b.changes) {
     out << "  " << c.describe();
     if (c.regression) out << "  " << paint("REGRESSION", ansi::bold_red, colour);
+    if (c.undecided) out << "  " << paint("UNDECIDED", ansi::yellow, colour);
     out << "\n";
   }
 }
@@ -165,7 +166,7 @@ json location_json(const lang::diagnostic& d) {
 json entry_json(const std::optional<baseline_entry>& e) {
   if (!e) return nullptr;
   return json{{"expected", to_string(e->expected)}, {"verdict", to_string(e->got)}, {"ok", e->ok},
-              {"condition", optional_string(e->condition)}};
+              {"condition", optional_string(e->condition)}, {"limit", optional_string(e->limit)}};
 }
 
 const char* kind_name(baseline_change::kind k) {
@@ -196,6 +197,7 @@ json result_json(const report& rep, const result& r) {
   }
   j["condition"] = optional_string(r.condition);
   j["message"] = optional_string(r.message);
+  j["limit"] = optional_string(r.limit);
   // Additions.
   j["statement"] = r.statement;
   j["evidence"] = r.evidence();
@@ -314,7 +316,8 @@ void write_json(std::ostream& out, const report& rep) {
     json changes = json::array();
     for (const auto& c : rep.baseline->changes)
       changes.push_back(json{{"identity", c.identity}, {"change", kind_name(c.what)}, {"before", entry_json(c.before)},
-                             {"after", entry_json(c.after)}, {"regression", c.regression}});
+                             {"after", entry_json(c.after)}, {"regression", c.regression},
+                             {"undecided", c.undecided}});
     doc["baseline"] =
         json{{"file", rep.baseline->file}, {"changes", std::move(changes)}, {"regressions", rep.baseline->regressions()}};
   }

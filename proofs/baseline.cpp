@@ -179,7 +179,7 @@ bool same_condition(const std::optional<std::string>& a, const std::optional<std
   return ratio.has_value();
 }
 
-baseline_entry entry_of(const result& r) { return baseline_entry{r.expected, r.got, r.ok(), r.condition}; }
+baseline_entry entry_of(const result& r) { return baseline_entry{r.expected, r.got, r.ok(), r.condition, r.limit}; }
 
 std::size_t baseline_comparison::regressions() const {
   std::size_t n = 0;
@@ -209,6 +209,8 @@ std::string baseline_change::describe() const {
       sep = ", ";
     }
     if (before->ok != after->ok) out += sep + (after->ok ? "now meets its expectation" : "no longer meets its expectation");
+    if (undecided)
+      out += sep + "undecided, not a regression: " + (after->limit ? "this run " + *after->limit : "the baseline's run " + *before->limit);
   }
   return out;
 }
@@ -220,7 +222,8 @@ void write_baseline(const std::string& path, const std::vector<result>& results,
     identities[qualified_name(r)] = json{{"expected", to_string(r.expected)},
                                          {"verdict", to_string(r.got)},
                                          {"ok", r.ok()},
-                                         {"condition", r.condition ? json(*r.condition) : json(nullptr)}};
+                                         {"condition", r.condition ? json(*r.condition) : json(nullptr)},
+                                         {"limit", r.limit ? json(*r.limit) : json(nullptr)}};
   }
   json const doc{{"format", format_tag}, {"version", format_version}, {"seed", seed}, {"identities", identities}};
   std::string const text = doc.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
@@ -271,6 +274,8 @@ baseline read_baseline(const std::string& path) {
     if (field("ok").is_boolean()) entry.ok = field("ok").get<bool>();
     if (field("condition").is_string()) entry.condition = field("condition").get<std::string>();
     else if (!field("condition").is_null()) throw fail(it.key() + " has a \"condition\" that is not a string");
+    if (field("limit").is_string()) entry.limit = field("limit").get<std::string>();
+    else if (!field("limit").is_null()) throw fail(it.key() + " has a \"limit\" that is not a string");
     out.emplace(it.key(), std::move(entry));
   }
   return out;
@@ -286,18 +291,19 @@ std::vector<baseline_change> compare(const baseline& before, const std::vector<r
     baseline_entry const now = entry_of(r);
     auto const old = before.find(key);
     if (old == before.end()) {
-      changes.push_back({baseline_change::kind::added, key, std::nullopt, now, false});
+      changes.push_back({baseline_change::kind::added, key, std::nullopt, now, false, false});
       continue;
     }
     const baseline_entry& was = old->second;
     bool const condition_same = same_condition(was.condition, now.condition);
     if (was.got == now.got && was.expected == now.expected && was.ok == now.ok && condition_same) continue;
-    bool const regression = (was.ok && !now.ok) || (was.got == verdict::proved && now.got != verdict::proved);
-    changes.push_back({baseline_change::kind::changed, key, was, now, regression});
+    bool const worse = (was.ok && !now.ok) || (was.got == verdict::proved && now.got != verdict::proved);
+    bool const undecided = worse && (was.limit || now.limit);
+    changes.push_back({baseline_change::kind::changed, key, was, now, worse && !undecided, undecided});
   }
   if (report_removed) {
     for (const auto& [key, was] : before)
-      if (!seen.count(key)) changes.push_back({baseline_change::kind::removed, key, was, std::nullopt, false});
+      if (!seen.count(key)) changes.push_back({baseline_change::kind::removed, key, was, std::nullopt, false, false});
   }
   return changes;
 }

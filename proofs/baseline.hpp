@@ -4,7 +4,8 @@
 //
 // The file is JSON, one entry per identity keyed by `suite.name`:
 //   {"format": "mathc-verify baseline", "version": 1, "seed": 20261213,
-//    "identities": {"cb.transform": {"expected": "holds", "verdict": "proved", "ok": true, "condition": null}}}
+//    "identities": {"cb.transform": {"expected": "holds", "verdict": "proved", "ok": true, "condition": null,
+//                                    "limit": null}}}
 #pragma once
 
 #include "core/lang/error.hpp"
@@ -30,9 +31,11 @@ struct baseline_entry {
   verdict got = verdict::error;
   bool ok = false;  ///< the verdict met the expectation when the baseline was written
   std::optional<std::string> condition;
+  std::optional<std::string> limit;  ///< result::limit: the verdict was cut short by a limit
 
   friend bool operator==(const baseline_entry& a, const baseline_entry& b) {
-    return a.expected == b.expected && a.got == b.got && a.ok == b.ok && a.condition == b.condition;
+    return a.expected == b.expected && a.got == b.got && a.ok == b.ok && a.condition == b.condition &&
+           a.limit == b.limit;
   }
 };
 
@@ -49,8 +52,10 @@ struct baseline_change {
   std::string identity;                 ///< `suite.name`
   std::optional<baseline_entry> before;  ///< null when added
   std::optional<baseline_entry> after;   ///< null when removed
-  /// It met its expectation in the baseline and no longer does, or it was proved and no longer is.
+  /// It met its expectation in the baseline and no longer does, or it was proved and no longer is, and neither
+  /// verdict was cut short by a limit (then the change is `undecided`: it may be the machine's load).
   bool regression = false;
+  bool undecided = false;
 
   /// `cb.transform: proved -> numeric`, `cinv.formula: condition U3 -> U2`, `cb.new: new, proved`.
   std::string describe() const;

@@ -162,9 +162,13 @@ std::vector<result> run(const std::vector<const identity*>& ids, const run_optio
     ++done;
     if (progress) progress(done, ids.size(), *results[index]);
   };
+  // --timeout bounds all the work on an identity. Where a proof that runs out of time is followed by exact random
+  // points in a new worker, the proof's worker has three quarters of it, and the follow-up what is left.
+  auto followed_up = [&](std::size_t index) { return !ids[index]->given_lhs && !options.replay; };
   auto assign = [&](slot& s, std::size_t index, std::optional<follow_up> follow) {
     if (!s.process.send((follow ? "E" : "") + std::to_string(index))) return false;
-    s.process.restart_clock();
+    s.process.restart_clock(follow ? options.timeout - follow->stopped.seconds
+                                   : followed_up(index) ? 0.75 * options.timeout : options.timeout);
     s.index = index;
     s.follow = std::move(follow);
     return true;
@@ -193,8 +197,10 @@ std::vector<result> run(const std::vector<const identity*>& ids, const run_optio
       if (s.index && has_final(s.process.messages())) {
         if (s.follow) {
           // The reason the proof stopped stays in front; the time is both workers'.
-          finished(*s.index, from_messages(*ids[*s.index], s.process.messages(), s.follow->why, true,
-                                           s.follow->stopped.seconds + s.process.elapsed()));
+          result r = from_messages(*ids[*s.index], s.process.messages(), s.follow->why, true,
+                                   s.follow->stopped.seconds + s.process.elapsed());
+          r.limit = s.follow->why;
+          finished(*s.index, std::move(r));
         } else {
           finished(*s.index, from_messages(*ids[*s.index], s.process.messages(), "", false, s.process.elapsed()));
         }
@@ -216,9 +222,10 @@ std::vector<result> run(const std::vector<const identity*>& ids, const run_optio
         std::string why = s.process.describe(end == worker_end::finished ? worker_end::died : end);
         if (end == worker_end::timed_out && s.process.messages().empty()) why += " before its trials ended";
         result r = from_messages(*ids[*s.index], s.process.messages(), why, true, seconds);
+        if (end == worker_end::timed_out || end == worker_end::out_of_memory) r.limit = why;
         // The trials ended and the proof did not: exact random points, in a new worker, are the second opinion.
         bool const trials_ended = !s.process.messages().empty();
-        if (trials_ended && !stop_signal && !ids[*s.index]->given_lhs && !options.replay) {
+        if (trials_ended && !stop_signal && followed_up(*s.index)) {
           follow_ups.push_back({*s.index, why, std::move(r)});
         } else {
           finished(*s.index, std::move(r));

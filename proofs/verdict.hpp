@@ -85,6 +85,9 @@ struct result {
   std::optional<std::string> condition;            ///< the factors' texts joined by ` * `
   std::vector<condition_factor> condition_factors;  ///< the text report shows readings and shortens long ones
   std::optional<std::string> message;  ///< an error's reason, or a note (unproved, could not satisfy `given`)
+  /// The limit that cut the decision short (`timed out after 7.5 s`, the memory limit): a verdict that may differ
+  /// on a faster or less loaded machine. A baseline comparison reports its change as undecided, not a regression.
+  std::optional<std::string> limit;
   /// For an error at a node of the identity (a shape mismatch, an undefined call): the message at its place.
   std::optional<lang::diagnostic> diagnostic;
 

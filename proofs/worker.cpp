@@ -182,6 +182,7 @@ worker::worker(worker&& other) noexcept
       failed_(other.failed_),
       limits_(other.limits_),
       start_(other.start_),
+      budget_(other.budget_),
       pending_(std::move(other.pending_)),
       messages_(std::move(other.messages_)),
       message_(std::move(other.message_)),
@@ -201,6 +202,7 @@ worker& worker::operator=(worker&& other) {
   failed_ = other.failed_;
   limits_ = other.limits_;
   start_ = other.start_;
+  budget_ = other.budget_;
   pending_ = std::move(other.pending_);
   messages_ = std::move(other.messages_);
   message_ = std::move(other.message_);
@@ -279,7 +281,7 @@ std::string worker::describe(worker_end end) const {
     case worker_end::failed: return message_;
     case worker_end::timed_out: {
       char text[64];
-      std::snprintf(text, sizeof text, "timed out after %g s", limits_.timeout);
+      std::snprintf(text, sizeof text, "timed out after %g s", budget_);
       return text;
     }
     case worker_end::out_of_memory:

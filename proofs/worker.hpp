@@ -59,13 +59,18 @@ class worker {
   bool send(const std::string& line);
   /// Seconds since the worker started, or since restart_clock(): the time of the current piece of work.
   double elapsed() const;
-  void restart_clock() { start_ = std::chrono::steady_clock::now(); }
-  bool expired() const { return elapsed() > limits_.timeout; }
+  /// Starts the clock of a piece of work that may take `budget` seconds (at most limits::timeout).
+  void restart_clock(double budget) {
+    start_ = std::chrono::steady_clock::now();
+    budget_ = std::min(budget, limits_.timeout);
+  }
+  bool expired() const { return elapsed() > budget_; }
   /// Kills the child if it still runs, reaps it, and says how it ended. Call once.
   worker_end finish();
   /// What the work threw, for worker_end::failed; how it died, for worker_end::died.
   const std::string& message() const { return message_; }
-  /// "timed out after 10 s", "exceeded the memory limit of 2 GiB (--max-memory)", "its process died: ...".
+  /// "timed out after 10 s" (the budget of the piece of work), "exceeded the memory limit of 2 GiB
+  /// (--max-memory)", "its process died: ...".
   std::string describe(worker_end end) const;
 
  private:
@@ -75,6 +80,7 @@ class worker {
   bool out_of_memory_ = false, failed_ = false;
   limits limits_;
   std::chrono::steady_clock::time_point start_;
+  double budget_ = limits_.timeout;  ///< seconds the current piece of work may take
   std::string pending_;
   std::vector<std::string> messages_;
   std::string message_;

@@ -124,7 +124,7 @@ limits)
     "$bin" prove '2^1e300 == 2' --timeout 1
   squarings=k
   for k in $(seq 18); do squarings="($squarings)^2"; done
-  check 1 "timed out after 1 s" "$bin" prove "$squarings == k" --vars 'k : real' --timeout 1
+  check 1 "timed out after 0.75 s" "$bin" prove "$squarings == k" --vars 'k : real' --timeout 1
   check 2 "<expand>:1:1: error: \^: 1e\+300\^1e\+300 has more than 2\^24 bits" "$bin" expand '1e300^1e300'
   # Found by the fuzzer: a non-integer exponent goes through the integer power below it.
   check 2 "<expand>:1:2: error: \^: 2\^2.55556e\+11 has more than 2\^24 bits" "$bin" expand '-2^255555555555.55555555555'
@@ -136,8 +136,16 @@ limits)
   check 2 "mathc-verify expand: error: timed out after 1 s" \
     "$bin" expand '(U^V^U^V^U^V)^(U^V^U^V^U^V)^(U^V^U^V^U^V)' --vars 'U V : quat' --factor --timeout 1
   # A proof that times out: a new worker draws the exact random points the verdict then rests on, and the time
-  # is both workers'.
-  check 0 "prove.identity  numeric .*not proved \(timed out after 1 s; holds at 8 exact random points of \[-10000, 10000\], error probability <= \(200/20001\)\^8" \
+  # is both workers', within --timeout: the proof has three quarters of it.
+  # --timeout bounds the identity, both workers together (it took 4.1 s at --timeout 2), and the verdict says
+  # that a limit decided it, so that a baseline calls its change undecided.
+  "$bin" prove '(a+b+c+d)^200 == (a+b+c+d)^199*a + (a+b+c+d)^199*(b+c+d)' --vars 'a b c d : real' --trials 10 \
+    --max-terms 1e300 --timeout 2 --format json >timed.json
+  python3 -c "
+import json; r = json.load(open('timed.json'))['results'][0]
+assert r['seconds'] <= 2.3, r['seconds']
+assert r['limit'] == 'timed out after 1.5 s', r['limit']" || fail "--timeout 2: $(cat timed.json)"
+  check 0 "prove.identity  numeric .*not proved \(timed out after 0.75 s; holds at 8 exact random points of \[-10000, 10000\], error probability <= \(200/20001\)\^8" \
     "$bin" prove '(a+b+c+d)^200 == (a+b+c+d)^199*a + (a+b+c+d)^199*(b+c+d)' --vars 'a b c d : real' --trials 10 \
     --max-terms 1e300 --timeout 1
   if [ "$memory_limit" = enforced ]; then
@@ -187,6 +195,23 @@ numerics)
   check 2 "<eval>:1:1: error: number below the range of double, so it would be 0 '1e-400'" "$bin" eval '1e-400'
   check 0 "^ans = 1e-310$" "$bin" eval '1e-310'
   refute "nan|inf" "$bin" eval '[1 2 3 4]*(1e308*10)'
+  # `matrix` takes only what is linear in --wrt, checked by structure (a polynomial of degree 1, 0 at V = 0): abs(W)
+  # is sqrt(W0^2), whose derivative is constant wherever W0 != 0, and was once printed as a matrix.
+  check 2 "^mathc-verify matrix: error: abs\(W\) is not linear in W: \[0\] is not a polynomial in W's components: it has sqrt\(W0\^2\)$" \
+    "$bin" matrix 'abs(W)' --wrt W --vars 'W : quat'
+  for e in 'abs(W(0))*W' 'sqrt(W(0)^2)*W' 'W*abs(W(0))/W(0)' 'unitV(W)' 'W/sumsq(W)' 'cos(W(0))*W' 'W*2^W(0)' \
+    'W(0)^W(1)*W' '0^(W(1)-1)*W' 'W/0^W(1)' 'W*W(0)^-k'; do
+    check 2 "^mathc-verify matrix: error: .* is not linear in W: \[0\] " "$bin" matrix "$e" --wrt W --vars 'k : real; W : quat'
+  done
+  check 0 "^\[0\]  sqrt\(k\^2\)" "$bin" matrix 'abs(k)*W' --wrt W --vars 'k : real; W : quat'
+  # GiNaC's exceptions (`power::eval(): division by zero`) are our message, placed, exit 2.
+  check 2 "^<matrix>:1:1: error: division by zero in component \[0\]$" "$bin" matrix 'V*0^(U(1)-1)' --wrt V --vars 'U V : quat'
+  check 2 "^<matrix>:1:1: error: division by zero$" "$bin" matrix 'W*det([0^(W(1)-1) 1;1 1])' --wrt W --vars 'W : quat'
+  check 2 "^mathc-verify matrix: error: --vars: division by zero$" "$bin" matrix 'W*c' --wrt W --vars 'W : quat; c = inv(0^(W(1)-1))'
+  check 2 "^<matrix>:1:1: error: division by zero$" "$bin" matrix 'V/0' --wrt V --vars 'V : quat'
+  for e in 'V*0^(U(1)-1)' 'W*det([0^(W(1)-1) 1;1 1])' '0^(W(1)-1)*W' 'W/0^W(1)' 'W(0)^W(1)'; do
+    refute "power::|eval\(\)|pow\(0,0\)" "$bin" matrix "$e" --wrt W --vars 'U V W : quat'
+  done
   ;;
 reproducible)
   # Defect 6: the same seed gives byte-identical JSON apart from timings, at any --jobs.

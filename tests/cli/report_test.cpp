@@ -213,9 +213,9 @@ TEST_CASE("the text report lists baseline changes", "[proofs][report][text][base
   auto rep = sample_report();
   proofs::baseline_comparison b;
   b.file = "base.json";
-  proofs::baseline_entry was{expectation::holds, verdict::proved, true, std::nullopt};
-  proofs::baseline_entry now{expectation::holds, verdict::numeric, true, std::nullopt};
-  b.changes.push_back({proofs::baseline_change::kind::changed, "cquat.qinv", was, now, true});
+  proofs::baseline_entry was{expectation::holds, verdict::proved, true, std::nullopt, std::nullopt};
+  proofs::baseline_entry now{expectation::holds, verdict::numeric, true, std::nullopt, std::nullopt};
+  b.changes.push_back({proofs::baseline_change::kind::changed, "cquat.qinv", was, now, true, false});
   rep.baseline = b;
   std::string const text = text_of(rep, false);
   CHECK(text.find("baseline base.json: 1 changed, 1 regressed\n  cquat.qinv: proved -> numeric  REGRESSION\n") !=
@@ -375,7 +375,7 @@ TEST_CASE("the JUnit report is XML with a testcase per identity", "[proofs][repo
     auto const reread = test::parse_xml(again.str());
     auto const* det = reread->all("testsuite")[3]->all("testcase")[1];
     CHECK(det->attr("name") == "a<b>&\"c'");
-    CHECK(det->first("error")->attr("message") == "line 1\nline 2 <&> \"q\" ? end");
+    CHECK(det->first("error")->attr("message") == "line 1\nline 2 <&> \"q\" \xEF\xBF\xBD end");
   }
   SECTION("a suite file that did not parse is an error testcase") {
     auto broken = rep;
@@ -393,8 +393,8 @@ TEST_CASE("the JUnit report is XML with a testcase per identity", "[proofs][repo
     auto compared = rep;
     proofs::baseline_comparison b{"base.json", {}};
     b.changes.push_back({proofs::baseline_change::kind::changed, "cquat.qinv",
-                         proofs::baseline_entry{expectation::holds, verdict::proved, true, std::nullopt},
-                         proofs::baseline_entry{expectation::holds, verdict::numeric, true, std::nullopt}, true});
+                         proofs::baseline_entry{expectation::holds, verdict::proved, true, std::nullopt, std::nullopt},
+                         proofs::baseline_entry{expectation::holds, verdict::numeric, true, std::nullopt, std::nullopt}, true, false});
     compared.baseline = b;
     std::ostringstream again;
     cli::write_junit(again, compared);

@@ -13,6 +13,7 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -119,6 +120,46 @@ TEST_CASE("matrix refuses an expression that is not linear in V", "[symbolic][ma
                     "U(0)*V(0)*V(1) + V is not linear in V: the derivative of [0] by V0 and V1 is U0, not 0");
   CHECK_THROWS_WITH(matrix("U*V + x0", quats, 1), "U*V + x0 is not linear in V: [0] is 1 where V = 0, not 0");
   CHECK_THROWS_WITH(matrix("V/sumsq(V)", quats, 1), Catch::Contains("is not linear in V"));
+}
+
+TEST_CASE("matrix refuses every component that is not a polynomial of degree 1 in V", "[symbolic][matrix][errors]") {
+  // abs(V) is sqrt(V0^2): its derivative V0/sqrt(V0^2) is constant where V0 != 0, and its second derivative does
+  // not normal() to 0 either way. Refused for what it is, by structure, not for what a derivative looks like.
+  CHECK_THROWS_WITH(matrix("abs(V)", quats, 1),
+                    "abs(V) is not linear in V: [0] is not a polynomial in V's components: it has sqrt(V0^2)");
+  std::vector<sym::variable> const with_k{{"k", input_kind::real}, {"V", input_kind::quat}};
+  for (const char* text : {"abs(V)", "sqrt(V(0)^2)*V", "abs(V(0))*V", "V*abs(V(0))/V(0)", "unitV(V)", "unitV(V(0))*V",
+                           "V/sumsq(V)", "V/sqrt(sumsq(V))", "cos(V(0))*V", "sin(V(1))", "V*2^V(0)", "V(0)^V(1)*V",
+                           "0^V(1)*V", "0^(V(1)-1)*V", "V/0^V(1)", "V*V(0)^-k", "V*(V(0)^2)^(1/2)", "V*V", "V + x0"}) {
+    INFO(text);
+    CHECK_THROWS_AS(matrix(text, with_k, 1), sym::not_linear);
+  }
+  CHECK_THROWS_WITH(matrix("V*2^V(0)", quats, 1),
+                    Catch::Contains("[0] is not a polynomial in V's components: it has 2^(V0)"));
+  CHECK_THROWS_WITH(matrix("0^(V(1)-1)*V", quats, 1), Catch::Contains("[0] is not a polynomial in V's components"));
+  CHECK_THROWS_WITH(matrix("V/sumsq(V)", quats, 1), "V/sumsq(V) is not linear in V: [0] has no value where V = 0");
+  SECTION("what is not linear in k but linear in V is accepted: coefficients may be anything free of V") {
+    check_matrix(matrix("abs(k)*V", with_k, 1), {{GiNaC::sqrt(pow(s("k"), 2)), 0, 0, 0},
+                                                 {0, GiNaC::sqrt(pow(s("k"), 2)), 0, 0},
+                                                 {0, 0, GiNaC::sqrt(pow(s("k"), 2)), 0},
+                                                 {0, 0, 0, GiNaC::sqrt(pow(s("k"), 2))}});
+    check_matrix(matrix("V*(V(0)+1)^2 - V*(V(0)^2 + 2*V(0) + 1) + k*V/(k^2+1)", with_k, 1),
+                 {{s("k") / (pow(s("k"), 2) + 1), 0, 0, 0},
+                  {0, s("k") / (pow(s("k"), 2) + 1), 0, 0},
+                  {0, 0, s("k") / (pow(s("k"), 2) + 1), 0},
+                  {0, 0, 0, s("k") / (pow(s("k"), 2) + 1)}});
+  }
+}
+
+TEST_CASE("matrix: GiNaC's exceptions become our words, never its function names", "[symbolic][matrix][errors]") {
+  // Expanding 0^(U1-1) divides by zero inside GiNaC (0^U1 * 0^-1): linear in V, but it has no value.
+  CHECK_THROWS_AS(matrix("V*0^(U(1)-1)", quats, 1), sym::no_value);
+  CHECK_THROWS_WITH(matrix("V*0^(U(1)-1)", quats, 1), "division by zero in component [0]");
+  CHECK(sym::symbolic_failure(std::overflow_error("power::eval(): division by zero")) == "division by zero");
+  CHECK(sym::symbolic_failure(std::domain_error("power::eval(): pow(0,0) is undefined")) == "0^0 is undefined");
+  CHECK(sym::symbolic_failure(GiNaC::pole_error("tan_eval(): simple pole", 1)) == "division by zero");
+  CHECK(sym::symbolic_failure(std::runtime_error("matrix::inverse(): singular matrix")) ==
+        "the symbolic computation failed: singular matrix");
 }
 
 TEST_CASE("matrix as LaTeX and JSON", "[symbolic][matrix][latex][json]") {
