@@ -248,7 +248,7 @@ int main(int argc, char** argv) {
     std::cerr << "mathc-verify: interrupted by SIG" << ::sigabbrev_np(e.signal()) << "\n";
     return signal_status(e.signal());
   } catch (const std::bad_alloc&) {
-    std::cerr << "mathc-verify: error: out of memory\n";
+    std::cerr << "mathc-verify: error: out of memory (--max-memory, or the address space the shell allows)\n";
   } catch (const std::exception& e) {
     std::cerr << "mathc-verify: error: " << e.what() << "\n";
   } catch (...) {

@@ -19,7 +19,9 @@ int main(int argc, char** argv);
 /// prints. Errors go to `err` rendered with their place.
 int eval(const std::string& text, const std::string& source_name, std::ostream& out, std::ostream& err);
 
-/// `mathc-verify doctest FILE...`.
-int doctest(const std::vector<std::string>& files, std::ostream& out, std::ostream& err);
+struct limit_settings;  // cli/option_checks.hpp
+
+/// `mathc-verify doctest FILE...`, each file's examples under `bounds`.
+int doctest(const std::vector<std::string>& files, std::ostream& out, std::ostream& err, const limit_settings& bounds);
 
 }  // namespace mathc::cli

@@ -2,6 +2,7 @@
 // cli/cmd_doctest.cpp: `mathc-verify doctest FILE...`.
 #include "cli/cli.hpp"
 #include "cli/command.hpp"
+#include "cli/option_checks.hpp"
 
 #include "cli/doctest.hpp"
 #include "core/lang/diagnostic.hpp"
@@ -30,9 +31,11 @@ std::string indent(const std::string& text, const std::string& pad) {
 
 }  // namespace
 
-int doctest(const std::vector<std::string>& files, std::ostream& out, std::ostream& err) {
+int doctest(const std::vector<std::string>& files, std::ostream& out, std::ostream& err, const limit_settings& bounds) {
   std::size_t passed = 0, failed = 0;
+  proofs::limit_address_space(*parse_bytes(bounds.max_memory));  // bytes_check passed it
   for (const auto& path : files) {
+    lang::set_time_limit(bounds.timeout);  // for each page
     std::string text;
     try {
       text = lang::read_source(path).text;
@@ -56,9 +59,11 @@ int doctest(const std::vector<std::string>& files, std::ostream& out, std::ostre
 
 action add_doctest_command(CLI::App& app) {
   auto files = std::make_shared<std::vector<std::string>>();
+  auto bounds = std::make_shared<limit_settings>();
   auto* cmd = app.add_subcommand("doctest", "Run the `>>>` transcripts of Markdown files and compare their output");
   cmd->add_option("files", *files, "Markdown files")->required()->check(CLI::ExistingFile);
-  return [files] { return doctest(*files, std::cout, std::cerr); };
+  add_limit_options(*cmd, *bounds, "each file's examples");
+  return [files, bounds] { return doctest(*files, std::cout, std::cerr, *bounds); };
 }
 
 }  // namespace mathc::cli

@@ -43,7 +43,10 @@ action add_matrix_command(CLI::App& app);    // cli/cmd_matrix.cpp
 action add_classify_command(CLI::App& app);  // cli/cmd_classify.cpp
 action add_repl_command(CLI::App& app);      // cli/cmd_repl.cpp
 
-/// `mathc-verify repl` on the standard streams (cli/cmd_repl.cpp); `eval` on a terminal without statements too.
-int repl();
+struct limit_settings;  // cli/option_checks.hpp
+
+/// `mathc-verify repl` on the standard streams under `bounds` (cli/cmd_repl.cpp); `eval` on a terminal without
+/// statements too.
+int repl(const limit_settings& bounds);
 
 }  // namespace mathc::cli

@@ -3,6 +3,7 @@
 // unsigned count as 2^64-5, let `nan` through as a positive number, and print ranges ending in 1.79e308.
 #pragma once
 
+#include "core/lang/deadline.hpp"
 #include "proofs/worker.hpp"
 
 #include <CLI/CLI.hpp>
@@ -100,6 +101,13 @@ struct limit_settings {
 
   proofs::limits limits() const { return {timeout, *parse_bytes(max_memory)}; }  // bytes_check passed it
 };
+
+/// Puts the limits on this process, for a command that evaluates in it (`eval`, `doctest`, `repl`): the time
+/// limit from now (lang::set_time_limit), the memory limit for good.
+inline void limit_this_process(const limit_settings& s) {
+  lang::set_time_limit(s.timeout);
+  proofs::limit_address_space(*parse_bytes(s.max_memory));  // bytes_check passed it
+}
 
 /// Registers `--timeout` (`what` says what it bounds) and `--max-memory` on `cmd`.
 inline void add_limit_options(CLI::App& cmd, limit_settings& s, const std::string& what) {

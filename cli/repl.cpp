@@ -4,12 +4,14 @@
 #include "cli/cli.hpp"
 #include "cli/line_editor.hpp"
 #include "core/lang/builtins.hpp"
+#include "core/lang/deadline.hpp"
 #include "core/lang/diagnostic.hpp"
 #include "core/lang/value.hpp"
 
 #include <algorithm>
 #include <cstdlib>
 #include <iostream>
+#include <new>
 #include <set>
 #include <sstream>
 
@@ -169,6 +171,8 @@ reply interpreter::statements(const std::string& input) {
     r.err = lang::render(file, e);
   } catch (const error& e) {
     r.err = "error: " + std::string(e.what()) + "\n";
+  } catch (const std::bad_alloc&) {
+    r.err = "error: out of memory (--max-memory)\n";  // what it held is freed; the session goes on
   }
   return r;
 }
@@ -208,7 +212,8 @@ std::optional<std::string> bounded_line(std::istream& in, std::size_t line_numbe
 
 }  // namespace
 
-int run_repl(std::istream& in, std::ostream& out, std::ostream& err, bool terminal, const std::string& history_file) {
+int run_repl(std::istream& in, std::ostream& out, std::ostream& err, bool terminal, const std::string& history_file,
+             std::optional<double> seconds) {
   interpreter session;
   std::optional<line_editor> editor;
   if (terminal) {
@@ -238,7 +243,9 @@ int run_repl(std::istream& in, std::ostream& out, std::ostream& err, bool termin
     if (!line) break;
     if (editor) editor->remember(*line);
     pending += pending.empty() ? *line : "\n" + *line;
+    lang::set_time_limit(seconds);
     r = session.respond(pending);
+    lang::set_time_limit(std::nullopt);
     if (r.incomplete) continue;
     pending.clear();
     out << r.out << std::flush;

@@ -7,6 +7,7 @@
 #include "core/session.hpp"
 
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -46,8 +47,10 @@ std::string help_text(std::string_view name);
 /// The loop: reads inputs from `in` until end of input or `exit`, writes replies to `out` and `err`. On a terminal
 /// (`terminal`), through the line editor with a prompt, line editing, completion and the history kept in
 /// `history_file` (none when empty); otherwise line by line, without a prompt. Returns the exit status: 2 when
-/// input that is not a terminal had an error (a script fed to it failed), else 0.
-int run_repl(std::istream& in, std::ostream& out, std::ostream& err, bool terminal, const std::string& history_file);
+/// input that is not a terminal had an error (a script fed to it failed), else 0. Each input may evaluate for
+/// `seconds` (--timeout); one that runs out of time or memory is an error, and the session goes on.
+int run_repl(std::istream& in, std::ostream& out, std::ostream& err, bool terminal, const std::string& history_file,
+             std::optional<double> seconds = std::nullopt);
 
 /// Where the history is kept: $MATHC_HISTORY if set (empty: no history), else ~/.mathc_verify_history.
 std::string default_history_file();

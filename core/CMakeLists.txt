@@ -2,7 +2,7 @@
 # mathc::lang, the Math-c language: sources and diagnostics, lexer, parser, syntax tree, the built-in table,
 # definitions and the evaluator template. No Eigen, no GiNaC: both backends build on it.
 add_library(mathc_lang
-  lang/source.cpp lang/files.cpp lang/diagnostic.cpp lang/lexer.cpp lang/ast.cpp lang/parser.cpp lang/builtins.cpp
+  lang/source.cpp lang/files.cpp lang/deadline.cpp lang/diagnostic.cpp lang/lexer.cpp lang/ast.cpp lang/parser.cpp lang/builtins.cpp
   lang/definitions.cpp lang/mode.cpp)
 add_library(mathc::lang ALIAS mathc_lang)
 target_include_directories(mathc_lang PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>

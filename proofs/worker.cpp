@@ -75,13 +75,7 @@ void become_worker(pid_t parent, const limits& l) {
     ::dup2(null, STDIN_FILENO);
     ::dup2(null, STDOUT_FILENO);  // a worker left running must not keep `run | tee` waiting
   }
-#ifndef MATHC_ADDRESS_SANITIZER
-  // AddressSanitizer reserves terabytes of address space for its shadow memory; under it there is no limit.
-  rlimit const memory{l.max_memory, l.max_memory};
-  ::setrlimit(RLIMIT_AS, &memory);
-#else
-  (void)l;
-#endif
+  limit_address_space(l.max_memory);
   cln::malloc_hook = throwing_malloc;
 }
 
@@ -110,6 +104,15 @@ class line_reader {
 };
 
 }  // namespace
+
+void limit_address_space(std::uint64_t bytes) {
+#ifndef MATHC_ADDRESS_SANITIZER
+  rlimit const memory{bytes, bytes};
+  ::setrlimit(RLIMIT_AS, &memory);
+#else
+  (void)bytes;
+#endif
+}
 
 std::string format_bytes(std::uint64_t bytes) {
   for (auto [unit, shift] : {std::pair{"GiB", 30}, std::pair{"MiB", 20}, std::pair{"KiB", 10}}) {

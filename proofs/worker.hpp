@@ -21,6 +21,11 @@ struct limits {
   std::uint64_t max_memory = std::uint64_t{2} << 30;  ///< bytes of address space (RLIMIT_AS)
 };
 
+/// Limits this process's address space to `bytes` (RLIMIT_AS), as every worker's is; nothing under
+/// AddressSanitizer, whose shadow memory needs terabytes of it. The commands that evaluate in their own process
+/// (`eval`, `doctest`, `repl`) take their --max-memory so.
+void limit_address_space(std::uint64_t bytes);
+
 /// "2 GiB", "512 MiB", "65536 bytes".
 std::string format_bytes(std::uint64_t bytes);
 

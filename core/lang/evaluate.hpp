@@ -8,6 +8,7 @@
 // What a backend provides is the concept lang::backend (core/lang/backend.hpp).
 #pragma once
 
+#include "core/lang/deadline.hpp"
 #include "core/lang/error.hpp"
 #include "core/lang/ast.hpp"
 #include "core/lang/backend.hpp"
@@ -75,6 +76,12 @@ class evaluator {
   }
 
   value evaluate(const expr& e) {
+    try {
+      check_time_limit();
+    } catch (const error& timed_out) {
+      depth_ = 0;
+      throw eval_error(timed_out.what(), e.span);
+    }
     if (++depth_ > max_evaluation_depth) {
       depth_ = 0;
       throw eval_error("expression nested too deeply (more than " + std::to_string(max_evaluation_depth) +

@@ -137,6 +137,23 @@ limits)
     "$bin" expand '(U^V^U^V^U^V)^(U^V^U^V^U^V)^(U^V^U^V^U^V)' --vars 'U V : quat' --factor --timeout 1
   # A proof that times out: a new worker draws the exact random points the verdict then rests on, and the time
   # is both workers', within --timeout: the proof has three quarters of it.
+  # eval, doctest and repl evaluate in their own process, under their own --timeout and --max-memory: 2^40
+  # calls of fan-out functions end where they ran; the REPL goes on after an input that broke a limit.
+  { printf 'function y = f0(x)\n  y = x;\nend\n'
+    for k in $(seq 40); do printf 'function y = f%d(x)\n  y = f%d(x) + f%d(x);\nend\n' $k $((k - 1)) $((k - 1)); done
+  } >fan.m
+  check 2 "<stdin>:124:1: error: timed out after 1 s \(--timeout\)" bash -c "{ cat fan.m; echo 'f40(1)'; } | '$bin' eval --timeout 1"
+  check 2 "timed out after 1 s \(--timeout\)" bash -c "{ cat fan.m; echo 'f40(1)'; echo 'y = 3'; } | '$bin' repl --timeout 1"
+  check 2 "^y = 3$" bash -c "{ cat fan.m; echo 'f40(1)'; echo 'y = 3'; } | '$bin' repl --timeout 1"
+  printf '>>> f = 1\nf = 1\n' >page.md
+  check 0 "doctest: 1 passed, 0 failed" "$bin" doctest page.md --timeout 5
+  if [ "$memory_limit" = enforced ]; then
+    doubling="x = [1 1];"
+    for k in $(seq 27); do doubling="$doubling x = [x x];"; done
+    check 2 "error: out of memory \(--max-memory" "$bin" eval --max-memory 256M "$doubling 1"
+    check 2 "^y = 3$" bash -c "printf '%s\ny = 3\n' '$doubling' | '$bin' repl --max-memory 256M"
+    check 2 "error: out of memory \(--max-memory\)" bash -c "printf '%s\ny = 3\n' '$doubling' | '$bin' repl --max-memory 256M"
+  fi
   # --timeout bounds the identity, both workers together (it took 4.1 s at --timeout 2), and the verdict says
   # that a limit decided it, so that a baseline calls its change undecided.
   "$bin" prove '(a+b+c+d)^200 == (a+b+c+d)^199*a + (a+b+c+d)^199*(b+c+d)' --vars 'a b c d : real' --trials 10 \
