@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // cli/cmd_list.cpp: `mathc-verify list [SUITE.mcv ...]`: the suites' identities, `suite.name  expected  statement`,
 // or as JSON lines, with each side's expansion for a second engine to decide them (`--format json --expand`).
+#include "cli/algebra.hpp"
 #include "cli/cli.hpp"
 #include "cli/command.hpp"
 #include "cli/json_output.hpp"
@@ -28,6 +29,7 @@ struct list_settings {
   std::vector<std::string> filters;
   std::string format = "text";
   bool expand = false;
+  limit_settings bounds;
 };
 
 using json = nlohmann::ordered_json;
@@ -66,9 +68,7 @@ json identity_json(const proofs::identity& id, bool expand) {
   return j;
 }
 
-int list_command(const list_settings& s) {
-  std::ostream& out = std::cout;
-  std::ostream& err = std::cerr;
+int list_command(const list_settings& s, std::ostream& out, std::ostream& err) {
   proofs::loaded_suites const loaded = proofs::load_suites(proofs::suite_files(s.files, proofs_dirs()));
   for (const auto& e : loaded.errors) err << lang::render(e.diagnostic);
 
@@ -106,8 +106,11 @@ action add_list_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--expand", s->expand,
                 "With --format json: each side and the condition expanded, as `expand --format json` prints them");
-  cmd->footer("Exit status: 0, or 2 when a suite file does not parse (its diagnostic is printed).");
-  return [s] { return list_command(*s); };
+  add_limit_options(*cmd, s->bounds, "the listing (with --expand, the expansions)");
+  cmd->footer("Exit status: 0, or 2 when a suite file does not parse (its diagnostic is printed) or a limit is met.");
+  return [s] {
+    return run_bounded("list", s->bounds.limits(), [&](std::ostream& out, std::ostream& err) { return list_command(*s, out, err); });
+  };
 }
 
 }  // namespace mathc::cli

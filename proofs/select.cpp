@@ -118,7 +118,7 @@ loaded_suites load_suites(const std::vector<std::string>& paths, const std::shar
     try {
       suite s = parse_suite(file);
       add_definitions(s, extra);
-      for (const auto& id : s.identities) check_names(id);
+      check_names(s);
       auto const same = std::find_if(out.suites.begin(), out.suites.end(), [&](const suite& t) { return t.name == s.name; });
       if (same != out.suites.end()) {
         std::string const message = "suite '" + s.name + "' is also defined in " +

@@ -141,6 +141,33 @@ std::vector<std::string> symbol_names(const std::string& name, lang::input_kind 
   return {};
 }
 
+/// The bindings of `scope` that an identity made of `sides` needs: every input and constant, and each `let`
+/// whose name the sides use, directly or through the lets they use. Later bindings shadow earlier ones.
+bindings used_bindings(const bindings& scope, std::initializer_list<const lang::expr*> sides) {
+  std::set<std::string> needed;
+  auto need_names_of = [&](const lang::expr& e) {
+    for_each_name(e, [&](const std::string& n, lang::source_span, bool) { needed.insert(n); });
+  };
+  for (const lang::expr* e : sides)
+    if (e) need_names_of(*e);
+  std::vector<bool> keep(scope.size(), false);
+  for (std::size_t k = scope.size(); k-- > 0;) {
+    const binding& b = *scope[k];
+    if (b.from != binding::source::derived) {
+      keep[k] = true;
+      needed.erase(b.name);
+      if (b.value) need_names_of(*b.value);
+    } else if (needed.erase(b.name)) {
+      keep[k] = true;
+      need_names_of(*b.value);
+    }
+  }
+  bindings out;
+  for (std::size_t k = 0; k < scope.size(); ++k)
+    if (keep[k]) out.push_back(scope[k]);
+  return out;
+}
+
 class suite_parser {
  public:
   explicit suite_parser(std::shared_ptr<const lang::source_file> file) : file_(std::move(file)) {}
@@ -302,7 +329,7 @@ class suite_parser {
     }
     if (!in.at_end()) in.fail(id.given_lhs ? "'and' or end of line" : "'given' or end of line");
     id.mode = mode_;
-    id.scope = scope_;
+    id.scope = used_bindings(scope_, {id.lhs.get(), id.rhs.get(), id.given_lhs.get(), id.given_rhs.get()});
     id.file = file_;
     id.span = {at.offset, end - at.offset};
     out.identities.push_back(std::move(id));
@@ -454,6 +481,18 @@ void check_names(const identity& id) {
     if (e) check_names_in(id, *e);
 }
 
+void check_names(const suite& s) {
+  for (const auto& id : s.identities) check_names(id);
+  // The lets no identity uses, each with the bindings before it in scope, and the functions the last
+  // identity sees.
+  identity context;
+  if (!s.identities.empty()) context.functions = s.identities.back().functions;
+  for (const auto& b : s.scope) {
+    if (b->value) check_names_in(context, *b->value);
+    context.scope.push_back(b);
+  }
+}
+
 namespace {
 
 /// A suite text of the command line's pieces: one `vars` line per `;`-separated group of `vars` (or the `let` or
@@ -499,7 +538,7 @@ suite single_identity(const std::string& statement, const std::string& vars, qua
   try {
     suite s = parse_suite(file);
     add_definitions(s, extra);
-    for (const auto& id : s.identities) check_names(id);
+    check_names(s);
     return s;
   } catch (const lang::parse_error& e) {
     throw suite_error(lang::parse_error(with_vars_hint(e.what(), vars), e.span()), file);

@@ -45,7 +45,10 @@ struct identity {
   /// The equations of `given P == Q and R == S ...`: given_lhs is then P <-> R <-> ..., given_rhs Q <-> S <-> ...
   std::size_t given_parts = 0;
   quat_mode mode = quat_mode::standard;
-  bindings scope;  ///< in declaration order, as visible at the identity's line
+  /// In declaration order, as visible at the identity's line: every input and constant, and the `let`s its sides
+  /// and condition use (through other `let`s too). An unused `let` is never evaluated: it cannot make a trial
+  /// undefined, and 10,000 of them cost nothing per identity.
+  bindings scope;
   /// The user functions and rebindings its sides see: the suite's `load`s, then `run --load` and `--variant`.
   std::shared_ptr<const lang::definitions> functions;
   std::shared_ptr<const lang::source_file> file;
@@ -89,6 +92,9 @@ void for_each_name(const lang::expr& e,
 /// functions it sees now: the suite runner calls it once `--load` and `--variant` are added, so that an
 /// undefined name is reported with its place before anything runs, not as an `error` verdict.
 void check_names(const identity& id);
+
+/// check_names() of every identity of `s`, and of every `let` of the suite, used or not.
+void check_names(const suite& s);
 
 /// The bindings of `--vars 'U V : quat; k : real; let q = unitV(U)'`, read by the suite parser as `vars` and
 /// `let` lines, so that they follow a suite's rules exactly; a syntax error is a suite_error.

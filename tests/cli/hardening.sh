@@ -154,6 +154,21 @@ limits)
     check 2 "^y = 3$" bash -c "printf '%s\ny = 3\n' '$doubling' | '$bin' repl --max-memory 256M"
     check 2 "error: out of memory \(--max-memory\)" bash -c "printf '%s\ny = 3\n' '$doubling' | '$bin' repl --max-memory 256M"
   fi
+  # An identity's scope holds only the lets it uses: an unused, singular let makes no trial undefined, and
+  # 2,000 lets under 2,000 identities are not 4 million evaluations and copies.
+  printf 'suite lets\nvars U V : quat\nlet singular = qinv(U - U)\nlet used = U^V\nholds a: used == U^V\n' >lets.mcv
+  check 0 "lets.a  proved" "$bin" run lets.mcv --trials 50
+  refute "skipped" "$bin" run lets.mcv --trials 50
+  printf 'suite lets\nvars U : quat\nlet broken = nowhere(U)\nholds a: U == U\n' >broken_let.mcv
+  check 2 "broken_let.mcv:3:14: error: undefined function 'nowhere'" "$bin" run broken_let.mcv
+  python3 -c "
+print('suite many'); print('vars U V : quat')
+for k in range(2000): print(f'let L{k} = U + {k}')
+for k in range(2000): print(f'holds n{k}: U^V == U^V')" >many_lets.mcv
+  check 0 "2000 identities: 2000 ok" "$bin" run many_lets.mcv --trials 1
+  # list --expand is bounded as expand is.
+  printf 'suite s\nvars U V : quat\nholds a: (U^V^U^V^U^V)^(U^V^U^V^U^V)^(U^V^U^V^U^V) == U\n' >wide.mcv
+  check 2 "mathc-verify list: error: timed out after 1 s" "$bin" list --expand --format json --timeout 1 wide.mcv
   # --timeout bounds the identity, both workers together (it took 4.1 s at --timeout 2), and the verdict says
   # that a limit decided it, so that a baseline calls its change undecided.
   "$bin" prove '(a+b+c+d)^200 == (a+b+c+d)^199*a + (a+b+c+d)^199*(b+c+d)' --vars 'a b c d : real' --trials 10 \
