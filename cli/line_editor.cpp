@@ -1,10 +1,15 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "cli/line_editor.hpp"
 
+#include "core/lang/files.hpp"
+#include "core/lang/source.hpp"
+
 #include <clocale>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <sstream>
+#include <string_view>
 #include <editline/readline.h>
 
 namespace mathc::cli {
@@ -27,6 +32,63 @@ char* generate(const char* text, int state) {
   return ::strdup(matches[next_match++].c_str());
 }
 
+// The history file is libedit's format: a `_HiStOrY_V2_` line, then a line per entry with backslash, newline
+// and blanks as octal escapes (strvis). It is read and written here rather than by libedit, whose read_history
+// would block on a FIFO planted at its name and whose write_history writes through a link (core/lang/files.hpp).
+constexpr const char* history_header = "_HiStOrY_V2_";
+
+std::string encode_entry(std::string_view line) {
+  std::string out;
+  for (char c : line) {
+    if (c == '\\' || c == '\n' || c == ' ' || c == '\t') {
+      char octal[8];
+      std::snprintf(octal, sizeof octal, "\\%03o", static_cast<unsigned char>(c));
+      out += octal;
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+std::string decode_entry(std::string_view line) {
+  std::string out;
+  for (std::size_t k = 0; k < line.size(); ++k) {
+    auto const digit = [&](std::size_t j, char top) { return line[j] >= '0' && line[j] <= top; };
+    bool const octal = line[k] == '\\' && k + 3 < line.size() && digit(k + 1, '3') && digit(k + 2, '7') && digit(k + 3, '7');
+    if (octal) {
+      out += static_cast<char>((line[k + 1] - '0') * 64 + (line[k + 2] - '0') * 8 + (line[k + 3] - '0'));
+      k += 3;
+    } else {
+      out += line[k];
+    }
+  }
+  return out;
+}
+
+void load_history(const std::string& path) {
+  std::string text;
+  try {
+    text = lang::read_file(path, lang::input_limit(), "larger than the input limit");
+  } catch (const lang::file_error&) {
+    return;  // none yet, or not a plain file: a session without the old history
+  }
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);)
+    if (line != history_header && !line.empty()) add_history(decode_entry(line).c_str());
+}
+
+void save_history(const std::string& path) {
+  std::string text = std::string(history_header) + "\n";
+  for (int k = 0; k < history_length; ++k)
+    if (HIST_ENTRY* const e = history_get(history_base + k)) text += encode_entry(e->line) + "\n";
+  try {
+    lang::replace_file(path, text);
+  } catch (const lang::file_error&) {
+    // A history that cannot be kept loses only itself, as a shell's does.
+  }
+}
+
 char** complete(const char* text, int, int) {
   rl_attempted_completion_over = 1;  // no file names when nothing matches
   return rl_completion_matches(text, generate);
@@ -45,7 +107,7 @@ line_editor::line_editor(std::string history_file, completer complete_word) : hi
   rl_basic_word_break_characters = " \t\n()[];,=+-*/^'<>&|!~:";
   using_history();
   stifle_history(history_size);
-  if (!history_file_.empty()) read_history(history_file_.c_str());
+  if (!history_file_.empty()) load_history(history_file_);
 }
 
 line_editor::~line_editor() {
@@ -64,7 +126,7 @@ std::optional<std::string> line_editor::read(const std::string& prompt) {
 void line_editor::remember(const std::string& line) {
   if (line.find_first_not_of(" \t") == std::string::npos) return;
   add_history(line.c_str());
-  if (!history_file_.empty()) write_history(history_file_.c_str());
+  if (!history_file_.empty()) save_history(history_file_);
 }
 
 }  // namespace mathc::cli

@@ -3,7 +3,7 @@
 # tests/cli/repl.sh BIN: `mathc-verify repl` at a real terminal, a tmux pane, typed into key by key: the prompt,
 # Tab completion of a built-in and of a variable, line editing (Ctrl-A, a multi-byte `°`), an error with its caret
 # and the session going on, a bracket continued on the next line, format long, who, help; then a second session
-# that finds the first one's lines in its history (Up).
+# that finds the first one's lines in its history (Up); then a history file planted as a link or a FIFO.
 set -euo pipefail
 bin=$1
 work=$(mktemp -d)
@@ -88,3 +88,26 @@ expect_line '^sumsq\(x\): the sum'
 type_line 'pi'
 expect_line '^ans = 3.14159$'
 echo "ok: the REPL at a terminal"
+
+tmux_ kill-server
+
+# A history file someone planted: a link is not written through, a FIFO does not block the start.
+echo "the victim's contents" >"$work/victim"
+rm -f "$work/history"
+ln -s "$work/victim" "$work/history"
+start
+type_line '1+1'
+expect_line '^ans = 2$'
+type_line 'exit'
+for _ in $(seq 600); do
+  [ "$(tmux_ display-message -p -t repl '#{pane_dead}')" = 1 ] && break
+  sleep 0.1
+done
+[ "$(cat "$work/victim")" = "the victim's contents" ] || fail "the history was written through a link"
+tmux_ kill-server
+rm -f "$work/history"
+mkfifo "$work/history"
+start
+type_line '2+2'
+expect_line '^ans = 4$'
+echo "ok: a planted history file"
