@@ -11,16 +11,38 @@
 #include "proofs/worker.hpp"
 
 #include <poll.h>
+#include <sys/resource.h>
 #include <signal.h>
 
 #include <algorithm>
 #include <chrono>
 #include <deque>
+#include <filesystem>
 #include <csignal>
 #include <new>
 
 namespace mathc::proofs {
 namespace {
+
+/// `wanted` workers, or fewer if file descriptors run short: each holds two in this process, and starting one
+/// briefly four. `-j 4096` under `ulimit -n 256` decides with fewer workers rather than failing midway.
+std::size_t affordable_jobs(std::size_t wanted) {
+  rlimit files{};
+  if (::getrlimit(RLIMIT_NOFILE, &files) != 0 || files.rlim_cur == RLIM_INFINITY) return wanted;
+  if (files.rlim_cur < files.rlim_max) {  // the soft limit may be raised to the hard one without privilege
+    files.rlim_cur = std::min<rlim_t>(files.rlim_max, 1 << 16);
+    ::setrlimit(RLIMIT_NOFILE, &files);
+    ::getrlimit(RLIMIT_NOFILE, &files);
+  }
+  std::size_t open = 0;
+  std::error_code ec;
+  for (auto it = std::filesystem::directory_iterator("/proc/self/fd", ec); !ec && it != std::filesystem::directory_iterator();
+       it.increment(ec))
+    ++open;
+  std::size_t const spare = 16;  // for the baseline, the cache and the report
+  std::size_t const free = files.rlim_cur > open + spare + 4 ? files.rlim_cur - open - spare - 4 : 0;
+  return std::max<std::size_t>(1, std::min(wanted, free / 2));
+}
 
 using clock_type = std::chrono::steady_clock;
 
@@ -140,7 +162,7 @@ std::vector<result> run(const std::vector<const identity*>& ids, const run_optio
   std::vector<slot> slots;
   std::deque<follow_up> follow_ups;
   std::size_t next = 0, done = 0;
-  std::size_t const jobs = static_cast<std::size_t>(std::max(1, options.jobs));
+  std::size_t const jobs = affordable_jobs(static_cast<std::size_t>(std::max(1, options.jobs)));
   limits const bounds{options.timeout, options.max_memory};
   // The child has the identities already, in the memory it was forked with: an index names one, after an E the
   // identity is decided without proof.

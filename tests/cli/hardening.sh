@@ -62,6 +62,18 @@ options)
   check 2 "--jobs: expected a whole number from 0 to 4096, got '-1'" "$bin" run quick.mcv -j -1
   check 2 "--max-memory: expected a size above 0 such as 65536, 512M or 2G, got '2T'" "$bin" run quick.mcv --max-memory 2T
   refute "[0-9]{40}" "$bin" classify -j -1
+  # More jobs than file descriptors allow: fewer workers, the same report.
+  check 0 "2 identities: 2 ok" bash -c "ulimit -n 48; '$bin' run quick.mcv -j 4000 --trials 10"
+  # Numbers are decimal: no hex, no nan; an expression that starts with '-' is the expression, not options.
+  check 2 "--timeout: expected a number of seconds above 0, got '0x10'" "$bin" run quick.mcv --timeout 0x10
+  check 2 "--max-terms: expected a number above 0, got 'nan'" "$bin" run quick.mcv --max-terms nan
+  check 2 "--durations: expected a whole number from 0 to 1000000000000, got '-5'" "$bin" run quick.mcv --durations -5
+  check 2 "<expand>:1:2: error: undefined name 'hU'" "$bin" expand '-hU' --vars 'U : quat'
+  check 0 "^\[0\] = -U0$" "$bin" expand '-U' --vars 'U : quat'
+  check 0 "^ans = \[-1 0 0 0\]$" "$bin" eval '-x0'
+  check 0 "^ans = -5$" "$bin" eval -5
+  check 1 "prove.identity  refuted" "$bin" prove '-U == U' --vars 'U : quat'
+  check 0 "^\[0\]  -1" "$bin" matrix '-W' --wrt W --vars 'W : quat'
   # 0 jobs is one per core everywhere.
   check 0 "2 identities: 2 ok" "$bin" run quick.mcv -j 0
   check 0 "identities: [0-9]+ ok, 0 unexpected, 0 errors" "$bin" classify -j 0 --trials 50
