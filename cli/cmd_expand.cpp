@@ -122,7 +122,20 @@ int expand_command(const expand_settings& s, std::ostream& out, std::ostream& er
   options.variables = evaluated->variables;
   if (!s.collect.empty()) options.collect = s.collect;
   options.factor = s.factor;
-  sym::expansion const e = sym::expansion_of(evaluated->value, options);
+  std::optional<sym::expansion> expanded;
+  try {
+    expanded = sym::expansion_of(evaluated->value, options);
+  } catch (const error&) {
+    throw;
+  } catch (const std::bad_alloc&) {
+    throw;
+  } catch (const std::exception& failure) {
+    // Expanding can meet what evaluating did not, `0^(W1 - 1)` splitting into 0^W1 * 0^-1: placed at the whole
+    // expression, worded as ours.
+    err << lang::render(lang::source_file{"<expand>", s.expression}, {0, s.expression.size()}, foreign_message(failure));
+    return exit_bad_input;
+  }
+  sym::expansion const& e = *expanded;
   bool identifier = !s.name.empty() && (std::isalpha(static_cast<unsigned char>(s.name[0])) || s.name[0] == '_');
   for (char c : s.name) identifier = identifier && (std::isalnum(static_cast<unsigned char>(c)) || c == '_');
   if (s.format == "c" && !s.name.empty() && !identifier) {

@@ -416,7 +416,8 @@ proof prove(const identity& id, double max_terms) {
     // identity is still decided by its trials and exact points, and the failed step is said.
     proof out;
     out.outcome = proof::status::unknown;
-    out.notes.push_back(std::string("the symbolic proof stopped: ") + e.what());
+    bool const ours = dynamic_cast<const error*>(&e) != nullptr;
+    out.notes.push_back("the symbolic proof stopped: " + (ours ? std::string(e.what()) : foreign_message(e)));
     return out;
   }
 }

@@ -152,14 +152,8 @@ linear_map matrix_of(const sym::symbolic_backend::value& v, const variable& wrt,
 }
 
 std::string symbolic_failure(const std::exception& e) {
-  std::string const message = e.what();
-  if (dynamic_cast<const GiNaC::pole_error*>(&e) || message.find("division by zero") != std::string::npos)
-    return "division by zero";
-  if (message.find("pow(0,0)") != std::string::npos) return "0^0 is undefined";
-  // `power::eval(): ...`, `numeric::div(): ...`, `tan_eval(): ...`: the function is GiNaC's, the rest is the news.
-  std::size_t const call = message.find("(): ");
-  std::string const rest = call == std::string::npos ? message : message.substr(call + 4);
-  return "the symbolic computation failed: " + (rest.empty() ? std::string("no reason given") : rest);
+  if (dynamic_cast<const GiNaC::pole_error*>(&e)) return "division by zero";
+  return foreign_message(e);
 }
 
 std::string to_text(const linear_map& m, const std::vector<variable>& variables) {

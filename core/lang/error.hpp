@@ -2,7 +2,9 @@
 // core/lang/error.hpp: the exceptions the algebra throws; messages are lowercase phrases naming the operation.
 #pragma once
 
+#include <exception>
 #include <stdexcept>
+#include <string>
 
 namespace mathc {
 
@@ -23,5 +25,16 @@ class shape_error : public error {
  public:
   using error::error;
 };
+
+/// An exception of a library (GiNaC's `power::eval(): division by zero`) in our words: "division by zero",
+/// "0^0 is undefined", else "the symbolic computation failed: " and its message without the library's function.
+inline std::string foreign_message(const std::exception& e) {
+  std::string const message = e.what();
+  if (message.find("division by zero") != std::string::npos) return "division by zero";
+  if (message.find("pow(0,0)") != std::string::npos) return "0^0 is undefined";
+  std::size_t const call = message.find("(): ");  // `power::eval(): ...`, `tan_eval(): ...`
+  std::string const rest = call == std::string::npos ? message : message.substr(call + 4);
+  return "the symbolic computation failed: " + (rest.empty() ? std::string("no reason given") : rest);
+}
 
 }  // namespace mathc

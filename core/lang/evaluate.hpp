@@ -19,6 +19,7 @@
 #include "core/lang/mode.hpp"
 
 #include <algorithm>
+#include <new>
 #include <array>
 #include <cmath>
 #include <complex>
@@ -382,6 +383,11 @@ class evaluator {
       throw eval_error(err.what(), span, true);
     } catch (const error& err) {
       throw eval_error(err.what(), span);
+    } catch (const std::bad_alloc&) {
+      throw;
+    } catch (const std::exception& err) {
+      // A library's own exception (GiNaC's), placed at the innermost node and worded as ours.
+      throw eval_error(foreign_message(err), span);
     }
   }
 

@@ -250,11 +250,17 @@ numerics)
   check 0 "^\[0\]  sqrt\(k\^2\)" "$bin" matrix 'abs(k)*W' --wrt W --vars 'k : real; W : quat'
   # GiNaC's exceptions (`power::eval(): division by zero`) are our message, placed, exit 2.
   check 2 "^<matrix>:1:1: error: division by zero in component \[0\]$" "$bin" matrix 'V*0^(U(1)-1)' --wrt V --vars 'U V : quat'
-  check 2 "^<matrix>:1:1: error: division by zero$" "$bin" matrix 'W*det([0^(W(1)-1) 1;1 1])' --wrt W --vars 'W : quat'
-  check 2 "^mathc-verify matrix: error: --vars: division by zero$" "$bin" matrix 'W*c' --wrt W --vars 'W : quat; c = inv(0^(W(1)-1))'
+  check 2 "^<matrix>:1:3: error: division by zero$" "$bin" matrix 'W*det([0^(W(1)-1) 1;1 1])' --wrt W --vars 'W : quat'
+  check 2 "^mathc-verify matrix: error: --vars: c: division by zero$" "$bin" matrix 'W*c' --wrt W --vars 'W : quat; c = inv(0^(W(1)-1))'
   check 2 "^<matrix>:1:1: error: division by zero$" "$bin" matrix 'V/0' --wrt V --vars 'V : quat'
   for e in 'V*0^(U(1)-1)' 'W*det([0^(W(1)-1) 1;1 1])' '0^(W(1)-1)*W' 'W/0^W(1)' 'W(0)^W(1)'; do
     refute "power::|eval\(\)|pow\(0,0\)" "$bin" matrix "$e" --wrt W --vars 'U V W : quat'
+  done
+  # A library's exception met while expanding or proving is worded as ours, placed where it can be.
+  check 2 "<expand>:1:1: error: division by zero" "$bin" expand '0^(W(1)-1)*W' --vars 'W : quat'
+  check 2 "<expand>:1:3: error: division by zero" "$bin" expand 'W*det([0^(W(1)-1) 1;1 1])' --vars 'W : quat'
+  for cmd in "expand '0^(W(1)-1)*W' --vars 'W : quat'" "prove 'W*det([0^(W(1)-1) 1;1 1]) == W' --vars 'W : quat'"; do
+    refute "power::|eval\(\)|pow\(0,0\)" bash -c "'$bin' $cmd"
   done
   ;;
 reproducible)
