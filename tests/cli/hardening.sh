@@ -181,6 +181,13 @@ for k in range(2000): print(f'holds n{k}: U^V == U^V')" >many_lets.mcv
   # list --expand is bounded as expand is.
   printf 'suite s\nvars U V : quat\nholds a: (U^V^U^V^U^V)^(U^V^U^V^U^V)^(U^V^U^V^U^V) == U\n' >wide.mcv
   check 2 "mathc-verify list: error: timed out after 1 s" "$bin" list --expand --format json --timeout 1 wide.mcv
+  # A worse verdict that a limit decided is undecided against a baseline, not a regression.
+  printf 'suite slowproof\nvars a b c d : real\nholds big: (a+b+c+d)^200 == (a+b+c+d)^199*a + (a+b+c+d)^199*(b+c+d)\n' >slowproof.mcv
+  printf '{"format": "mathc-verify baseline", "version": 1, "identities": {"slowproof.big": {"expected": "holds", "verdict": "proved", "ok": true, "condition": null}}}' >proved.json
+  check 0 "slowproof.big: proved -> numeric, undecided, not a regression: this run timed out after 0.75 s  UNDECIDED" \
+    "$bin" run slowproof.mcv --baseline proved.json --trials 10 --max-terms 1e300 --timeout 1
+  check 0 "baseline proved.json: 1 changed, 0 regressed" \
+    "$bin" run slowproof.mcv --baseline proved.json --trials 10 --max-terms 1e300 --timeout 1
   # --timeout bounds the identity, both workers together (it took 4.1 s at --timeout 2), and the verdict says
   # that a limit decided it, so that a baseline calls its change undecided.
   "$bin" prove '(a+b+c+d)^200 == (a+b+c+d)^199*a + (a+b+c+d)^199*(b+c+d)' --vars 'a b c d : real' --trials 10 \
