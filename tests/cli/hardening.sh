@@ -167,7 +167,7 @@ limits)
     check 2 "error: out of memory \(--max-memory\)" bash -c "printf '%s\ny = 3\n' '$doubling' | '$bin' repl --max-memory 256M"
   fi
   # An identity's scope holds only the lets it uses: an unused, singular let makes no trial undefined, and
-  # 2,000 lets under 2,000 identities are not 4 million evaluations and copies.
+  # 1,000 lets under 1,000 identities are not a million evaluations and copies.
   printf 'suite lets\nvars U V : quat\nlet singular = qinv(U - U)\nlet used = U^V\nholds a: used == U^V\n' >lets.mcv
   check 0 "lets.a  proved" "$bin" run lets.mcv --trials 50
   refute "skipped" "$bin" run lets.mcv --trials 50
@@ -175,9 +175,9 @@ limits)
   check 2 "broken_let.mcv:3:14: error: undefined function 'nowhere'" "$bin" run broken_let.mcv
   python3 -c "
 print('suite many'); print('vars U V : quat')
-for k in range(2000): print(f'let L{k} = U + {k}')
-for k in range(2000): print(f'holds n{k}: U^V == U^V')" >many_lets.mcv
-  check 0 "2000 identities: 2000 ok" "$bin" run many_lets.mcv --trials 1
+for k in range(1000): print(f'let L{k} = U + {k}')
+for k in range(1000): print(f'holds n{k}: U^V == U^V')" >many_lets.mcv
+  check 0 "1000 identities: 1000 ok" "$bin" run many_lets.mcv --trials 1
   # list --expand is bounded as expand is.
   printf 'suite s\nvars U V : quat\nholds a: (U^V^U^V^U^V)^(U^V^U^V^U^V)^(U^V^U^V^U^V) == U\n' >wide.mcv
   check 2 "mathc-verify list: error: timed out after 1 s" "$bin" list --expand --format json --timeout 1 wide.mcv

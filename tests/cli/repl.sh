@@ -33,6 +33,14 @@ expect_line() {
   fail "no line matching: $1"
 }
 
+# Waits up to 60 s for the REPL's process to end.
+wait_for_exit() {
+  for _ in $(seq 600); do
+    [ "$(tmux_ display-message -p -t repl '#{pane_dead}')" = 1 ] && return
+    sleep 0.1
+  done
+}
+
 type_line() {  # the keys of $1 literally, then Enter
   tmux_ send-keys -t repl -l -- "$1"
   tmux_ send-keys -t repl Enter
@@ -72,10 +80,7 @@ expect_line '^  Wide +1x1 real$'
 type_line 'help sumsq'
 expect_line '^sumsq\(x\): the sum of the squared magnitudes of the elements$'
 type_line 'exit'
-for _ in $(seq 600); do
-  [ "$(tmux_ display-message -p -t repl '#{pane_dead}')" = 1 ] && break
-  sleep 0.1
-done
+wait_for_exit
 [ "$(tmux_ display-message -p -t repl '#{pane_dead}')" = 1 ] || fail "exit did not end the session"
 grep -q 'sumsq(U)' "$work/history" || fail "the history file does not have the lines typed"
 tmux_ kill-server
@@ -99,10 +104,7 @@ start
 type_line '1+1'
 expect_line '^ans = 2$'
 type_line 'exit'
-for _ in $(seq 600); do
-  [ "$(tmux_ display-message -p -t repl '#{pane_dead}')" = 1 ] && break
-  sleep 0.1
-done
+wait_for_exit
 [ "$(cat "$work/victim")" = "the victim's contents" ] || fail "the history was written through a link"
 tmux_ kill-server
 rm -f "$work/history"
