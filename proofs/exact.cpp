@@ -117,7 +117,7 @@ exact_result evaluate_exactly(const identity& id, Input input) {
   } catch (const std::bad_alloc&) {
     throw;
   } catch (const std::exception& e) {  // a step of GiNaC or CLN that failed decides nothing at this point
-    return {false, false, false, {}, std::string("the exact evaluation failed: ") + e.what(), {}};
+    return {false, false, false, {}, "the exact evaluation failed: " + message_of(e), {}};
   }
 }
 

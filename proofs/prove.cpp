@@ -416,8 +416,7 @@ proof prove(const identity& id, double max_terms) {
     // identity is still decided by its trials and exact points, and the failed step is said.
     proof out;
     out.outcome = proof::status::unknown;
-    bool const ours = dynamic_cast<const error*>(&e) != nullptr;
-    out.notes.push_back("the symbolic proof stopped: " + (ours ? std::string(e.what()) : foreign_message(e)));
+    out.notes.push_back("the symbolic proof stopped: " + message_of(e));
     return out;
   }
 }

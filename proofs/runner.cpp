@@ -79,7 +79,7 @@ result decide_stages(const identity& id, const run_options& options, stages whic
     r.diagnostic = lang::diagnostic_of(id.file, e);
     return r;
   } catch (const std::exception& e) {
-    return failed(id, e.what(), seconds_since(start));
+    return failed(id, message_of(e), seconds_since(start));
   }
 }
 

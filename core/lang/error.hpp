@@ -37,4 +37,9 @@ inline std::string foreign_message(const std::exception& e) {
   return "the symbolic computation failed: " + (rest.empty() ? std::string("no reason given") : rest);
 }
 
+/// The message of any exception for a user: ours as it is, a library's as foreign_message() words it.
+inline std::string message_of(const std::exception& e) {
+  return dynamic_cast<const error*>(&e) ? std::string(e.what()) : foreign_message(e);
+}
+
 }  // namespace mathc

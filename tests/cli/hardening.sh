@@ -263,6 +263,11 @@ numerics)
   for e in 'V*0^(U(1)-1)' 'W*det([0^(W(1)-1) 1;1 1])' '0^(W(1)-1)*W' 'W/0^W(1)' 'W(0)^W(1)'; do
     refute "power::|eval\(\)|pow\(0,0\)" "$bin" matrix "$e" --wrt W --vars 'U V W : quat'
   done
+  # Found by fuzz_engine: a condition's sampling met GiNaC's pole_error, and a point solved onto a condition
+  # leaked GiNaC's terms (LSan).
+  for f in pole_error_given_sin_reciprocal leak_point_on_subs; do
+    refute "power::|eval\(\)|LeakSanitizer" "$bin" run "$here/../fuzz/regressions/$f.mcv" --trials 50
+  done
   # A library's exception met while expanding or proving is worded as ours, placed where it can be.
   check 2 "<expand>:1:1: error: division by zero" "$bin" expand '0^(W(1)-1)*W' --vars 'W : quat'
   check 2 "<expand>:1:3: error: division by zero" "$bin" expand 'W*det([0^(W(1)-1) 1;1 1])' --vars 'W : quat'
