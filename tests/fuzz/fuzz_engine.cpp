@@ -12,7 +12,9 @@
 // exception, a hang) is a finding. With MATHC_FUZZ_ENGINE_LOG=FILE, results that look wrong but do not crash
 // (an identity built by sound rewriting refuted, a proof and a counterexample that disagree, a result that the
 // wire format does not carry whole, a replayed counterexample that no longer refutes) are appended to FILE with
-// their suite. MATHC_FUZZ_ENGINE_PRINT=1 prints each generated suite to stderr (to read a reproducer).
+// their suite. MATHC_FUZZ_ENGINE_PRINT=1 prints each suite, the time of each stage and each verdict to stderr (to read
+// a reproducer); MATHC_FUZZ_ENGINE_SUITE=FILE.mcv (with MATHC_FUZZ_ENGINE_DEFINITIONS=FILE) decides that suite
+// instead of a generated one, to reduce a finding by hand: `MATHC_FUZZ_ENGINE_SUITE=x.mcv fuzz_engine /dev/null`.
 #include "core/lang/definitions.hpp"
 #include "core/lang/diagnostic.hpp"
 #include "core/lang/error.hpp"
@@ -27,6 +29,7 @@
 #include <cxxabi.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -52,8 +55,8 @@ class choices {
   unsigned byte() { return pos_ < size_ ? data_[pos_++] : 0; }
   /// 0 .. n-1 (n <= 256).
   unsigned pick(unsigned n) { return n <= 1 ? 0 : byte() % n; }
-  /// With probability about num/den; false once exhausted.
-  bool chance(unsigned num, unsigned den) { return pos_ < size_ && pick(den) < num; }
+  /// With probability about num/den; false once exhausted, and for a 0 byte (libFuzzer's inputs have many).
+  bool chance(unsigned num, unsigned den) { return pos_ < size_ && pick(den) >= den - num; }
   bool exhausted() const { return pos_ >= size_; }
 
  private:
@@ -123,6 +126,7 @@ const char* kind_name(ty t) {
 struct named {
   std::string name;
   ty type;
+  bool tainted = false;  ///< its value may not be of `type` (a value of another type was put in it)
 };
 
 /// A user function the expressions may call: its name, its parameters' types and its (first) output's.
@@ -130,6 +134,7 @@ struct function_sig {
   std::string name;
   std::vector<ty> params;
   ty result;
+  bool tainted = false;  ///< its body may not give a `result`
 };
 
 // ---------------------------------------------------------------------------------------------------------------
@@ -152,9 +157,17 @@ class generator {
     return gen(t, max_depth - depth_limit);
   }
 
+  /// Whether a node generated since the last clear may not be of its nominal type: then a rewrite that the types
+  /// say is sound may not be.
+  bool tainted = false;
+
   node_ptr gen(ty t, int depth) {
     // Now and then a value of another type: the shape errors are answers too.
-    if (in_.chance(1, 64)) t = static_cast<ty>(in_.pick(4));
+    if (in_.chance(1, 64)) {
+      ty const other = static_cast<ty>(in_.pick(4));
+      tainted = tainted || other != t;
+      t = other;
+    }
     if (depth >= max_depth || nodes_ >= max_nodes || in_.exhausted()) return leaf_of(t);
     ++nodes_;
     switch (t) {
@@ -172,7 +185,11 @@ class generator {
     for (const auto& n : scope)
       if (n.type == t) fit.push_back(&n);
     unsigned const c = in_.pick(fit.empty() ? 2 : 5);
-    if (!fit.empty() && c >= 2) return leaf(t, fit[in_.pick(static_cast<unsigned>(fit.size()))]->name);
+    if (!fit.empty() && c >= 2) {
+      const named& n = *fit[in_.pick(static_cast<unsigned>(fit.size()))];
+      tainted = tainted || n.tainted;
+      return leaf(t, n.name);
+    }
     if (c == 1 && t == ty::real) {
       // A component of a quaternion in scope.
       for (const auto& n : scope)
@@ -225,6 +242,7 @@ class generator {
       if (f.result == t) fit.push_back(&f);
     if (fit.empty()) return nullptr;
     const function_sig& f = *fit[in_.pick(static_cast<unsigned>(fit.size()))];
+    tainted = tainted || f.tainted;
     std::vector<node_ptr> args;
     for (ty p : f.params) args.push_back(gen(p, depth));
     return call(t, f.name, std::move(args));
@@ -238,7 +256,12 @@ class generator {
       case 3: return binary(ty::real, "*", gen(ty::real, d), gen(ty::real, d));
       case 4: return binary(ty::real, "/", gen(ty::real, d), gen(ty::real, d));
       case 5: return negate(gen(ty::real, d));
-      case 6: return binary(ty::real, "^", gen(ty::real, d), exponent(d));
+      case 6: {
+        auto base = gen(ty::real, d), e = exponent(d);
+        // A negative base to a fractional power is complex: a "real" that may not be.
+        if (e->kind != node::form::leaf || e->text.find_first_of("/.") != std::string::npos) tainted = true;
+        return binary(ty::real, "^", base, e);
+      }
       case 7: return call(ty::real, "sumsq", {gen(in_.chance(1, 3) ? ty::cquat : ty::quat, d)});
       case 8: return call(ty::real, "dot", [&] { auto a = gen(ty::quat, d); return std::vector{a, gen(ty::quat, d)}; }());
       case 9: return call(ty::real, "abs", {gen(in_.chance(1, 2) ? ty::complex : ty::real, d)});
@@ -471,12 +494,14 @@ std::string definitions_text(choices& in, generator& g, std::vector<function_sig
     }
     text += head + ")\n";
     if (in.chance(1, 6)) text += "  QuaternionMode(1)\n";
+    g.tainted = false;
     if (in.chance(1, 2)) {
       ty const lt = pick_type(in);
       text += "  t = " + print(*g.expression(lt, 3)) + ";\n";
-      g.scope.push_back({"t", lt});
+      g.scope.push_back({"t", lt, g.tainted});
     }
     if (!in.chance(1, 32)) text += "  y = " + print(*g.expression(sig.result, 3)) + ";\n";  // else: y never set
+    sig.tainted = g.tainted;
     if (two_outputs) text += "  y2 = " + print(*g.expression(pick_type(in), 2)) + ";\n";
     text += "end\n";
     g.functions.push_back(sig);  // after its body: no recursion
@@ -522,6 +547,43 @@ std::string definitions_text(choices& in, generator& g, std::vector<function_sig
   return text;
 }
 
+/// The two sides of a condition `P == Q`, mostly with inputs in P: a component, a norm, a scalar equation.
+std::pair<node_ptr, node_ptr> condition(choices& in, generator& g) {
+  std::vector<const named*> quats, cquats, reals;
+  for (const auto& n : g.scope) {
+    if (n.type == ty::quat) quats.push_back(&n);
+    if (n.type == ty::cquat) cquats.push_back(&n);
+    if (n.type == ty::real) reals.push_back(&n);
+  }
+  auto one = [&](const std::vector<const named*>& v) { return *v[in.pick(static_cast<unsigned>(v.size()))]; };
+  switch (in.pick(7)) {
+    case 1:
+      if (!quats.empty()) return {g.index_of(one(quats), ty::real), g.constant(ty::real)};  // U(3) == 0
+      break;
+    case 2:
+      if (!quats.empty()) return {call(ty::real, "sumsq", {leaf(ty::quat, one(quats).name)}), g.constant(ty::real)};
+      break;
+    case 3:
+      if (!cquats.empty()) {
+        std::string const a = one(cquats).name;
+        return {call(ty::real, "sumsq", {call(ty::quat, "real", {leaf(ty::cquat, a)})}),
+                call(ty::real, "sumsq", {call(ty::quat, "imag", {leaf(ty::cquat, a)})})};
+      }
+      break;
+    case 4:
+      if (!reals.empty()) return {leaf(ty::real, one(reals).name), g.expression(ty::real, 2)};  // k == ...
+      break;
+    case 5: {
+      ty const t = in.chance(1, 2) ? ty::quat : ty::real;  // a quaternion equation, or an expression
+      node_ptr const a = g.expression(t, 2);
+      return {a, in.chance(1, 2) ? g.constant(t) : g.expression(t, 2)};
+    }
+    default: break;
+  }
+  node_ptr const a = g.expression(ty::real, 3);
+  return {a, in.chance(1, 2) ? g.constant(ty::real) : g.expression(ty::real, 2)};
+}
+
 generated generate(choices& in) {
   generated out;
   generator g(in);
@@ -546,25 +608,29 @@ generated generate(choices& in) {
     ty const t = in.chance(1, 2) ? ty::real : ty::quat;
     std::vector<named> const inputs = g.scope;
     g.scope.clear();
+    g.tainted = false;
     node_ptr const value = g.expression(t, 2);
     g.scope = inputs;
     text += "vars c = " + print(*value) + "\n";
-    g.scope.push_back({"c", t});
+    g.scope.push_back({"c", t, g.tainted});
   }
   // Derived inputs.
   static const char* const lets[] = {"q", "p"};
   unsigned const nlets = in.chance(1, 3) ? 1 + in.pick(2) : 0;
   for (unsigned l = 0; l < nlets; ++l) {
     ty const t = pick_type(in);
+    g.tainted = false;
     text += std::string("let ") + lets[l] + " = " + print(*g.expression(t, 3)) + "\n";
-    g.scope.push_back({lets[l], t});
+    g.scope.push_back({lets[l], t, g.tainted});
   }
   // Identities: one or two, each perhaps in dual mode.
   unsigned const nids = 1 + (in.chance(1, 4) ? 1 : 0);
   for (unsigned n = 0; n < nids; ++n) {
     if (in.chance(1, 4)) text += in.chance(3, 4) ? "mode dual\n" : "mode default\n";
     ty const t = pick_type(in);
+    g.tainted = false;
     node_ptr const lhs = g.expression(t);
+    bool const typed = !g.tainted;  // every node of the LHS is of its nominal type
     node_ptr rhs;
     bool sound = false;
     switch (in.pick(6)) {
@@ -572,7 +638,7 @@ generated generate(choices& in) {
       case 1:
       case 2:
         rhs = g.rewrite(lhs, 1 + static_cast<int>(in.pick(3)));
-        sound = true;
+        sound = typed;
         break;
       case 3: rhs = g.mutate(lhs); break;
       default: rhs = g.expression(t); break;
@@ -583,9 +649,7 @@ generated generate(choices& in) {
       // A condition: a scalar equation (or a quaternion one), perhaps two.
       unsigned const parts = 1 + (in.chance(1, 4) ? 1 : 0);
       for (unsigned p = 0; p < parts; ++p) {
-        ty const ct = in.chance(1, 6) ? ty::quat : ty::real;
-        node_ptr const a = g.expression(ct, 2);
-        node_ptr const b = in.chance(1, 2) ? g.constant(ct) : g.expression(ct, 2);
+        auto [a, b] = condition(in, g);
         line += (p ? " and " : " given ") + print(*a) + " == " + print(*b);
       }
     }
@@ -621,6 +685,14 @@ void log_soft(const char* what, const proofs::result& r) {
   }
 }
 
+bool const print_results = std::getenv("MATHC_FUZZ_ENGINE_PRINT") != nullptr;
+
+void describe(const char* what, const proofs::result& r) {
+  std::fprintf(stderr, "%s: %s (%zu trials, %zu skipped)%s%s%s%s\n", what, r.evidence().c_str(), r.trials, r.skipped,
+               r.message ? "\n    " : "", r.message ? r.message->c_str() : "", r.counter ? "\n    replay: " : "",
+               r.counter ? r.counter->replay.c_str() : "");
+}
+
 /// The formatting a report applies to a result.
 void format(const proofs::result& r) {
   (void)r.evidence();
@@ -635,14 +707,28 @@ void format(const proofs::result& r) {
   if (r.diagnostic) (void)lang::render(*r.diagnostic);
 }
 
+/// With MATHC_FUZZ_ENGINE_PRINT, the seconds since the last call, after `stage`.
+void lap(const char* stage) {
+  static auto last = std::chrono::steady_clock::now();
+  auto const now = std::chrono::steady_clock::now();
+  if (print_results && stage)
+    std::fprintf(stderr, "  %s: %.3f s\n", stage, std::chrono::duration<double>(now - last).count());
+  last = now;
+}
+
 proofs::result decide(const proofs::identity& id, const proofs::run_options& options) {
   try {
+    lap(nullptr);
     proofs::numeric_evidence ev = proofs::gather(id, options);
+    lap("gather");
+    if (options.replay) return proofs::judge(id, options, std::move(ev), std::nullopt, std::nullopt, 0);  // as a worker
     // The provisional verdict a worker sends before its proof, through the wire.
     proofs::result const provisional = proofs::judge(id, options, ev, std::nullopt, std::nullopt, 0);
     (void)proofs::deserialize(proofs::serialize(provisional));
     std::optional<proofs::proof> const pr = proofs::prove(id, options.max_terms);
+    lap("prove");
     auto const points = proofs::exact_points(id, options, ev, pr);
+    lap("exact_points");
     return proofs::judge(id, options, std::move(ev), pr, points, 0);
   } catch (const lang::located_error& e) {
     proofs::result r = proofs::failed(id, e.what(), 0);
@@ -689,11 +775,13 @@ void decide_all(const generated& g) {
     options.max_terms = 3000;
     proofs::result const r = decide(id, options);
     format(r);
+    if (print_results) describe(id.name.c_str(), r);
     // The worker's wire: the runner reads back what the worker wrote.
     std::string const line = proofs::serialize(r);
     proofs::result const back = proofs::deserialize(line);
     if (proofs::serialize(back) != line) log_soft("WIRE (serialize . deserialize is not the identity)", r);
-    if (r.message && r.message->find("disagree") != std::string::npos) log_soft("DISAGREE", r);
+    if (r.message && r.message->find("the symbolic proof and the exact counterexample disagree") != std::string::npos)
+      log_soft("DISAGREE", r);
     if (k < g.sound.size() && g.sound[k] && (r.got == proofs::verdict::refuted || r.got == proofs::verdict::conditional))
       log_soft("ORACLE (a sound rewrite refuted)", r);
     // A counterexample replayed from its token, as `run --replay` does.
@@ -702,6 +790,7 @@ void decide_all(const generated& g) {
       replay.replay = r.counter->replay;
       proofs::result const again = decide(id, replay);
       format(again);
+      if (print_results) describe("  replayed", again);
       if (!id.given_lhs && r.got == proofs::verdict::refuted && again.got != proofs::verdict::refuted)
         log_soft("REPLAY (the counterexample's token does not refute)", again);
     }
@@ -736,8 +825,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     g = generate(in);
   }
   current = &g;
-  static bool const print_suites = std::getenv("MATHC_FUZZ_ENGINE_PRINT") != nullptr;
-  if (print_suites) {
+  if (print_results) {
     if (!g.definitions.empty()) std::fprintf(stderr, "--- definitions\n%s", g.definitions.c_str());
     std::fprintf(stderr, "--- suite\n%s", g.suite.c_str());
   }
