@@ -34,7 +34,7 @@ long const max_complex_exponent = 4096;
 
 /// Exact powers are refused above these sizes rather than computed until memory runs out: a rational result of
 /// more than max_exact_bits bits (`2^1e300`), or a power above max_symbolic_exponent of anything else.
-double const max_exact_bits = double(1 << 24);
+double const max_exact_bits = double(1 << 20);
 long const max_symbolic_exponent = 1 << 16;
 
 /// An upper bound on the bits of the rational numbers GiNaC computes at once when it evaluates a power of `e`:
@@ -76,7 +76,7 @@ void check_power_size(const ex& base, const ex& exponent) {
       if (value && std::isfinite(*value)) return num::format_number(*value);
       return "(a number of " + num::format_number(eager_bits(x)) + " bits)";
     };
-    throw error("^: " + brief(base) + "^" + brief(exponent) + " has more than 2^24 bits, too many to compute exactly");
+    throw error("^: " + brief(base) + "^" + brief(exponent) + " has more than 2^20 bits, too many to compute exactly");
   }
   if (!GiNaC::is_a<GiNaC::numeric>(base) && n.is_integer() && n > max_symbolic_exponent)
     throw error("^: a power above " + std::to_string(max_symbolic_exponent) + " is too large to expand exactly");

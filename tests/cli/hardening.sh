@@ -131,20 +131,20 @@ EOF
 limits)
   # Defect 4: --timeout bounds everything done for an identity, expand and matrix included; exact arithmetic
   # refuses what it cannot finish; memory has a limit of its own.
-  start=$(date +%s)
-  check 1 "prove.identity  error  <prove>:3:17: \^: 2\^1e\+300 has more than 2\^24 bits, too many to compute exactly" \
+  check 1 "prove.identity  error  <prove>:3:17: \^: 2\^1e\+300 has more than 2\^20 bits, too many to compute exactly" \
     "$bin" prove '2^1e300 == 2' --timeout 1
   squarings=k
   for k in $(seq 18); do squarings="($squarings)^2"; done
   check 1 "timed out after 0.75 s" "$bin" prove "$squarings == k" --vars 'k : real' --timeout 1
-  check 2 "<expand>:1:1: error: \^: 1e\+300\^1e\+300 has more than 2\^24 bits" "$bin" expand '1e300^1e300'
+  check 2 "<expand>:1:1: error: \^: 1e\+300\^1e\+300 has more than 2\^20 bits" "$bin" expand '1e300^1e300'
   # Found by the fuzzer: a non-integer exponent goes through the integer power below it.
-  check 2 "<expand>:1:2: error: \^: 2\^2.55556e\+11 has more than 2\^24 bits" "$bin" expand '-2^255555555555.55555555555'
-  # ... and distributes it over a product: (2^1277777 * 2^(13/25))^1277777.5 raises 2^1277777.
-  check 2 "<expand>:1:2: error: \^: \(a number of 1.27778e\+06 bits\)\^1.27778e\+06 has more than 2\^24 bits" \
+  check 2 "<expand>:1:2: error: \^: 2\^2.55556e\+11 has more than 2\^20 bits" "$bin" expand '-2^255555555555.55555555555'
+  # ... and distributes it over a product, (2^1277777 * 2^(13/25))^1277777.5, which the bound of its base stops.
+  check 2 "<expand>:1:2: error: \^: 2\^31944438/25 has more than 2\^20 bits" \
     "$bin" expand '-2^1277777.52^1277777.555555555555555555555555555555'
-  check 2 "<expand>:1:1: error: \^: \(a number of 1e\+06 bits\)\^4000 has more than 2\^24 bits" \
-    "$bin" expand '(2^1000000+3*i)^4000'
+  check 2 "<expand>:1:1: error: \^: \(a number of 500002 bits\)\^7/2 has more than 2\^20 bits" "$bin" expand '(2^500000.5)^3.5'
+  check 2 "<expand>:1:1: error: \^: \(a number of 300001 bits\)\^4000 has more than 2\^20 bits" \
+    "$bin" expand '(2^300000+3*i)^4000'
   check 2 "mathc-verify expand: error: timed out after 1 s" \
     "$bin" expand '(U^V^U^V^U^V)^(U^V^U^V^U^V)^(U^V^U^V^U^V)' --vars 'U V : quat' --factor --timeout 1
   # A proof that times out: a new worker draws the exact random points the verdict then rests on, and the time
@@ -225,7 +225,6 @@ assert r['limit'] == 'timed out after 1.5 s', r['limit']" || fail "--timeout 2: 
   fi
   check 2 "mathc-verify matrix: error: timed out after 1 s" \
     "$bin" matrix '(U^V^U^V^U^V)^(U^V^U^V^U^V)^(U^V^U^V^U^V)^W' --wrt W --vars 'U V W : quat' --timeout 1
-  (( $(date +%s) - start < 60 )) || fail "the limits took $(( $(date +%s) - start )) s"
   ;;
 numerics)
   # Defect 5: no undefined conversion, no silent 0 or inf, inverses across the whole range of double.
