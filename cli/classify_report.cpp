@@ -2,6 +2,7 @@
 // cli/classify_report.cpp: the classification table as text, Markdown and JSON.
 #include "cli/classify_report.hpp"
 
+#include "cli/evidence_text.hpp"
 #include "cli/json_output.hpp"
 #include "proofs/select.hpp"
 #include "proofs/verdict.hpp"
@@ -51,7 +52,7 @@ void write_json(std::ostream& out, const classification& c) {
       j["ok"] = res.ok();
       j["identity"] = qualified_name(res);
       j["statement"] = res.statement;
-      j["evidence"] = res.evidence();
+      j["evidence"] = evidence_line(res);
       j["footnote"] = cell->footnote ? nlohmann::ordered_json(*cell->footnote) : nlohmann::ordered_json();
       j["condition"] = res.condition ? nlohmann::ordered_json(*res.condition) : nlohmann::ordered_json();
       if (res.counter) {

@@ -3,6 +3,7 @@
 // algebra and under a variant (core/lang/definitions.hpp), with the same inputs, and prints what changed.
 #include "cli/cli.hpp"
 #include "cli/command.hpp"
+#include "cli/evidence_text.hpp"
 #include "cli/run_options.hpp"
 #include "cli/suggest.hpp"
 
@@ -43,7 +44,7 @@ struct change {
 /// `proved`, or `conditional when U3 = 0`.
 std::string state(const proofs::result& r) {
   std::string out = proofs::to_string(r.got);
-  if (r.condition) out += " when " + proofs::shown_condition(r);
+  if (r.condition) out += " when " + shown_condition(r);
   return out;
 }
 

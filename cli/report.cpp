@@ -2,7 +2,9 @@
 // cli/report.cpp: the text, JSON and JUnit reports.
 #include "cli/report.hpp"
 
+#include "cli/evidence_text.hpp"
 #include "cli/json_output.hpp"
+#include "proofs/evidence_json.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -186,8 +188,8 @@ json result_json(const report& rep, const result& r) {
   j["expected"] = to_string(r.expected);
   j["verdict"] = to_string(r.got);
   j["ok"] = r.ok();
-  j["trials"] = r.trials;
-  j["max_error"] = number_or_null(r.max_error);
+  j["trials"] = r.trials.run;
+  j["max_error"] = number_or_null(r.trials.max_error);
   j["seconds"] = number_or_null(r.seconds);
   j["counterexample"] = r.counter ? inputs_json(r.counter->inputs) : json(nullptr);
   if (r.residual.empty()) {
@@ -196,18 +198,16 @@ json result_json(const report& rep, const result& r) {
     j["residual"] = r.residual;
   }
   j["condition"] = optional_string(r.condition);
-  j["message"] = optional_string(r.message);
+  std::string const message = message_of(r);
+  j["message"] = message.empty() ? json(nullptr) : json(message);
   j["limit"] = optional_string(r.limit);
   // Additions.
   j["statement"] = r.statement;
-  j["evidence"] = r.evidence();
-  j["skipped"] = r.skipped;
+  j["evidence"] = evidence_line(r);
+  j["skipped"] = r.trials.skipped;
   j["location"] = r.diagnostic ? location_json(*r.diagnostic) : json(nullptr);
   j["diagnostic"] = r.diagnostic ? json(lang::render(*r.diagnostic)) : json(nullptr);
-  j["condition_factors"] = json::array();
-  for (const auto& f : r.condition_factors)
-    j["condition_factors"].push_back(
-        {{"text", f.text}, {"terms", f.terms}, {"reading", f.reading.empty() ? json(nullptr) : json(f.reading)}});
+  j["condition_factors"] = json(nlohmann::json(r.condition_factors));
   if (r.counter) {
     j["first_found"] = inputs_json(r.counter->first_found);
     j["difference"] = r.counter->difference;
@@ -223,6 +223,12 @@ json result_json(const report& rep, const result& r) {
   std::string const replay = replay_of(rep, r);
   j["replay"] = r.counter && !r.counter->replay.empty() ? json(r.counter->replay) : json(nullptr);
   j["replay_command"] = replay.empty() ? json(nullptr) : json(replay);
+  // The evidence as data, every figure a number (proofs/evidence_json.hpp).
+  j["record"] = json{{"method", name_of(r.how)},
+                     {"trials", json(nlohmann::json(r.trials))},
+                     {"exact_points", r.points ? json(nlohmann::json(*r.points)) : json(nullptr)},
+                     {"steps", json(nlohmann::json(r.steps))},
+                     {"failure", r.failure ? json(nlohmann::json(*r.failure)) : json(nullptr)}};
   return j;
 }
 
@@ -237,7 +243,7 @@ std::string seconds_attr(double s) {
 
 /// The text of a testcase: the evidence, then the first-found inputs and the replay command.
 std::string case_text(const report& rep, const result& r) {
-  std::string text = r.evidence();
+  std::string text = evidence_line(r);
   if (r.diagnostic) text += "\n" + source_excerpt(*r.diagnostic);
   if (r.counter && r.got != verdict::refuted) text += "\ncounterexample: " + format_counterexample(*r.counter);
   if (r.counter && !format_sides(*r.counter).empty()) text += "\n" + format_sides(*r.counter);
@@ -374,7 +380,8 @@ void write_junit(std::ostream& out, const report& rep) {
           << "\" time=\"" << seconds_attr(r->seconds) << "\">\n";
       std::string const text = xml_escape(case_text(rep, *r));
       if (r->got == verdict::error) {
-        std::string const message = r->message ? *r->message : std::string("error");
+        std::string message = message_of(*r);
+        if (message.empty()) message = "error";
         out << "      <error message=\"" << xml_escape(message, true) << "\" type=\"error\">" << text << "</error>\n";
       } else if (!r->ok()) {
         std::string const message = std::string("expected ") + to_string(r->expected) + ", got " + to_string(r->got);

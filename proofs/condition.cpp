@@ -3,7 +3,6 @@
 
 #include "proofs/definite.hpp"
 #include "proofs/roots.hpp"
-#include "proofs/shrink.hpp"
 #include "proofs/sides.hpp"
 #include "proofs/variety.hpp"
 #include "symbolic/certified.hpp"
@@ -118,15 +117,6 @@ std::optional<GiNaC::exmap> project(const identity& id, const std::vector<ex>& e
     ++k;
   }
   return point_on(equations, input_symbols(id), [&](const ex& s) { return from_trial.at(s); });
-}
-
-counterexample counterexample_at(const identity& id, const exact_sample& s) {
-  point const all = as_point(id, s.values);
-  std::vector<std::string> const used = used_inputs(id);
-  point shown;
-  for (const auto& v : all)
-    if (std::find(used.begin(), used.end(), v.name) != used.end()) shown.push_back(v);
-  return counterexample{shown, shown, s.value.difference, true, replay_token(id, all), s.value.sides};
 }
 
 }  // namespace mathc::proofs

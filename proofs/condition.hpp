@@ -38,8 +38,4 @@ std::vector<exact_sample> samples(const identity& id, std::uint64_t seed, std::s
 /// one per equation, solved for. Nullopt when no real solution is there.
 std::optional<GiNaC::exmap> project(const identity& id, const std::vector<GiNaC::ex>& equations, const point& p);
 
-/// An exact counterexample at `s` (which must be defined and not 0): the inputs `id` uses, exact texts where a
-/// value is not a double, the exact difference, a replay token of the nearest doubles.
-counterexample counterexample_at(const identity& id, const exact_sample& s);
-
 }  // namespace mathc::proofs

@@ -5,23 +5,23 @@
 // counterexample that disagree are an error, never a verdict. What each verdict means: docs/verdicts.md.
 #pragma once
 
-#include "proofs/evidence.hpp"
+#include "proofs/exact_points.hpp"
+#include "proofs/gather.hpp"
 #include "proofs/options.hpp"
 #include "proofs/prove.hpp"
 #include "proofs/suite.hpp"
 #include "proofs/verdict.hpp"
 
 #include <optional>
-#include <string>
 
 namespace mathc::proofs {
 
 /// The verdict of `id`, computed from what the stages before found and nothing else. `pr` is empty when the proof
-/// did not finish or, replaying, was not run; `points` are exact_points() of the same evidence and proof.
+/// did not finish or, replaying, was not run; `points` are draw_exact_points() of the same evidence and proof.
 result judge(const identity& id, const run_options& options, numeric_evidence ev, const std::optional<proof>& pr,
              const std::optional<random_evaluation>& points, double seconds);
 
-/// An `error` verdict for `id`, saying `why`.
-result failed(const identity& id, const std::string& why, double seconds);
+/// An `error` verdict for `id`, for `why`.
+result failed(const identity& id, failure why, double seconds);
 
 }  // namespace mathc::proofs

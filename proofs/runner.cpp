@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// proofs/runner.cpp: each identity decided in a worker process, by the stages gather (proofs/evidence.hpp),
-// prove (proofs/prove.hpp) and judge (proofs/judge.hpp), under the run's limits; interruptions stop the workers.
+// proofs/runner.cpp: each identity decided in a worker process, by the stages gather (proofs/gather.hpp), prove
+// (proofs/prove.hpp), exact points (proofs/exact_points.hpp) and judge (proofs/judge.hpp), under the run's limits;
+// interruptions stop the workers.
 #include "proofs/runner.hpp"
 
 #include "core/lang/error.hpp"
-#include "proofs/evidence.hpp"
+#include "proofs/gather.hpp"
 #include "proofs/judge.hpp"
 #include "proofs/prove.hpp"
 #include "proofs/wire.hpp"
@@ -65,21 +66,21 @@ result decide_stages(const identity& id, const run_options& options, stages whic
     numeric_evidence ev = gather(id, options);
     if (options.replay) return judge(id, options, std::move(ev), std::nullopt, std::nullopt, seconds_since(start));
     if (which == stages::without_proof) {
-      auto const points = exact_points(id, options, ev, std::nullopt);
+      auto const points = draw_exact_points(id, options, ev, std::nullopt);
       return judge(id, options, std::move(ev), std::nullopt, points, seconds_since(start));
     }
     if (provisional) provisional(judge(id, options, ev, std::nullopt, std::nullopt, seconds_since(start)));
     std::optional<proof> const pr = prove(id, options.max_terms);
-    auto const points = exact_points(id, options, ev, pr);
+    auto const points = draw_exact_points(id, options, ev, pr);
     return judge(id, options, std::move(ev), pr, points, seconds_since(start));
   } catch (const std::bad_alloc&) {
     throw;  // the worker reports it as the memory limit
   } catch (const lang::located_error& e) {
-    result r = failed(id, e.what(), seconds_since(start));
+    result r = failed(id, {failure::kind::evaluation, e.what(), {}}, seconds_since(start));
     r.diagnostic = lang::diagnostic_of(id.file, e);
     return r;
   } catch (const std::exception& e) {
-    return failed(id, message_of(e), seconds_since(start));
+    return failed(id, {failure::kind::evaluation, message_of(e), {}}, seconds_since(start));
   }
 }
 
@@ -109,15 +110,15 @@ class signal_watch {
   struct sigaction old_int_ {}, old_term_ {};
 };
 
-/// A persistent worker: forked once, it decides identity after identity, each sent to it by index. It is replaced
-/// when an identity times out, runs out of memory or kills it.
 /// An identity whose proof broke a limit, waiting for a worker to draw its exact random points.
 struct follow_up {
   std::size_t index;
   std::string why;  ///< the limit the proof broke
-  result stopped;   ///< the verdict without them, `why` in its message
+  result stopped;   ///< the verdict without them, `why` its first step
 };
 
+/// A persistent worker: forked once, it decides identity after identity, each sent to it by index. It is replaced
+/// when an identity times out, runs out of memory or kills it.
 struct slot {
   worker process;
   std::optional<std::size_t> index;  ///< the identity it is deciding; none while it waits
@@ -125,7 +126,7 @@ struct slot {
 };
 
 /// The result of `id` from its worker's messages: the final one, else the provisional one with `why` the work
-/// stopped in front of its message, else an error saying why.
+/// stopped as its first step, else an error saying why.
 result from_messages(const identity& id, const std::vector<std::string>& messages, const std::string& why,
                      bool stopped, double seconds) {
   std::optional<result> last;
@@ -138,11 +139,11 @@ result from_messages(const identity& id, const std::vector<std::string>& message
       if (last->diagnostic) last->diagnostic->file = id.file;
     }
   } catch (const std::exception& e) {
-    return failed(id, e.what(), seconds);
+    return failed(id, {failure::kind::stopped, e.what(), {}}, seconds);
   }
   if (!stopped && last && final) return *last;
-  if (!last) return failed(id, why, seconds);
-  last->message = why + (last->message ? "; " + *last->message : "");
+  if (!last) return failed(id, {failure::kind::stopped, why, {}}, seconds);
+  last->steps.insert(last->steps.begin(), step::stopped{why});
   last->seconds = seconds;
   return *last;
 }

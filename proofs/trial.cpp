@@ -140,7 +140,7 @@ class condition_solver {
                               degree == 2 ? g.coeff(symbols_[k].symbol, 2) : GiNaC::ex(0)}});
         }
         if (ways.empty()) {
-          note_ = "the condition could not be solved for any input component, so the trials could not be drawn on it";
+          usable_ = false;  // for no input component: no trial can be drawn on it
           return;
         }
         equations_.push_back(std::move(ways));
@@ -148,8 +148,7 @@ class condition_solver {
       }
   }
 
-  const std::string& note() const { return note_; }
-  bool usable() const { return note_.empty(); }
+  bool usable() const { return usable_; }
 
   /// Moves `p` onto the condition; false when no component gives a real solution there.
   bool satisfy(point& p) const {
@@ -244,7 +243,7 @@ class condition_solver {
   std::vector<component_ref> symbols_;
   std::vector<std::vector<solvable>> equations_;
   std::vector<GiNaC::ex> polynomials_;  ///< the equations themselves, g = 0
-  std::string note_;
+  bool usable_ = true;
   mutable bool flip_ = false;  ///< which root of a quadratic the next solution takes
 };
 
@@ -354,7 +353,7 @@ trial_outcome run_trials(const identity& id, std::size_t count, std::uint64_t se
   if (id.given_lhs) {
     condition.emplace(id);
     if (!condition->usable()) {
-      out.note = condition->note();
+      out.record.condition_unsolvable = true;
       return out;
     }
   }
@@ -387,17 +386,16 @@ trial_outcome run_trials(const identity& id, std::size_t count, std::uint64_t se
     for (Eigen::Index t = 0; t < drawn; ++t) {
       const point_check& c = checks[static_cast<std::size_t>(t)];
       if (c.outcome == check::undefined) {
-        ++out.skipped;
-        if (out.skip_reason.empty()) out.skip_reason = c.reason;
+        ++out.record.skipped;
+        if (out.record.skip_reason.empty()) out.record.skip_reason = c.reason;
         continue;
       }
-      ++out.trials;
-      if (c.outcome == check::holds) out.max_error = std::max(out.max_error, c.error);
+      ++out.record.run;
+      if (c.outcome == check::holds) out.record.max_error = std::max(out.record.max_error, c.error);
       else if (out.failures.size() < 8) out.failures.push_back(point_at(inputs, batch, t));
     }
   }
-  if (unsatisfiable)
-    out.note = std::to_string(unsatisfiable) + " drawn inputs had no real solution of the condition and were not used";
+  out.record.unsatisfiable = unsatisfiable;
   return out;
 }
 

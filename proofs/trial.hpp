@@ -37,12 +37,8 @@ struct point_check {
 point_check check_at(const identity& id, const point& p);
 
 struct trial_outcome {
-  std::size_t trials = 0;   ///< points where the identity was defined
-  std::size_t skipped = 0;  ///< points where it was not (division by zero, not invertible, no triangle)
-  std::string skip_reason;  ///< the first such reason
-  double max_error = 0;     ///< over the points where it held
+  trial_record record;          ///< what a verdict reports of them
   std::vector<point> failures;  ///< the first few points where it failed, in the order found
-  std::string note;         ///< e.g. that the condition could not be satisfied
 };
 
 /// `count` random trials drawn from `seed`. Errors that do not depend on the inputs are thrown.

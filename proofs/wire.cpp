@@ -3,6 +3,7 @@
 #include "proofs/wire.hpp"
 
 #include "core/lang/error.hpp"
+#include "proofs/evidence_json.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -30,12 +31,6 @@ json inputs_json(const std::vector<input_value>& inputs) {
   return out;
 }
 
-json factors_json(const std::vector<condition_factor>& factors) {
-  json out = json::array();
-  for (const auto& f : factors) out.push_back({{"text", f.text}, {"terms", f.terms}, {"reading", f.reading}});
-  return out;
-}
-
 std::vector<input_value> inputs_from(const json& j) {
   std::vector<input_value> out;
   for (const auto& v : j) {
@@ -55,14 +50,15 @@ std::string serialize(const result& r) {
          {"statement", r.statement},
          {"expected", static_cast<int>(r.expected)},
          {"got", static_cast<int>(r.got)},
+         {"how", r.how},
          {"trials", r.trials},
-         {"skipped", r.skipped},
-         {"max_error", number(r.max_error)},
          {"seconds", number(r.seconds)},
          {"residual", r.residual},
-         {"condition_factors", factors_json(r.condition_factors)}};
+         {"condition_factors", r.condition_factors},
+         {"steps", r.steps}};
+  if (r.points) j["points"] = *r.points;
   if (r.condition) j["condition"] = *r.condition;
-  if (r.message) j["message"] = *r.message;
+  if (r.failure) j["failure"] = *r.failure;
   // The place only: the receiver has the identity, and with it the file.
   if (r.diagnostic)
     j["diagnostic"] = {{"message", r.diagnostic->message}, {"offset", r.diagnostic->span.offset},
@@ -92,16 +88,15 @@ result deserialize(const std::string& text) {
       throw error("unknown verdict");
     r.expected = static_cast<expectation>(expected);
     r.got = static_cast<verdict>(got);
-    r.trials = j.at("trials").get<std::size_t>();
-    r.skipped = j.at("skipped").get<std::size_t>();
-    r.max_error = number_from(j.at("max_error"));
+    r.how = j.at("how").get<method>();
+    r.trials = j.at("trials").get<trial_record>();
     r.seconds = number_from(j.at("seconds"));
     r.residual = j.at("residual").get<std::vector<std::string>>();
-    for (const json& f : j.at("condition_factors"))
-      r.condition_factors.push_back(
-          {f.at("text").get<std::string>(), f.at("terms").get<std::size_t>(), f.at("reading").get<std::string>()});
+    r.condition_factors = j.at("condition_factors").get<std::vector<condition_factor>>();
+    r.steps = j.at("steps").get<std::vector<proof_step>>();
+    if (j.contains("points")) r.points = j.at("points").get<exact_points>();
     if (j.contains("condition")) r.condition = j.at("condition").get<std::string>();
-    if (j.contains("message")) r.message = j.at("message").get<std::string>();
+    if (j.contains("failure")) r.failure = j.at("failure").get<proofs::failure>();
     if (j.contains("diagnostic")) {
       const json& d = j.at("diagnostic");
       r.diagnostic = lang::diagnostic{d.at("message").get<std::string>(), nullptr,
@@ -118,7 +113,7 @@ result deserialize(const std::string& text) {
                           s.at(4).get<texts>()};
     }
     return r;
-  } catch (const json::exception& e) {
+  } catch (const std::exception& e) {  // json::exception, or an unknown name
     throw error(std::string("a worker sent back something that is not a result: ") + e.what());
   }
 }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// tests/cli/report_test.cpp: tests cli/report.hpp and result::evidence() on hand-built results: the text
+// tests/cli/report_test.cpp: tests cli/report.hpp and cli/evidence_text.hpp on hand-built results: the text
 // report with and without colour, the JSON report's documented fields and types, the JUnit report as XML.
+#include "cli/evidence_text.hpp"
 #include "cli/report.hpp"
 
 #include "tests/proofs/fixtures.hpp"
@@ -72,30 +73,31 @@ TEST_CASE("verdicts meet expectations as docs/verdicts.md states", "[proofs][ver
 
 TEST_CASE("evidence is one line per verdict", "[proofs][verdict][evidence]") {
   auto const results = test::sample_results();
-  CHECK(find(results, "transform").evidence() == "proved");
-  CHECK(find(results, "equal_norms").evidence() == "proved where sumsq(A1) == sumsq(A2)");
-  CHECK(find(results, "associative").evidence() == "refuted: U=[1 0 0 0] V=[0 1 0 0] S=[0 1 0 0] gives lhs - rhs = [2 0 0 0]");
-  CHECK(find(results, "bogus").evidence() == "refuted: A=[1+2i 0 -1i 3] z=1i k=2 gives lhs - rhs = [-2+i 0 0 0]");
-  CHECK(find(results, "formula").evidence() == "conditional: holds when U3 = 0");
-  CHECK(find(results, "qinv").evidence() ==
+  CHECK(cli::evidence_line(find(results, "transform")) == "proved");
+  CHECK(cli::evidence_line(find(results, "equal_norms")) == "proved where sumsq(A1) == sumsq(A2)");
+  CHECK(cli::evidence_line(find(results, "associative")) == "refuted: U=[1 0 0 0] V=[0 1 0 0] S=[0 1 0 0] gives lhs - rhs = [2 0 0 0]");
+  CHECK(cli::evidence_line(find(results, "bogus")) == "refuted: A=[1+2i 0 -1i 3] z=1i k=2 gives lhs - rhs = [-2+i 0 0 0]");
+  CHECK(cli::evidence_line(find(results, "formula")) == "conditional: holds when U3 = 0");
+  CHECK(cli::evidence_line(find(results, "qinv")) ==
         "numeric: no counterexample in 1000 trials, not proved (timed out after 10 s)");
-  CHECK(find(results, "det").evidence() == "error: division by zero on all 1000 trials");
+  CHECK(cli::evidence_line(find(results, "det")) == "error: undefined at every input tried; skipped 1000 inputs where it is undefined: division by zero");
 
   SECTION("a note of the runner's follows the evidence") {
     auto p = find(results, "transform");
-    p.skipped = 26;
-    p.message = "skipped 26 inputs where it is undefined: unitV: [0 0 0 0] has magnitude 0";
-    CHECK(p.evidence() == "proved (skipped 26 inputs where it is undefined: unitV: [0 0 0 0] has magnitude 0)");
+    p.trials.skipped = 26;
+    p.trials.skip_reason = "unitV: [0 0 0 0] has magnitude 0";
+    CHECK(cli::evidence_line(p) == "proved (skipped 26 inputs where it is undefined: unitV: [0 0 0 0] has magnitude 0)");
   }
   SECTION("a counterexample not checked exactly says so") {
     auto r = find(results, "associative");
     r.counter->exact = false;
-    CHECK(r.evidence() == "refuted: U=[1 0 0 0] V=[0 1 0 0] S=[0 1 0 0] gives lhs - rhs = [2 0 0 0] (not checked exactly)");
+    CHECK(cli::evidence_line(r) == "refuted: U=[1 0 0 0] V=[0 1 0 0] S=[0 1 0 0] gives lhs - rhs = [2 0 0 0] (not checked exactly)");
   }
   SECTION("an error without a reason still reads as one") {
     auto r = find(results, "det");
-    r.message.reset();
-    CHECK(r.evidence() == "error: unknown reason");
+    r.failure.reset();
+    r.trials.skipped = 0;
+    CHECK(cli::evidence_line(r) == "error: unknown reason");
   }
 }
 
@@ -303,7 +305,7 @@ TEST_CASE("the JSON report has every documented field with its type", "[proofs][
     CHECK(doc["results"][0]["replay"].is_null());
   }
   SECTION("a non-finite error is null rather than invalid JSON") {
-    rep.results[0].max_error = std::numeric_limits<double>::infinity();
+    rep.results[0].trials.max_error = std::numeric_limits<double>::infinity();
     std::ostringstream again;
     cli::write_json(again, rep);
     CHECK(json::parse(again.str())["results"][0]["max_error"].is_null());
@@ -358,7 +360,7 @@ TEST_CASE("the JUnit report is XML with a testcase per identity", "[proofs][repo
     auto const* det = suites[3]->all("testcase")[1];
     auto const* error = det->first("error");
     REQUIRE(error != nullptr);
-    CHECK(error->attr("message") == "division by zero on all 1000 trials");
+    CHECK(error->attr("message") == "undefined at every input tried; skipped 1000 inputs where it is undefined: division by zero");
     CHECK(det->first("failure") == nullptr);
   }
   SECTION("the seed is a property") {
@@ -369,7 +371,9 @@ TEST_CASE("the JUnit report is XML with a testcase per identity", "[proofs][repo
   SECTION("names and messages are escaped") {
     auto nasty = rep;
     nasty.results[6].name = "a<b>&\"c'";
-    nasty.results[6].message = std::string("line 1\nline 2 <&> \"q\" \x01 end");
+    nasty.results[6].trials.skipped = 0;
+    nasty.results[6].failure = proofs::failure{proofs::failure::kind::evaluation, {}, {}};
+    nasty.results[6].failure->detail = std::string("line 1\nline 2 <&> \"q\" \x01 end");
     std::ostringstream again;
     cli::write_junit(again, nasty);
     auto const reread = test::parse_xml(again.str());

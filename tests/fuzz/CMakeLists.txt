@@ -8,6 +8,6 @@ target_link_options(fuzz_language PRIVATE -fsanitize=fuzzer)
 
 # fuzz_engine: bytes as choices that build a well-formed suite, decided in-process by the engine's stages.
 add_executable(fuzz_engine fuzz_engine.cpp)
-target_link_libraries(fuzz_engine PRIVATE mathc::proofs)
+target_link_libraries(fuzz_engine PRIVATE mathc::cli)
 mathc_setup_target(fuzz_engine)
 target_link_options(fuzz_engine PRIVATE -fsanitize=fuzzer)

@@ -15,10 +15,12 @@
 // their suite. MATHC_FUZZ_ENGINE_PRINT=1 prints each suite, the time of each stage and each verdict to stderr (to read
 // a reproducer); MATHC_FUZZ_ENGINE_SUITE=FILE.mcv (with MATHC_FUZZ_ENGINE_DEFINITIONS=FILE) decides that suite
 // instead of a generated one, to reduce a finding by hand: `MATHC_FUZZ_ENGINE_SUITE=x.mcv fuzz_engine /dev/null`.
+#include "cli/evidence_text.hpp"
 #include "core/lang/definitions.hpp"
 #include "core/lang/diagnostic.hpp"
 #include "core/lang/error.hpp"
-#include "proofs/evidence.hpp"
+#include "proofs/exact_points.hpp"
+#include "proofs/gather.hpp"
 #include "proofs/judge.hpp"
 #include "proofs/options.hpp"
 #include "proofs/prove.hpp"
@@ -677,8 +679,7 @@ void log_soft(const char* what, const proofs::result& r) {
   static const char* const path = std::getenv("MATHC_FUZZ_ENGINE_LOG");
   if (!path || !current) return;
   if (FILE* f = std::fopen(path, "a")) {
-    std::fprintf(f, "=== %s: %s %s\n%s", what, proofs::to_string(r.got), r.evidence().c_str(),
-                 r.message ? ("    " + *r.message + "\n").c_str() : "");
+    std::fprintf(f, "=== %s: %s\n", what, cli::evidence_line(r).c_str());
     if (!current->definitions.empty()) std::fprintf(f, "--- definitions\n%s", current->definitions.c_str());
     std::fprintf(f, "--- suite\n%s\n", current->suite.c_str());
     std::fclose(f);
@@ -688,22 +689,21 @@ void log_soft(const char* what, const proofs::result& r) {
 bool const print_results = std::getenv("MATHC_FUZZ_ENGINE_PRINT") != nullptr;
 
 void describe(const char* what, const proofs::result& r) {
-  std::fprintf(stderr, "%s: %s (%zu trials, %zu skipped)%s%s%s%s\n", what, r.evidence().c_str(), r.trials, r.skipped,
-               r.message ? "\n    " : "", r.message ? r.message->c_str() : "", r.counter ? "\n    replay: " : "",
-               r.counter ? r.counter->replay.c_str() : "");
+  std::fprintf(stderr, "%s: %s (%zu trials, %zu skipped)%s%s\n", what, cli::evidence_line(r).c_str(), r.trials.run,
+               r.trials.skipped, r.counter ? "\n    replay: " : "", r.counter ? r.counter->replay.c_str() : "");
 }
 
 /// The formatting a report applies to a result.
 void format(const proofs::result& r) {
-  (void)r.evidence();
-  (void)proofs::evidence_detail(r);
+  (void)cli::evidence_line(r);
+  (void)cli::message_of(r);
   (void)proofs::qualified_name(r);
   if (r.counter) {
-    (void)proofs::format_counterexample(*r.counter);
-    (void)proofs::format_sides(*r.counter);
-    (void)proofs::format_inputs(r.counter->inputs);
+    (void)cli::format_counterexample(*r.counter);
+    (void)cli::format_sides(*r.counter);
+    (void)cli::format_inputs(r.counter->inputs);
   }
-  if (r.condition) (void)proofs::shown_condition(r);
+  if (r.condition) (void)cli::shown_condition(r);
   if (r.diagnostic) (void)lang::render(*r.diagnostic);
 }
 
@@ -727,7 +727,7 @@ proofs::result decide(const proofs::identity& id, const proofs::run_options& opt
     (void)proofs::deserialize(proofs::serialize(provisional));
     std::optional<proofs::proof> const pr = proofs::prove(id, options.max_terms);
     lap("prove");
-    auto const points = proofs::exact_points(id, options, ev, pr);
+    auto const points = proofs::draw_exact_points(id, options, ev, pr);
     lap("exact_points");
     return proofs::judge(id, options, std::move(ev), pr, points, 0);
   } catch (const lang::located_error& e) {
@@ -780,8 +780,7 @@ void decide_all(const generated& g) {
     std::string const line = proofs::serialize(r);
     proofs::result const back = proofs::deserialize(line);
     if (proofs::serialize(back) != line) log_soft("WIRE (serialize . deserialize is not the identity)", r);
-    if (r.message && r.message->find("the symbolic proof and the exact counterexample disagree") != std::string::npos)
-      log_soft("DISAGREE", r);
+    if (r.failure && r.failure->what == proofs::failure::kind::proof_contradicted) log_soft("DISAGREE", r);
     if (k < g.sound.size() && g.sound[k] && (r.got == proofs::verdict::refuted || r.got == proofs::verdict::conditional))
       log_soft("ORACLE (a sound rewrite refuted)", r);
     // A counterexample replayed from its token, as `run --replay` does.

@@ -26,7 +26,10 @@ result decide_one(const std::string& vars, const std::string& identity, std::siz
   return decide(s.identities[0], options);
 }
 
-bool mentions(const result& r, const std::string& text) { return r.message && r.message->find(text) != std::string::npos; }
+/// Whether `r` failed in evaluation with the evaluator's message containing `text`.
+bool evaluation_failed(const result& r, const std::string& text) {
+  return r.failure && r.failure->what == failure::kind::evaluation && r.failure->detail.find(text) != std::string::npos;
+}
 
 }  // namespace
 
@@ -60,7 +63,7 @@ TEST_CASE("an index is an integer exactly, or a located error", "[proofs][consta
   // 1 + 1e-20 is not an integer, though its double is 1.
   result const near = decide_one("U : quat", "U(1 + 1e-20) == U(1)");
   CHECK(near.got == verdict::error);
-  CHECK(mentions(near, "is not an integer"));
+  CHECK(evaluation_failed(near, "is not an integer"));
   REQUIRE(near.diagnostic);
   CHECK(near.diagnostic->where().line == 3);
   CHECK(near.diagnostic->where().column == 13);  // after `holds it: U(`
@@ -102,7 +105,8 @@ TEST_CASE("real points of conditions of a lower dimension are found", "[proofs][
   CHECK(decide_one("U : quat", "U*x0 == U given U(3)*(cos(1)^2 + sin(1)^2 - 1) == 0").got == verdict::refuted);
   result const none = decide_one("k : real", "k == 7 given k*(sqrt(3 + 2*sqrt(2)) - 1 - sqrt(2)) == 1");
   CHECK(none.got == verdict::error);
-  CHECK(mentions(none, "no real solution"));
+  REQUIRE(none.failure);
+  CHECK(none.failure->what == failure::kind::condition_without_real_points);
 }
 
 TEST_CASE("a root factor of a residual gives its polynomial condition", "[proofs][constants]") {
@@ -146,7 +150,7 @@ TEST_CASE("a condition linear in a root is solved for it; trials on a sphere kee
   // it, not thrown away.
   result const sphere = decide_one("U : quat", "U^U° == x0 given sumsq(U) == 1", 1000);
   CHECK(sphere.got == verdict::proved);
-  CHECK(sphere.trials >= 800);
+  CHECK(sphere.trials.run >= 800);
 }
 
 TEST_CASE("sums of squares as conditions are the zeros of each square", "[proofs][given]") {

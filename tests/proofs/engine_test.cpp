@@ -10,6 +10,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
 #include <memory>
 
 using namespace mathc;
@@ -37,8 +39,8 @@ std::vector<std::complex<double>> quat(double a, double b, double c, double d) {
 TEST_CASE("a true identity is proved, with its trials", "[proofs][engine]") {
   result const r = decide_one("vars U V : quat\nholds transform: U*V == (x0*V)^(U*x0)\n");
   CHECK(r.got == verdict::proved);
-  CHECK(r.trials == 300);
-  CHECK(r.max_error < 1e-14);
+  CHECK(r.trials.run == 300);
+  CHECK(r.trials.max_error < 1e-14);
   CHECK_FALSE(r.counter);
 }
 
@@ -95,14 +97,13 @@ TEST_CASE("a condition is the factor whose vanishing makes it hold", "[proofs][e
     REQUIRE(s.condition_factors.size() == 1);
     CHECK(s.condition_factors[0].terms == 8);
     CHECK(s.condition_factors[0].reading == "sumsq(A1) - sumsq(A2)");
-    CHECK(shown_condition(s) == "sumsq(A1) - sumsq(A2) = 0");
   }
 }
 
 TEST_CASE("given: proved where the condition holds, trials drawn on it", "[proofs][engine][given]") {
   result const r = decide_one("vars Bn : quat\nholds planar: Bn*x0 == Bn given Bn(3) == 0\n");
   CHECK(r.got == verdict::proved);
-  CHECK(r.trials == 300);  // every trial was moved onto Bn(3) = 0, so none failed
+  CHECK(r.trials.run == 300);  // every trial was moved onto Bn(3) = 0, so none failed
   CHECK_FALSE(r.counter);
   result const q = decide_one("vars A : cquat\nholds left: qinv(A)^A == x0 given sumsq(real(A)) == sumsq(imag(A))\n");
   CHECK(q.got == verdict::proved);
@@ -142,9 +143,8 @@ TEST_CASE("the tolerance scales with the values compared", "[proofs][trial]") {
 TEST_CASE("undefined inputs are skipped and counted; undefined everywhere is an error", "[proofs][engine]") {
   result const r = decide_one("vars U : quat\nholds inv: qinv(U)^U == x0\n", 1000);
   CHECK(r.got == verdict::proved);
-  CHECK(r.skipped > 0);  // zero quaternions are drawn on purpose
-  REQUIRE(r.message);
-  CHECK_THAT(*r.message, Catch::Contains("is not invertible"));
+  CHECK(r.trials.skipped > 0);  // zero quaternions are drawn on purpose
+  CHECK_THAT(r.trials.skip_reason, Catch::Contains("is not invertible"));  // the evaluator's reason
   result const e = decide_one("vars U : quat\nholds never: U/0 == U\n");
   CHECK(e.got == verdict::error);
 }
@@ -157,7 +157,8 @@ TEST_CASE("a replay token goes straight to its inputs", "[proofs][engine][replay
   options.replay = r.counter->replay;
   result const again = decide(s.identities[0], options);
   CHECK(again.got == verdict::refuted);
-  CHECK(again.trials == 1);
+  CHECK(again.trials.run == 1);
+  CHECK(again.how == method::replay);
   REQUIRE(again.counter);
   CHECK(again.counter->difference == r.counter->difference);
   options.replay = "U=1,2";
@@ -167,11 +168,14 @@ TEST_CASE("a replay token goes straight to its inputs", "[proofs][engine][replay
 TEST_CASE("errors that do not depend on the inputs", "[proofs][engine]") {
   result const shape = decide_one("vars U : quat\nholds shapes: U == [1 2 3]\n");
   CHECK(shape.got == verdict::error);
-  REQUIRE(shape.message);
-  CHECK_THAT(*shape.message, Catch::Contains("different shapes: 1x4 and 1x3"));
+  REQUIRE(shape.failure);
+  CHECK(shape.failure->what == failure::kind::evaluation);
+  CHECK_THAT(shape.failure->detail, Catch::Contains("different shapes: 1x4 and 1x3"));  // the evaluator's message
+  CHECK(shape.how == method::none);
   result const undefined = decide_one("vars U : quat\nholds name: U == W\n");
   CHECK(undefined.got == verdict::error);
-  CHECK_THAT(*undefined.message, Catch::Contains("undefined name 'W'"));
+  REQUIRE(undefined.failure);
+  CHECK_THAT(undefined.failure->detail, Catch::Contains("undefined name 'W'"));
 }
 
 TEST_CASE("the number of jobs does not change the results", "[proofs][runner]") {
@@ -190,7 +194,7 @@ TEST_CASE("the number of jobs does not change the results", "[proofs][runner]") 
     CAPTURE(a[k].name);
     CHECK(a[k].got == b[k].got);
     CHECK(a[k].trials == b[k].trials);
-    CHECK(a[k].max_error == b[k].max_error);
+    CHECK(a[k].trials.max_error == b[k].trials.max_error);
     CHECK(a[k].condition == b[k].condition);
     CHECK(a[k].counter.has_value() == b[k].counter.has_value());
     if (a[k].counter && b[k].counter) CHECK(a[k].counter->replay == b[k].counter->replay);
@@ -213,9 +217,18 @@ TEST_CASE("an expansion too large is stopped at --max-terms: exact random points
   options.trials = 50;
   result const chain = decide(s.identities[0], options);
   CHECK(chain.got == verdict::numeric);  // never proved: no proof was tried
-  REQUIRE(chain.message);
-  CHECK_THAT(*chain.message, Catch::Contains("holds at 8 exact random points of [-1000, 1000], error probability <= (12/2001)^8"));
-  CHECK_THAT(*chain.message, Catch::Contains("not expanded past --max-terms 100000 terms (its residual is estimated at about 8.39e+06)"));
+  CHECK(chain.how == method::exact_points);
+  REQUIRE(chain.points);
+  CHECK(chain.points->points == 8);
+  CHECK(chain.points->range == 1000);
+  CHECK(chain.points->degree == 12u);  // 12 quaternions, each of degree 1
+  CHECK(chain.points->error_probability() == Approx(std::pow(12.0 / 2001, 8)));
+  auto const* declined = chain.find_step<step::declined>();
+  REQUIRE(declined);
+  CHECK(declined->why == step::declined::reason::too_large);
+  CHECK(declined->max_terms == 100000);
+  REQUIRE(declined->estimated_terms);
+  CHECK(*declined->estimated_terms == Approx(8.39e6).epsilon(0.01));
   CHECK(decide(s.identities[1], options).got == verdict::refuted);
 }
 
@@ -230,11 +243,15 @@ TEST_CASE("a symbolic proof that runs too long is stopped, the numeric evidence 
   options.max_terms = 1e300;  // expand whatever the estimate
   std::vector<result> const r = run({&s.identities[0]}, options);
   CHECK(r[0].got == verdict::numeric);
-  CHECK(r[0].trials > 0);
-  REQUIRE(r[0].message);
-  CHECK_THAT(*r[0].message, Catch::Contains("timed out after"));
+  CHECK(r[0].trials.run > 0);
+  CHECK(r[0].limit);
+  CHECK(r[0].find_step<step::stopped>());
   // The second opinion: exact values at random points, with the Schwartz-Zippel bound.
-  CHECK_THAT(*r[0].message, Catch::Contains("exact random points of [-3200, 3200], error probability <= (64/6401)^"));
+  CHECK(r[0].how == method::exact_points);
+  REQUIRE(r[0].points);
+  CHECK(r[0].points->range == 3200);
+  CHECK(r[0].points->degree == 64u);
+  CHECK(r[0].points->set_size() == 6401);
 }
 
 TEST_CASE("suite syntax errors carry their place", "[proofs][suite]") {

@@ -27,8 +27,8 @@ inline proofs::result make_result(std::string suite, std::string name, std::stri
   r.statement = std::move(statement);
   r.expected = e;
   r.got = v;
-  r.trials = 1000;
-  r.max_error = 4.4e-16;
+  r.trials.run = 1000;
+  r.trials.max_error = 4.4e-16;
   r.seconds = 0.01;
   return r;
 }
@@ -88,13 +88,14 @@ inline std::vector<proofs::result> sample_results() {
   out.push_back(given);
 
   auto qinv = make_result("cquat", "qinv", "A^qinv(A) == x0", expectation::holds, verdict::numeric);
-  qinv.message = "timed out after 10 s";
+  qinv.steps.push_back(proofs::step::stopped{"timed out after 10 s"});
   out.push_back(qinv);
 
   auto det = make_result("cquat", "det", "det(A)/det(A) == 1", expectation::holds, verdict::error);
-  det.message = "division by zero on all 1000 trials";
-  det.trials = 0;
-  det.skipped = 1000;
+  det.failure = proofs::failure{proofs::failure::kind::undefined_everywhere, {}, {}};
+  det.trials.run = 0;
+  det.trials.skipped = 1000;
+  det.trials.skip_reason = "division by zero";
   out.push_back(det);
   return out;
 }

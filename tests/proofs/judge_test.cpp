@@ -5,6 +5,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <memory>
 
 using namespace mathc;
@@ -19,7 +20,7 @@ suite one_identity(const std::string& line) {
 
 numeric_evidence trials(std::size_t n) {
   numeric_evidence ev;
-  ev.trials.trials = n;
+  ev.trials.run = n;
   return ev;
 }
 
@@ -48,8 +49,8 @@ TEST_CASE("judge: the verdict from the evidence and the proof", "[proofs][judge]
     ev.counter = exact_counter();
     result const r = judge(id, options, ev, with(proof::status::zero), std::nullopt, 0);
     CHECK(r.got == verdict::error);
-    REQUIRE(r.message);
-    CHECK_THAT(*r.message, Catch::Contains("disagree"));
+    REQUIRE(r.failure);
+    CHECK(r.failure->what == failure::kind::proof_contradicted);
   }
   SECTION("a residual that is not 0 and an exact counterexample: refuted") {
     numeric_evidence ev = trials(100);
@@ -67,10 +68,13 @@ TEST_CASE("judge: the verdict from the evidence and the proof", "[proofs][judge]
   }
   SECTION("a proof that errs makes the verdict an error whatever the trials say") {
     proof p = with(proof::status::error);
-    p.message = "internal error: the second check disagreed";
+    p.failure = failure{failure::kind::unsound_proof, {}, {}};
+    p.counter = exact_counter();
     result const r = judge(id, options, trials(100), p, std::nullopt, 0);
     CHECK(r.got == verdict::error);
-    CHECK_THAT(*r.message, Catch::Contains("second check disagreed"));
+    CHECK(r.failure == p.failure);
+    REQUIRE(r.counter);  // the point the check found, for the report
+    CHECK(r.counter->difference == exact_counter().difference);
   }
   SECTION("undefined at every input, and no proof: an error") {
     numeric_evidence ev = trials(0);
@@ -78,20 +82,31 @@ TEST_CASE("judge: the verdict from the evidence and the proof", "[proofs][judge]
     ev.trials.skip_reason = "division by zero";
     result const r = judge(id, options, ev, with(proof::status::unknown), std::nullopt, 0);
     CHECK(r.got == verdict::error);
-    CHECK_THAT(*r.message, Catch::Contains("undefined at every input tried"));
+    REQUIRE(r.failure);
+    CHECK(r.failure->what == failure::kind::undefined_everywhere);
+    CHECK(r.trials.skip_reason == "division by zero");
   }
   SECTION("no proof finished: exact random points are the second opinion, and the verdict is numeric") {
-    random_evaluation const points{std::nullopt, 8, 2001, 2};
+    random_evaluation const points{std::nullopt, exact_points{8, 1000, false, 2}};
     result const r = judge(id, options, trials(100), std::nullopt, points, 0);
     CHECK(r.got == verdict::numeric);
-    CHECK_THAT(*r.message, Catch::Contains("holds at 8 exact random points of [-1000, 1000], error probability <= (2/2001)^8"));
+    CHECK(r.how == method::exact_points);
+    REQUIRE(r.points);
+    CHECK(r.points->points == 8);
+    CHECK(r.points->set_size() == 2001);
+    CHECK(r.points->error_probability() == Approx(std::pow(2.0 / 2001, 8)));
+  }
+  SECTION("a bound of degree 0 is taken as 1, and a bound never exceeds 1") {
+    CHECK(exact_points{8, 1000, false, 0}.error_probability() == Approx(std::pow(1.0 / 2001, 8)));
+    CHECK(exact_points{1, 1, false, 50}.error_probability() == 1.0);
+    CHECK_FALSE(exact_points{8, 1000, false, std::nullopt}.error_probability());
   }
   SECTION("no proof finished, and an exact random point differs: refuted") {
-    random_evaluation const points{exact_counter(), 3, 2001, std::nullopt};
+    random_evaluation const points{exact_counter(), exact_points{3, 1000, false, std::nullopt}};
     CHECK(judge(id, options, trials(100), std::nullopt, points, 0).got == verdict::refuted);
   }
   SECTION("a residual not shown 0, and exact random points find where: refuted") {
-    random_evaluation const points{exact_counter(), 1, 7, std::nullopt};
+    random_evaluation const points{exact_counter(), exact_points{1, 3, false, std::nullopt}};
     CHECK(judge(id, options, trials(100), with(proof::status::unknown), points, 0).got == verdict::refuted);
     CHECK(judge(id, options, trials(100), with(proof::status::unknown), std::nullopt, 0).got == verdict::numeric);
   }

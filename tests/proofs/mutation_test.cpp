@@ -32,7 +32,11 @@ std::shared_ptr<lang::source_file> read(const std::filesystem::path& path) {
 /// A point where the identity is defined (and on its condition) and LHS - RHS is not 0, from many draws.
 std::optional<std::string> exact_counterexample(const identity& id) {
   for (const auto& s : samples_on(id, condition_equations(id), 0xfa15e, 4, 60))
-    if (!s.value.zero) return format_inputs(counterexample_at(id, s).inputs);
+    if (!s.value.zero) {
+      std::ostringstream point;
+      for (const auto& [symbol, value] : s.values) point << symbol << "=" << value << " ";
+      return point.str();
+    }
   return std::nullopt;
 }
 

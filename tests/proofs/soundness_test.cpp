@@ -2,6 +2,7 @@
 // tests/proofs/soundness_test.cpp: verdicts that were once wrong, each with the outcome a careful person checks by
 // hand: no false proof, no condition that restates the identity or lies where it is undefined, no lost condition,
 // no vacuous pass, counterexamples exactly on the condition.
+#include "proofs/exact_points.hpp"
 #include "proofs/prove.hpp"
 #include "proofs/runner.hpp"
 
@@ -93,8 +94,8 @@ TEST_CASE("a condition with no real solution is an error, never a pass", "[proof
     result const r = decide_one(std::string("vars U : quat\nholds vacuous: U == x0 given ") + condition + "\n");
     CHECK(r.got == verdict::error);
     CHECK_FALSE(r.ok());
-    REQUIRE(r.message);
-    CHECK_THAT(*r.message, Catch::Contains("no real solution"));
+    REQUIRE(r.failure);
+    CHECK(r.failure->what == failure::kind::condition_without_real_points);
   }
 }
 
@@ -136,7 +137,8 @@ TEST_CASE("conditions are sets where the identity is defined and holds", "[proof
     result const r = decide_one("vars U V S : quat\nvars k : real\nfails big: k*(dot(U^V, S) - 1) == 0\n");
     CHECK(r.got == verdict::conditional);
     REQUIRE(r.condition_factors.size() == 2);
-    CHECK(r.evidence().find("a factor of 17 terms") != std::string::npos);
+    CHECK(std::any_of(r.condition_factors.begin(), r.condition_factors.end(),
+                      [](const condition_factor& f) { return f.terms == 17; }));  // the text report names it
     CHECK(r.condition->size() > 100);  // the JSON report and the baseline carry the whole of it
   }
 }
@@ -196,7 +198,7 @@ TEST_CASE("roots under a solved condition: no false proof, no false refutation",
 TEST_CASE("several conditions: `given P == Q and R == S`", "[proofs][soundness][given]") {
   result const both = decide_one("vars U V : quat\nholds eq: U == V given U(0) == V(0) and [U(1) U(2) U(3)] == [V(1) V(2) V(3)]\n");
   CHECK(both.got == verdict::proved);
-  CHECK(both.trials == 300);  // each trial solved onto both equations
+  CHECK(both.trials.run == 300);  // each trial solved onto both equations
   // Two of the four components agreeing does not make the quaternions equal: refuted exactly on both equations.
   result const two = decide_one("vars U V : quat\nholds eq: U == V given U(0) == V(0) and U(1) == V(1)\n");
   CHECK(two.got == verdict::refuted);
@@ -261,8 +263,9 @@ TEST_CASE("constants of undecided sign: no value is made up", "[proofs][soundnes
   SECTION("the sides of each equation after 'and' must have one shape") {
     result const r = decide_one("vars U : quat\nholds m: U(1) == 1 given U == 0 and 1 == [1 1 1 1]\n");
     CHECK(r.got == verdict::error);
-    REQUIRE(r.message);
-    CHECK_THAT(*r.message, Catch::Contains("shape"));
+    REQUIRE(r.failure);
+    CHECK(r.failure->what == failure::kind::evaluation);
+    CHECK_THAT(r.failure->detail, Catch::Contains("shape"));  // the evaluator's message
   }
   SECTION("trials on several equations stay on all of them") {
     result const r = decide_one("vars U : quat\nholds m: U(0) == 2 given U(0) == U(1) and U(0) + U(1) == 4\n");

@@ -75,7 +75,7 @@ TEST_CASE("a suite loads functions, and its identities over them are decided", "
   const suite& s = loaded.suites.at(0);
   result const written = decide_named(s, "flip_written_out");
   CHECK(written.got == verdict::proved);
-  CHECK(written.trials == 200);
+  CHECK(written.trials.run == 200);
   result const cb = decide_named(s, "flip_is_cb");
   // cbflip and * differ in the signs of U3 and V3, so they differ wherever both are not 0: refuted.
   CHECK(cb.got == verdict::refuted);
