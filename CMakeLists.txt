@@ -110,8 +110,8 @@ if(NOT MATHC_NUMERIC_ONLY)
   add_subdirectory(cli)
 endif()
 
-# Installed: the program, the libraries with their headers (under include/mathc, as core/quat.hpp), the suites,
-# the docs, the man page and bash completion, a CMake package and pkg-config files. find_package(mathc) gives
+# Installed: the program, the libraries with their headers (under include/mathc, as core/quat.hpp), the suites
+# and variants, the docs, the man page and bash completion, a CMake package and pkg-config files. find_package(mathc) gives
 # mathc::lang, mathc::core, mathc::symbolic and mathc::proofs, their dependencies found by mathcConfig.cmake;
 # pkg-config gives mathc (all four) and mathc-core (the numeric algebra). A numeric-only build installs
 # mathc::lang and mathc::core, their headers, mathc-core.pc, and a package that needs only Eigen.
@@ -137,7 +137,8 @@ else()
   foreach(dir core symbolic proofs)
     install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mathc/${dir} FILES_MATCHING PATTERN "*.hpp")
   endforeach()
-  install(DIRECTORY proofs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/mathc-verify/proofs FILES_MATCHING PATTERN "*.mcv")
+  # The data, all of it: the suites (*.mcv) and variants/ with whatever a variant loads.
+  install(DIRECTORY proofs/suites/ DESTINATION ${CMAKE_INSTALL_DATADIR}/mathc-verify/proofs)
   install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
   install(FILES README.md LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
   install(FILES cli/mathc-verify.bash-completion DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions

@@ -44,6 +44,6 @@ else()
 endif()
 
 # The suites are found at ../share/mathc-verify/proofs beside the program, installed or not: in the build tree
-# (cli/mathc-verify), a link to the sources' proofs/.
+# (cli/mathc-verify), a link to the sources' proofs/suites/.
 file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/mathc-verify)
-file(CREATE_LINK ${PROJECT_SOURCE_DIR}/proofs ${PROJECT_BINARY_DIR}/share/mathc-verify/proofs SYMBOLIC)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/proofs/suites ${PROJECT_BINARY_DIR}/share/mathc-verify/proofs SYMBOLIC)

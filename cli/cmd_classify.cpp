@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // cli/cmd_classify.cpp: `mathc-verify classify [FILE]`: the properties of each product, decided by the engine
-// from proofs/classify.mcv (or FILE) and laid out as a table (proofs/classify.hpp).
+// from proofs/suites/classify.mcv (or FILE) and laid out as a table (proofs/classify.hpp).
 #include "cli/algebra.hpp"
 
 #include "cli/cli.hpp"
@@ -69,7 +69,7 @@ action add_classify_command(CLI::App& app) {
   auto s = std::make_shared<classify_settings>();
   auto* cmd = app.add_subcommand(
       "classify", "Decide which algebraic properties each product has, and print them as a table");
-  cmd->add_option("suite", s->file, "The suite of properties; proofs/classify.mcv when omitted")
+  cmd->add_option("suite", s->file, "The suite of properties; proofs/suites/classify.mcv when omitted")
       ->check(CLI::ExistingFile);
   cmd->add_option("--format", s->format, "text, md (Markdown) or json")
       ->check(CLI::IsMember({"text", "md", "markdown", "json"}))
@@ -83,7 +83,7 @@ action add_classify_command(CLI::App& app) {
       "a footnote gives the counterexample, the condition or the reason. Markdown and JSON have a row per product;\n"
       "the text table a row per property, to fit a terminal (--transpose swaps either). A cell marked ! does not\n"
       "meet the suite's expectation: exit status 1 then, 2 on bad usage or a suite that does not parse.\n"
-      "Add a property: a line `holds cb.my_property: ...` in a copy of proofs/classify.mcv, named as FILE.\n"
+      "Add a property: a line `holds cb.my_property: ...` in a copy of proofs/suites/classify.mcv, named as FILE.\n"
       "Example: mathc-verify classify --format md --jobs 2");
   return [s] { return classify_command(*s); };
 }

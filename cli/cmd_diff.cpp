@@ -152,7 +152,7 @@ action add_diff_command(CLI::App& app) {
       "Each line: suite.name  before -> after, a verdict and, for a conditional, its condition.\n"
       "Exit status: 0, or 1 when an identity that held under the standard algebra (proved or numeric) does not\n"
       "hold under the variant, 2 on bad usage or a file that does not parse.\n"
-      "Example: mathc-verify diff --variant proofs/variants/cinv_prose.variant proofs/inverse.mcv");
+      "Example: mathc-verify diff --variant proofs/suites/variants/cinv_prose.variant proofs/suites/inverse.mcv");
   return [s] { return diff_command(*s); };
 }
 

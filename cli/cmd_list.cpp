@@ -95,7 +95,7 @@ int list_command(const list_settings& s, std::ostream& out, std::ostream& err) {
 action add_list_command(CLI::App& app) {
   auto s = std::make_shared<list_settings>();
   auto* cmd = app.add_subcommand("list", "List the suites' identities: suite.name, expected verdict, statement");
-  cmd->add_option("suites", s->files, "Suite files (.mcv); every proofs/*.mcv when none is named")
+  cmd->add_option("suites", s->files, "Suite files (.mcv); every proofs/suites/*.mcv when none is named")
       ->check(CLI::ExistingFile);
   cmd->add_option("--filter", s->filters, "Only the identities whose suite.name matches GLOB (repeatable)")
       ->type_name("GLOB")

@@ -172,7 +172,7 @@ int run_command(const run_settings& s) {
 }  // namespace
 
 void add_engine_options(CLI::App& cmd, engine_settings& s) {
-  cmd.add_option("suites", s.files, "Suite files (.mcv); every proofs/*.mcv when none is named")
+  cmd.add_option("suites", s.files, "Suite files (.mcv); every proofs/suites/*.mcv when none is named")
       ->check(CLI::ExistingFile);
   add_decision_options(cmd, s, "all the work on one identity: trials, exact checks, proof");
   cmd.add_option("--filter", s.filters, "Decide only the identities whose suite.name matches GLOB (repeatable)")
@@ -227,7 +227,7 @@ proofs::run_options decision_options(const decision_settings& s) {
 
 std::vector<std::string> proofs_dirs() {
   if (char const* chosen = std::getenv("MATHC_PROOFS"); chosen && *chosen) return {chosen};
-  std::vector<std::string> dirs{"proofs"};
+  std::vector<std::string> dirs{"proofs/suites"};
   std::error_code ec;
   std::filesystem::path const self = std::filesystem::read_symlink("/proc/self/exe", ec);
   if (!ec) dirs.push_back((self.parent_path().parent_path() / "share" / "mathc-verify" / "proofs").string());
@@ -283,7 +283,7 @@ action add_run_command(CLI::App& app) {
       "is decided in a process of its own within --timeout and --max-memory. Colour only on a terminal,\n"
       "never with NO_COLOR set, unless --color always or never says. Limits and interruptions: docs/limits.md.\n"
       "Examples: mathc-verify run\n"
-      "          mathc-verify run proofs/cb.mcv --filter 'cb.*' --format json\n"
+      "          mathc-verify run proofs/suites/cb.mcv --filter 'cb.*' --format json\n"
       "          mathc-verify run --shard 2/4 --format junit > shard2.xml");
   return [s] { return run_command(*s); };
 }

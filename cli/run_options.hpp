@@ -51,8 +51,8 @@ std::shared_ptr<const lang::definitions> loaded_definitions(const std::vector<st
                                                             const std::shared_ptr<const lang::definitions>& variant);
 
 /// Where `run`, `diff`, `list` and `classify` look for suites when none is named: the directory $MATHC_PROOFS if it
-/// is set (and nothing else), else proofs/ under the current directory, then ../share/mathc-verify/proofs beside
-/// this program (an installed one, or the build tree's link to the sources' proofs/).
+/// is set (and nothing else), else proofs/suites/ under the current directory, then ../share/mathc-verify/proofs beside
+/// this program (an installed one, or the build tree's link to the sources' proofs/suites/).
 std::vector<std::string> proofs_dirs();
 
 /// The `--load` files' functions merged, then `variant` (may be null); a lang::definitions_error when one does not
@@ -60,7 +60,7 @@ std::vector<std::string> proofs_dirs();
 std::shared_ptr<const lang::definitions> engine_definitions(const engine_settings& s,
                                                             const std::shared_ptr<const lang::definitions>& variant);
 
-/// The suites of `s.files` (every proofs/*.mcv when none is named), `extra` in force for each identity. A clash
+/// The suites of `s.files` (every proofs/suites/*.mcv when none is named), `extra` in force for each identity. A clash
 /// between a suite's `load`s and `extra` is reported as that suite's file error.
 proofs::loaded_suites load_engine_suites(const engine_settings& s,
                                          const std::shared_ptr<const lang::definitions>& extra);

@@ -21,7 +21,7 @@ struct diagnostic {
   std::string message;                      ///< the bare message, lowercase, no place
   std::shared_ptr<const source_file> file;  ///< the source the span points into; null when there is none
   source_span span;
-  std::string name;  ///< without a file, what the message is about (`proofs/x.mcv`); may be empty
+  std::string name;  ///< without a file, what the message is about (`proofs/suites/x.mcv`); may be empty
 
   /// `file:line:col`, `name`, or empty.
   std::string place() const;

@@ -22,7 +22,7 @@ print(f'trials: {b["suite_ns_per_trial"]:.0f} ns a trial through the suite evalu
       f'({b["ratio_to_normals"]:.2f}x a loop drawing plain normals, {b["normals_loop_ns_per_trial"]:.0f} ns)')
 PY
 
-$python tests/bench/sympy_bench.py "$bin" "$out/sympy.json" proofs/*.mcv
+$python tests/bench/sympy_bench.py "$bin" "$out/sympy.json" proofs/suites/*.mcv
 $python tests/bench/dual_bench.py "$bin" "$out"
 $python tests/bench/rebracketing.py "$bin" "$out/rebracketing.json"
 

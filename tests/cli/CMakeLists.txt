@@ -96,7 +96,7 @@ endforeach()
 
 # Installed into a temporary prefix: find_package(mathc) from a small project, and the program run from elsewhere.
 add_test(NAME "mathc-verify: installed, found by find_package, run from anywhere"
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install.sh ${PROJECT_BINARY_DIR})
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 # run --last-failed and its cache.
 add_test(NAME "mathc-verify: run --last-failed decides what failed last time"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/last_failed.sh $<TARGET_FILE:mathc-verify>)
@@ -140,4 +140,4 @@ mathc_cli_test("prove --load brings in functions" 0 "^prove.identity  proved"
 mathc_cli_test("prove without --load does not know them" 2 "<prove>:4:17: error: undefined function 'cbflip'"
   prove "cbflip(U, V) == V°^U" --vars "U V : quat")
 mathc_cli_test("prove --variant puts its rebindings in force" 0 "^prove.identity  proved"
-  prove "U*cinv(U) == x0" --vars "U : quat" --variant ${PROJECT_SOURCE_DIR}/proofs/variants/cinv_prose.variant)
+  prove "U*cinv(U) == x0" --vars "U : quat" --variant ${PROJECT_SOURCE_DIR}/proofs/suites/variants/cinv_prose.variant)

@@ -65,7 +65,7 @@ mathc_cli_test("matrix --help explains M" 0 "EXPR = M·V" matrix --help)
 
 mathc_cli_test("classify places the Hamilton product" 0
   "^\\| Hamilton product U\\^V \\| proved \\| refuted \\[[0-9]+\\] \\| refuted \\[[0-9]+\\] \\| proved \\| proved \\| proved \\|"
-  classify ${PROJECT_SOURCE_DIR}/proofs/classify.mcv --format md --jobs 2)
+  classify ${PROJECT_SOURCE_DIR}/proofs/suites/classify.mcv --format md --jobs 2)
 mathc_cli_test("classify: the CB product is not power-associative" 0
   "^power-associative +refuted \\[[0-9]+\\] +proved +proved +proved$" classify --jobs 2)
 mathc_cli_test("classify --format json has rows and footnotes" 0 "^\\{\"rows\":\\[\\{\"key\":\"cb\""

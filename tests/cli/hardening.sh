@@ -203,7 +203,7 @@ assert r['limit'] == 'timed out after 1.5 s', r['limit']" || fail "--timeout 2: 
     # Arb and Calcium allocate through FLINT, whose failed allocation aborted a worker (signal 6) until the
     # checked allocator was installed as the worker starts.
     for m in 20M 24M 28M; do
-      refute "signal 6|Aborted" "$bin" run "$here/../../proofs/cquat.mcv" --filter cquat.det_reduces --max-memory $m
+      refute "signal 6|Aborted" "$bin" run "$here/../../proofs/suites/cquat.mcv" --filter cquat.det_reduces --max-memory $m
     done
     # A syntax tree of 8 million nodes, inside the input limit, runs out of address space: a message, exit 2,
     # as its destructor neither allocates nor recurses.

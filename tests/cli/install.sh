@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-2.0-or-later
-# tests/cli/install.sh BUILD: installs the build into a temporary prefix, then, with only the prefix:
+# tests/cli/install.sh SOURCE BUILD: installs the build into a temporary prefix, then, with only the prefix:
+#  - every suite and variant of SOURCE/proofs/suites is installed;
 #  - builds a small project with find_package(mathc) that computes a Hamilton product with mathc::core and with
 #    mathc::symbolic, runs it and checks what it prints; builds the same with pkg-config's mathc.pc;
 #  - reads the installed man page, and completes a command and an option with the installed bash completion;
 #  - moves the prefix, and runs the installed program from an empty folder: it finds its suites beside itself,
 #    and MATHC_PROOFS chooses others.
 set -euo pipefail
-build=$(cd "$1" && pwd)
+source=$(cd "$1" && pwd)
+build=$(cd "$2" && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail() { echo "FAILED: $*"; exit 1; }
@@ -16,7 +18,13 @@ cmake --install "$build" --prefix "$work/prefix" >/dev/null
 [ -x "$work/prefix/bin/mathc-verify" ] || fail "no bin/mathc-verify"
 [ -f "$work/prefix/lib/cmake/mathc/mathcConfig.cmake" ] || fail "no mathcConfig.cmake"
 [ -f "$work/prefix/include/mathc/core/hamilton.hpp" ] || fail "no headers"
-ls "$work/prefix/share/mathc-verify/proofs/"*.mcv >/dev/null || fail "no suites"
+# The data, all of it: each file of proofs/suites, variants/ among them, installed as share/mathc-verify/proofs.
+(cd "$source/proofs/suites" && find . -type f | sort) >"$work/data.txt"
+grep -q '^\./[a-z_]*\.mcv$' "$work/data.txt" || fail "no suites in $source/proofs/suites"
+grep -q '^\./variants/[a-z_]*\.variant$' "$work/data.txt" || fail "no variants in $source/proofs/suites/variants"
+while read -r file; do
+  cmp -s "$source/proofs/suites/$file" "$work/prefix/share/mathc-verify/proofs/$file" || fail "not installed: $file"
+done <"$work/data.txt"
 
 mkdir "$work/consumer"
 cat >"$work/consumer/CMakeLists.txt" <<'EOF'
@@ -74,7 +82,7 @@ completions=$(bash -c '
   COMP_WORDS=("$2" run --color a); COMP_CWORD=3; _mathc_verify; echo "${COMPREPLY[*]}"' _ "$completion" "$work/prefix/bin/mathc-verify")
 [ "$completions" = "$(printf 'repl\n--trials\nauto always')" ] || fail "the completion offers: $completions"
 
-# Moved, and run from a folder with no proofs/: the suites beside the program.
+# Moved, and run from a folder with no proofs/suites/: the suites beside the program.
 mv "$work/prefix" "$work/moved"
 mkdir "$work/empty"
 cd "$work/empty"

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-2.0-or-later
 # tests/cli/package.sh SOURCE BUILD: the two other ways the project ships.
-#  - cpack in BUILD makes a .deb with the program, the man page and the completion, whose dependencies are the
-#    Debian packages of the libraries it links (GiNaC, CLN, FLINT, libedit);
+#  - cpack in BUILD makes a .deb with the program, the man page, the completion, the suites and variants, whose
+#    dependencies are the Debian packages of the libraries it links (GiNaC, CLN, FLINT, libedit);
 #  - a numeric-only build (-DMATHC_NUMERIC_ONLY=ON) configures without GiNaC or CLN, installs mathc::core whose
 #    package needs only Eigen, and a program built on it with find_package(mathc) runs.
 set -euo pipefail
@@ -25,6 +25,10 @@ if command -v dpkg-shlibdeps >/dev/null; then
               ./usr/share/mathc-verify/proofs/cb.mcv ./usr/lib/cmake/mathc/mathcConfig.cmake; do
     [[ $contents == *"$path"* ]] || fail "the .deb has no $path"
   done
+  # Every suite and variant, as install.sh checks an install.
+  while read -r file; do
+    [[ $contents == *"./usr/share/mathc-verify/proofs/${file#./}"* ]] || fail "the .deb has no suite file $file"
+  done < <(cd "$source/proofs/suites" && find . -type f)
 fi
 
 cmake -S "$source" -B "$work/numeric" -DMATHC_NUMERIC_ONLY=ON -DMATHC_BUILD_TESTS=OFF >"$work/configure.log" 2>&1 ||

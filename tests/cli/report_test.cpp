@@ -49,9 +49,9 @@ std::vector<std::string> lines_of(const std::string& text) {
 
 }  // namespace
 
-/// `proofs/bad.mcv:3:9: error: expected ':'`, at the `U` of its third line.
+/// `proofs/suites/bad.mcv:3:9: error: expected ':'`, at the `U` of its third line.
 lang::diagnostic bad_suite_diagnostic() {
-  auto file = std::make_shared<const lang::source_file>(lang::source_file{"proofs/bad.mcv", "suite bad\n\nholds a U == U\n"});
+  auto file = std::make_shared<const lang::source_file>(lang::source_file{"proofs/suites/bad.mcv", "suite bad\n\nholds a U == U\n"});
   return {"expected ':'", file, {19, 1}, {}};
 }
 
@@ -197,9 +197,9 @@ TEST_CASE("the text report has a line per identity and a summary with the seed",
   }
   SECTION("a suite file that did not parse is named in the summary") {
     auto broken = rep;
-    broken.file_errors.push_back({"proofs/bad.mcv", bad_suite_diagnostic()});
+    broken.file_errors.push_back({"proofs/suites/bad.mcv", bad_suite_diagnostic()});
     auto const last = lines_of(text_of(broken, false)).back();
-    CHECK(last == "7 identities: 5 ok, 1 unexpected, 1 errors (1 unproved); 1 suite file not run: proofs/bad.mcv; "
+    CHECK(last == "7 identities: 5 ok, 1 unexpected, 1 errors (1 unproved); 1 suite file not run: proofs/suites/bad.mcv; "
                   "seed 20261213");
   }
   SECTION("the replay command can be supplied") {
@@ -379,15 +379,15 @@ TEST_CASE("the JUnit report is XML with a testcase per identity", "[proofs][repo
   }
   SECTION("a suite file that did not parse is an error testcase") {
     auto broken = rep;
-    broken.file_errors.push_back({"proofs/bad.mcv", bad_suite_diagnostic()});
+    broken.file_errors.push_back({"proofs/suites/bad.mcv", bad_suite_diagnostic()});
     std::ostringstream again;
     cli::write_junit(again, broken);
     auto const reread = test::parse_xml(again.str());
     CHECK(reread->attr("errors") == "2");
     auto const* last = reread->all("testsuite").back();
-    CHECK(last->attr("name") == "proofs/bad.mcv");
+    CHECK(last->attr("name") == "proofs/suites/bad.mcv");
     CHECK(last->first("testcase")->first("error")->attr("message") == "expected ':'");
-    CHECK(last->first("testcase")->first("error")->text.rfind("proofs/bad.mcv:3:9: error: expected ':'\nholds a U == U\n", 0) == 0);
+    CHECK(last->first("testcase")->first("error")->text.rfind("proofs/suites/bad.mcv:3:9: error: expected ':'\nholds a U == U\n", 0) == 0);
   }
   SECTION("a regression against a baseline is a failure") {
     auto compared = rep;

@@ -1,8 +1,8 @@
 # SPDX-License-Identifier: GPL-2.0-or-later
 # tests/cli/variants.cmake: functions, `run --load`, `run --variant` and `diff --variant` on the real executable
 # (docs/variants.md), included from tests/cli/CMakeLists.txt after mathc_cli_test is defined.
-set(variants ${PROJECT_SOURCE_DIR}/proofs/variants)
-set(suites ${PROJECT_SOURCE_DIR}/proofs)
+set(variants ${PROJECT_SOURCE_DIR}/proofs/suites/variants)
+set(suites ${PROJECT_SOURCE_DIR}/proofs/suites)
 set(inputs ${CMAKE_CURRENT_SOURCE_DIR}/inputs)
 
 mathc_cli_test("docs/variants.md runs as a doctest" 0 "doctest: [0-9]+ passed, 0 failed"
@@ -64,7 +64,7 @@ function(mathc_doc_block name status)
   add_test(NAME "mathc-verify: docs/variants.md: ${name}"
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/doc_block.sh ${doc} ${status} $<TARGET_FILE:mathc-verify> ${ARGN})
 endfunction()
-mathc_doc_block("cinv_prose" 0 diff --variant proofs/variants/cinv_prose.variant proofs/inverse.mcv)
-mathc_doc_block("dual_qinv_conjugate" 1 diff --variant proofs/variants/dual_qinv_conjugate.variant proofs/cquat.mcv)
-mathc_doc_block("default_qinv_printed" 1 diff --variant proofs/variants/default_qinv_printed.variant
-  proofs/cquat.mcv proofs/general_solution.mcv proofs/ik.mcv)
+mathc_doc_block("cinv_prose" 0 diff --variant proofs/suites/variants/cinv_prose.variant proofs/suites/inverse.mcv)
+mathc_doc_block("dual_qinv_conjugate" 1 diff --variant proofs/suites/variants/dual_qinv_conjugate.variant proofs/suites/cquat.mcv)
+mathc_doc_block("default_qinv_printed" 1 diff --variant proofs/suites/variants/default_qinv_printed.variant
+  proofs/suites/cquat.mcv proofs/suites/general_solution.mcv proofs/suites/ik.mcv)

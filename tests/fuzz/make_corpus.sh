@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-2.0-or-later
 # tests/fuzz/make_corpus.sh SOURCE_DIR OUT_DIR: the fuzzer's seed inputs, one file each: every `>>>` statement of
-# docs/, every side of every identity in proofs/, every Math-c file of the tests and the variants, and the inputs
+# docs/, every side of every identity in proofs/suites/, every Math-c file of the tests and the variants, and the inputs
 # the fuzzer once found (tests/fuzz/regressions/).
 set -euo pipefail
 src=$1 out=$2
@@ -14,8 +14,8 @@ while IFS= read -r line; do
   body=${body%% given *}
   emit "${body%% == *}"
   emit "${body#* == }"
-done < <(grep -hE '^(holds|fails) ' "$src"/proofs/*.mcv)
-for f in "$src"/tests/fuzz/regressions/* "$src"/tests/cli/inputs/*.m "$src"/proofs/variants/*.m "$src"/proofs/variants/*.variant; do
+done < <(grep -hE '^(holds|fails) ' "$src"/proofs/suites/*.mcv)
+for f in "$src"/tests/fuzz/regressions/* "$src"/tests/cli/inputs/*.m "$src"/proofs/suites/variants/*.m "$src"/proofs/suites/variants/*.variant; do
   [ -f "$f" ] && cp "$f" "$out/file_$(basename "$f")"
 done
 echo "$n seeds and $(ls "$out" | grep -c '^file_') files in $out"

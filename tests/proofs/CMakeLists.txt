@@ -4,14 +4,14 @@ mathc_add_test(mathc_proofs_tests proofs
   LIBRARIES mathc::proofs nlohmann_json::nlohmann_json
   SOURCES baseline_test.cpp select_test.cpp engine_test.cpp variant_test.cpp
           classify_test.cpp method_test.cpp soundness_test.cpp constants_test.cpp judge_test.cpp degree_test.cpp)
-target_compile_definitions(mathc_proofs_tests PRIVATE MATHC_CLASSIFY_SUITE="${PROJECT_SOURCE_DIR}/proofs/classify.mcv"
-                                                   MATHC_SUITES_DIR="${PROJECT_SOURCE_DIR}/proofs")
+target_compile_definitions(mathc_proofs_tests PRIVATE MATHC_CLASSIFY_SUITE="${PROJECT_SOURCE_DIR}/proofs/suites/classify.mcv"
+                                                   MATHC_SUITES_DIR="${PROJECT_SOURCE_DIR}/proofs/suites")
 
-# Mutants of every true identity of proofs/: none may be proved falsely (tests/proofs/mutants.hpp).
+# Mutants of every true identity of proofs/suites/: none may be proved falsely (tests/proofs/mutants.hpp).
 mathc_add_test(mathc_mutation_tests proofs
   LIBRARIES mathc::proofs
   SOURCES mutation_test.cpp mutants.cpp)
-target_compile_definitions(mathc_mutation_tests PRIVATE MATHC_SUITES_DIR="${PROJECT_SOURCE_DIR}/proofs")
+target_compile_definitions(mathc_mutation_tests PRIVATE MATHC_SUITES_DIR="${PROJECT_SOURCE_DIR}/proofs/suites")
 
 
 # `run`, `prove` and `list` on the real executable: exit status and output (tests/cli/expect.sh).
@@ -82,8 +82,8 @@ if(MATHC_XMLLINT)
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endif()
 
-# Each suite of proofs/ is a test of its own: every verdict must meet its expectation.
-file(GLOB MATHC_SUITES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/proofs/*.mcv)
+# Each suite of proofs/suites/ is a test of its own: every verdict must meet its expectation.
+file(GLOB MATHC_SUITES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/proofs/suites/*.mcv)
 foreach(suite_file ${MATHC_SUITES})
   get_filename_component(suite_name ${suite_file} NAME_WE)
   add_test(NAME "suite: ${suite_name}" COMMAND mathc-verify run ${suite_file})

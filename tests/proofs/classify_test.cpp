@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// tests/proofs/classify_test.cpp: the classification report (proofs/classify.hpp): the rows of proofs/classify.mcv
+// tests/proofs/classify_test.cpp: the classification report (proofs/classify.hpp): the rows of proofs/suites/classify.mcv
 // for the Hamilton product against the known facts about quaternions, the CB product's row as the engine decides
 // it, and the text, Markdown and JSON tables of hand-built results.
 #include "proofs/classify.hpp"
@@ -29,7 +29,7 @@ proofs::suite classify_suite() {
   return proofs::parse_suite(std::make_shared<mathc::lang::source_file>(mathc::lang::source_file{MATHC_CLASSIFY_SUITE, text}));
 }
 
-/// The identities of one row of proofs/classify.mcv decided in this process, and tabulated.
+/// The identities of one row of proofs/suites/classify.mcv decided in this process, and tabulated.
 proofs::classification decide_row(const std::string& row) {
   proofs::suite const s = classify_suite();
   proofs::run_options options;

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // tests/proofs/degree_test.cpp: the degree backend (proofs/degree.hpp) against the degree of the numerator that
-// GiNaC computes, for every rational identity of proofs/: a bound below it would make the Schwartz-Zippel error
+// GiNaC computes, for every rational identity of proofs/suites/: a bound below it would make the Schwartz-Zippel error
 // probability of an exact-random-point verdict a lie.
 #include "proofs/degree.hpp"
 #include "proofs/select.hpp"
@@ -53,7 +53,7 @@ std::vector<std::string> suite_files() {
 
 }  // namespace
 
-TEST_CASE("the degree bound is at least the true degree of every rational identity of proofs/", "[proofs][degree]") {
+TEST_CASE("the degree bound is at least the true degree of every rational identity of proofs/suites/", "[proofs][degree]") {
   loaded_suites const loaded = load_suites(suite_files());
   REQUIRE(loaded.errors.empty());
   int bounded = 0;

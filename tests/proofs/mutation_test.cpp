@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// tests/proofs/mutation_test.cpp: the engine on mutants of every true identity of proofs/ (tests/proofs/mutants.hpp).
+// tests/proofs/mutation_test.cpp: the engine on mutants of every true identity of proofs/suites/ (tests/proofs/mutants.hpp).
 // A mutant the engine proves is re-decided here by exact evaluation at points the engine did not choose (on the
 // condition, for `given`); a non-zero value there is a false proof, the one failure this product must not have.
 #include "proofs/condition.hpp"

@@ -96,14 +96,14 @@ TEST_CASE("render puts a caret under the span", "[core][lang][diagnostic]") {
 
 TEST_CASE("the style guide's example renders as shown", "[core][lang][diagnostic]") {
   // STYLE.md, "Errors": a suite line whose expression is read with parse_expression_at.
-  source_file const file{"proofs/cb.mcv", "# CB inverses\n\nholds inv_right: U^qinv(U == x0\n"};
+  source_file const file{"proofs/suites/cb.mcv", "# CB inverses\n\nholds inv_right: U^qinv(U == x0\n"};
   std::size_t offset = file.text.find(':') + 1;
   try {
     parse_expression_at(file, offset);
     FAIL("no error");
   } catch (const parse_error& e) {
     CHECK(render(file, e) ==
-          "proofs/cb.mcv:3:27: error: expected ')' to close '(', got '=='\n"
+          "proofs/suites/cb.mcv:3:27: error: expected ')' to close '(', got '=='\n"
           "holds inv_right: U^qinv(U == x0\n"
           "                          ^~\n");
   }
