@@ -15,7 +15,8 @@ endif()
 
 option(MATHC_BUILD_TESTS "Build the Catch2 tests and register them with CTest." ${MATHC_MASTER_PROJECT})
 option(MATHC_WERROR "Treat compiler warnings as errors." OFF)
-option(MATHC_BUILD_BENCHMARKS "Build the Google Benchmark programs in tests/bench." ON)
+option(MATHC_INSTALL "Generate the install target, the CMake package and the pkg-config files." ${MATHC_MASTER_PROJECT})
+option(MATHC_BUILD_BENCHMARKS "Build the Google Benchmark programs in tests/bench." ${MATHC_MASTER_PROJECT})
 option(MATHC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer." OFF)
 option(MATHC_PCH "Precompile the heavy dependency headers (the sanitizer build uses it to build in half the time)." OFF)
 option(MATHC_FUZZ "Build the libFuzzer target in tests/fuzz (clang; implies MATHC_SANITIZE)." OFF)
@@ -29,11 +30,12 @@ if(MATHC_FUZZ)
   set(MATHC_SANITIZE ON)
 endif()
 
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+if(MATHC_MASTER_PROJECT AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type." FORCE)
 endif()
 
 include(GNUInstallDirs)
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 
 # Dependencies come from Debian's packages; each failure names the package that provides it.
 find_package(Eigen3 3.3 NO_MODULE QUIET)
@@ -55,21 +57,15 @@ if(NOT MATHC_NUMERIC_ONLY)
   endif()
   # FLINT's multivariate polynomials, for the gcds and factors of proofs (proofs/polynomial.hpp); Arb's balls and
   # Calcium's exact numbers, for the certified decisions about constants (symbolic/certified.hpp). Debian ships
-  # no CMake package for them.
-  find_path(FLINT_INCLUDE_DIR flint/fmpz_mpoly_factor.h)
-  find_library(FLINT_LIBRARY flint)
-  find_library(GMP_LIBRARY gmp)  # FLINT's inline functions call GMP's
-  if(NOT FLINT_INCLUDE_DIR OR NOT FLINT_LIBRARY OR NOT GMP_LIBRARY)
+  # no CMake package or .pc file for them: cmake/FindFLINT.cmake makes FLINT::FLINT, FLINT::Arb, FLINT::Calcium.
+  find_package(FLINT QUIET COMPONENTS Arb Calcium)
+  if(NOT TARGET FLINT::FLINT)
     message(FATAL_ERROR "FLINT not found: install the Debian package libflint-dev")
   endif()
-  find_path(ARB_INCLUDE_DIR arb.h)
-  find_library(ARB_LIBRARY NAMES flint-arb arb)
-  if(NOT ARB_INCLUDE_DIR OR NOT ARB_LIBRARY)
+  if(NOT TARGET FLINT::Arb)
     message(FATAL_ERROR "Arb not found: install the Debian package libflint-arb-dev")
   endif()
-  find_path(CALCIUM_INCLUDE_DIR ca.h PATH_SUFFIXES calcium)
-  find_library(CALCIUM_LIBRARY calcium)
-  if(NOT CALCIUM_INCLUDE_DIR OR NOT CALCIUM_LIBRARY)
+  if(NOT TARGET FLINT::Calcium)
     message(FATAL_ERROR "Calcium not found: install the Debian package libcalcium-dev")
   endif()
 endif()
@@ -111,74 +107,70 @@ if(NOT MATHC_NUMERIC_ONLY)
 endif()
 
 # Installed: the program, the libraries with their headers (under include/mathc, as core/quat.hpp), the suites
-# and variants, the docs, the man page and bash completion, a CMake package and pkg-config files. find_package(mathc) gives
-# mathc::lang, mathc::core, mathc::symbolic and mathc::proofs, their dependencies found by mathcConfig.cmake;
-# pkg-config gives mathc (all four) and mathc-core (the numeric algebra). A numeric-only build installs
-# mathc::lang and mathc::core, their headers, mathc-core.pc, and a package that needs only Eigen.
-include(CMakePackageConfigHelpers)
-set(mathc_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/mathc)
-# The .pc files name their prefix relative to where they are: the installed tree can be moved, or packaged.
-set(mathc_pc_dir ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
-file(RELATIVE_PATH mathc_pc_to_prefix /prefix/${mathc_pc_dir} /prefix)
-# Libraries built with the sanitizers need them at the link of whatever uses them.
-set(mathc_pc_link_options "")
-if(MATHC_SANITIZE)
-  set(mathc_pc_link_options " -fsanitize=address,undefined,float-cast-overflow")
-endif()
-if(MATHC_NUMERIC_ONLY)
-  install(TARGETS mathc_lang mathc_core EXPORT mathcTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-  install(DIRECTORY core/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mathc/core FILES_MATCHING PATTERN "*.hpp")
-  set(mathc_config_dependencies "find_dependency(Eigen3 3.3 NO_MODULE)")
-else()
-  install(TARGETS mathc-verify mathc_lang mathc_core mathc_symbolic mathc_proofs EXPORT mathcTargets
-    RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
-    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-  foreach(dir core symbolic proofs)
-    install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mathc/${dir} FILES_MATCHING PATTERN "*.hpp")
-  endforeach()
-  # The data, all of it: the suites (*.mcv) and variants/ with whatever a variant loads.
-  install(DIRECTORY proofs/suites/ DESTINATION ${CMAKE_INSTALL_DATADIR}/mathc-verify/proofs)
-  install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
-  install(FILES README.md LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
-  install(FILES cli/mathc-verify.bash-completion DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
-          RENAME mathc-verify)
-  set(mathc_config_dependencies [=[
-find_dependency(Eigen3 3.3 NO_MODULE)
-find_dependency(PkgConfig)
-if(NOT TARGET PkgConfig::CLN)
-  pkg_check_modules(CLN REQUIRED QUIET IMPORTED_TARGET cln)
-endif()
-if(NOT TARGET PkgConfig::GINAC)
-  pkg_check_modules(GINAC REQUIRED QUIET IMPORTED_TARGET ginac)
-endif()
-find_dependency(nlohmann_json 3)]=])
-  # pkg-config, the whole library: static archives, so FLINT and GMP, which proofs links, are named too.
-  configure_file(cli/mathc.pc.in ${PROJECT_BINARY_DIR}/mathc.pc @ONLY)
-  install(FILES ${PROJECT_BINARY_DIR}/mathc.pc DESTINATION ${mathc_pc_dir})
-endif()
-configure_file(core/mathc-core.pc.in ${PROJECT_BINARY_DIR}/mathc-core.pc @ONLY)
-install(FILES ${PROJECT_BINARY_DIR}/mathc-core.pc DESTINATION ${mathc_pc_dir})
-install(EXPORT mathcTargets NAMESPACE mathc:: DESTINATION ${mathc_cmake_dir})
-file(WRITE ${PROJECT_BINARY_DIR}/mathcConfig.cmake
-  "# mathcConfig.cmake: the libraries of mathc-verify, with the dependencies their users link too.\n"
-  "include(CMakeFindDependencyMacro)\n${mathc_config_dependencies}\n"
-  "include(\"\${CMAKE_CURRENT_LIST_DIR}/mathcTargets.cmake\")\n")
-write_basic_package_version_file(${PROJECT_BINARY_DIR}/mathcConfigVersion.cmake COMPATIBILITY SameMinorVersion)
-install(FILES ${PROJECT_BINARY_DIR}/mathcConfig.cmake ${PROJECT_BINARY_DIR}/mathcConfigVersion.cmake
-  DESTINATION ${mathc_cmake_dir})
+# and variants, the docs, the man page and bash completion, a CMake package and pkg-config files.
+# find_package(mathc) gives mathc::lang, mathc::core, mathc::symbolic and mathc::proofs, their dependencies found
+# by mathc-config.cmake; pkg-config gives mathc (all four) and mathc-core (the numeric algebra). A numeric-only
+# build installs mathc::lang and mathc::core, their headers, mathc-core.pc, and a package that needs only Eigen.
+if(MATHC_INSTALL)
+  include(CMakePackageConfigHelpers)
+  set(mathc_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/mathc)
+  # The .pc files name their prefix relative to where they are: the installed tree can be moved, or packaged.
+  set(mathc_pc_dir ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+  file(RELATIVE_PATH mathc_pc_to_prefix /prefix/${mathc_pc_dir} /prefix)
+  # Libraries built with the sanitizers need them at the link of whatever uses them.
+  set(mathc_pc_link_options "")
+  if(MATHC_SANITIZE)
+    set(mathc_pc_link_options " -fsanitize=address,undefined,float-cast-overflow")
+  endif()
+  if(MATHC_NUMERIC_ONLY)
+    install(TARGETS mathc_lang mathc_core EXPORT mathc-targets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+    install(DIRECTORY core/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mathc/core FILES_MATCHING PATTERN "*.hpp")
+  else()
+    install(TARGETS mathc-verify mathc_lang mathc_core mathc_symbolic mathc_proofs EXPORT mathc-targets
+      RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+      ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+      LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+    foreach(dir core symbolic proofs)
+      install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mathc/${dir} FILES_MATCHING PATTERN "*.hpp")
+    endforeach()
+    # The data, all of it: the suites (*.mcv) and variants/.
+    install(DIRECTORY proofs/suites/ DESTINATION ${CMAKE_INSTALL_DATADIR}/mathc-verify/proofs)
+    install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
+    install(FILES README.md LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
+    install(FILES cli/mathc-verify.bash-completion DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
+            RENAME mathc-verify)
+    # pkg-config, the whole library: static archives, so FLINT and GMP, which proofs links, are named too.
+    configure_file(cli/mathc.pc.in ${PROJECT_BINARY_DIR}/mathc.pc @ONLY)
+    install(FILES ${PROJECT_BINARY_DIR}/mathc.pc DESTINATION ${mathc_pc_dir})
+    # mathc-config.cmake finds FLINT, Arb and Calcium with the module beside it, installed or in the build tree.
+    install(FILES cmake/FindFLINT.cmake DESTINATION ${mathc_cmake_dir})
+    configure_file(cmake/FindFLINT.cmake ${PROJECT_BINARY_DIR}/FindFLINT.cmake COPYONLY)
+  endif()
+  configure_file(core/mathc-core.pc.in ${PROJECT_BINARY_DIR}/mathc-core.pc @ONLY)
+  install(FILES ${PROJECT_BINARY_DIR}/mathc-core.pc DESTINATION ${mathc_pc_dir})
 
-# `cpack` in the build folder: a .deb of what is installed, whose dependencies are the Debian packages of the
-# shared libraries the program links (found by dpkg-shlibdeps, from dpkg-dev).
-set(CPACK_PACKAGE_NAME mathc-verify)
-set(CPACK_PACKAGE_CONTACT "mathc-verify developers")
-set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Executable, checkable Math-c quaternion algebra: proofs, counterexamples, expansions")
-set(CPACK_GENERATOR DEB)
-set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
-set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_PACKAGE_SECTION math)
-set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
-include(CPack)
+  # The CMake package, as fmt's: mathc-config.cmake from its template, a version file, and the targets, installed
+  # and exported from the build tree (find_package(mathc) with -Dmathc_DIR=BUILD).
+  configure_package_config_file(cmake/mathc-config.cmake.in ${PROJECT_BINARY_DIR}/mathc-config.cmake
+    INSTALL_DESTINATION ${mathc_cmake_dir})
+  write_basic_package_version_file(${PROJECT_BINARY_DIR}/mathc-config-version.cmake COMPATIBILITY SameMinorVersion)
+  install(FILES ${PROJECT_BINARY_DIR}/mathc-config.cmake ${PROJECT_BINARY_DIR}/mathc-config-version.cmake
+    DESTINATION ${mathc_cmake_dir})
+  install(EXPORT mathc-targets NAMESPACE mathc:: DESTINATION ${mathc_cmake_dir})
+  export(EXPORT mathc-targets NAMESPACE mathc:: FILE ${PROJECT_BINARY_DIR}/mathc-targets.cmake)
+
+  # `cpack` in the build folder: a .deb of what is installed, whose dependencies are the Debian packages of the
+  # shared libraries the program links (found by dpkg-shlibdeps, from dpkg-dev).
+  set(CPACK_PACKAGE_NAME mathc-verify)
+  set(CPACK_PACKAGE_CONTACT "mathc-verify developers")
+  set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Executable, checkable Math-c quaternion algebra: proofs, counterexamples, expansions")
+  set(CPACK_GENERATOR DEB)
+  set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+  set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+  set(CPACK_DEBIAN_PACKAGE_SECTION math)
+  set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+  include(CPack)
+endif()
 
 if(MATHC_BUILD_TESTS)
   enable_testing()

@@ -16,7 +16,8 @@ add_custom_target(mathc_version_info
   BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/version_info.cpp)
 add_dependencies(mathc_cli mathc_version_info)
 target_sources(mathc_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/version_info.cpp)
-target_include_directories(mathc_cli PRIVATE ${FLINT_INCLUDE_DIR})
+# FLINT's header, for the version --version names.
+target_link_libraries(mathc_cli PRIVATE FLINT::FLINT)
 # The REPL's line editing: BSD libedit, not GNU readline, whose GPL-3 would change the licence of the program.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBEDIT REQUIRED IMPORTED_TARGET libedit)
@@ -38,7 +39,9 @@ if(MATHC_HELP2MAN)
     DEPENDS mathc-verify ${CMAKE_CURRENT_SOURCE_DIR}/man_page.cmake
     COMMENT "Writing the man page mathc-verify.1")
   add_custom_target(mathc_man ALL DEPENDS ${PROJECT_BINARY_DIR}/mathc-verify.1)
-  install(FILES ${PROJECT_BINARY_DIR}/mathc-verify.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+  if(MATHC_INSTALL)
+    install(FILES ${PROJECT_BINARY_DIR}/mathc-verify.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+  endif()
 else()
   message(STATUS "help2man not found (Debian: help2man): no man page")
 endif()

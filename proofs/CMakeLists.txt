@@ -15,7 +15,6 @@ add_library(mathc::proofs ALIAS mathc_proofs)
 target_include_directories(mathc_proofs PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/mathc>)
 set_target_properties(mathc_proofs PROPERTIES EXPORT_NAME proofs)
-target_link_libraries(mathc_proofs PUBLIC mathc::symbolic nlohmann_json::nlohmann_json PRIVATE ${FLINT_LIBRARY} ${GMP_LIBRARY})
-target_include_directories(mathc_proofs PRIVATE ${FLINT_INCLUDE_DIR})
+target_link_libraries(mathc_proofs PUBLIC mathc::symbolic nlohmann_json::nlohmann_json PRIVATE FLINT::FLINT)
 mathc_setup_target(mathc_proofs)
 mathc_precompile(mathc_proofs <ginac/ginac.h> <Eigen/Core> <nlohmann/json.hpp>)

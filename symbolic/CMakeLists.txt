@@ -7,10 +7,8 @@ add_library(mathc::symbolic ALIAS mathc_symbolic)
 target_include_directories(mathc_symbolic PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/mathc>)
 set_target_properties(mathc_symbolic PROPERTIES EXPORT_NAME symbolic)
-target_link_libraries(mathc_symbolic PUBLIC mathc::core PkgConfig::GINAC PkgConfig::CLN
-  PRIVATE ${CALCIUM_LIBRARY} ${ARB_LIBRARY} ${FLINT_LIBRARY} ${GMP_LIBRARY})
-# SYSTEM: Calcium's headers warn under -Wextra.
-target_include_directories(mathc_symbolic SYSTEM PRIVATE ${CALCIUM_INCLUDE_DIR} ${ARB_INCLUDE_DIR} ${FLINT_INCLUDE_DIR})
+# Imported targets' headers are included as system headers, which matters here: Calcium's warn under -Wextra.
+target_link_libraries(mathc_symbolic PUBLIC mathc::core PkgConfig::GINAC PkgConfig::CLN PRIVATE FLINT::Calcium)
 mathc_setup_target(mathc_symbolic)
 mathc_precompile(mathc_symbolic <ginac/ginac.h> <Eigen/Core>)
 # The precompiled headers are C++; the bridge to Calcium is C.

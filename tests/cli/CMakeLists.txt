@@ -94,15 +94,18 @@ foreach(case writes reads baselines output reports)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/security.sh $<TARGET_FILE:mathc-verify> ${case})
 endforeach()
 
-# Installed into a temporary prefix: find_package(mathc) from a small project, and the program run from elsewhere.
-add_test(NAME "mathc-verify: installed, found by find_package, run from anywhere"
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+# Installed into a temporary prefix: find_package(mathc) from tests/cmake/consumer, and the program run from
+# elsewhere (with the install rules: MATHC_INSTALL).
+if(MATHC_INSTALL)
+  add_test(NAME "mathc-verify: installed, found by find_package, run from anywhere"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+endif()
 # run --last-failed and its cache.
 add_test(NAME "mathc-verify: run --last-failed decides what failed last time"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/last_failed.sh $<TARGET_FILE:mathc-verify>)
 # A .deb from cpack, and a numeric-only build that needs Eigen alone (a build of its own: not again under the
 # sanitizers).
-if(NOT MATHC_SANITIZE)
+if(MATHC_INSTALL AND NOT MATHC_SANITIZE)
   add_test(NAME "mathc-verify: cpack makes a .deb; a numeric-only build needs Eigen alone"
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
   # cpack first brings the build up to date (its preinstall step): not while other tests run the program.

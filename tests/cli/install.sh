@@ -2,8 +2,9 @@
 # SPDX-License-Identifier: GPL-2.0-or-later
 # tests/cli/install.sh SOURCE BUILD: installs the build into a temporary prefix, then, with only the prefix:
 #  - every suite and variant of SOURCE/proofs/suites is installed;
-#  - builds a small project with find_package(mathc) that computes a Hamilton product with mathc::core and with
-#    mathc::symbolic, runs it and checks what it prints; builds the same with pkg-config's mathc.pc;
+#  - builds tests/cmake/consumer with find_package(mathc), which computes a Hamilton product with mathc::core and
+#    with mathc::symbolic and links mathc::proofs, runs it and checks what it prints; builds the same with
+#    pkg-config's mathc.pc;
 #  - reads the installed man page, and completes a command and an option with the installed bash completion;
 #  - moves the prefix, and runs the installed program from an empty folder: it finds its suites beside itself,
 #    and MATHC_PROOFS chooses others.
@@ -16,7 +17,7 @@ fail() { echo "FAILED: $*"; exit 1; }
 
 cmake --install "$build" --prefix "$work/prefix" >/dev/null
 [ -x "$work/prefix/bin/mathc-verify" ] || fail "no bin/mathc-verify"
-[ -f "$work/prefix/lib/cmake/mathc/mathcConfig.cmake" ] || fail "no mathcConfig.cmake"
+[ -f "$work/prefix/lib/cmake/mathc/mathc-config.cmake" ] || fail "no mathc-config.cmake"
 [ -f "$work/prefix/include/mathc/core/hamilton.hpp" ] || fail "no headers"
 # The data, all of it: each file of proofs/suites, variants/ among them, installed as share/mathc-verify/proofs.
 (cd "$source/proofs/suites" && find . -type f | sort) >"$work/data.txt"
@@ -26,44 +27,23 @@ while read -r file; do
   cmp -s "$source/proofs/suites/$file" "$work/prefix/share/mathc-verify/proofs/$file" || fail "not installed: $file"
 done <"$work/data.txt"
 
-mkdir "$work/consumer"
-cat >"$work/consumer/CMakeLists.txt" <<'EOF'
-cmake_minimum_required(VERSION 3.19)
-project(consumer LANGUAGES CXX)
-find_package(mathc 0.1 REQUIRED)
-add_executable(consumer main.cpp)
-target_link_libraries(consumer PRIVATE mathc::core mathc::symbolic)
-EOF
-cat >"$work/consumer/main.cpp" <<'EOF'
-#include "core/hamilton.hpp"
-#include "symbolic/hamilton.hpp"
-
-#include <iostream>
-
-int main() {
-  // i^j = k, numerically; and the first component of U^V over symbols.
-  mathc::num::quat const k = mathc::num::hamilton(mathc::num::quat(0, 1, 0, 0), mathc::num::quat(0, 0, 1, 0));
-  std::cout << k.transpose() << "\n";
-  GiNaC::symbol a("a"), b("b");
-  mathc::sym::quat const u{a, 0, 0, 0}, v{b, 0, 0, 0};
-  std::cout << mathc::sym::hamilton(u, v)[0] << "\n";
-}
-EOF
-cmake -S "$work/consumer" -B "$work/consumer/build" -DCMAKE_PREFIX_PATH="$work/prefix" >"$work/configure.log" 2>&1 ||
+cmake -S "$source/tests/cmake/consumer" -B "$work/consumer" -DCMAKE_PREFIX_PATH="$work/prefix" >"$work/configure.log" 2>&1 ||
   fail "find_package(mathc): $(tail -20 "$work/configure.log")"
-cmake --build "$work/consumer/build" >"$work/build.log" 2>&1 || fail "the consumer does not build: $(tail -20 "$work/build.log")"
-out=$("$work/consumer/build/consumer")
+cmake --build "$work/consumer" >"$work/build.log" 2>&1 || fail "the consumer does not build: $(tail -20 "$work/build.log")"
+out=$("$work/consumer/consumer")
 # GiNaC orders a product's factors by hash, which varies from run to run.
-[ "$out" = "$(printf '0 0 0 1\na*b')" ] || [ "$out" = "$(printf '0 0 0 1\nb*a')" ] || fail "the consumer printed: $out"
+[ "$out" = "$(printf '0 0 0 1\na*b\nproved')" ] || [ "$out" = "$(printf '0 0 0 1\nb*a\nproved')" ] ||
+  fail "the consumer printed: $out"
 
 # pkg-config: the same program, compiled by hand.
 export PKG_CONFIG_PATH="$work/prefix/lib/pkgconfig"
 pkg-config --exists mathc mathc-core || fail "no mathc.pc or mathc-core.pc: $(ls "$work/prefix/lib/pkgconfig" 2>&1)"
 # shellcheck disable=SC2046
-g++ "$work/consumer/main.cpp" -o "$work/by_pkg_config" $(pkg-config --cflags --libs mathc) ||
+g++ "$source/tests/cmake/consumer/main.cpp" -o "$work/by_pkg_config" $(pkg-config --cflags --libs mathc) ||
   fail "the consumer does not build with pkg-config mathc: $(pkg-config --cflags --libs mathc)"
 out=$("$work/by_pkg_config")
-[ "$out" = "$(printf '0 0 0 1\na*b')" ] || [ "$out" = "$(printf '0 0 0 1\nb*a')" ] || fail "the pkg-config consumer printed: $out"
+[ "$out" = "$(printf '0 0 0 1\na*b\nproved')" ] || [ "$out" = "$(printf '0 0 0 1\nb*a\nproved')" ] ||
+  fail "the pkg-config consumer printed: $out"
 
 # The man page has every command's options; the completion completes commands and a command's options.
 if command -v help2man >/dev/null; then

@@ -22,7 +22,7 @@ if command -v dpkg-shlibdeps >/dev/null; then
   done
   contents=$(dpkg-deb -c "$deb")
   for path in ./usr/bin/mathc-verify ./usr/share/bash-completion/completions/mathc-verify \
-              ./usr/share/mathc-verify/proofs/cb.mcv ./usr/lib/cmake/mathc/mathcConfig.cmake; do
+              ./usr/share/mathc-verify/proofs/cb.mcv ./usr/lib/cmake/mathc/mathc-config.cmake; do
     [[ $contents == *"$path"* ]] || fail "the .deb has no $path"
   done
   # Every suite and variant, as install.sh checks an install.
@@ -36,7 +36,6 @@ cmake -S "$source" -B "$work/numeric" -DMATHC_NUMERIC_ONLY=ON -DMATHC_BUILD_TEST
 cmake --build "$work/numeric" -j2 >"$work/build.log" 2>&1 || fail "the numeric-only build: $(tail -20 "$work/build.log")"
 cmake --install "$work/numeric" --prefix "$work/prefix" >/dev/null
 [ ! -e "$work/prefix/bin/mathc-verify" ] || fail "a numeric-only build installed the program"
-! grep -qi ginac "$work/prefix/lib/cmake/mathc/mathcConfig.cmake" || fail "the numeric-only package asks for GiNaC"
 mkdir "$work/consumer"
 cat >"$work/consumer/CMakeLists.txt" <<'CMAKE'
 cmake_minimum_required(VERSION 3.19)
@@ -57,7 +56,10 @@ int main() {
   std::cout << mathc::num::hamilton(i, j).transpose() << "\n" << mathc::num::cb(x0, x0).transpose() << "\n";
 }
 CPP
-cmake -S "$work/consumer" -B "$work/consumer/build" -DCMAKE_PREFIX_PATH="$work/prefix" >"$work/consumer.log" 2>&1 ||
+# The package must not look for GiNaC (through pkg-config), FLINT or nlohmann-json: each is refused here.
+cmake -S "$work/consumer" -B "$work/consumer/build" -DCMAKE_PREFIX_PATH="$work/prefix" \
+  -DCMAKE_DISABLE_FIND_PACKAGE_PkgConfig=ON -DCMAKE_DISABLE_FIND_PACKAGE_FLINT=ON \
+  -DCMAKE_DISABLE_FIND_PACKAGE_nlohmann_json=ON >"$work/consumer.log" 2>&1 ||
   fail "find_package(mathc) of the numeric-only install: $(tail -20 "$work/consumer.log")"
 cmake --build "$work/consumer/build" >>"$work/consumer.log" 2>&1 || fail "the consumer: $(tail -20 "$work/consumer.log")"
 out=$("$work/consumer/build/consumer")
