@@ -158,6 +158,8 @@ if(MATHC_INSTALL)
     DESTINATION ${mathc_cmake_dir})
   install(EXPORT mathc-targets NAMESPACE mathc:: DESTINATION ${mathc_cmake_dir})
   export(EXPORT mathc-targets NAMESPACE mathc:: FILE ${PROJECT_BINARY_DIR}/mathc-targets.cmake)
+  # What build trees configured before held instead: find_package() would take mathcConfig.cmake first.
+  file(REMOVE ${PROJECT_BINARY_DIR}/mathcConfig.cmake ${PROJECT_BINARY_DIR}/mathcConfigVersion.cmake)
 
   # `cpack` in the build folder: a .deb of what is installed, whose dependencies are the Debian packages of the
   # shared libraries the program links (found by dpkg-shlibdeps, from dpkg-dev).
