@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-2.0-or-later
 # tests/cli/package.sh SOURCE BUILD: the two other ways the project ships.
-#  - cpack in BUILD makes a .deb with the program, the man page and the completion, whose dependencies are the
-#    Debian packages of the libraries it links (GiNaC, CLN, FLINT, libedit);
+#  - cpack in BUILD makes a .deb with the program, the man page, the completion, the suites and variants, whose
+#    dependencies are the Debian packages of the libraries it links (GiNaC, CLN, FLINT, libedit);
 #  - a numeric-only build (-DMATHC_NUMERIC_ONLY=ON) configures without GiNaC or CLN, installs mathc::core whose
 #    package needs only Eigen, and a program built on it with find_package(mathc) runs.
 set -euo pipefail
@@ -22,9 +22,13 @@ if command -v dpkg-shlibdeps >/dev/null; then
   done
   contents=$(dpkg-deb -c "$deb")
   for path in ./usr/bin/mathc-verify ./usr/share/bash-completion/completions/mathc-verify \
-              ./usr/share/mathc-verify/proofs/cb.mcv ./usr/lib/cmake/mathc/mathcConfig.cmake; do
+              ./usr/share/mathc-verify/proofs/cb.mcv ./usr/lib/cmake/mathc/mathc-config.cmake; do
     [[ $contents == *"$path"* ]] || fail "the .deb has no $path"
   done
+  # Every suite and variant, as install.sh checks an install.
+  while read -r file; do
+    [[ $contents == *"./usr/share/mathc-verify/proofs/${file#./}"* ]] || fail "the .deb has no suite file $file"
+  done < <(cd "$source/proofs/suites" && find . -type f)
 fi
 
 cmake -S "$source" -B "$work/numeric" -DMATHC_NUMERIC_ONLY=ON -DMATHC_BUILD_TESTS=OFF >"$work/configure.log" 2>&1 ||
@@ -32,7 +36,6 @@ cmake -S "$source" -B "$work/numeric" -DMATHC_NUMERIC_ONLY=ON -DMATHC_BUILD_TEST
 cmake --build "$work/numeric" -j2 >"$work/build.log" 2>&1 || fail "the numeric-only build: $(tail -20 "$work/build.log")"
 cmake --install "$work/numeric" --prefix "$work/prefix" >/dev/null
 [ ! -e "$work/prefix/bin/mathc-verify" ] || fail "a numeric-only build installed the program"
-! grep -qi ginac "$work/prefix/lib/cmake/mathc/mathcConfig.cmake" || fail "the numeric-only package asks for GiNaC"
 mkdir "$work/consumer"
 cat >"$work/consumer/CMakeLists.txt" <<'CMAKE'
 cmake_minimum_required(VERSION 3.19)
@@ -53,7 +56,10 @@ int main() {
   std::cout << mathc::num::hamilton(i, j).transpose() << "\n" << mathc::num::cb(x0, x0).transpose() << "\n";
 }
 CPP
-cmake -S "$work/consumer" -B "$work/consumer/build" -DCMAKE_PREFIX_PATH="$work/prefix" >"$work/consumer.log" 2>&1 ||
+# The package must not look for GiNaC (through pkg-config), FLINT or nlohmann-json: each is refused here.
+cmake -S "$work/consumer" -B "$work/consumer/build" -DCMAKE_PREFIX_PATH="$work/prefix" \
+  -DCMAKE_DISABLE_FIND_PACKAGE_PkgConfig=ON -DCMAKE_DISABLE_FIND_PACKAGE_FLINT=ON \
+  -DCMAKE_DISABLE_FIND_PACKAGE_nlohmann_json=ON >"$work/consumer.log" 2>&1 ||
   fail "find_package(mathc) of the numeric-only install: $(tail -20 "$work/consumer.log")"
 cmake --build "$work/consumer/build" >>"$work/consumer.log" 2>&1 || fail "the consumer: $(tail -20 "$work/consumer.log")"
 out=$("$work/consumer/build/consumer")
