@@ -9,7 +9,7 @@ set_target_properties(nlohmann_json::nlohmann_json PROPERTIES IMPORTED_GLOBAL TR
 
 add_library(mathc_proofs
   suite.cpp sides.cpp trial.cpp exact.cpp condition.cpp definite.cpp fraction.cpp polynomial.cpp roots.cpp variety.cpp degree.cpp shrink.cpp
-  prove.cpp gather.cpp counterexample.cpp exact_points.cpp judge.cpp runner.cpp worker.cpp wire.cpp
+  prove.cpp gather.cpp counterexample.cpp exact_points.cpp judge.cpp runner.cpp schedule.cpp worker.cpp wire.cpp
   evidence.cpp evidence_json.cpp
   verdict.cpp baseline.cpp select.cpp classify.cpp)
 add_library(mathc::proofs ALIAS mathc_proofs)

@@ -8,6 +8,7 @@
 #include "proofs/gather.hpp"
 #include "proofs/judge.hpp"
 #include "proofs/prove.hpp"
+#include "proofs/schedule.hpp"
 #include "proofs/wire.hpp"
 #include "proofs/worker.hpp"
 
@@ -17,7 +18,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <deque>
 #include <filesystem>
 #include <csignal>
 #include <new>
@@ -50,10 +50,6 @@ using clock_type = std::chrono::steady_clock;
 double seconds_since(clock_type::time_point start) {
   return std::chrono::duration<double>(clock_type::now() - start).count();
 }
-
-/// How a worker decides an identity: by every stage, or, after a worker broke a limit on it, with exact random
-/// points in the place of the proof.
-enum class stages { all, without_proof };
 
 /// The verdict of `id`. With `provisional`, what the trials say is sent first, before the proof: the verdict if
 /// the proof does not finish. A worker runs it so; decide() runs it here. Exact random points, the second opinion
@@ -110,46 +106,37 @@ class signal_watch {
   struct sigaction old_int_ {}, old_term_ {};
 };
 
-/// An identity whose proof broke a limit, waiting for a worker to draw its exact random points.
-struct follow_up {
-  std::size_t index;
-  std::string why;  ///< the limit the proof broke
-  result stopped;   ///< the verdict without them, `why` its first step
-};
-
 /// A persistent worker: forked once, it decides identity after identity, each sent to it by index. It is replaced
 /// when an identity times out, runs out of memory or kills it.
 struct slot {
   worker process;
-  std::optional<std::size_t> index;  ///< the identity it is deciding; none while it waits
-  std::optional<follow_up> follow;   ///< when it decides that identity without proof
+  std::optional<assignment> work;  ///< what it is deciding; none while it waits
+  std::size_t read = 0;            ///< its messages read into `provisional` and `final`
+  std::optional<result> provisional, final;
 };
 
-/// The result of `id` from its worker's messages: the final one, else the provisional one with `why` the work
-/// stopped as its first step, else an error saying why.
-result from_messages(const identity& id, const std::vector<std::string>& messages, const std::string& why,
-                     bool stopped, double seconds) {
-  std::optional<result> last;
-  bool final = false;
-  try {
-    for (const auto& m : messages) {
-      if (m.empty()) continue;
-      final = m[0] == 'F';
-      last = deserialize(m.substr(1));
-      if (last->diagnostic) last->diagnostic->file = id.file;
+/// Reads the replies `s` has received since last time. A reply that cannot be read ends the work on its identity
+/// as an error that says so.
+void read_replies(slot& s, const identity& id) {
+  const std::vector<std::string>& messages = s.process.messages();
+  for (; s.read < messages.size() && !s.final; ++s.read) {
+    try {
+      reply r = parse_reply(messages[s.read]);
+      if (r.outcome.diagnostic) r.outcome.diagnostic->file = id.file;
+      (r.final ? s.final : s.provisional) = std::move(r.outcome);
+    } catch (const std::exception& e) {
+      s.final = failed(id, {failure::kind::stopped, e.what(), {}}, s.process.elapsed());
     }
-  } catch (const std::exception& e) {
-    return failed(id, {failure::kind::stopped, e.what(), {}}, seconds);
   }
-  if (!stopped && last && final) return *last;
-  if (!last) return failed(id, {failure::kind::stopped, why, {}}, seconds);
-  last->steps.insert(last->steps.begin(), step::stopped{why});
-  last->seconds = seconds;
-  return *last;
 }
 
-bool has_final(const std::vector<std::string>& messages) {
-  return std::any_of(messages.begin(), messages.end(), [](const std::string& m) { return !m.empty() && m[0] == 'F'; });
+/// `s` ready for its next piece of work.
+void clear(slot& s) {
+  s.process.clear_messages();
+  s.work.reset();
+  s.read = 0;
+  s.provisional.reset();
+  s.final.reset();
 }
 
 }  // namespace
@@ -159,57 +146,36 @@ result decide(const identity& id, const run_options& options) { return decide_st
 std::vector<result> run(const std::vector<const identity*>& ids, const run_options& options,
                         const progress_callback& progress) {
   signal_watch const watch;
-  std::vector<std::optional<result>> results(ids.size());
+  schedule plan(ids, options, progress);
   std::vector<slot> slots;
-  std::deque<follow_up> follow_ups;
-  std::size_t next = 0, done = 0;
   std::size_t const jobs = affordable_jobs(static_cast<std::size_t>(std::max(1, options.jobs)));
   limits const bounds{options.timeout, options.max_memory};
-  // The child has the identities already, in the memory it was forked with: an index names one, after an E the
-  // identity is decided without proof.
+  // The child has the identities already, in the memory it was forked with: a request names one by its index.
   auto spawn = [&] {
     return worker([&](const worker::sender& send, const worker::receiver& receive) {
       while (auto const line = receive()) {
-        bool const without_proof = !line->empty() && line->front() == 'E';
-        const identity& id = *ids.at(std::stoul(line->substr(without_proof ? 1 : 0)));
-        result const r = decide_stages(id, options, without_proof ? stages::without_proof : stages::all,
-                                       [&](const result& p) { send("P" + serialize(p)); });
-        send("F" + serialize(r));
+        request const q = parse_request(*line);
+        result const r = decide_stages(*ids.at(q.index), options, q.which,
+                                       [&](const result& p) { send(serialize(reply{false, p})); });
+        send(serialize(reply{true, r}));
       }
     }, bounds);
   };
-  bool first_unexpected = false;  // with exit_first: nothing more is given out, the workers are stopped
-  auto finished = [&](std::size_t index, result r) {
-    first_unexpected = first_unexpected || (options.exit_first && !r.ok());
-    results[index] = std::move(r);
-    ++done;
-    if (progress) progress(done, ids.size(), *results[index]);
-  };
-  // --timeout bounds all the work on an identity. Where a proof that runs out of time is followed by exact random
-  // points in a new worker, the proof's worker has three quarters of it, and the follow-up what is left.
-  auto followed_up = [&](std::size_t index) { return !ids[index]->given_lhs && !options.replay; };
-  auto assign = [&](slot& s, std::size_t index, std::optional<follow_up> follow) {
-    if (!s.process.send((follow ? "E" : "") + std::to_string(index))) return false;
-    s.process.restart_clock(follow ? options.timeout - follow->stopped.seconds
-                                   : followed_up(index) ? 0.75 * options.timeout : options.timeout);
-    s.index = index;
-    s.follow = std::move(follow);
-    return true;
-  };
-
-  while (done < ids.size() && !stop_signal && !first_unexpected) {
-    // A worker per job while identities wait, each given the next one when it is free, follow-ups first.
+  while (!plan.over() && !stop_signal) {
+    // A worker per job while identities wait, each given the next piece of work when it is free.
     std::size_t idle = 0;
-    for (const auto& s : slots) idle += !s.index;
-    std::size_t const waiting = ids.size() - next + follow_ups.size();
-    for (; slots.size() < jobs && idle < waiting; ++idle) slots.push_back({spawn(), std::nullopt, std::nullopt});
+    for (const auto& s : slots) idle += !s.work;
+    for (; slots.size() < jobs && idle < plan.waiting(); ++idle) slots.push_back({spawn(), std::nullopt, 0, {}, {}});
     for (auto& s : slots) {
-      if (s.index) continue;
-      if (!follow_ups.empty()) {
-        if (assign(s, follow_ups.front().index, follow_ups.front())) follow_ups.pop_front();
-      } else if (next < ids.size() && assign(s, next, std::nullopt)) {
-        ++next;
+      if (s.work) continue;
+      std::optional<assignment> const a = plan.next();
+      if (!a) break;
+      if (!s.process.send(serialize(a->request))) {
+        plan.give_back(*a);
+        continue;
       }
+      s.process.restart_clock(a->budget);
+      s.work = a;
     }
     std::vector<pollfd> fds;
     for (const auto& s : slots) fds.push_back({s.process.fd(), POLLIN, 0});
@@ -217,50 +183,31 @@ std::vector<result> run(const std::vector<const identity*>& ids, const run_optio
     for (std::size_t k = 0, f = 0; k < slots.size(); ++f) {
       slot& s = slots[k];
       bool const ended = (fds[f].revents & (POLLIN | POLLHUP | POLLERR)) && s.process.read_some();
-      if (s.index && has_final(s.process.messages())) {
-        if (s.follow) {
-          // The reason the proof stopped stays in front; the time is both workers'.
-          result r = from_messages(*ids[*s.index], s.process.messages(), s.follow->why, true,
-                                   s.follow->stopped.seconds + s.process.elapsed());
-          r.limit = s.follow->why;
-          finished(*s.index, std::move(r));
-        } else {
-          finished(*s.index, from_messages(*ids[*s.index], s.process.messages(), "", false, s.process.elapsed()));
-        }
-        s.process.clear_messages();
-        s.index.reset();
-        s.follow.reset();
+      if (s.work) read_replies(s, *ids[s.work->request.index]);
+      if (s.work && s.final) {
+        plan.finished(*s.work, std::move(*s.final), s.process.elapsed());
+        clear(s);
       }
-      bool const stopped = ended || (s.index && s.process.expired());
+      bool const stopped = ended || (s.work && s.process.expired());
       // A worker with nothing left to do is let go at once: it holds memory.
-      if (!stopped && (s.index || next < ids.size() || !follow_ups.empty())) {
+      if (!stopped && (s.work || plan.waiting())) {
         ++k;
         continue;
       }
       double const seconds = s.process.elapsed();
       worker_end const end = s.process.finish();
-      if (s.index && s.follow) {
-        finished(*s.index, std::move(s.follow->stopped));  // it broke a limit too: what the first worker left
-      } else if (s.index) {
+      if (s.work) {
+        if (stop_signal) plan.interrupt();
         std::string why = s.process.describe(end == worker_end::finished ? worker_end::died : end);
-        if (end == worker_end::timed_out && s.process.messages().empty()) why += " before its trials ended";
-        result r = from_messages(*ids[*s.index], s.process.messages(), why, true, seconds);
-        if (end == worker_end::timed_out || end == worker_end::out_of_memory) r.limit = why;
-        // The trials ended and the proof did not: exact random points, in a new worker, are the second opinion.
-        bool const trials_ended = !s.process.messages().empty();
-        if (trials_ended && !stop_signal && followed_up(*s.index)) {
-          follow_ups.push_back({*s.index, why, std::move(r)});
-        } else {
-          finished(*s.index, std::move(r));
-        }
+        if (end == worker_end::timed_out && !s.provisional) why += " before its trials ended";
+        plan.stopped(*s.work, std::move(s.provisional), why,
+                     end == worker_end::timed_out || end == worker_end::out_of_memory, seconds);
       }
       slots.erase(slots.begin() + static_cast<std::ptrdiff_t>(k));
     }
   }
   slots.clear();  // kills and reaps the workers still running
-  std::vector<result> out;
-  for (auto& r : results)
-    if (r) out.push_back(std::move(*r));
+  std::vector<result> out = std::move(plan).results();
   if (stop_signal) throw interrupted(stop_signal, std::move(out));
   return out;
 }

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// proofs/worker.cpp: fork, limits, and a line protocol. Each line the child writes starts with its kind: 'm' a
-// message of the work, 'f' what the work threw, 'o' that memory ran out. The parent's lines reach the child
+// proofs/worker.cpp: fork, limits, and a line protocol. Each line the child writes starts with its kind (a
+// `frame`): a message of the work, what the work threw, or that memory ran out. The parent's lines reach the child
 // through a socket, which (unlike a pipe) can be written to with MSG_NOSIGNAL: a child that died is an error to
 // the write, not a SIGPIPE to the parent.
 #include "proofs/worker.hpp"
@@ -38,6 +38,13 @@
 namespace mathc::proofs {
 namespace {
 
+/// The kinds of line a child writes, each its first byte.
+enum class frame : char {
+  message = 'm',        ///< a message of the work, for messages()
+  failure = 'f',        ///< what the work threw
+  out_of_memory = 'o',  ///< an allocation failed
+};
+
 void write_all(int fd, const std::string& text) {
   for (std::size_t done = 0; done < text.size();) {
     ssize_t const n = ::write(fd, text.data() + done, text.size() - done);
@@ -45,6 +52,13 @@ void write_all(int fd, const std::string& text) {
     if (n <= 0) return;  // the parent is gone or stopped listening: nothing more to say
     done += static_cast<std::size_t>(n);
   }
+}
+
+/// Writes one line of kind `kind`; newlines in `text` become spaces, so that it stays one.
+void write_frame(int fd, frame kind, std::string text = {}) {
+  for (char& c : text)
+    if (c == '\n') c = ' ';
+  write_all(fd, static_cast<char>(kind) + text + "\n");
 }
 
 /// CLN's own allocator would report a failed allocation as its own exception; as std::bad_alloc it is recognised
@@ -58,7 +72,7 @@ void* throwing_malloc(std::size_t size) {
 /// exception can be thrown.
 int report_fd = -1;
 [[noreturn]] void out_of_memory_in_library() {
-  write_all(report_fd, "o\n");
+  write_frame(report_fd, frame::out_of_memory);
   _exit(0);
 }
 
@@ -147,16 +161,13 @@ worker::worker(const job& work, const limits& l) : limits_(l), start_(std::chron
     on_allocation_failure(out_of_memory_in_library);
     line_reader lines(in[0]);
     try {
-      work([out](const std::string& message) { write_all(out, "m" + message + "\n"); }, [&] { return lines.next(); });
+      work([out](const std::string& message) { write_frame(out, frame::message, message); }, [&] { return lines.next(); });
     } catch (const std::bad_alloc&) {
-      write_all(out, "o\n");
+      write_frame(out, frame::out_of_memory);
     } catch (const std::exception& e) {
-      std::string what = e.what();
-      for (char& c : what)
-        if (c == '\n') c = ' ';
-      write_all(out, "f" + what + "\n");
+      write_frame(out, frame::failure, e.what());
     } catch (...) {
-      write_all(out, "fan exception that is not a std::exception\n");
+      write_frame(out, frame::failure, "an exception that is not a std::exception");
     }
     _exit(0);  // no destructors, no atexit handlers: they belong to the parent
   }
@@ -235,11 +246,13 @@ bool worker::read_some() {
     std::string const line = pending_.substr(0, end);
     pending_.erase(0, end + 1);
     if (line.empty()) continue;
-    if (line[0] == 'm') messages_.push_back(line.substr(1));
-    else if (line[0] == 'o') out_of_memory_ = true;
-    else if (line[0] == 'f') {
-      failed_ = true;
-      message_ = line.substr(1);
+    switch (static_cast<frame>(line[0])) {
+      case frame::message: messages_.push_back(line.substr(1)); break;
+      case frame::out_of_memory: out_of_memory_ = true; break;
+      case frame::failure:
+        failed_ = true;
+        message_ = line.substr(1);
+        break;
     }
   }
   return false;

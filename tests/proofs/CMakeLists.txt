@@ -3,7 +3,8 @@
 mathc_add_test(mathc_proofs_tests proofs
   LIBRARIES mathc::proofs nlohmann_json::nlohmann_json
   SOURCES baseline_test.cpp select_test.cpp engine_test.cpp variant_test.cpp
-          classify_test.cpp method_test.cpp soundness_test.cpp constants_test.cpp judge_test.cpp degree_test.cpp)
+          classify_test.cpp method_test.cpp soundness_test.cpp constants_test.cpp judge_test.cpp degree_test.cpp
+          schedule_test.cpp)
 target_compile_definitions(mathc_proofs_tests PRIVATE MATHC_CLASSIFY_SUITE="${PROJECT_SOURCE_DIR}/proofs/suites/classify.mcv"
                                                    MATHC_SUITES_DIR="${PROJECT_SOURCE_DIR}/proofs/suites")
 
