@@ -127,7 +127,7 @@ if(MATHC_SANITIZE)
 endif()
 if(MATHC_NUMERIC_ONLY)
   install(TARGETS mathc_lang mathc_core EXPORT mathcTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-  install(DIRECTORY core/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mathc/core FILES_MATCHING PATTERN "*.hpp")
+  install(DIRECTORY core/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mathc/core FILES_MATCHING PATTERN "*.hpp" PATTERN "*.inc")
   set(mathc_config_dependencies "find_dependency(Eigen3 3.3 NO_MODULE)")
 else()
   install(TARGETS mathc-verify mathc_lang mathc_core mathc_symbolic mathc_proofs EXPORT mathcTargets
@@ -135,7 +135,8 @@ else()
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
   foreach(dir core symbolic proofs)
-    install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mathc/${dir} FILES_MATCHING PATTERN "*.hpp")
+    install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mathc/${dir} FILES_MATCHING PATTERN "*.hpp"
+            PATTERN "*.inc")  # core/lang/builtins.inc, which the headers include
   endforeach()
   install(DIRECTORY proofs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/mathc-verify/proofs FILES_MATCHING PATTERN "*.mcv")
   install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})

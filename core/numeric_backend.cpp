@@ -115,11 +115,11 @@ numeric_backend::quat4 numeric_backend::qinv(const quat4& a, bool complex_kind, 
   });
 }
 
-numeric_backend::quat4 numeric_backend::cinv(const quat4& a) const {
+numeric_backend::quat4 numeric_backend::cinv(const quat4& a, bool, quat_mode) const {
   return per_lane(lanes_, [&](Eigen::Index t) { return complexified(num::cinv(real_lane_of(a, t))); });
 }
 
-numeric_backend::quat4 numeric_backend::det(const quat4& a, bool complex_kind) const {
+numeric_backend::quat4 numeric_backend::det(const quat4& a, bool complex_kind, quat_mode) const {
   return per_lane(lanes_, [&](Eigen::Index t) {
     num::cquat q = lane_of(a, t);
     if (!complex_kind) q = q.real().cast<complex>();
@@ -127,23 +127,23 @@ numeric_backend::quat4 numeric_backend::det(const quat4& a, bool complex_kind) c
   });
 }
 
-numeric_backend::quat4 numeric_backend::unit_v(const quat4& a, bool complex_kind) const {
+numeric_backend::quat4 numeric_backend::unit_v(const quat4& a, bool complex_kind, quat_mode) const {
   return per_lane(lanes_, [&](Eigen::Index t) {
     if (complex_kind) return num::unit_v(lane_of(a, t));
     return complexified(num::unit_v(real_lane_of(a, t)));
   });
 }
 
-numeric_backend::element numeric_backend::sumsq(const std::vector<element>& v, bool) const {
+numeric_backend::element numeric_backend::sumsq(const value& v) const {
   Eigen::ArrayXd sum = Eigen::ArrayXd::Zero(lanes_);
-  for (const auto& e : v) sum += e.abs2();
+  for (const auto& e : v.elements) sum += e.abs2();
   return sum.cast<complex>();
 }
 
-numeric_backend::element numeric_backend::dot(const std::vector<element>& a, const std::vector<element>& b,
-                                              bool) const {
+numeric_backend::element numeric_backend::dot(const value& a, const value& b) const {
   element sum = constant(0);
-  for (std::size_t k = 0; k < a.size(); ++k) sum += a[k].conjugate() * b[k];  // Octave conjugates the left side
+  for (std::size_t k = 0; k < a.size(); ++k)
+    sum += a.elements[k].conjugate() * b.elements[k];  // Octave conjugates the left side
   return sum;
 }
 
@@ -153,13 +153,14 @@ numeric_backend::element numeric_backend::unit_v(const element& x, bool complex_
   });
 }
 
-numeric_backend::element numeric_backend::heronf(const element& a, const element& b, const element& c) const {
+numeric_backend::element numeric_backend::heronf(const element& a, const element& b, const element& c,
+                                                 bool) const {
   return per_lane_scalar(lanes_, [&](Eigen::Index t) -> complex {
     return num::heronf(a(t).real(), b(t).real(), c(t).real());
   });
 }
 
-std::vector<numeric_backend::element> numeric_backend::inverse(const value& square) const {
+std::vector<numeric_backend::element> numeric_backend::inv(const value& square) const {
   std::vector<element> out(square.size(), element(lanes_));
   for (Eigen::Index t = 0; t < lanes_; ++t) {
     Eigen::FullPivLU<Eigen::MatrixXcd> const lu(lane(square, t));
@@ -170,46 +171,6 @@ std::vector<numeric_backend::element> numeric_backend::inverse(const value& squa
   return out;
 }
 
-numeric_backend::element numeric_backend::function(lang::builtin f, std::span<const element> args,
-                                                   bool complex_kind) const {
-  const element& x = args[0];
-  switch (f) {
-    case lang::builtin::cconj: return cconj(x);
-    case lang::builtin::real: return real(x);
-    case lang::builtin::imag: return imag(x);
-    case lang::builtin::abs: return abs(x);
-    case lang::builtin::sqrt: return sqrt(x, complex_kind);
-    case lang::builtin::cos: return cos(x);
-    case lang::builtin::sin: return sin(x);
-    case lang::builtin::unit_v: return unit_v(x, complex_kind);
-    case lang::builtin::heronf: return heronf(args[0], args[1], args[2]);
-    default: throw error("no scalar function " + std::string(lang::info_of(f).name));
-  }
-}
-
-numeric_backend::quat4 numeric_backend::quaternion_function(lang::builtin f, const quat4& a, bool complex_kind,
-                                                            quat_mode mode) const {
-  switch (f) {
-    case lang::builtin::qinv: return qinv(a, complex_kind, mode);
-    case lang::builtin::cinv: return cinv(a);
-    case lang::builtin::det: return det(a, complex_kind);
-    case lang::builtin::unit_v: return unit_v(a, complex_kind);
-    default: throw error("no quaternion function " + std::string(lang::info_of(f).name));
-  }
-}
-
-std::vector<numeric_backend::element> numeric_backend::matrix_function(lang::builtin f,
-                                                                       const std::vector<value>& args) const {
-  const value& x = args[0];
-  switch (f) {
-    case lang::builtin::det: return {determinant(x)};
-    case lang::builtin::inv: return inverse(x);
-    case lang::builtin::sumsq: return {sumsq(x.elements, x.complex)};
-    case lang::builtin::dot: return {dot(x.elements, args[1].elements, x.complex || args[1].complex)};
-    default: throw error("no matrix function " + std::string(lang::info_of(f).name));
-  }
-}
-
 void numeric_backend::check_result(const value& v) const {
   if (!finite_only_) return;
   for (const auto& e : v.elements)
@@ -218,7 +179,7 @@ void numeric_backend::check_result(const value& v) const {
         throw error("overflow: a value beyond the range of double (about 1.8e308)");
 }
 
-numeric_backend::element numeric_backend::determinant(const value& square) const {
+numeric_backend::element numeric_backend::det(const value& square) const {
   return per_lane_scalar(lanes_, [&](Eigen::Index t) { return lane(square, t).determinant(); });
 }
 

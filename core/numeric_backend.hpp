@@ -4,7 +4,6 @@
 // Twin: symbolic/symbolic_backend.hpp.
 #pragma once
 
-#include "core/lang/builtins.hpp"
 #include "core/lang/value.hpp"
 #include "core/lang/mode.hpp"
 #include "core/quat.hpp"
@@ -15,7 +14,6 @@
 #include <complex>
 #include <cmath>
 #include <optional>
-#include <span>
 #include <vector>
 
 namespace mathc::num {
@@ -45,10 +43,28 @@ class numeric_backend {
   quat4 cb(const quat4& a, const quat4& b, bool complex, quat_mode mode) const;
   quat4 conj(const quat4& a, bool complex) const;
 
-  // The built-ins, by lang::builtin: the cases below.
-  element function(lang::builtin f, std::span<const element> args, bool complex) const;
-  quat4 quaternion_function(lang::builtin f, const quat4& a, bool complex, quat_mode mode) const;
-  std::vector<element> matrix_function(lang::builtin f, const std::vector<value>& args) const;
+  // The built-ins (core/lang/builtins.inc), lane by lane, with the arguments lang::computes gives them.
+  element cconj(const element& a, bool) const { return a.conjugate(); }
+  element real(const element& a, bool) const { return a.real().cast<std::complex<double>>(); }
+  element imag(const element& a, bool) const { return a.imag().cast<std::complex<double>>(); }
+  element abs(const element& a, bool) const { return a.abs().cast<std::complex<double>>(); }
+  /// Real kind: a negative lane is a mathc::domain_error.
+  element sqrt(const element& a, bool complex) const;
+  element cos(const element& a, bool) const { return a.cos(); }
+  element sin(const element& a, bool) const { return a.sin(); }
+  element unit_v(const element& x, bool complex) const;
+  element heronf(const element& a, const element& b, const element& c, bool) const;
+
+  quat4 qinv(const quat4& a, bool complex, quat_mode mode) const;
+  quat4 cinv(const quat4& a, bool, quat_mode) const;
+  quat4 det(const quat4& a, bool complex, quat_mode) const;
+  quat4 unit_v(const quat4& a, bool complex, quat_mode) const;
+
+  element sumsq(const value& v) const;
+  element dot(const value& a, const value& b) const;
+  /// Each lane by Eigen's FullPivLU: a singular lane is a mathc::domain_error.
+  std::vector<element> inv(const value& square) const;
+  element det(const value& square) const;
 
   /// With finite_only(true) a value with an infinite or NaN element is an error, "overflow": a session's inputs
   /// are finite literals, so such a value is never an answer. Trials leave it off, as a side that is not finite
@@ -62,27 +78,6 @@ class numeric_backend {
   value broadcast(const Eigen::MatrixXcd& m, bool complex) const;
 
  private:
-  element cconj(const element& a) const { return a.conjugate(); }
-  element real(const element& a) const { return a.real().cast<std::complex<double>>(); }
-  element imag(const element& a) const { return a.imag().cast<std::complex<double>>(); }
-  element abs(const element& a) const { return a.abs().cast<std::complex<double>>(); }
-  element sqrt(const element& a, bool complex) const;
-  element cos(const element& a) const { return a.cos(); }
-  element sin(const element& a) const { return a.sin(); }
-
-  quat4 qinv(const quat4& a, bool complex, quat_mode mode) const;
-  quat4 cinv(const quat4& a) const;
-  quat4 det(const quat4& a, bool complex) const;
-  quat4 unit_v(const quat4& a, bool complex) const;
-
-  element sumsq(const std::vector<element>& v, bool complex) const;
-  element dot(const std::vector<element>& a, const std::vector<element>& b, bool complex) const;
-  element unit_v(const element& x, bool complex) const;
-  element heronf(const element& a, const element& b, const element& c) const;
-
-  std::vector<element> inverse(const value& square) const;
-  element determinant(const value& square) const;
-
   Eigen::Index lanes_;
   bool finite_only_ = false;
 };

@@ -230,19 +230,19 @@ std::vector<degree> degree_backend::apply(const std::optional<lang::degree_rule>
   return out;
 }
 
-degree degree_backend::function(lang::builtin f, std::span<const degree> args, bool complex) const {
+degree degree_backend::elements_rule(lang::builtin f, std::span<const degree> args, bool complex) const {
   auto const rule = rule_of(f, complex, [](lang::mapping m) { return m == lang::mapping::each || m == lang::mapping::scalars; });
   return apply(rule, args, 1)[0];
 }
 
-degree_backend::quat4 degree_backend::quaternion_function(lang::builtin f, const quat4& a, bool complex,
-                                                          quat_mode) const {
+degree_backend::quat4 degree_backend::quaternion_rule(lang::builtin f, std::span<const degree> a,
+                                                      bool complex) const {
   auto const rule = rule_of(f, complex, [](lang::mapping m) { return m == lang::mapping::quaternion; });
   std::vector<degree> const out = apply(rule, a, 4);
   return {out[0], out[1], out[2], out[3]};
 }
 
-std::vector<degree> degree_backend::matrix_function(lang::builtin f, const std::vector<value>& args) const {
+std::vector<degree> degree_backend::matrix_rule(lang::builtin f, const std::vector<value>& args) const {
   bool complex = false;
   std::vector<degree> all;
   for (const auto& v : args) {

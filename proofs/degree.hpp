@@ -15,6 +15,7 @@
 
 #include <array>
 #include <complex>
+#include <concepts>
 #include <cstddef>
 #include <map>
 #include <memory>
@@ -72,12 +73,40 @@ class degree_backend {
   quat4 cb(const quat4& a, const quat4& b, bool complex, quat_mode mode) const;
   quat4 conj(const quat4& a, bool complex) const;
 
-  // The built-ins by their table entries' degree rules (core/lang/builtins.hpp): no case per built-in.
-  element function(lang::builtin f, std::span<const element> args, bool complex) const;
-  quat4 quaternion_function(lang::builtin f, const quat4& a, bool complex, quat_mode mode) const;
-  std::vector<element> matrix_function(lang::builtin f, const std::vector<value>& args) const;
+  // The built-ins by their table entries' degree rules (core/lang/builtins.hpp): a member of each one's name,
+  // as lang::backend asks, made from the list, all of them by_rule(): no case per built-in.
+#define MATHC_BUILTIN(id, ...) \
+  template <class... Args>     \
+  auto id(const Args&... args) const { return by_rule<lang::builtin::id>(args...); }
+#include "core/lang/builtins.inc"
+#undef MATHC_BUILTIN
 
  private:
+  /// The built-in `F` of the arguments lang::computes gives it: values (a matrix mapping), or elements or a
+  /// quaternion followed by the kind (and the mode, which no degree depends on).
+  template <lang::builtin F, class... Args>
+  auto by_rule(const Args&... args) const {
+    if constexpr ((std::same_as<Args, value> && ...)) {
+      std::vector<element> out = matrix_rule(F, {args...});
+      if constexpr (lang::takes(F, lang::mapping::square_to_square)) return out;
+      else return out[0];
+    } else {
+      std::vector<element> elements;
+      bool complex = false;
+      (gather(elements, complex, args), ...);
+      if constexpr ((std::same_as<Args, quat4> || ...)) return quaternion_rule(F, elements, complex);
+      else return elements_rule(F, elements, complex);
+    }
+  }
+  static void gather(std::vector<element>& out, bool&, const element& x) { out.push_back(x); }
+  static void gather(std::vector<element>& out, bool&, const quat4& q) { out.insert(out.end(), q.begin(), q.end()); }
+  static void gather(std::vector<element>&, bool& complex, bool kind) { complex = kind; }
+  static void gather(std::vector<element>&, bool&, quat_mode) {}
+
+  element elements_rule(lang::builtin f, std::span<const element> args, bool complex) const;
+  quat4 quaternion_rule(lang::builtin f, std::span<const element> components, bool complex) const;
+  std::vector<element> matrix_rule(lang::builtin f, const std::vector<value>& args) const;
+
   struct state {
     std::vector<std::size_t> factor_degrees;
     std::map<std::size_t, std::size_t> reciprocals;  ///< element id -> the factor of its |.|^2

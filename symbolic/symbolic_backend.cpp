@@ -266,14 +266,14 @@ element symbolic_backend::power(const element& a, const element& b_written, bool
 
 element symbolic_backend::negate(const element& a) const { return {-a.re, -a.im}; }
 
-element symbolic_backend::cconj(const element& a) const { return {a.re, -a.im}; }
+element symbolic_backend::cconj(const element& a, bool) const { return {a.re, -a.im}; }
 
-element symbolic_backend::real(const element& a) const { return real_element(a.re); }
+element symbolic_backend::real(const element& a, bool) const { return real_element(a.re); }
 
-element symbolic_backend::imag(const element& a) const { return real_element(a.im); }
+element symbolic_backend::imag(const element& a, bool) const { return real_element(a.im); }
 
 // |x| = sqrt(x^2): the roots method then knows it (t >= 0, t^2 = x^2), where GiNaC's abs() is opaque to it.
-element symbolic_backend::abs(const element& a) const {
+element symbolic_backend::abs(const element& a, bool) const {
   if (a.im.is_zero()) return real_element(GiNaC::sqrt(a.re * a.re));
   return real_element(GiNaC::sqrt(a.re * a.re + a.im * a.im));
 }
@@ -308,12 +308,12 @@ element symbolic_backend::sqrt(const element& a, bool complex_kind) const {
   return {GiNaC::sqrt((magnitude + a.re) / 2), *im_sign < 0 ? ex(-root_im) : root_im};
 }
 
-element symbolic_backend::cos(const element& a) const {
+element symbolic_backend::cos(const element& a, bool) const {
   if (a.im.is_zero()) return real_element(GiNaC::cos(a.re));
   return {GiNaC::cos(a.re) * GiNaC::cosh(a.im), -GiNaC::sin(a.re) * GiNaC::sinh(a.im)};
 }
 
-element symbolic_backend::sin(const element& a) const {
+element symbolic_backend::sin(const element& a, bool) const {
   if (a.im.is_zero()) return real_element(GiNaC::sin(a.re));
   return {GiNaC::sin(a.re) * GiNaC::cosh(a.im), GiNaC::cos(a.re) * GiNaC::sinh(a.im)};
 }
@@ -338,19 +338,20 @@ quat4 symbolic_backend::qinv(const quat4& a, bool complex_kind, quat_mode mode) 
   return from(sym::qinv(real_quat(a)));
 }
 
-quat4 symbolic_backend::cinv(const quat4& a) const { return from(sym::cinv(real_quat(a))); }
+quat4 symbolic_backend::cinv(const quat4& a, bool, quat_mode) const { return from(sym::cinv(real_quat(a))); }
 
-quat4 symbolic_backend::det(const quat4& a, bool complex_kind) const {
+quat4 symbolic_backend::det(const quat4& a, bool complex_kind, quat_mode) const {
   if (complex_kind) return from(sym::det(complex_quat(a)));
   return from(sym::det(sym::make_cquat(real_quat(a))));
 }
 
-quat4 symbolic_backend::unit_v(const quat4& a, bool complex_kind) const {
+quat4 symbolic_backend::unit_v(const quat4& a, bool complex_kind, quat_mode) const {
   if (complex_kind) return from(sym::unit_v(complex_quat(a)));
   return from(sym::unit_v(real_quat(a)));
 }
 
-element symbolic_backend::sumsq(const std::vector<element>& v, bool) const {
+element symbolic_backend::sumsq(const value& x) const {
+  const std::vector<element>& v = x.elements;
   if (v.size() == 4) {
     quat4 const q{v[0], v[1], v[2], v[3]};
     return real_element(sym::sumsq(complex_quat(q)));
@@ -360,14 +361,16 @@ element symbolic_backend::sumsq(const std::vector<element>& v, bool) const {
   return real_element(sum);
 }
 
-element symbolic_backend::dot(const std::vector<element>& a, const std::vector<element>& b, bool) const {
+element symbolic_backend::dot(const value& x, const value& y) const {
+  const std::vector<element>& a = x.elements;
+  const std::vector<element>& b = y.elements;
   if (a.size() == 4 && b.size() == 4) {
     sym::complex const d =
         sym::dot(complex_quat(quat4{a[0], a[1], a[2], a[3]}), complex_quat(quat4{b[0], b[1], b[2], b[3]}));
     return d;
   }
   element sum = real_element(0);
-  for (std::size_t k = 0; k < a.size(); ++k) sum = add(sum, multiply(cconj(a[k]), b[k]));  // Octave conjugates a
+  for (std::size_t k = 0; k < a.size(); ++k) sum = add(sum, multiply(cconj(a[k], true), b[k]));  // Octave conjugates a
   return sum;
 }
 
@@ -376,11 +379,11 @@ element symbolic_backend::unit_v(const element& x, bool complex_kind) const {
   return real_element(sym::unit_v(x.re));
 }
 
-element symbolic_backend::heronf(const element& a, const element& b, const element& c) const {
+element symbolic_backend::heronf(const element& a, const element& b, const element& c, bool) const {
   return real_element(sym::heronf(a.re, b.re, c.re));
 }
 
-std::vector<element> symbolic_backend::inverse(const value& square) const {
+std::vector<element> symbolic_backend::inv(const value& square) const {
   bool const real = is_real_matrix(square);
   GiNaC::matrix const m = ginac_matrix(square, real);
   if (sym::is_zero(m.determinant()))
@@ -392,49 +395,9 @@ std::vector<element> symbolic_backend::inverse(const value& square) const {
   return out;
 }
 
-element symbolic_backend::determinant(const value& square) const {
+element symbolic_backend::det(const value& square) const {
   bool const real = is_real_matrix(square);
   return split(ginac_matrix(square, real).determinant(), real);
-}
-
-element symbolic_backend::function(lang::builtin f, std::span<const element> args,
-                                                   bool complex_kind) const {
-  const element& x = args[0];
-  switch (f) {
-    case lang::builtin::cconj: return cconj(x);
-    case lang::builtin::real: return real(x);
-    case lang::builtin::imag: return imag(x);
-    case lang::builtin::abs: return abs(x);
-    case lang::builtin::sqrt: return sqrt(x, complex_kind);
-    case lang::builtin::cos: return cos(x);
-    case lang::builtin::sin: return sin(x);
-    case lang::builtin::unit_v: return unit_v(x, complex_kind);
-    case lang::builtin::heronf: return heronf(args[0], args[1], args[2]);
-    default: throw error("no scalar function " + std::string(lang::info_of(f).name));
-  }
-}
-
-quat4 symbolic_backend::quaternion_function(lang::builtin f, const quat4& a, bool complex_kind,
-                                                            quat_mode mode) const {
-  switch (f) {
-    case lang::builtin::qinv: return qinv(a, complex_kind, mode);
-    case lang::builtin::cinv: return cinv(a);
-    case lang::builtin::det: return det(a, complex_kind);
-    case lang::builtin::unit_v: return unit_v(a, complex_kind);
-    default: throw error("no quaternion function " + std::string(lang::info_of(f).name));
-  }
-}
-
-std::vector<element> symbolic_backend::matrix_function(lang::builtin f,
-                                                                       const std::vector<value>& args) const {
-  const value& x = args[0];
-  switch (f) {
-    case lang::builtin::det: return {determinant(x)};
-    case lang::builtin::inv: return inverse(x);
-    case lang::builtin::sumsq: return {sumsq(x.elements, x.complex)};
-    case lang::builtin::dot: return {dot(x.elements, args[1].elements, x.complex || args[1].complex)};
-    default: throw error("no matrix function " + std::string(lang::info_of(f).name));
-  }
 }
 
 symbolic_backend::value symbolic_input(std::string_view name, lang::input_kind kind) {

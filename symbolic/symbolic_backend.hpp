@@ -7,7 +7,6 @@
 // Twin: core/numeric_backend.hpp. Interface: core/lang/evaluate.hpp.
 #pragma once
 
-#include "core/lang/builtins.hpp"
 #include "core/lang/input.hpp"
 #include "core/lang/value.hpp"
 #include "core/lang/mode.hpp"
@@ -20,7 +19,6 @@
 #include <complex>
 #include <memory>
 #include <optional>
-#include <span>
 #include <string_view>
 #include <vector>
 
@@ -64,41 +62,35 @@ class symbolic_backend {
   quat4 cb(const quat4& a, const quat4& b, bool complex, quat_mode mode) const;
   quat4 conj(const quat4& a, bool complex) const;
 
-  // The built-ins, by lang::builtin: the cases below.
-  element function(lang::builtin f, std::span<const element> args, bool complex) const;
-  quat4 quaternion_function(lang::builtin f, const quat4& a, bool complex, quat_mode mode) const;
-  std::vector<element> matrix_function(lang::builtin f, const std::vector<value>& args) const;
-
- private:
-  element cconj(const element& a) const;
-  element real(const element& a) const;
-  element imag(const element& a) const;
-  /// |a|: GiNaC::abs(re) when im is 0, sqrt(re^2 + im^2) otherwise.
-  element abs(const element& a) const;
+  // The built-ins (core/lang/builtins.inc), over expressions, with the arguments lang::computes gives them.
+  element cconj(const element& a, bool) const;
+  element real(const element& a, bool) const;
+  element imag(const element& a, bool) const;
+  /// |a|: sqrt(re^2) when im is 0, sqrt(re^2 + im^2) otherwise.
+  element abs(const element& a, bool) const;
   /// Real kind: GiNaC::sqrt, a negative constant being a domain_error. Complex kind: only of a constant (the
   /// principal root); a complex root of a symbolic expression is a mathc::error.
   element sqrt(const element& a, bool complex) const;
   /// cos(a+bi) = cos a cosh b - i sin a sinh b,  sin(a+bi) = sin a cosh b + i cos a sinh b.
-  element cos(const element& a) const;
-  element sin(const element& a) const;
-
+  element cos(const element& a, bool) const;
+  element sin(const element& a, bool) const;
+  element unit_v(const element& x, bool complex) const;
+  element heronf(const element& a, const element& b, const element& c, bool) const;
 
   quat4 qinv(const quat4& a, bool complex, quat_mode mode) const;
-  quat4 cinv(const quat4& a) const;
-  quat4 det(const quat4& a, bool complex) const;
-  quat4 unit_v(const quat4& a, bool complex) const;
+  quat4 cinv(const quat4& a, bool, quat_mode) const;
+  quat4 det(const quat4& a, bool complex, quat_mode) const;
+  quat4 unit_v(const quat4& a, bool complex, quat_mode) const;
 
-  element sumsq(const std::vector<element>& v, bool complex) const;
-  element dot(const std::vector<element>& a, const std::vector<element>& b, bool complex) const;
-  element unit_v(const element& x, bool complex) const;
-  element heronf(const element& a, const element& b, const element& c) const;
-
+  element sumsq(const value& v) const;
+  element dot(const value& a, const value& b) const;
   /// The inverse and the determinant of a square matrix, through GiNaC::matrix on the entries re + I*im and
   /// split back into real and imaginary parts, each normal()ised.
-  /// !!! inverse: a determinant that normal()s to 0 is a mathc::domain_error ("inv: the NxN matrix is singular").
-  std::vector<element> inverse(const value& square) const;
-  element determinant(const value& square) const;
+  /// !!! inv: a determinant that normal()s to 0 is a mathc::domain_error ("inv: the NxN matrix is singular").
+  std::vector<element> inv(const value& square) const;
+  element det(const value& square) const;
 
+ private:
   std::shared_ptr<std::vector<GiNaC::ex>> nonnegative_ = std::make_shared<std::vector<GiNaC::ex>>();
   std::shared_ptr<std::vector<GiNaC::ex>> nonzero_ = std::make_shared<std::vector<GiNaC::ex>>();
 };

@@ -1,51 +1,22 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "core/lang/builtins.hpp"
 
-#include <array>
+#include <iterator>
 
 namespace mathc::lang {
 namespace {
 
 using m = mapping;
 
-// The degrees (docs/verdicts.md, "Exact random points"): qinv(U) = U°/sumsq(U); a complex quaternion's is
-// qinv(det(A))^(Ai° - i*Ar°) (default) or qinv(Ar) - i*(qinv(Ar)^Ai^qinv(Ar)) (dual), both of degree 3 over the
-// real |det(A)|^2 or |Ar|^4 of degree 4; det(A) = Ai°^Ar + Ar°^Ai is bilinear.
-constexpr degree_rule same{1, 0}, bilinear{2, 0}, inverse{1, 2}, complex_inverse{3, 4};
+/// The table, in core/lang/builtins.inc's order.
+constexpr std::span<const builtin_info> builtins = detail::table;
 
-constexpr overload qinv_forms[] = {{m::quaternion, false, inverse, complex_inverse}};
-constexpr overload cinv_forms[] = {{m::quaternion, false, inverse}};
-constexpr overload det_forms[] = {{m::quaternion, true, bilinear}, {m::square_to_scalar, false, std::nullopt}};
-constexpr overload unit_v_forms[] = {{m::scalars, false, std::nullopt}, {m::quaternion, false, std::nullopt}};
-constexpr overload sumsq_forms[] = {{m::elements_to_scalar, true, bilinear}};
-constexpr overload dot_forms[] = {{m::vectors_to_scalar, false, bilinear}};
-constexpr overload heronf_forms[] = {{m::scalars, true, std::nullopt}};
-constexpr overload same_forms[] = {{m::each, false, same}};
-constexpr overload inv_forms[] = {{m::square_to_square, false, std::nullopt}};
-constexpr overload root_forms[] = {{m::each, false, std::nullopt}};
-constexpr overload abs_forms[] = {{m::each, true, std::nullopt}};
-constexpr overload part_forms[] = {{m::each, true, same}};
-constexpr overload statement_forms[] = {{m::statement, false, std::nullopt}};
-
-constexpr std::array<builtin_info, 16> builtins = {{
-    {builtin::qinv, "qinv", 1, qinv_forms, false, "the inverse of a quaternion: U°/sumsq(U); of a complex one, by the mode"},
-    {builtin::cinv, "cinv", 1, cinv_forms, true, "the inverse for the CB product of a real quaternion"},
-    {builtin::det, "det", 1, det_forms, false, "a complex quaternion's determinant Ai°^Ar + Ar°^Ai; a square matrix's"},
-    {builtin::unit_v, "unitV", 1, unit_v_forms, false, "the unit vector: a quaternion over its norm; a scalar's sign"},
-    {builtin::sumsq, "sumsq", 1, sumsq_forms, false, "the sum of the squared magnitudes of the elements"},
-    {builtin::dot, "dot", 2, dot_forms, false, "the dot product of two vectors of one length, the left one conjugated"},
-    {builtin::heronf, "heronf", 3, heronf_forms, true, "Heron's formula: the area of a triangle of sides a, b, c"},
-    {builtin::cconj, "cj", 1, same_forms, false, "the complex conjugate of each element"},
-    {builtin::inv, "inv", 1, inv_forms, false, "the inverse of a square matrix"},
-    {builtin::sqrt, "sqrt", 1, root_forms, false, "the square root of each element (a negative real one is an error)"},
-    {builtin::cos, "cos", 1, root_forms, false, "the cosine of each element"},
-    {builtin::sin, "sin", 1, root_forms, false, "the sine of each element"},
-    {builtin::abs, "abs", 1, abs_forms, false, "the magnitude of each element"},
-    {builtin::real, "real", 1, part_forms, false, "the real part of each element"},
-    {builtin::imag, "imag", 1, part_forms, false, "the imaginary part of each element"},
-    {builtin::quaternion_mode, "QuaternionMode", 1, statement_forms, false,
-     "QuaternionMode(0) or (1): the default or the dual meaning of complex quaternions from here on"},
-}};
+// info_of() indexes the table by the enumeration, which holds as both are made from the same lines.
+static_assert([] {
+  for (std::size_t k = 0; k < std::size(detail::table); ++k)
+    if (detail::table[k].id != static_cast<builtin>(k)) return false;
+  return true;
+}());
 
 std::string_view shapes_of(mapping k) {
   switch (k) {
@@ -70,12 +41,6 @@ std::optional<builtin_info> find_builtin(std::string_view name) {
 }
 
 std::span<const builtin_info> all_builtins() { return builtins; }
-
-const builtin_info& info_of(builtin f) {
-  for (const auto& b : builtins)
-    if (b.id == f) return b;
-  return builtins.back();  // unreachable: every builtin has its entry
-}
 
 std::string expected_shapes(const builtin_info& f) {
   std::string out;

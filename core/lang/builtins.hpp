@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // core/lang/builtins.hpp: the one table of Math-c's built-in functions: each one's name, the shapes it takes
-// and gives, the kind of its result, how its degree grows and its help line. The evaluator checks a call against
-// its entry and hands the elements to the backend's function(), quaternion_function() or matrix_function()
-// (core/lang/backend.hpp). Adding a built-in: an entry here, and its case in each backend (core/numeric_backend.cpp
-// and symbolic/symbolic_backend.cpp).
+// and gives, the kind of its result, how its degree grows and its help line. The enumeration and the table are
+// made from the list core/lang/builtins.inc. The evaluator checks a call against its entry and calls the
+// backend's member of the built-in's name (core/lang/backend.hpp), which lang::backend requires of every backend.
+//
+// Adding a built-in: a line in core/lang/builtins.inc, and its member (declaration and definition) in each
+// backend: core/numeric_backend.hpp/.cpp and symbolic/symbolic_backend.hpp/.cpp, with the arguments its
+// mappings give (core/lang/backend.hpp). A backend without it does not compile.
 #pragma once
 
 #include <cstddef>
@@ -14,10 +17,12 @@
 
 namespace mathc::lang {
 
+/// The built-ins, in the order of core/lang/builtins.inc: the page's quaternion functions, then Octave's as the
+/// page uses them, then QuaternionMode(a), a statement that has no value.
 enum class builtin {
-  qinv, cinv, det, unit_v, sumsq, dot, heronf, cconj,  // the page's quaternion functions
-  inv, sqrt, cos, sin, abs, real, imag,                // Octave's, as the page uses them
-  quaternion_mode,                                     // QuaternionMode(a): a statement, it has no value
+#define MATHC_BUILTIN(id, ...) id,
+#include "core/lang/builtins.inc"
+#undef MATHC_BUILTIN
 };
 
 /// What a built-in takes and gives, and so which backend entry computes it.
@@ -56,11 +61,45 @@ struct builtin_info {
   std::string_view summary;             ///< one line for help
 };
 
+namespace detail {
+
+/// The names the overloads in core/lang/builtins.inc are written with.
+namespace forms {
+using enum lang::mapping;
+// The degrees (docs/verdicts.md, "Exact random points"): qinv(U) = U°/sumsq(U); a complex quaternion's is
+// qinv(det(A))^(Ai° - i*Ar°) (default) or qinv(Ar) - i*(qinv(Ar)^Ai^qinv(Ar)) (dual), both of degree 3 over the
+// real |det(A)|^2 or |Ar|^4 of degree 4; det(A) = Ai°^Ar + Ar°^Ai is bilinear.
+inline constexpr degree_rule same{1, 0}, bilinear{2, 0}, inverse{1, 2}, complex_inverse{3, 4};
+inline constexpr std::optional<degree_rule> none;  ///< not rational in its arguments
+
+#define MATHC_BUILTIN(id, spelling, arity, real_arguments, summary, ...) \
+  inline constexpr overload id##_forms[] = {__VA_ARGS__};
+#include "core/lang/builtins.inc"
+#undef MATHC_BUILTIN
+}  // namespace forms
+
+/// Indexed by lang::builtin: the enumeration and the table come from the same lines.
+inline constexpr builtin_info table[] = {
+#define MATHC_BUILTIN(id, spelling, arity, real_arguments, summary, ...) \
+  {builtin::id, spelling, arity, forms::id##_forms, real_arguments, summary},
+#include "core/lang/builtins.inc"
+#undef MATHC_BUILTIN
+};
+
+}  // namespace detail
+
 /// The function `name` names, if any.
 std::optional<builtin_info> find_builtin(std::string_view name);
 
 /// The table's entry of `f`.
-const builtin_info& info_of(builtin f);
+constexpr const builtin_info& info_of(builtin f) { return detail::table[static_cast<std::size_t>(f)]; }
+
+/// Whether `f` has an overload of mapping `m`: which members of a backend it needs.
+constexpr bool takes(builtin f, mapping m) {
+  for (const overload& o : info_of(f).overloads)
+    if (o.mapping == m) return true;
+  return false;
+}
 
 /// Every built-in, in the table's order.
 std::span<const builtin_info> all_builtins();

@@ -12,6 +12,7 @@
 #include "core/lang/error.hpp"
 #include "core/lang/ast.hpp"
 #include "core/lang/backend.hpp"
+#include "core/lang/builtin_member.hpp"
 #include "core/lang/builtins.hpp"
 #include "core/lang/definitions.hpp"
 #include "core/lang/diagnostic.hpp"
@@ -567,7 +568,8 @@ class evaluator {
     }
   }
 
-  /// `f(args)` by the first of its overloads whose mapping fits the arguments, computed by the backend.
+  /// `f(args)` by the first of its overloads whose mapping fits the arguments, computed by the backend's member
+  /// of f's name (core/lang/backend.hpp).
   value apply(const builtin_info& f, const std::vector<value>& args) {
     bool complex = false;
     for (const auto& a : args) complex = complex || a.complex;
@@ -575,36 +577,69 @@ class evaluator {
       const value& a = *std::find_if(args.begin(), args.end(), [](const value& v) { return v.complex; });
       throw error(std::string(f.name) + ": expected " + expected_shapes(f) + ", got a complex " + shape_of(a));
     }
-    const value& x = args[0];
+    return with_builtin(f.id, [&]<builtin F>() { return apply<F>(args, complex); });
+  }
+
+  /// `f(args[0], ..., args[N-1])`: a built-in's N arguments as the N parameters of its member.
+  template <std::size_t N, class T, class F>
+  static auto spread(const std::vector<T>& args, F f) {
+    return [&]<std::size_t... I>(std::index_sequence<I...>) { return f(args[I]...); }(std::make_index_sequence<N>{});
+  }
+
+  /// apply() once the built-in is the constant F, so that its member is named; `complex`: any argument is.
+  template <builtin F>
+  value apply(const std::vector<value>& args, [[maybe_unused]] bool complex) {
+    constexpr const builtin_info& f = info_of(F);
+    [[maybe_unused]] constexpr auto arity = static_cast<std::size_t>(f.arity);
+    [[maybe_unused]] auto member = [&](const auto&... a) { return builtin_member<F>::call(backend_, a...); };
+    [[maybe_unused]] const value& x = args[0];
+    // A mapping that F has not is never reached, and its call is not compiled: the backend need not have it.
     for (const overload& o : f.overloads) {
       bool const real_result = o.real_result;
-      auto kind = [&](bool c) { return c && !real_result; };
+      [[maybe_unused]] auto kind = [&](bool c) { return c && !real_result; };
       switch (o.mapping) {
         case mapping::each:
-          return map(x, kind(x.complex), [&](const element& e) { return backend_.function(f.id, {&e, 1}, x.complex); });
-        case mapping::scalars: {
-          if (!std::all_of(args.begin(), args.end(), [](const value& a) { return a.is_scalar(); })) break;
-          std::vector<element> elements;
-          for (const auto& a : args) elements.push_back(a.elements[0]);
-          return scalar(backend_.function(f.id, elements, complex), kind(complex));
-        }
+          if constexpr (takes(F, mapping::each))
+            return map(x, kind(x.complex), [&](const element& e) { return member(e, x.complex); });
+          break;
+        case mapping::scalars:
+          if constexpr (takes(F, mapping::scalars)) {
+            if (!std::all_of(args.begin(), args.end(), [](const value& a) { return a.is_scalar(); })) break;
+            return scalar(spread<arity>(args, [&](const auto&... a) { return member(a.elements[0]..., complex); }),
+                          kind(complex));
+          }
+          break;
         case mapping::quaternion:
-          if (!x.is_quat()) break;
-          return with_quat(x, backend_.quaternion_function(f.id, quat_of(x), x.complex, env_->mode), kind(x.complex));
+          if constexpr (takes(F, mapping::quaternion)) {
+            if (!x.is_quat()) break;
+            return with_quat(x, member(quat_of(x), x.complex, env_->mode), kind(x.complex));
+          }
+          break;
         case mapping::square_to_scalar:
-        case mapping::square_to_square: {
-          if (x.rows != x.cols || x.is_empty()) break;
-          std::vector<element> out = backend_.matrix_function(f.id, args);
-          if (o.mapping == mapping::square_to_scalar) return scalar(std::move(out[0]), kind(complex));
-          value v = shaped(x.rows, x.cols, kind(complex));
-          v.elements = std::move(out);
-          return v;
-        }
-        case mapping::elements_to_scalar: return scalar(std::move(backend_.matrix_function(f.id, args)[0]), kind(complex));
+          if constexpr (takes(F, mapping::square_to_scalar)) {
+            if (x.rows != x.cols || x.is_empty()) break;
+            return scalar(member(x), kind(complex));
+          }
+          break;
+        case mapping::square_to_square:
+          if constexpr (takes(F, mapping::square_to_square)) {
+            if (x.rows != x.cols || x.is_empty()) break;
+            value v = shaped(x.rows, x.cols, kind(complex));
+            v.elements = member(x);
+            return v;
+          }
+          break;
+        case mapping::elements_to_scalar:
+          if constexpr (takes(F, mapping::elements_to_scalar)) return scalar(member(x), kind(complex));
+          break;
         case mapping::vectors_to_scalar:
-          if (!std::all_of(args.begin(), args.end(), [&](const value& a) { return a.is_vector() && a.size() == x.size(); }))
-            break;
-          return scalar(std::move(backend_.matrix_function(f.id, args)[0]), kind(complex));
+          if constexpr (takes(F, mapping::vectors_to_scalar)) {
+            if (!std::all_of(args.begin(), args.end(),
+                             [&](const value& a) { return a.is_vector() && a.size() == x.size(); }))
+              break;
+            return scalar(spread<arity>(args, member), kind(complex));
+          }
+          break;
         case mapping::statement: break;
       }
     }
