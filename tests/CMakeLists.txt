@@ -35,6 +35,10 @@ mathc_add_test(mathc_symbolic_tests symbolic
           symbolic/det_test.cpp symbolic/norm_test.cpp symbolic/errors_test.cpp symbolic/differential_test.cpp
           symbolic/evaluate_test.cpp symbolic/print_test.cpp symbolic/matrix_test.cpp symbolic/function_test.cpp
           symbolic/certified_test.cpp)
+# The built-in table through both backends: a test of core/lang/, built where the symbolic backend is.
+mathc_add_test(mathc_lang_backend_tests lang
+  LIBRARIES mathc::symbolic
+  SOURCES core/lang/builtins_test.cpp)
 # expand's LaTeX is also compiled by pdflatex when it is installed (Debian: texlive-latex-base).
 find_program(MATHC_PDFLATEX pdflatex)
 if(MATHC_PDFLATEX)
