@@ -8,10 +8,9 @@
 
 namespace mathc::sym {
 
-/// `U * V`, written out component by component:
-///   [u0 v0 + u1 v1 + u2 v2 + u3 v3,   u1 v0 - u0 v1 + u3 v2 - u2 v3,
-///    u2 v0 - u0 v2 + u1 v3 - u3 v1,   u0 v3 - u3 v0 - u2 v1 + u1 v2]
-/// The page defines it by the transform `U*V = (x0*V)^(U*x0)`; the tests hold this form to it.
+/// `U * V` by the transform that defines it on the page, `U*V = (x0*V)^(U*x0)`: the Hamilton product of
+/// x0*V = [v0 -v1 -v2 v3] and U*x0 = [u0 u1 u2 -u3]. Its twin core/cb.hpp writes the product out component by
+/// component instead, and tests/symbolic/differential_test.cpp holds the two together.
 quat cb(const quat& u, const quat& v);
 
 /// `A * B` of complex quaternions, by the mode's rule (symbolic/complexify.hpp).
