@@ -124,14 +124,16 @@ if(MATHC_INSTALL)
   endif()
   if(MATHC_NUMERIC_ONLY)
     install(TARGETS mathc_lang mathc_core EXPORT mathc-targets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-    install(DIRECTORY core/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mathc/core FILES_MATCHING PATTERN "*.hpp")
+    install(DIRECTORY core/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mathc/core FILES_MATCHING PATTERN "*.hpp"
+            PATTERN "*.inc")
   else()
     install(TARGETS mathc-verify mathc_lang mathc_core mathc_symbolic mathc_proofs EXPORT mathc-targets
       RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
       ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
       LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
     foreach(dir core symbolic proofs)
-      install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mathc/${dir} FILES_MATCHING PATTERN "*.hpp")
+      install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mathc/${dir} FILES_MATCHING PATTERN "*.hpp"
+              PATTERN "*.inc")  # core/lang/builtins.inc, which the headers include
     endforeach()
     # The data, all of it: the suites (*.mcv) and variants/.
     install(DIRECTORY proofs/suites/ DESTINATION ${CMAKE_INSTALL_DATADIR}/mathc-verify/proofs)
