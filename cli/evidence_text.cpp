@@ -216,8 +216,8 @@ std::string describe(const proof_step& s) { return std::visit(step_words{}, s); 
 
 std::string describe(const failure& f, const std::optional<counterexample>& counter) {
   switch (f.what) {
-    case failure::kind::evaluation:
-    case failure::kind::stopped: return f.detail;
+    case failure::kind::evaluation: return f.detail.empty() ? "the identity could not be evaluated" : f.detail;
+    case failure::kind::stopped: return f.detail.empty() ? "the work stopped without a result" : f.detail;
     case failure::kind::undefined_everywhere: return "undefined at every input tried";
     case failure::kind::undefined_at_exact_points:
       return "undefined at every exact point tried; where the trials in doubles found values, they are rounding";

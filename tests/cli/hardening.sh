@@ -196,9 +196,17 @@ for k in range(1000): print(f'holds n{k}: U^V == U^V')" >many_lets.mcv
 import json; r = json.load(open('timed.json'))['results'][0]
 assert r['seconds'] <= 2.3, r['seconds']
 assert r['limit'] == 'timed out after 1.5 s', r['limit']" || fail "--timeout 2: $(cat timed.json)"
-  check 0 "prove.identity  numeric .*not proved \(timed out after 0.75 s; holds at 8 exact random points of \[-10000, 10000\], error probability <= \(200/20001\)\^8" \
-    "$bin" prove '(a+b+c+d)^200 == (a+b+c+d)^199*a + (a+b+c+d)^199*(b+c+d)' --vars 'a b c d : real' --trials 10 \
-    --max-terms 1e300 --timeout 1
+  # The exact random points the verdict rests on, as data: a set that grows with the degree bound (50 * 200).
+  "$bin" prove '(a+b+c+d)^200 == (a+b+c+d)^199*a + (a+b+c+d)^199*(b+c+d)' --vars 'a b c d : real' --trials 10 \
+    --max-terms 1e300 --timeout 1 --format json >points.json
+  python3 -c "
+import json; r = json.load(open('points.json'))['results'][0]
+record = r['record']; e = record['exact_points']
+assert r['verdict'] == 'numeric' and record['method'] == 'exact_points', r
+assert (e['points'], e['range'], e['set_size'], e['degree'], e['bound_degree']) == (8, 10000, 20001, 200, 200), e
+assert abs(e['error_probability'] / (200 / 20001) ** 8 - 1) < 1e-9, e
+assert record['steps'][0] == {'step': 'stopped', 'why': 'timed out after 0.75 s'}, record['steps']" ||
+    fail "--timeout 1, exact random points: $(cat points.json)"
   if [ "$memory_limit" = enforced ]; then
     # Arb and Calcium allocate through FLINT, whose failed allocation aborted a worker (signal 6) until the
     # checked allocator was installed as the worker starts.

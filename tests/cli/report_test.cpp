@@ -10,6 +10,7 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -303,6 +304,48 @@ TEST_CASE("the JSON report has every documented field with its type", "[proofs][
   SECTION("the replay token and command are added") {
     CHECK(doc["results"][1]["replay"] == "cb.associative:1:0:0:0:0:1:0:0:0:1:0:0");
     CHECK(doc["results"][0]["replay"].is_null());
+  }
+  SECTION("the evidence is data: a numeric verdict's points, range, degree and bound are numbers") {
+    proofs::result& numeric = rep.results[5];
+    numeric.how = proofs::method::exact_points;
+    numeric.points = proofs::exact_points{8, 1000, false, 12};
+    numeric.steps.push_back(proofs::step::declined{proofs::step::declined::reason::too_large, 8.39e6, 1e5});
+    std::ostringstream again;
+    cli::write_json(again, rep);
+    json const record = json::parse(again.str())["results"][5]["record"];
+    CHECK(record["method"] == "exact_points");
+    json const& e = record["exact_points"];
+    CHECK(e["points"] == 8);
+    CHECK(e["range"] == 1000);
+    CHECK(e["set_size"] == 2001);
+    CHECK(e["degree"] == 12);
+    CHECK(e["bound_degree"] == 12);
+    REQUIRE(e["error_probability"].is_number());
+    CHECK(e["error_probability"].get<double>() == Approx(std::pow(12.0 / 2001, 8)));
+    CHECK(record["trials"]["run"] == 1000);
+    REQUIRE(record["steps"].size() == 2);
+    CHECK(record["steps"][0] == json::parse(R"({"step": "stopped", "why": "timed out after 10 s"})"));
+    CHECK(record["steps"][1]["step"] == "declined");
+    CHECK(record["steps"][1]["reason"] == "too_large");
+    CHECK(record["steps"][1]["estimated_terms"].get<double>() == Approx(8.39e6));
+    CHECK(record["steps"][1]["max_terms"] == 100000);
+    CHECK(record["failure"].is_null());
+    json const error = json::parse(again.str())["results"][6]["record"]["failure"];
+    CHECK(error == json::parse(R"({"kind": "undefined_everywhere", "detail": "", "values": []})"));
+  }
+  SECTION("every step and failure has its words") {
+    using namespace proofs;
+    std::vector<proof_step> const steps{step::declined{}, step::checked{3, false}, step::unchecked{},
+                                        step::undecided_constant{2, "sqrt(2)-1.414", "1e-10"}, step::unsettled_roots{},
+                                        step::not_shown_on_condition{0}, step::not_shown_on_condition{4},
+                                        step::rejected_factor{{"U3", 1, "U(3)"}}, step::proof_stopped{"prem"},
+                                        step::proof_failed{}, step::residual_without_counterexample{},
+                                        step::undefined_in_doubles{}, step::stopped{"timed out after 1 s"}};
+    for (const auto& step : steps) CHECK_FALSE(cli::describe(step).empty());
+    CHECK(cli::describe(step::checked{1, true}) == "checked exactly at 1 random point on the condition");
+    CHECK(cli::describe(step::undecided_constant{2, "c", "0.1"}) == "whether the constant [2] = c is 0 cannot be decided (about 0.1)");
+    for (int k = 0; k <= static_cast<int>(failure::kind::proof_contradicted); ++k)
+      CHECK_FALSE(cli::describe(failure{static_cast<failure::kind>(k), "x", {}}, std::nullopt).empty());
   }
   SECTION("a non-finite error is null rather than invalid JSON") {
     rep.results[0].trials.max_error = std::numeric_limits<double>::infinity();
