@@ -39,8 +39,9 @@ int doctest(const std::vector<std::string>& files, std::ostream& out, std::ostre
     std::string text;
     try {
       text = lang::read_source(path).text;
-    } catch (const lang::read_error& e) {
-      err << e.rendered();
+    } catch (const error& e) {
+      if (e.kind() != error_kind::file) throw;
+      err << lang::render(e);
       return exit_bad_input;
     }
     doctest_report const report = run_doctest(text);

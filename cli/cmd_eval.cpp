@@ -22,11 +22,9 @@ int eval(const std::string& text, const std::string& source_name, std::ostream& 
   num::session session;
   try {
     session.run(file, [&](const std::string& printed) { out << printed << std::flush; });
-  } catch (const lang::located_error& e) {
-    err << lang::render(file, e);
-    return exit_bad_input;
   } catch (const error& e) {
-    err << source_name << ": error: " << e.what() << "\n";
+    if (e.span()) err << lang::render(file, e);
+    else err << source_name << ": error: " << e.what() << "\n";
     return exit_bad_input;
   }
   return exit_ok;

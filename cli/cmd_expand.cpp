@@ -37,7 +37,8 @@ std::optional<symbolic_result> evaluate_symbolically(const std::string& command,
   lang::expr_ptr expr;
   try {
     expr = lang::parse_expression(file);
-  } catch (const lang::located_error& e) {
+  } catch (const error& e) {
+    if (!e.span()) throw;
     err << lang::render(file, e);
     return std::nullopt;
   }
@@ -46,7 +47,8 @@ std::optional<symbolic_result> evaluate_symbolically(const std::string& command,
   proofs::bindings declared;
   try {
     declared = proofs::parse_declarations(vars);
-  } catch (const proofs::suite_error& e) {
+  } catch (const error& e) {
+    if (e.kind() != error_kind::syntax) throw;
     err << who << "--vars '" << vars << "': " << e.what() << "\n";
     return std::nullopt;
   }
@@ -71,11 +73,9 @@ std::optional<symbolic_result> evaluate_symbolically(const std::string& command,
   }
   try {
     out.value = ev.evaluate(*expr);
-  } catch (const lang::located_error& e) {
-    err << lang::render(file, lang::eval_error(proofs::with_vars_hint(e.what(), vars), e.span()));
-    return std::nullopt;
   } catch (const error& e) {
-    err << who << e.what() << "\n";
+    if (e.span()) err << lang::render(file, *e.span(), proofs::with_vars_hint(e.what(), vars));
+    else err << who << e.what() << "\n";
     return std::nullopt;
   }
   return out;

@@ -44,7 +44,7 @@ void render_at_expression(const std::string& text, const std::string& message, s
   try {
     lang::expr_ptr const e = lang::parse_expression(file);
     err << lang::render(file, e->span, message);
-  } catch (const lang::located_error&) {  // it parsed once; in case it does not again
+  } catch (const error&) {  // it parsed once; in case it does not again
     err << "mathc-verify matrix: error: " << message << "\n";
   }
 }
@@ -92,8 +92,9 @@ int matrix_command(const matrix_settings& s, std::ostream& out, std::ostream& er
   std::optional<sym::linear_map> m;
   try {
     m = sym::matrix_of(evaluated->value, *wrt, s.expression);
-  } catch (const sym::no_value& e) {
-    render_at_expression(s.expression, e.what(), err);
+  } catch (const error& e) {
+    if (e.kind() != error_kind::domain) throw;  // not linear: the command's error
+    render_at_expression(s.expression, e.what(), err);  // a component with no value
     return exit_bad_input;
   }
   if (s.format == "latex") out << sym::to_latex(*m, vars);

@@ -99,7 +99,8 @@ int run_command(const run_settings& s) {
   // replace anything but a regular file.
   if (!s.write_baseline.empty()) try {
       lang::check_replaceable(s.write_baseline);
-    } catch (const lang::file_error& e) {
+    } catch (const error& e) {
+      if (e.kind() != error_kind::file) throw;
       err << "mathc-verify run: error: cannot write baseline " << s.write_baseline << ": " << e.what() << "\n";
       return exit_bad_input;
     }
@@ -142,7 +143,8 @@ int run_command(const run_settings& s) {
         << chosen.size() << " identities decided\n";
   if (!stopped_by && !options.replay) try {
       write_last_failed(cache, failed_before, rep.results);
-    } catch (const lang::file_error& e) {
+    } catch (const error& e) {
+      if (e.kind() != error_kind::file) throw;
       err << "mathc-verify run: warning: cannot write the failure cache " << cache << ": " << e.what() << "\n";
     }
   if (stopped_by) {

@@ -28,10 +28,13 @@ int guarded(const std::string& name, std::ostream& err, const action& run) {
     throw;
   } catch (const std::bad_alloc&) {
     throw;
-  } catch (const lang::diagnosed_error& e) {
-    err << e.rendered();  // a file that cannot be read, or a place in a file, a variant or the suite a command built
   } catch (const std::exception& e) {
-    err << "mathc-verify " << name << ": error: " << e.what() << "\n";
+    // An error with a place of its own (a file that cannot be read, a place in a file, a variant or the suite a
+    // command built) is rendered there; any other is the command's.
+    const auto* ours = dynamic_cast<const error*>(&e);
+    lang::diagnostic const d = ours ? lang::diagnostic_of(*ours) : lang::diagnostic{};
+    if (!d.place().empty()) err << lang::render(d);
+    else err << "mathc-verify " << name << ": error: " << e.what() << "\n";
   }
   return exit_bad_input;
 }

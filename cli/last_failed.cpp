@@ -17,7 +17,8 @@ std::set<std::string> read_last_failed(const std::string& path) {
   std::string text;
   try {
     text = lang::read_file(path, lang::input_limit(), "larger than the input limit");
-  } catch (const lang::file_error&) {
+  } catch (const error& e) {
+    if (e.kind() != error_kind::file) throw;
     return names;  // no cache, or one that is not a plain file of names: as if none
   }
   std::istringstream in(text);

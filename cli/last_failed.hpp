@@ -20,8 +20,8 @@ std::string last_failed_path(const std::string& baseline);
 std::set<std::string> read_last_failed(const std::string& path);
 
 /// The cache after a run: the names in `results` that are not ok, and those of `before` that this run did not
-/// decide. Written whole or not at all by lang::replace_file, which throws lang::file_error when it cannot be
-/// written (a link planted at `path` is refused): the caller warns, as that loses only the cache.
+/// decide. Written whole or not at all by lang::replace_file, which throws an error of kind `file` when it cannot
+/// be written (a link planted at `path` is refused): the caller warns, as that loses only the cache.
 void write_last_failed(const std::string& path, const std::set<std::string>& before,
                        const std::vector<proofs::result>& results);
 

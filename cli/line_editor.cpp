@@ -70,7 +70,8 @@ void load_history(const std::string& path) {
   std::string text;
   try {
     text = lang::read_file(path, lang::input_limit(), "larger than the input limit");
-  } catch (const lang::file_error&) {
+  } catch (const error& e) {
+    if (e.kind() != error_kind::file) throw;
     return;  // none yet, or not a plain file: a session without the old history
   }
   std::istringstream lines(text);
@@ -84,7 +85,8 @@ void save_history(const std::string& path) {
     if (HIST_ENTRY* const e = history_get(history_base + k)) text += encode_entry(e->line) + "\n";
   try {
     lang::replace_file(path, text);
-  } catch (const lang::file_error&) {
+  } catch (const error& e) {
+    if (e.kind() != error_kind::file) throw;
     // A history that cannot be kept loses only itself, as a shell's does.
   }
 }

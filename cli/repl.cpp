@@ -161,16 +161,12 @@ reply interpreter::statements(const std::string& input) {
   lang::source_file const file{"<input " + std::to_string(inputs_) + ">", input};
   try {
     session_.run(file, [&](const std::string& printed) { r.out += printed; });
-  } catch (const lang::parse_error& e) {
-    std::string_view const message = e.what();
-    r.err = lang::render(file, e);
-    r.incomplete = e.span().offset >= input.size() && message.ends_with("got end of input") &&
-                   message.find(" to close ") != std::string_view::npos;
-    if (r.incomplete) --inputs_;  // the next line continues this input
-  } catch (const lang::located_error& e) {
-    r.err = lang::render(file, e);
   } catch (const error& e) {
-    r.err = "error: " + std::string(e.what()) + "\n";
+    std::string_view const message = e.what();
+    r.err = e.span() ? lang::render(file, e) : "error: " + std::string(message) + "\n";
+    r.incomplete = e.kind() == error_kind::syntax && e.span() && e.span()->offset >= input.size() &&
+                   message.ends_with("got end of input") && message.find(" to close ") != std::string_view::npos;
+    if (r.incomplete) --inputs_;  // the next line continues this input
   } catch (const std::bad_alloc&) {
     r.err = "error: out of memory (--max-memory)\n";  // what it held is freed; the session goes on
   }
@@ -191,13 +187,14 @@ std::vector<std::string> interpreter::completions(std::string_view prefix) const
 
 namespace {
 
-lang::read_error too_long(std::size_t line_number, const std::string& what) {
-  return lang::read_error("<stdin>:" + std::to_string(line_number), what + " longer than the input limit of " +
-                                                                         std::to_string(lang::input_limit()) +
-                                                                         " bytes (--max-input sets it)");
+error too_long(std::size_t line_number, const std::string& what) {
+  return error(what + " longer than the input limit of " + std::to_string(lang::input_limit()) +
+                   " bytes (--max-input sets it)",
+               error_kind::file)
+      .named("<stdin>:" + std::to_string(line_number));
 }
 
-/// The next line of `in`, without its newline; nullopt at the end of the input. Throws lang::read_error when a
+/// The next line of `in`, without its newline; nullopt at the end of the input. Throws an error of kind `file` when a
 /// line is longer than the input limit: `repl < /dev/zero` has no newline to stop at.
 std::optional<std::string> bounded_line(std::istream& in, std::size_t line_number) {
   std::string line;
@@ -236,8 +233,9 @@ int run_repl(std::istream& in, std::ostream& out, std::ostream& err, bool termin
       line = read(pending.empty() ? ">> " : ".. ");
       // An input left open (a bracket never closed) is bounded as a whole, too.
       if (line && pending.size() + line->size() > lang::input_limit()) throw too_long(line_number, "an input");
-    } catch (const lang::read_error& e) {
-      err << e.rendered();
+    } catch (const error& e) {
+      if (e.kind() != error_kind::file) throw;
+      err << lang::render(e);
       return exit_bad_input;
     }
     if (!line) break;

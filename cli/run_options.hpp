@@ -28,7 +28,7 @@ struct decision_settings {
 /// Registers `--trials`, `--seed`, `--max-terms`, the limits and (with `jobs`) `--jobs`; `scope` says what the limits bound.
 void add_decision_options(CLI::App& cmd, decision_settings& s, const std::string& scope, bool jobs = true);
 
-/// The runner's options; a bad `--seed` is a proofs::selection_error.
+/// The runner's options; a bad `--seed` is a mathc::error.
 proofs::run_options decision_options(const decision_settings& s);
 
 /// What `run` and `diff` add: the suites, `--filter` and `--load`.
@@ -45,7 +45,7 @@ void add_engine_options(CLI::App& cmd, engine_settings& s);
 void add_load_option(CLI::App& cmd, std::vector<std::string>& loads);
 void add_variant_option(CLI::App& cmd, std::string& variant);
 
-/// The functions of `loads` merged, then `variant` (may be null); a lang::definitions_error when one does not
+/// The functions of `loads` merged, then `variant` (may be null); a syntax error in its file when one does not
 /// parse or two clash.
 std::shared_ptr<const lang::definitions> loaded_definitions(const std::vector<std::string>& loads,
                                                             const std::shared_ptr<const lang::definitions>& variant);
@@ -55,7 +55,7 @@ std::shared_ptr<const lang::definitions> loaded_definitions(const std::vector<st
 /// this program (an installed one, or the build tree's link to the sources' proofs/).
 std::vector<std::string> proofs_dirs();
 
-/// The `--load` files' functions merged, then `variant` (may be null); a lang::definitions_error when one does not
+/// The `--load` files' functions merged, then `variant` (may be null); a syntax error in its file when one does not
 /// parse or two clash.
 std::shared_ptr<const lang::definitions> engine_definitions(const engine_settings& s,
                                                             const std::shared_ptr<const lang::definitions>& variant);

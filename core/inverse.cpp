@@ -13,7 +13,8 @@ namespace {
 /// The scale of `u` (norm.hpp), which is 0 only for 0: a real quaternion is invertible unless it is 0.
 double invertible_scale(const quat& u, const char* op) {
   double const s = binary_scale(u);
-  if (s == 0) throw domain_error(std::string(op) + ": " + format_quat(u) + " is not invertible (sumsq is 0)");
+  if (s == 0)
+    throw error(std::string(op) + ": " + format_quat(u) + " is not invertible (sumsq is 0)", error_kind::domain);
   return s;
 }
 
@@ -47,13 +48,13 @@ cquat scaled_qinv(const cquat& b, const cquat& a, quat_mode mode) {
   if (mode == quat_mode::standard) {
     quat const d = det(b);
     if (sumsq(d) == 0)
-      throw domain_error("qinv: " + format_quat(a) + " is not invertible in default mode (det is " +
-                         format_quat(det(a)) + ")");
+      throw error("qinv: " + format_quat(a) + " is not invertible in default mode (det is " + format_quat(det(a)) + ")",
+                  error_kind::domain);
     quat const inv_d = qinv(d);
     return make_cquat(hamilton(inv_d, conj(ai)), -hamilton(inv_d, conj(ar)));
   }
   if (sumsq(ar) == 0)
-    throw domain_error("qinv: " + format_quat(a) + " is not invertible in dual mode (its real part is 0)");
+    throw error("qinv: " + format_quat(a) + " is not invertible in dual mode (its real part is 0)", error_kind::domain);
   quat const inv_r = qinv(ar);
   return make_cquat(inv_r, -hamilton(hamilton(inv_r, ai), inv_r));
 }

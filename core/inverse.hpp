@@ -8,12 +8,12 @@
 
 namespace mathc::num {
 
-/// `qinv(U) = U° / sumsq(U)`. A zero quaternion is a domain_error ("not invertible").
+/// `qinv(U) = U° / sumsq(U)`. A zero quaternion is a domain error ("not invertible").
 quat qinv(const quat& u);
 
 /// `qinv(A)` of a complex quaternion:
-///   standard mode  qinv(det(A)) ^ (Ai° - i*Ar°), a domain_error when det(A) = 0
-///   dual mode      qinv(Ar) - i*(qinv(Ar) ^ Ai ^ qinv(Ar)), a domain_error when Ar = 0
+///   standard mode  qinv(det(A)) ^ (Ai° - i*Ar°), a domain error when det(A) = 0
+///   dual mode      qinv(Ar) - i*(qinv(Ar) ^ Ai ^ qinv(Ar)), a domain error when Ar = 0
 cquat qinv(const cquat& a, quat_mode mode);
 
 /// `cinv(U) = [a b c -d] / sumsq(U)`, as the page's formula gives it (its prose says U / sumsq(U)).

@@ -35,7 +35,7 @@ double binary_scale(const cquat& a) {
 namespace {
 
 [[noreturn]] void throw_zero(const std::string& value) {
-  throw domain_error("unitV: " + value + " has magnitude 0, so it has no direction");
+  throw error("unitV: " + value + " has magnitude 0, so it has no direction", error_kind::domain);
 }
 
 }  // namespace
@@ -68,14 +68,16 @@ double heronf(double a, double b, double c) {
   double const p = (a + b + c) / 2;
   double const radicand = p * (p - a) * (p - b) * (p - c);
   if (std::isnan(radicand))
-    throw domain_error("heronf: sides " + format_number(a) + ", " + format_number(b) + ", " + format_number(c) +
-                       " are not numbers");
+    throw error(
+        "heronf: sides " + format_number(a) + ", " + format_number(b) + ", " + format_number(c) + " are not numbers",
+        error_kind::domain);
   if (radicand >= 0) return std::sqrt(radicand);
   // A degenerate triangle (a + b = c) can round to a radicand just below zero: its area is 0.
   double const scale = p * p * p * p;
   if (radicand >= -64 * std::numeric_limits<double>::epsilon() * scale) return 0;
-  throw domain_error("heronf: sides " + format_number(a) + ", " + format_number(b) + ", " + format_number(c) +
-                     " form no triangle");
+  throw error(
+      "heronf: sides " + format_number(a) + ", " + format_number(b) + ", " + format_number(c) + " form no triangle",
+      error_kind::domain);
 }
 
 }  // namespace mathc::num

@@ -21,14 +21,14 @@ complex dot(const cquat& a, const cquat& b);
 double binary_scale(const quat& u);
 double binary_scale(const cquat& a);
 
-/// `unitV(x)`: x scaled to magnitude 1. A zero argument is a domain_error.
+/// `unitV(x)`: x scaled to magnitude 1. A zero argument is a domain error.
 double unit_v(double x);
 complex unit_v(complex z);
 quat unit_v(const quat& u);
 cquat unit_v(const cquat& a);
 
 /// `heronf(a, b, c)`: the area of the triangle with sides a, b, c, sqrt(p(p-a)(p-b)(p-c)) with p = (a+b+c)/2.
-/// Sides that form no triangle (the radicand below zero beyond rounding) are a domain_error.
+/// Sides that form no triangle (the radicand below zero beyond rounding) are a domain error.
 double heronf(double a, double b, double c);
 
 }  // namespace mathc::num

@@ -59,7 +59,7 @@ std::optional<double> numeric_backend::as_integer(const element& e) const {
 }
 
 numeric_backend::element numeric_backend::divide(const element& a, const element& b) const {
-  if ((b == complex(0)).any()) throw domain_error("division by zero");
+  if ((b == complex(0)).any()) throw error("division by zero", error_kind::domain);
   return a / b;
 }
 
@@ -69,9 +69,10 @@ numeric_backend::element numeric_backend::power(const element& a, const element&
     if (complex_kind) return std::pow(x, y);
     double const base = x.real(), exponent = y.real();
     if (base < 0 && std::floor(exponent) != exponent)
-      throw domain_error("^: " + num::format_number(base) + "^" + num::format_number(exponent) +
-                         " has no real value (a complex operand gives the complex one)");
-    if (base == 0 && exponent < 0) throw domain_error("division by zero");
+      throw error("^: " + num::format_number(base) + "^" + num::format_number(exponent) +
+                      " has no real value (a complex operand gives the complex one)",
+                  error_kind::domain);
+    if (base == 0 && exponent < 0) throw error("division by zero", error_kind::domain);
     return std::pow(base, exponent);
   });
 }
@@ -81,7 +82,8 @@ numeric_backend::element numeric_backend::sqrt(const element& a, bool complex_ki
   return per_lane_scalar(lanes_, [&](Eigen::Index t) -> complex {
     double const x = a(t).real();
     if (x < 0)
-      throw domain_error("sqrt: " + num::format_number(x) + " is negative (a complex argument gives the complex root)");
+      throw error("sqrt: " + num::format_number(x) + " is negative (a complex argument gives the complex root)",
+                  error_kind::domain);
     return std::sqrt(x);
   });
 }
@@ -163,7 +165,8 @@ std::vector<numeric_backend::element> numeric_backend::inverse(const value& squa
   std::vector<element> out(square.size(), element(lanes_));
   for (Eigen::Index t = 0; t < lanes_; ++t) {
     Eigen::FullPivLU<Eigen::MatrixXcd> const lu(lane(square, t));
-    if (!lu.isInvertible()) throw domain_error("inv: the " + lang::shape_of(square) + " matrix is singular");
+    if (!lu.isInvertible())
+      throw error("inv: the " + lang::shape_of(square) + " matrix is singular", error_kind::domain);
     Eigen::MatrixXcd const m = lu.inverse();
     for (Eigen::Index k = 0; k < m.size(); ++k) out[k](t) = m.data()[k];
   }

@@ -12,8 +12,8 @@ template <class Matrix>
 void require_4_vector(const Matrix& m, std::string_view op) {
   bool const is_quat = (m.rows() == 1 && m.cols() == 4) || (m.rows() == 4 && m.cols() == 1);
   if (!is_quat)
-    throw shape_error(std::string(op) + ": expected a quaternion (1x4 or 4x1), got " + std::to_string(m.rows()) +
-                      "x" + std::to_string(m.cols()));
+    throw error(std::string(op) + ": expected a quaternion (1x4 or 4x1), got " + std::to_string(m.rows()) + "x" +
+                std::to_string(m.cols()));
 }
 
 }  // namespace

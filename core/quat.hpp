@@ -27,7 +27,7 @@ inline quat real_part(const cquat& a) { return a.real(); }
 inline quat imag_part(const cquat& a) { return a.imag(); }
 inline cquat make_cquat(const quat& re, const quat& im) { return re.cast<complex>() + complex(0, 1) * im.cast<complex>(); }
 
-/// A 1x4 or 4x1 matrix as a quaternion; anything else is a shape_error naming `op` and the shape.
+/// A 1x4 or 4x1 matrix as a quaternion; anything else is an error naming `op` and the shape.
 quat to_quat(const Eigen::MatrixXd& m, std::string_view op);
 cquat to_cquat(const Eigen::MatrixXcd& m, std::string_view op);
 

@@ -19,7 +19,8 @@ class session {
   std::string execute(const lang::statement& s);
 
   /// Parses all of `file` first (a parse error runs nothing), then runs it statement by statement, passing
-  /// each statement's printout to `emit` as soon as it is made. Throws parse_error or eval_error.
+  /// each statement's printout to `emit` as soon as it is made. Throws a mathc::error, with a span in `file` when
+  /// it has a place.
   template <class Emit>
   void run(const lang::source_file& file, Emit emit);
 

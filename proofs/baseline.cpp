@@ -230,8 +230,9 @@ void write_baseline(const std::string& path, const std::vector<result>& results,
 
   try {
     lang::replace_file(path, text);  // whole or not at all, never through a planted link
-  } catch (const lang::file_error& e) {
-    throw baseline_error("cannot write baseline " + path + ": " + e.what());
+  } catch (const error& e) {
+    if (e.kind() != error_kind::file) throw;
+    throw error("cannot write baseline " + path + ": " + e.what());
   }
 }
 
@@ -239,17 +240,18 @@ baseline read_baseline(const std::string& path) {
   std::string text;
   try {
     text = lang::read_source(path).text;
-  } catch (const lang::read_error& e) {
-    throw baseline_error("cannot read baseline " + path + ": " + e.what());
+  } catch (const error& e) {
+    if (e.kind() != error_kind::file) throw;
+    throw error("cannot read baseline " + path + ": " + e.what());
   }
   json doc;
   try {
     doc = json::parse(text);
   } catch (const json::exception& e) {
     // parse_error, and out_of_range for a number like 1e999999 that no double holds.
-    throw baseline_error("baseline " + path + " is not JSON: " + e.what());
+    throw error("baseline " + path + " is not JSON: " + e.what());
   }
-  auto fail = [&](const std::string& why) { return baseline_error("baseline " + path + " is not a baseline: " + why); };
+  auto fail = [&](const std::string& why) { return error("baseline " + path + " is not a baseline: " + why); };
   if (!doc.is_object() || doc.value("format", json()) != format_tag) throw fail("no \"format\": \"" + std::string(format_tag) + "\"");
   if (doc.value("version", json()) != format_version)
     throw fail("version " + doc.value("version", json()).dump() + ", expected " + std::to_string(format_version));

@@ -19,12 +19,6 @@
 
 namespace mathc::proofs {
 
-/// A baseline file that is missing, unreadable, not JSON, or not a baseline. The CLI exits 2 on it.
-class baseline_error : public error {
- public:
-  using error::error;
-};
-
 /// What a baseline records about one identity.
 struct baseline_entry {
   expectation expected = expectation::holds;
@@ -77,10 +71,12 @@ baseline_entry entry_of(const result& r);
 bool same_condition(const std::optional<std::string>& a, const std::optional<std::string>& b);
 
 /// Writes every result's verdict and condition to `path` by lang::replace_file, so a reader sees the old file or
-/// the whole new one, and a link, FIFO or device at `path` is refused. Throws baseline_error.
+/// the whole new one, and a link, FIFO or device at `path` is refused. Throws a mathc::error saying why not; the CLI
+/// exits 2 on it.
 void write_baseline(const std::string& path, const std::vector<result>& results, std::uint64_t seed = 0);
 
-/// Reads a baseline file. Throws baseline_error when it is missing or is not a baseline.
+/// Reads a baseline file. Throws a mathc::error, which the CLI exits 2 on, when it is missing, unreadable, not
+/// JSON or not a baseline.
 baseline read_baseline(const std::string& path);
 
 /// The changes from `before` to `results`, in the order of `results`, then the removed identities by name.

@@ -106,10 +106,8 @@ exact_result evaluate_exactly(const identity& id, Input input) {
   sides<symbolic_backend> s;
   try {
     s = evaluate_sides(backend, id, input);
-  } catch (const lang::eval_error& e) {
-    if (!e.domain()) throw;
-    return {false, false, false, {}, e.what(), {}};
-  } catch (const domain_error& e) {
+  } catch (const error& e) {
+    if (e.kind() != error_kind::domain) throw;
     return {false, false, false, {}, e.what(), {}};
   }
   try {

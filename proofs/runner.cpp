@@ -74,9 +74,9 @@ result decide_stages(const identity& id, const run_options& options, stages whic
     return judge(id, options, std::move(ev), pr, points, seconds_since(start));
   } catch (const std::bad_alloc&) {
     throw;  // the worker reports it as the memory limit
-  } catch (const lang::located_error& e) {
+  } catch (const error& e) {
     result r = failed(id, e.what(), seconds_since(start));
-    r.diagnostic = lang::diagnostic_of(id.file, e);
+    if (e.span()) r.diagnostic = lang::diagnostic_of(e, id.file);
     return r;
   } catch (const std::exception& e) {
     return failed(id, message_of(e), seconds_since(start));

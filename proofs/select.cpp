@@ -40,10 +40,10 @@ shard parse_shard(std::string_view text) {
   std::uint64_t index = 0, count = 0;
   if (slash == std::string_view::npos || !parse_unsigned(text.substr(0, slash), 10, index) ||
       !parse_unsigned(text.substr(slash + 1), 10, count))
-    throw selection_error("--shard " + std::string(text) + ": expected I/N, e.g. 2/4");
-  if (count == 0) throw selection_error("--shard " + std::string(text) + ": N must be at least 1");
+    throw error("--shard " + std::string(text) + ": expected I/N, e.g. 2/4");
+  if (count == 0) throw error("--shard " + std::string(text) + ": N must be at least 1");
   if (index < 1 || index > count)
-    throw selection_error("--shard " + std::string(text) + ": I must be between 1 and " + std::to_string(count));
+    throw error("--shard " + std::string(text) + ": I must be between 1 and " + std::to_string(count));
   return shard{static_cast<std::size_t>(index), static_cast<std::size_t>(count)};
 }
 
@@ -63,7 +63,7 @@ std::uint64_t parse_seed(std::string_view text) {
   std::uint64_t value = 0;
   bool const hex = text.size() > 2 && text[0] == '0' && (text[1] == 'x' || text[1] == 'X');
   if (!(hex ? parse_unsigned(text.substr(2), 16, value) : parse_unsigned(text, 10, value)))
-    throw selection_error("--seed " + std::string(text) + ": expected a non-negative 64-bit integer or 'random'");
+    throw error("--seed " + std::string(text) + ": expected a non-negative 64-bit integer or 'random'");
   return value;
 }
 
@@ -101,8 +101,8 @@ std::vector<std::string> suite_files(const std::vector<std::string>& named, cons
   }
   std::string tried;
   for (const auto& dir : dirs) tried += (tried.empty() ? "" : ", ") + dir;
-  throw selection_error("no suite files (*.mcv) in " + (tried.empty() ? std::string("any proofs directory") : tried) +
-                        ": name them, or set MATHC_PROOFS to a directory of them");
+  throw error("no suite files (*.mcv) in " + (tried.empty() ? std::string("any proofs directory") : tried) +
+              ": name them, or set MATHC_PROOFS to a directory of them");
 }
 
 loaded_suites load_suites(const std::vector<std::string>& paths, const std::shared_ptr<const lang::definitions>& extra) {
@@ -111,8 +111,9 @@ loaded_suites load_suites(const std::vector<std::string>& paths, const std::shar
     std::shared_ptr<lang::source_file> file;
     try {
       file = std::make_shared<lang::source_file>(lang::read_source(path));
-    } catch (const lang::read_error& e) {
-      out.errors.push_back({path, e.where()});
+    } catch (const error& e) {
+      if (e.kind() != error_kind::file) throw;
+      out.errors.push_back({path, lang::diagnostic_of(e)});
       continue;
     }
     try {
@@ -128,12 +129,9 @@ loaded_suites load_suites(const std::vector<std::string>& paths, const std::shar
       }
       out.suites.push_back(std::move(s));
       out.paths.push_back(path);
-    } catch (const lang::located_error& e) {
-      out.errors.push_back({path, lang::diagnostic_of(file, e)});
-    } catch (const lang::diagnosed_error& e) {
-      out.errors.push_back({path, e.where()});
     } catch (const error& e) {
-      out.errors.push_back({path, {e.what(), nullptr, {}, path}});
+      // At its place: in this file, in a file it loads, or, without one, about this file.
+      out.errors.push_back({path, lang::diagnostic_of(e, file, path)});
     }
   }
   return out;

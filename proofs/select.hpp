@@ -20,13 +20,6 @@ struct file_error {
   lang::diagnostic diagnostic;
 };
 
-
-/// A bad `--shard`, `--seed` or `--filter` argument; the CLI exits 2 on it.
-class selection_error : public error {
- public:
-  using error::error;
-};
-
 /// The seed when none is given, so two runs of the same suites decide the same inputs.
 inline constexpr std::uint64_t default_seed = 20261213;
 
@@ -35,7 +28,7 @@ struct shard {
   std::size_t index = 1, count = 1;
 };
 
-/// `I/N` with 1 <= I <= N; anything else is a selection_error saying what is wrong.
+/// `I/N` with 1 <= I <= N; anything else is a mathc::error saying what is wrong (the CLI exits 2 on it).
 shard parse_shard(std::string_view text);
 
 /// A decimal (or 0x hexadecimal) 64-bit seed, or `random` for one taken from the clock.
@@ -55,7 +48,7 @@ std::vector<std::size_t> select(const std::vector<std::string>& qualified, const
                                 shard part = {});
 
 /// The suite files of a run: `named` when not empty, else every `*.mcv` directly in the first of `dirs` that
-/// holds one, sorted by name. Throws selection_error when none of `dirs` holds a suite.
+/// holds one, sorted by name. Throws a mathc::error when none of `dirs` holds a suite.
 std::vector<std::string> suite_files(const std::vector<std::string>& named, const std::vector<std::string>& dirs);
 
 /// Suites read from files, with `extra` (may be null: `--load` and `--variant`) in force for each identity. A

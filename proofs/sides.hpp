@@ -39,9 +39,8 @@ sides<Backend> evaluate_sides(Backend& backend, const identity& id, Input input)
   // A mismatch is reported at the two sides it is between.
   auto same_shape = [](const auto& a, const auto& b, const char* what, const lang::expr& p, const lang::expr& q) {
     if (a.rows != b.rows || a.cols != b.cols)
-      throw lang::eval_error(std::string(what) + " have different shapes: " + lang::shape_of(a) + " and " +
-                                 lang::shape_of(b),
-                             merge(p.span, q.span));
+      throw error(std::string(what) + " have different shapes: " + lang::shape_of(a) + " and " + lang::shape_of(b),
+                  merge(p.span, q.span));
   };
   same_shape(out.lhs, out.rhs, "the identity's sides", *id.lhs, *id.rhs);
   if (out.given_lhs) same_shape(*out.given_lhs, *out.given_rhs, "the condition's sides", *id.given_lhs, *id.given_rhs);

@@ -77,7 +77,8 @@ class line_reader {
       bool const noncharacter = n == 3 && file_.text.compare(k, 2, "\xEF\xBF") == 0 &&
                                 (static_cast<unsigned char>(file_.text[k + 2]) & 0xFE) == 0xBE;
       if (n == 0 || noncharacter)
-        throw lang::parse_error(n == 0 ? "invalid UTF-8 in a name" : "a noncharacter in a name", {k, std::max<std::size_t>(n, 1)});
+        throw error(n == 0 ? "invalid UTF-8 in a name" : "a noncharacter in a name", {k, std::max<std::size_t>(n, 1)},
+                    error_kind::syntax);
       k += n;
     }
     return file_.text.substr(b, pos_ - b);
@@ -118,7 +119,9 @@ class line_reader {
     return "'" + file_.text.substr(s.offset, s.length) + "'";
   }
 
-  [[noreturn]] void fail(const std::string& expected) { throw lang::parse_error("expected " + expected + ", got " + got(), here()); }
+  [[noreturn]] void fail(const std::string& expected) {
+    throw error("expected " + expected + ", got " + got(), here(), error_kind::syntax);
+  }
 
   void expect_end() {
     if (!at_end()) fail("end of line");
@@ -182,7 +185,8 @@ class suite_parser {
       line(out, begin, end);
       begin = end + 1;
     }
-    if (out.name.empty()) throw lang::parse_error("expected a 'suite NAME' line, got end of input", {text.size(), 0});
+    if (out.name.empty())
+      throw error("expected a 'suite NAME' line, got end of input", {text.size(), 0}, error_kind::syntax);
     for (auto& id : out.identities) id.functions = functions_;
     out.scope = scope_;
     return out;
@@ -195,21 +199,22 @@ class suite_parser {
     lang::source_span const at = in.here();
     std::string const directive = in.word();
     if (directive == "suite") {
-      if (!out.name.empty()) throw lang::parse_error("a second 'suite' line (this file is suite '" + out.name + "')", at);
+      if (!out.name.empty())
+        throw error("a second 'suite' line (this file is suite '" + out.name + "')", at, error_kind::syntax);
       out.name = in.word();
       if (out.name.empty()) in.fail("the suite's name");
       in.expect_end();
       return;
     }
-    if (out.name.empty()) throw lang::parse_error("expected 'suite NAME' first, got '" + directive + "'", at);
+    if (out.name.empty()) throw error("expected 'suite NAME' first, got '" + directive + "'", at, error_kind::syntax);
     if (directive == "vars") return vars(in);
     if (directive == "let") return let(in);
     if (directive == "mode") return mode(in);
     if (directive == "load") return load(in, at, end);
     if (directive == "holds" || directive == "fails") return identity_line(out, in, directive, at, end);
-    throw lang::parse_error("expected 'suite', 'vars', 'let', 'mode', 'load', 'holds' or 'fails', got " +
-                                (directive.empty() ? in.got() : "'" + directive + "'"),
-                            directive.empty() ? in.here() : at);
+    throw error("expected 'suite', 'vars', 'let', 'mode', 'load', 'holds' or 'fails', got " +
+                    (directive.empty() ? in.got() : "'" + directive + "'"),
+                directive.empty() ? in.here() : at, error_kind::syntax);
   }
 
   /// vars: NAME... ':' KIND  |  NAME '=' EXPR
@@ -237,9 +242,9 @@ class suite_parser {
     std::string const kind_word = in.word();
     auto const kind = lang::parse_input_kind(kind_word);
     if (!kind)
-      throw lang::parse_error("unknown variable kind " + (kind_word.empty() ? in.got() : "'" + kind_word + "'") +
-                                  " (expected real, complex, quat or cquat)",
-                              kind_at);
+      throw error("unknown variable kind " + (kind_word.empty() ? in.got() : "'" + kind_word + "'") +
+                      " (expected real, complex, quat or cquat)",
+                  kind_at, error_kind::syntax);
     in.expect_end();
     for (auto& [n, s] : names) {
       auto b = std::make_shared<binding>();
@@ -267,8 +272,11 @@ class suite_parser {
   void mode(line_reader& in) {
     lang::source_span const at = in.here();
     std::string const m = in.word();
-    if (auto const parsed = parse_mode(m)) mode_ = *parsed;
-    else throw lang::parse_error("expected 'default' or 'dual', got " + (m.empty() ? in.got() : "'" + m + "'"), at);
+    auto const parsed = parse_mode(m);
+    if (!parsed)
+      throw error("expected 'default' or 'dual', got " + (m.empty() ? in.got() : "'" + m + "'"), at,
+                  error_kind::syntax);
+    mode_ = *parsed;
     in.expect_end();
   }
 
@@ -284,12 +292,13 @@ class suite_parser {
     std::filesystem::path full(path);
     if (full.is_relative()) full = folder / full;
     if (std::optional<std::string> const why = load_refusal(full, folder))
-      throw lang::parse_error("cannot load '" + full.string() + "': " + *why, path_at);
+      throw error("cannot load '" + full.string() + "': " + *why, path_at, error_kind::syntax);
     std::shared_ptr<const lang::definitions> loaded;
     try {
       loaded = lang::load_definitions(full.string(), lang::definitions_kind::functions);
-    } catch (const lang::read_error& e) {
-      throw lang::parse_error("cannot read '" + full.string() + "': " + e.what(), path_at);
+    } catch (const error& e) {
+      if (e.kind() != error_kind::file) throw;  // one that does not parse is placed in it
+      throw error("cannot read '" + full.string() + "': " + e.what(), path_at, error_kind::syntax);
     }
     functions_ = lang::merge(functions_, loaded);
     (void)at;
@@ -305,7 +314,7 @@ class suite_parser {
     id.name = in.dotted_word();
     if (id.name.empty()) in.fail("the identity's name");
     for (const auto& other : out.identities)
-      if (other.name == id.name) throw lang::parse_error("a second identity named '" + id.name + "'", name_at);
+      if (other.name == id.name) throw error("a second identity named '" + id.name + "'", name_at, error_kind::syntax);
     if (!in.consume(':')) in.fail("':' after the identity's name");
     std::tie(id.lhs, id.rhs) = equation(in, "an identity 'LHS == RHS'");
     lang::source_span const given_at = in.here();
@@ -348,7 +357,8 @@ class suite_parser {
     std::size_t const at = in.pos();
     lang::expr_ptr e = expression(in);
     auto* eq = std::get_if<lang::binary>(&e->node);
-    if (!eq || eq->op != lang::binary_op::equal) throw lang::parse_error("expected " + what + ", got no '=='", {at, in.pos() - at});
+    if (!eq || eq->op != lang::binary_op::equal)
+      throw error("expected " + what + ", got no '=='", {at, in.pos() - at}, error_kind::syntax);
     return {std::move(eq->lhs), std::move(eq->rhs)};
   }
 
@@ -361,7 +371,7 @@ class suite_parser {
   }
 
   void declare(std::shared_ptr<binding> b) {
-    auto refuse = [&](const std::string& why) { throw lang::parse_error(why, b->span); };
+    auto refuse = [&](const std::string& why) { throw error(why, b->span, error_kind::syntax); };
     if (lang::find_constant(b->name) || lang::find_builtin(b->name))
       refuse("'" + b->name + "' is a built-in name and cannot be a variable");
     if (taken_.count(b->name)) refuse("'" + b->name + "' is declared twice, or clashes with a variable's component");
@@ -453,7 +463,7 @@ void for_each_name(const lang::expr& e, const std::function<void(const std::stri
 
 namespace {
 
-/// Throws a parse_error at the first name in `e` that nothing defines: not a binding of `id`, a constant, a
+/// Throws a syntax error at the first name in `e` that nothing defines: not a binding of `id`, a constant, a
 /// built-in or one of its functions. A built-in named without arguments is one too.
 void check_names_in(const identity& id, const lang::expr& e) {
   auto const bound = [&](const std::string& n) {
@@ -463,11 +473,11 @@ void check_names_in(const identity& id, const lang::expr& e) {
   for_each_name(e, [&](const std::string& n, lang::source_span span, bool called) {
     if (bound(n) || lang::find_constant(n) || user(n)) return;
     if (called) {
-      if (!lang::find_builtin(n)) throw lang::parse_error("undefined function '" + n + "'", span);
+      if (!lang::find_builtin(n)) throw error("undefined function '" + n + "'", span, error_kind::syntax);
     } else if (lang::find_builtin(n)) {
-      throw lang::parse_error("'" + n + "' is a function: call it with arguments", span);
+      throw error("'" + n + "' is a function: call it with arguments", span, error_kind::syntax);
     } else {
-      throw lang::parse_error("undefined name '" + n + "'", span);
+      throw error("undefined name '" + n + "'", span, error_kind::syntax);
     }
   });
 }
@@ -512,14 +522,19 @@ std::shared_ptr<const lang::source_file> command_line_suite(const std::string& v
   return std::make_shared<lang::source_file>(lang::source_file{"<prove>", text + tail});
 }
 
+/// Whether `e` is a syntax error in the text parsed here: placed by a span, in no file yet (an error in a file
+/// that text loads is in that file).
+bool syntax_here(const error& e) { return e.kind() == error_kind::syntax && e.span() && !e.file(); }
+
 }  // namespace
 
 bindings parse_declarations(const std::string& vars) {
   auto const file = command_line_suite(vars, "");
   try {
     return parse_suite(file).scope;
-  } catch (const lang::parse_error& e) {
-    throw suite_error(e, file);
+  } catch (error& e) {
+    if (syntax_here(e)) e.in(file);
+    throw;
   }
 }
 
@@ -540,8 +555,9 @@ suite single_identity(const std::string& statement, const std::string& vars, qua
     add_definitions(s, extra);
     check_names(s);
     return s;
-  } catch (const lang::parse_error& e) {
-    throw suite_error(lang::parse_error(with_vars_hint(e.what(), vars), e.span()), file);
+  } catch (const error& e) {
+    if (!syntax_here(e)) throw;
+    throw error(with_vars_hint(e.what(), vars), *e.span(), error_kind::syntax).in(file);
   }
 }
 

@@ -63,24 +63,16 @@ struct suite {
   bindings scope;  ///< the bindings in force at the end of the file
 };
 
-/// A syntax error in a suite text that the caller did not write out itself (single_identity builds one from
-/// the command line): the text comes with it, for lang::render.
-class suite_error : public lang::diagnosed_error {
- public:
-  suite_error(const lang::parse_error& e, std::shared_ptr<const lang::source_file> file)
-      : lang::diagnosed_error(lang::diagnostic_of(std::move(file), e)) {}
-};
-
 /// Folders, besides its own, from which a suite's `load` may read (`--allow-load`). A suite someone else wrote
 /// may load only `.m` files inside its own folder: not `/proc/self/environ`, not `~/.netrc` (docs/security.md).
 void allow_loads_from(std::vector<std::string> folders);
 
-/// Parses a suite; a syntax error is a lang::parse_error with its span in `file`. A `load`ed file that cannot be
-/// read is a parse_error at the `load` line; one that does not parse, a lang::definitions_error.
+/// Parses a suite; a syntax error is a mathc::error of kind `syntax` with its span, not yet in `file`. A `load`ed
+/// file that cannot be read is a syntax error at the `load` line; one that does not parse, a syntax error in it.
 suite parse_suite(std::shared_ptr<const lang::source_file> file);
 
 /// Puts `extra` (functions from `--load`, a variant) in force for every identity of `s`, after the suite's own
-/// `load`s; a clash is a lang::definitions_error.
+/// `load`s; a clash is a syntax error in the file of the later definition.
 void add_definitions(suite& s, const std::shared_ptr<const lang::definitions>& extra);
 
 /// Calls `visit(name, span, called)` for each name in `e`, in reading order: a variable, constant or function
@@ -88,7 +80,7 @@ void add_definitions(suite& s, const std::shared_ptr<const lang::definitions>& e
 void for_each_name(const lang::expr& e,
                    const std::function<void(const std::string&, lang::source_span, bool)>& visit);
 
-/// A parse_error at the first name in `id`'s sides, condition or `let` values that nothing defines, with the
+/// A syntax error at the first name in `id`'s sides, condition or `let` values that nothing defines, with the
 /// functions it sees now: the suite runner calls it once `--load` and `--variant` are added, so that an
 /// undefined name is reported with its place before anything runs, not as an `error` verdict.
 void check_names(const identity& id);
@@ -97,7 +89,8 @@ void check_names(const identity& id);
 void check_names(const suite& s);
 
 /// The bindings of `--vars 'U V : quat; k : real; let q = unitV(U)'`, read by the suite parser as `vars` and
-/// `let` lines, so that they follow a suite's rules exactly; a syntax error is a suite_error.
+/// `let` lines, so that they follow a suite's rules exactly; a syntax error is in the suite text built from them
+/// (`<prove>`), which it carries as its file for lang::render.
 bindings parse_declarations(const std::string& vars);
 
 /// `message` with a hint when it is an undefined name and no `--vars` were given: the inputs of a command line
@@ -105,7 +98,8 @@ bindings parse_declarations(const std::string& vars);
 std::string with_vars_hint(const std::string& message, const std::string& vars);
 
 /// A one-identity suite for `mathc-verify prove 'LHS == RHS' --vars 'U V : quat; k : real'`; its syntax errors
-/// are suite_error, in the suite text built from the arguments (`<prove>`), an undefined name with_vars_hint.
+/// are in the suite text built from the arguments (`<prove>`), which they carry as their file, an undefined name
+/// with_vars_hint.
 /// `extra` (`--load`, `--variant`; may be null) is in force for it.
 suite single_identity(const std::string& statement, const std::string& vars, quat_mode mode,
                       const std::shared_ptr<const lang::definitions>& extra = nullptr);

@@ -309,18 +309,15 @@ std::vector<point_check> check_batch(const identity& id, const lanes& batch, Eig
     std::vector<point_check> out;
     for (Eigen::Index t = 0; t < count; ++t) out.push_back(classify(s, t, tolerance));
     return out;
-  } catch (const lang::eval_error& e) {
-    if (!e.domain()) throw;
-  } catch (const domain_error&) {
+  } catch (const error& e) {
+    if (e.kind() != error_kind::domain) throw;
   }
   std::vector<point_check> out;
   for (Eigen::Index t = 0; t < count; ++t) {
     try {
       out.push_back(classify(evaluate_batch(id, batch, t, 1), 0, tolerance));
-    } catch (const lang::eval_error& e) {
-      if (!e.domain()) throw;
-      out.push_back({check::undefined, 0, e.what()});
-    } catch (const domain_error& e) {
+    } catch (const error& e) {
+      if (e.kind() != error_kind::domain) throw;
       out.push_back({check::undefined, 0, e.what()});
     }
   }

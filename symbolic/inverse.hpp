@@ -10,7 +10,7 @@
 namespace mathc::sym {
 
 /// `qinv(U) = U° / sumsq(U)`.
-/// !!! A quaternion whose sumsq normal()s to 0 is a mathc::domain_error ("not invertible (sumsq is 0)").
+/// !!! A quaternion whose sumsq normal()s to 0 is a domain error ("not invertible (sumsq is 0)").
 quat qinv(const quat& u);
 
 /// `qinv(A)` of a complex quaternion:
@@ -18,11 +18,11 @@ quat qinv(const quat& u);
 ///   dual mode      qinv(Ar) - i*(qinv(Ar) ^ Ai ^ qinv(Ar))                      (reading 3)
 /// The standard form is a left inverse only where sumsq(Ar) = sumsq(Ai): qinv(A)^A = x0 + i*(sumsq(Ai) -
 /// sumsq(Ar))/det(A)(0).
-/// !!! A domain_error when det(A) (standard) or Ar (dual) normal()s to 0.
+/// !!! A domain error when det(A) (standard) or Ar (dual) normal()s to 0.
 cquat qinv(const cquat& a, quat_mode mode);
 
 /// `cinv(U) = [a b c -d] / sumsq(U)`, as the page's formula gives it (its prose says U / sumsq(U)).
-/// !!! A quaternion whose sumsq normal()s to 0 is a mathc::domain_error.
+/// !!! A quaternion whose sumsq normal()s to 0 is a domain error.
 quat cinv(const quat& u);
 
 }  // namespace mathc::sym

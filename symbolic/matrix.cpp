@@ -56,7 +56,7 @@ std::string text(const ex& e) { return print(e, print_style::text, {}); }
 
 /// The row of `part`'s derivatives by `symbols` when `part` is linear in them: in normal form N/D, D is free of
 /// them and N is a polynomial in them of degree at most 1 whose coefficients are free of them, without a constant
-/// term. All tests exact: normal() and expand(). !!! Throws not_linear, `head` ("WHAT is not linear in V: "),
+/// term. All tests exact: normal() and expand(). !!! Throws a mathc::error, `head` ("WHAT is not linear in V: "),
 /// then what is wrong with the component `label` ("[0]"), when it is not.
 std::vector<ex> linear_row(const ex& part, const std::vector<GiNaC::realsymbol>& symbols,
                            const std::vector<std::string>& labels, const std::string& wrt, const std::string& head,
@@ -76,29 +76,28 @@ std::vector<ex> linear_row(const ex& part, const std::vector<GiNaC::realsymbol>&
     // GiNaC divided by zero expanding 0^(V1-1) as 0^V1 * 0^-1: when the part is not even rational in V, that is
     // the reason to give; otherwise the division by zero is (matrix_of()).
     if (auto const bad = non_polynomial_part(part, symbols, true))
-      throw not_linear(prefix + " is not a polynomial in " + wrt + "'s components: it has " + text(*bad));
+      throw error(prefix + " is not a polynomial in " + wrt + "'s components: it has " + text(*bad));
     throw;
   }
   ex const denominator = nd.op(1);
   if (has_any(denominator, symbols)) {
     // A pole at V = 0 is found by substituting into the denominator, without dividing.
-    if (vanishes_or_undefined_at(denominator, at_zero))
-      throw not_linear(prefix + " has no value where " + wrt + " = 0");
-    throw not_linear(prefix + " divides by " + text(denominator) + ", which depends on " + wrt);
+    if (vanishes_or_undefined_at(denominator, at_zero)) throw error(prefix + " has no value where " + wrt + " = 0");
+    throw error(prefix + " divides by " + text(denominator) + ", which depends on " + wrt);
   }
   if (auto const bad = non_polynomial_part(numerator, symbols))
-    throw not_linear(prefix + " is not a polynomial in " + wrt + "'s components: it has " + text(*bad));
+    throw error(prefix + " is not a polynomial in " + wrt + "'s components: it has " + text(*bad));
   // Now N is a polynomial in the symbols: substitution and differentiation are exact and cannot divide.
   ex const constant = GiNaC::normal(numerator.subs(at_zero) / denominator);
-  if (!constant.is_zero()) throw not_linear(prefix + " is " + text(constant) + " where " + wrt + " = 0, not 0");
+  if (!constant.is_zero()) throw error(prefix + " is " + text(constant) + " where " + wrt + " = 0, not 0");
   std::vector<ex> row, derivatives;
   for (std::size_t j = 0; j < symbols.size(); ++j) {
     ex const d = numerator.diff(symbols[j]).expand();
     for (std::size_t i = 0; i <= j; ++i) {
       ex const dd = GiNaC::normal(d.diff(symbols[i]) / denominator);
       if (!dd.is_zero())
-        throw not_linear(head + "the derivative of " + label + " by " + labels[i] +
-                         " and " + labels[j] + " is " + text(dd) + ", not 0");
+        throw error(head + "the derivative of " + label + " by " + labels[i] + " and " + labels[j] + " is " + text(dd) +
+                    ", not 0");
     }
     derivatives.push_back(d);
     row.push_back(GiNaC::normal(d / denominator));
@@ -108,13 +107,11 @@ std::vector<ex> linear_row(const ex& part, const std::vector<GiNaC::realsymbol>&
   ex rest = numerator;
   for (std::size_t j = 0; j < symbols.size(); ++j) {
     if (has_any(row[j], symbols))
-      throw not_linear(prefix + " has the derivative " + text(row[j]) + " by " + labels[j] + ", which depends on " +
-                       wrt);
+      throw error(prefix + " has the derivative " + text(row[j]) + " by " + labels[j] + ", which depends on " + wrt);
     rest -= symbols[j] * derivatives[j];
   }
   if (!GiNaC::normal(rest).is_zero())
-    throw not_linear(prefix + " is not of the form M*" + wrt + ": " + text(GiNaC::normal(rest / denominator)) +
-                     " is left");
+    throw error(prefix + " is not of the form M*" + wrt + ": " + text(GiNaC::normal(rest / denominator)) + " is left");
   return row;
 }
 
@@ -145,7 +142,7 @@ linear_map matrix_of(const sym::symbolic_backend::value& v, const variable& wrt,
     } catch (const std::bad_alloc&) {
       throw;
     } catch (const std::exception& e) {  // GiNaC's: its words name its functions, ours the component
-      throw no_value(symbolic_failure(e) + " in component " + m.row_labels[r]);
+      throw error(symbolic_failure(e) + " in component " + m.row_labels[r], error_kind::domain);
     }
   }
   return m;

@@ -24,28 +24,17 @@ struct linear_map {
   std::vector<std::vector<GiNaC::ex>> entries;  ///< entries[row][column], each normal()ised
 };
 
-/// The expression is not linear in the input: the message says which component and why.
-class not_linear : public error {
- public:
-  using error::error;
-};
-
-/// A component has no value GiNaC can compute: expanding it divides by zero (`0^(V1-1)` is `0^V1 * 0^-1`) or
-/// meets 0^0. The message is ours (symbolic_failure()), never GiNaC's.
-class no_value : public error {
- public:
-  using error::error;
-};
-
 /// The matrix of `v`, the value of the expression `what`, with respect to `wrt`: the derivative of each
 /// component by each of wrt's symbols. Linearity is checked structurally and exactly (normal() and expand(), no
 /// numbers): each component, in normal form N/D, has a denominator D free of V's symbols and a numerator N that
 /// is a polynomial in them (no abs, sqrt, sin, cos, power with an exponent in V: not even one whose derivative
 /// is constant on part of the space), of degree at most 1 and 0 at V = 0.
-/// !!! Throws not_linear, "WHAT is not linear in V: ...", naming the component and the reason: it has no value at
-/// V = 0, it divides by an expression in V, it is not a polynomial in V (naming the part that is not), it is not
-/// 0 at V = 0, or it has a non-zero second derivative by two of V's symbols.
-/// !!! Throws no_value, "division by zero in component [r]", when GiNaC cannot compute a component.
+/// !!! Throws a mathc::error, "WHAT is not linear in V: ...", naming the component and the reason: it has no value
+/// at V = 0, it divides by an expression in V, it is not a polynomial in V (naming the part that is not), it is
+/// not 0 at V = 0, or it has a non-zero second derivative by two of V's symbols.
+/// !!! Throws an error of kind `domain`, "division by zero in component [r]", when a component has no value GiNaC
+/// can compute: expanding it divides by zero (`0^(V1-1)` is `0^V1 * 0^-1`) or meets 0^0. The message is ours
+/// (symbolic_failure()), never GiNaC's.
 linear_map matrix_of(const sym::symbolic_backend::value& v, const variable& wrt, const std::string& what);
 
 /// What GiNaC's exception `e` means, in our words and without GiNaC's function names: "division by zero" for

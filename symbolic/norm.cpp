@@ -12,7 +12,7 @@ namespace mathc::sym {
 namespace {
 
 [[noreturn]] void throw_no_direction(const std::string& value) {
-  throw domain_error("unitV: " + value + " has magnitude 0, so it has no direction");
+  throw error("unitV: " + value + " has magnitude 0, so it has no direction", error_kind::domain);
 }
 
 }  // namespace
@@ -56,16 +56,18 @@ GiNaC::ex heronf(const GiNaC::ex& a, const GiNaC::ex& b, const GiNaC::ex& c) {
   GiNaC::ex const p = (a + b + c) / 2;
   GiNaC::ex const radicand = p * (p - a) * (p - b) * (p - c);
   auto no_triangle = [&] {
-    throw domain_error("heronf: sides " + format_number(a) + ", " + format_number(b) + ", " + format_number(c) +
-                       " form no triangle");
+    throw error(
+        "heronf: sides " + format_number(a) + ", " + format_number(b) + ", " + format_number(c) + " form no triangle",
+        error_kind::domain);
   };
   // Certified (symbolic/certified.hpp), for sides with roots in them too (sqrt(977), 1, 1); where that cannot decide
   // (a degenerate triangle whose cancellation does not normal()ise to 0), the point is not used.
   std::optional<int> const sign = sign_of(radicand);
   if (sign == -1) no_triangle();
   if (!sign && is_constant(radicand))
-    throw domain_error("heronf: whether sides " + format_number(a) + ", " + format_number(b) + ", " +
-                       format_number(c) + " form a triangle cannot be decided");
+    throw error("heronf: whether sides " + format_number(a) + ", " + format_number(b) + ", " + format_number(c) +
+                    " form a triangle cannot be decided",
+                error_kind::domain);
   return GiNaC::sqrt(radicand);
 }
 

@@ -19,14 +19,14 @@ complex dot(const cquat& a, const cquat& b);
 
 /// `unitV(x)`: x scaled to magnitude 1, x / |x|: for a real x / abs(x), for a complex z / sqrt(zr^2 + zi^2), for a
 /// quaternion x / sqrt(sumsq(x)).
-/// !!! An argument that is identically zero (its magnitude normal()s to 0) is a mathc::domain_error.
+/// !!! An argument that is identically zero (its magnitude normal()s to 0) is a domain error.
 GiNaC::ex unit_v(const GiNaC::ex& x);
 complex unit_v(const complex& z);
 quat unit_v(const quat& u);
 cquat unit_v(const cquat& a);
 
 /// `heronf(a, b, c)`: the area of the triangle with sides a, b, c, sqrt(p(p-a)(p-b)(p-c)) with p = (a+b+c)/2.
-/// !!! Sides whose radicand is a number below zero form no triangle: a mathc::domain_error. A symbolic radicand
+/// !!! Sides whose radicand is a number below zero form no triangle: a domain error. A symbolic radicand
 /// is not decided; it stays under the square root.
 GiNaC::ex heronf(const GiNaC::ex& a, const GiNaC::ex& b, const GiNaC::ex& c);
 

@@ -59,7 +59,8 @@ bool is_zero(const GiNaC::ex& x) {
   if (GiNaC::is_a<GiNaC::numeric>(x)) return x.is_zero();
   if (!!is_constant(x)) {
     if (std::optional<bool> const zero = is_zero_constant(x)) return *zero;
-    throw domain_error("whether " + format_number(x) + " is 0 cannot be decided (about " + approximate(x) + ")");
+    throw error("whether " + format_number(x) + " is 0 cannot be decided (about " + approximate(x) + ")",
+                error_kind::domain);
   }
   if (is_nonzero_somewhere(x)) return false;
   return GiNaC::normal(x).is_zero();

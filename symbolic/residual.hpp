@@ -24,7 +24,7 @@ bool is_exactly_zero(const GiNaC::ex& x);
 
 /// True when every component normal()s to 0: the value is identically zero. A component that is a number other
 /// than 0 at one rational point is decided there, without normal(). A component free of symbols is decided by
-/// is_zero_constant (sqrt(8)/2 - sqrt(2) is 0); one it cannot decide is a domain_error naming it, which refuses
+/// is_zero_constant (sqrt(8)/2 - sqrt(2) is 0); one it cannot decide is a domain error naming it, which refuses
 /// the value at that point: a division by it is neither made nor called a division by zero.
 bool is_zero(const GiNaC::ex& x);
 bool is_zero(const complex& z);

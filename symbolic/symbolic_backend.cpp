@@ -192,7 +192,7 @@ element symbolic_backend::multiply(const element& a, const element& b) const {
 
 element symbolic_backend::divide(const element& a, const element& b) const {
   // A constant not shown to be non-zero counts as 0 for the refusal, and as possibly non-zero for the formula.
-  if (sym::is_zero(b.im) && sym::is_zero(b.re)) throw domain_error("division by zero");
+  if (sym::is_zero(b.im) && sym::is_zero(b.re)) throw error("division by zero", error_kind::domain);
   if (sym::is_exactly_zero(b.im)) {
     if (!sym::is_constant(b.re)) nonzero_->push_back(b.re);
     return {a.re / b.re, a.im / b.re};
@@ -220,19 +220,22 @@ element symbolic_backend::power(const element& a, const element& b_written, bool
     bool const base_constant = sym::is_constant(base);
     std::optional<int> const base_sign = base_constant ? sym::sign_of(base) : std::nullopt;
     if (base_constant && !base_sign && (!is_integer(exponent) || GiNaC::ex_to<GiNaC::numeric>(exponent).is_negative()))
-      throw domain_error("^: the sign of " + sym::format_number(base) + " cannot be decided (about " +
-                         sym::approximate(base) + ")");
+      throw error(
+          "^: the sign of " + sym::format_number(base) + " cannot be decided (about " + sym::approximate(base) + ")",
+          error_kind::domain);
     if (base_sign == 0 && sym::is_constant(exponent)) {
       std::optional<int> const exponent_sign = sym::sign_of(exponent);
       if (!exponent_sign)
-        throw domain_error("^: the sign of the exponent " + sym::format_number(exponent) + " cannot be decided");
-      if (*exponent_sign < 0) throw domain_error("division by zero");
+        throw error("^: the sign of the exponent " + sym::format_number(exponent) + " cannot be decided",
+                    error_kind::domain);
+      if (*exponent_sign < 0) throw error("division by zero", error_kind::domain);
     }
     if (base_sign == -1 && !is_integer(exponent)) {
       if (!complex_kind)
-        throw domain_error("^: " + num::format_number(*base_value) + "^" +
-                           (exponent_value ? num::format_number(*exponent_value) : sym::format_number(exponent)) +
-                           " has no real value (a complex operand gives the complex one)");
+        throw error("^: " + num::format_number(*base_value) + "^" +
+                        (exponent_value ? num::format_number(*exponent_value) : sym::format_number(exponent)) +
+                        " has no real value (a complex operand gives the complex one)",
+                    error_kind::domain);
       // The principal value: (-r)^y = r^y (cos(pi y) + i sin(pi y)).
       check_power_size(-base, exponent);
       ex const magnitude = GiNaC::pow(-base, exponent);
@@ -284,11 +287,13 @@ element symbolic_backend::sqrt(const element& a, bool complex_kind) const {
   if (!complex_kind) {
     std::optional<int> const sign = sym::sign_of(a.re);
     if (sign == -1)
-      throw domain_error("sqrt: " + (re ? num::format_number(*re) : sym::format_number(a.re)) +
-                         " is negative (a complex argument gives the complex root)");
+      throw error("sqrt: " + (re ? num::format_number(*re) : sym::format_number(a.re)) +
+                      " is negative (a complex argument gives the complex root)",
+                  error_kind::domain);
     if (!sign && sym::is_constant(a.re))
-      throw domain_error("sqrt: the sign of " + sym::format_number(a.re) + " cannot be decided (about " +
-                         sym::approximate(a.re) + ")");
+      throw error(
+          "sqrt: the sign of " + sym::format_number(a.re) + " cannot be decided (about " + sym::approximate(a.re) + ")",
+          error_kind::domain);
     if (!sym::is_constant(a.re)) nonnegative_->push_back(a.re);
     return real_element(GiNaC::sqrt(a.re));
   }
@@ -296,8 +301,9 @@ element symbolic_backend::sqrt(const element& a, bool complex_kind) const {
     throw error("sqrt: the complex root of a symbolic value is not supported symbolically");
   std::optional<int> const re_sign = sym::sign_of(a.re), im_sign = sym::sign_of(a.im);
   if (!re_sign || !im_sign)
-    throw domain_error("sqrt: the signs of " + sym::format_number(a.re) + " and " + sym::format_number(a.im) +
-                       " cannot be decided");
+    throw error(
+        "sqrt: the signs of " + sym::format_number(a.re) + " and " + sym::format_number(a.im) + " cannot be decided",
+        error_kind::domain);
   if (*im_sign == 0) {
     if (*re_sign >= 0) return real_element(GiNaC::sqrt(a.re));
     return {0, GiNaC::sqrt(-a.re)};
@@ -384,7 +390,7 @@ std::vector<element> symbolic_backend::inverse(const value& square) const {
   bool const real = is_real_matrix(square);
   GiNaC::matrix const m = ginac_matrix(square, real);
   if (sym::is_zero(m.determinant()))
-    throw domain_error("inv: the " + lang::shape_of(square) + " matrix is singular");
+    throw error("inv: the " + lang::shape_of(square) + " matrix is singular", error_kind::domain);
   GiNaC::matrix const inverse = m.inverse();
   std::vector<element> out;
   for (std::size_t c = 0; c < square.cols; ++c)

@@ -52,10 +52,10 @@ class symbolic_backend {
   element add(const element& a, const element& b) const;
   element subtract(const element& a, const element& b) const;
   element multiply(const element& a, const element& b) const;
-  /// !!! A denominator that normal()s to 0 is a mathc::domain_error ("division by zero").
+  /// !!! A denominator that normal()s to 0 is a domain error ("division by zero").
   element divide(const element& a, const element& b) const;
   /// `a^b` of scalars. Real kind: GiNaC::pow; a negative constant base with a non-integer constant exponent is a
-  /// domain_error, as is 0 to a negative constant power. Complex kind: integer constant exponents only (by
+  /// domain error, as is 0 to a negative constant power. Complex kind: integer constant exponents only (by
   /// repeated complex multiplication, negative through a division), or a real base that is a constant >= 0;
   /// any other complex power is a mathc::error.
   element power(const element& a, const element& b, bool complex) const;
@@ -75,7 +75,7 @@ class symbolic_backend {
   element imag(const element& a) const;
   /// |a|: GiNaC::abs(re) when im is 0, sqrt(re^2 + im^2) otherwise.
   element abs(const element& a) const;
-  /// Real kind: GiNaC::sqrt, a negative constant being a domain_error. Complex kind: only of a constant (the
+  /// Real kind: GiNaC::sqrt, a negative constant being a domain error. Complex kind: only of a constant (the
   /// principal root); a complex root of a symbolic expression is a mathc::error.
   element sqrt(const element& a, bool complex) const;
   /// cos(a+bi) = cos a cosh b - i sin a sinh b,  sin(a+bi) = sin a cosh b + i cos a sinh b.
@@ -95,7 +95,7 @@ class symbolic_backend {
 
   /// The inverse and the determinant of a square matrix, through GiNaC::matrix on the entries re + I*im and
   /// split back into real and imaginary parts, each normal()ised.
-  /// !!! inverse: a determinant that normal()s to 0 is a mathc::domain_error ("inv: the NxN matrix is singular").
+  /// !!! inverse: a determinant that normal()s to 0 is a domain error ("inv: the NxN matrix is singular").
   std::vector<element> inverse(const value& square) const;
   element determinant(const value& square) const;
 

@@ -48,8 +48,9 @@ std::shared_ptr<const definitions> load_definitions(const std::string& path, def
   auto const file = std::make_shared<const source_file>(read_source(path));
   try {
     return std::make_shared<const definitions>(parse_definitions(file, kind));
-  } catch (const located_error& e) {
-    throw definitions_error(diagnostic_of(file, e));
+  } catch (error& e) {
+    e.in(file);
+    throw;
   }
 }
 
@@ -59,11 +60,11 @@ std::shared_ptr<const definitions> merge(const std::shared_ptr<const definitions
   if (!a) return b;
   auto out = std::make_shared<definitions>(*a);
   auto fail = [](const std::shared_ptr<const source_file>& file, source_span span, const std::string& message) {
-    throw definitions_error(diagnostic{message, file, span, {}});
+    throw error(message, span, error_kind::syntax).in(file);
   };
   if (!b->variant.empty()) {
     if (!out->variant.empty() && out->variant != b->variant)
-      throw definitions_error(diagnostic{"two variants in force, '" + out->variant + "' and '" + b->variant + "'", {}, {}, {}});
+      throw error("two variants in force, '" + out->variant + "' and '" + b->variant + "'", error_kind::syntax);
     out->variant = b->variant;
   }
   for (const auto& [name, f] : b->functions) {

@@ -69,26 +69,20 @@ bool has_kind(std::size_t rows, std::size_t cols, bool complex, input_kind kind)
 std::shared_ptr<const definitions> with_function(const std::shared_ptr<const definitions>& d,
                                                  std::shared_ptr<const function_definition> f);
 
-/// A file of definitions that could not be read, parsed or combined. `what()` is the bare message, `where()` the
-/// diagnostic, with the place when there is one.
-class definitions_error : public diagnosed_error {
- public:
-  using diagnosed_error::diagnosed_error;
-};
-
 /// What a definitions file may hold: only function definitions (and comments), or a variant: a
 /// `variant NAME` line first, then `rebind` lines and function definitions.
 enum class definitions_kind { functions, variant };
 
-/// Parses a definitions file; a syntax error is a parse_error with its span in `file`.
+/// Parses a definitions file; a syntax error is a mathc::error of kind `syntax` with its span, not yet in `file`.
 definitions parse_definitions(std::shared_ptr<const source_file> file, definitions_kind kind);
 
-/// Reads and parses the file at `path`; a lang::read_error when it cannot be read, else errors are definitions_error.
+/// Reads and parses the file at `path`; an error of kind `file` when it cannot be read, else of kind `syntax` in
+/// the file read.
 std::shared_ptr<const definitions> load_definitions(const std::string& path, definitions_kind kind);
 
 /// Everything of `a` and of `b` (either may be null). A function defined in both (not the same definition read
-/// twice from one file), two rebindings that can apply to the same use, or two variants, are a
-/// definitions_error at the later one: "redefining 'f' (first defined at lib.m:3:1)".
+/// twice from one file), two rebindings that can apply to the same use, or two variants, are errors of kind
+/// `syntax`, as they are within one file, at the later one: "redefining 'f' (first defined at lib.m:3:1)".
 std::shared_ptr<const definitions> merge(const std::shared_ptr<const definitions>& a,
                                          const std::shared_ptr<const definitions>& b);
 

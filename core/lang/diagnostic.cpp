@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// core/lang/diagnostic.cpp: the one place where a span becomes `file:line:col:` and a caret line.
+// core/lang/diagnostic.cpp: the one place where an error's span becomes `file:line:col:` and a caret line, and
+// its calls ` (in 'f' at lib.m:3:7)`.
 #include "core/lang/diagnostic.hpp"
 
 #include <algorithm>
@@ -119,6 +120,28 @@ location diagnostic::where() const { return file ? locate(file->text, span.offse
 std::string render(const diagnostic& d) {
   if (d.file) return render(*d.file, d.span, d.message);
   return (d.name.empty() ? "" : printable(d.name) + ": ") + "error: " + printable(d.message) + "\n";
+}
+
+diagnostic diagnostic_of(const error& e, std::shared_ptr<const source_file> file, std::string name) {
+  if (e.span()) {
+    std::shared_ptr<const source_file> in = e.file() ? e.file() : std::move(file);
+    if (in) return diagnostic{e.what(), std::move(in), *e.span(), {}};
+  }
+  return diagnostic{e.what(), nullptr, {}, e.name().empty() ? std::move(name) : e.name()};
+}
+
+std::string render(const error& e) { return render(diagnostic_of(e)); }
+
+std::string render(const source_file& file, const error& e) {
+  if (e.span() && !e.file()) return render(file, *e.span(), e.what());
+  return render(e);
+}
+
+std::string render_trace(const std::vector<call_frame>& trace) {
+  if (trace.empty()) return "";
+  const call_frame& inner = trace.front();
+  std::string const place = inner.file && inner.span ? diagnostic{{}, inner.file, *inner.span, {}}.place() : "";
+  return " (in " + inner.callee + (place.empty() ? "" : " at " + place) + ")";
 }
 
 }  // namespace mathc::lang

@@ -79,15 +79,15 @@ class evaluator {
   value evaluate(const expr& e) {
     try {
       check_time_limit();
-    } catch (const error& timed_out) {
+    } catch (error& timed_out) {
       depth_ = 0;
-      throw eval_error(timed_out.what(), e.span);
+      timed_out.at(e.span);
+      throw;
     }
     if (++depth_ > max_evaluation_depth) {
       depth_ = 0;
-      throw eval_error("expression nested too deeply (more than " + std::to_string(max_evaluation_depth) +
-                           " levels)",
-                       e.span);
+      throw error("expression nested too deeply (more than " + std::to_string(max_evaluation_depth) + " levels)",
+                  e.span);
     }
     try {
       value v = std::holds_alternative<binary>(e.node) ? evaluate_chain(e) : located(e.span, [&] {
@@ -95,8 +95,8 @@ class evaluator {
       });
       --depth_;
       return v;
-    } catch (const located_error&) {
-      depth_ = 0;
+    } catch (const error& placed) {
+      if (placed.span()) depth_ = 0;
       throw;
     }
   }
@@ -126,14 +126,14 @@ class evaluator {
     }
     auto it = env_->variables.find(s.target);
     if (it == env_->variables.end())
-      throw eval_error("undefined name '" + s.target + "' (an indexed assignment needs an existing variable)",
-                       s.target_span);
+      throw error("undefined name '" + s.target + "' (an indexed assignment needs an existing variable)",
+                  s.target_span);
     value& target = it->second;
     std::vector<std::size_t> const where = indices_of(target, s.target, s.indices);
     if (v.size() != where.size())
-      throw eval_error("= assigns " + shape_of(v) + " to " + std::to_string(where.size()) + " element" +
-                           (where.size() == 1 ? "" : "s") + " of " + s.target,
-                       s.value->span);
+      throw error("= assigns " + shape_of(v) + " to " + std::to_string(where.size()) + " element" +
+                      (where.size() == 1 ? "" : "s") + " of " + s.target,
+                  s.value->span);
     for (std::size_t k = 0; k < where.size(); ++k) target.elements[where[k]] = v.elements[k];
     target.complex = target.complex || v.complex;
     return {{s.target, target}};
@@ -151,9 +151,9 @@ class evaluator {
     else
       items = top_level_items(*s.value);
     if (items.size() != s.targets.size())
-      throw eval_error("[" + std::to_string(s.targets.size()) + " names] = a value of " +
-                           std::to_string(items.size()) + " item" + (items.size() == 1 ? "" : "s"),
-                       s.value->span);
+      throw error("[" + std::to_string(s.targets.size()) + " names] = a value of " + std::to_string(items.size()) +
+                      " item" + (items.size() == 1 ? "" : "s"),
+                  s.value->span);
     printout<value> out;
     for (std::size_t k = 0; k < items.size(); ++k) {
       env_->variables[s.targets[k]] = items[k];
@@ -181,22 +181,22 @@ class evaluator {
 
   void set_mode(const call& c) {
     if (c.args.size() != 1)
-      throw eval_error("QuaternionMode takes 1 argument, got " + std::to_string(c.args.size()), c.callee_span);
+      throw error("QuaternionMode takes 1 argument, got " + std::to_string(c.args.size()), c.callee_span);
     value const a = evaluate(*c.args[0]);
     std::optional<double> k;
     try {
       if (a.is_scalar()) k = backend_.as_integer(a.elements[0]);
     } catch (const error& err) {
-      throw eval_error(std::string("QuaternionMode: expected 0 (default) or 1 (dual): ") + err.what(), c.args[0]->span);
+      throw error(std::string("QuaternionMode: expected 0 (default) or 1 (dual): ") + err.what(), c.args[0]->span);
     }
     if (!k)
-      throw eval_error("QuaternionMode: expected 0 (default) or 1 (dual), got a " + shape_of(a) +
-                           (a.is_scalar() ? " value that is not a constant" : " value"),
-                       c.args[0]->span);
+      throw error("QuaternionMode: expected 0 (default) or 1 (dual), got a " + shape_of(a) +
+                      (a.is_scalar() ? " value that is not a constant" : " value"),
+                  c.args[0]->span);
     try {
       env_->mode = quaternion_mode(*k);
     } catch (const error& err) {
-      throw eval_error(err.what(), c.args[0]->span);
+      throw error(err.what(), c.args[0]->span);
     }
   }
 
@@ -243,18 +243,8 @@ class evaluator {
     local.standard = env_->standard;
     local.calls = env_->calls + 1;
     if (local.calls > max_call_depth)
-      throw eval_error("recursion deeper than " + std::to_string(max_call_depth) + " calls in " + what, at);
+      throw error("recursion deeper than " + std::to_string(max_call_depth) + " calls in " + what, at);
     return local;
-  }
-
-  /// An error from inside a call, moved to the call `at`: the message names the place inside, once, for the
-  /// innermost call (an outer call only moves it again).
-  [[noreturn]] static void relocate(const eval_error& e, const std::string& what, const source_file* file,
-                                    source_span at) {
-    if (dynamic_cast<const call_error*>(&e)) throw call_error(e.what(), at, e.domain());
-    std::string place = file ? file->name + ":" + position(*file, e.span()) : "";
-    throw call_error(std::string(e.what()) + " (in " + what + (place.empty() ? "" : " at " + place) + ")", at,
-                     e.domain());
   }
 
   /// Calls `f` with `args` evaluated here: a new scope with the parameters bound, in the default mode, the body
@@ -262,14 +252,14 @@ class evaluator {
   std::vector<value> call_function(const function_definition& f, const std::vector<expr_ptr>& args, source_span at,
                                    std::size_t wanted) {
     if (args.size() != f.params.size())
-      throw eval_error(f.name + " takes " + std::to_string(f.params.size()) + " argument" +
-                           (f.params.size() == 1 ? "" : "s") + ", got " + std::to_string(args.size()),
-                       at);
+      throw error(f.name + " takes " + std::to_string(f.params.size()) + " argument" +
+                      (f.params.size() == 1 ? "" : "s") + ", got " + std::to_string(args.size()),
+                  at);
     if (wanted > f.outputs.size()) {
-      if (f.outputs.empty()) throw eval_error(f.name + " has no output, so it has no value", at);
-      throw eval_error(f.name + " has " + std::to_string(f.outputs.size()) + " output" +
-                           (f.outputs.size() == 1 ? "" : "s") + ", " + std::to_string(wanted) + " are asked for",
-                       at);
+      if (f.outputs.empty()) throw error(f.name + " has no output, so it has no value", at);
+      throw error(f.name + " has " + std::to_string(f.outputs.size()) + " output" + (f.outputs.size() == 1 ? "" : "s") +
+                      ", " + std::to_string(wanted) + " are asked for",
+                  at);
     }
     std::string const what = "'" + f.name + "'";
     scope<value> local = callee_scope(what, at);
@@ -278,16 +268,15 @@ class evaluator {
       entered const in(*this, local);
       try {
         for (const auto& s : f.body) std::visit([&](const auto& node) { run(node); }, s.node);
-      } catch (const eval_error& e) {
-        relocate(e, what, f.file.get(), at);
-      } catch (const error& e) {
-        throw call_error(std::string(e.what()) + " (in " + what + ")", at);
+      } catch (error& e) {
+        e.called_from(what, f.file, at);
+        throw;
       }
     }
     std::vector<value> out;
     for (std::size_t k = 0; k < wanted; ++k) {
       auto it = local.variables.find(f.outputs[k]);
-      if (it == local.variables.end()) throw eval_error(f.name + " did not set its output '" + f.outputs[k] + "'", at);
+      if (it == local.variables.end()) throw error(f.name + " did not set its output '" + f.outputs[k] + "'", at);
       out.push_back(std::move(it->second));
     }
     return out;
@@ -322,10 +311,9 @@ class evaluator {
     entered const in(*this, local);
     try {
       return evaluate(*r.body);
-    } catch (const eval_error& e) {
-      relocate(e, what, r.file.get(), at);
-    } catch (const error& e) {
-      throw call_error(std::string(e.what()) + " (in " + what + ")", at);
+    } catch (error& e) {
+      e.called_from(what, r.file, at);
+      throw;
     }
   }
 
@@ -349,8 +337,8 @@ class evaluator {
       }
     }
     if (const auto* f = find_function(n.id)) return call_function(*f, {}, span, 1)[0];
-    if (find_builtin(n.id)) throw eval_error("'" + n.id + "' is a function: call it with arguments", span);
-    throw eval_error("undefined name '" + n.id + "'" + octave_hint(n.id), span);
+    if (find_builtin(n.id)) throw error("'" + n.id + "' is a function: call it with arguments", span);
+    throw error("undefined name '" + n.id + "'" + octave_hint(n.id), span);
   }
 
   value eval(const unary& u, source_span) {
@@ -369,25 +357,22 @@ class evaluator {
 
   value eval(const range&, source_span) { throw error("a range a:b is only allowed as an index, as in q(1:3)"); }
 
-  /// `f()`, checked by the backend, with a mathc::error thrown by it located at `span`: the innermost node names
-  /// the place.
+  /// `f()`, checked by the backend, with a mathc::error thrown by it placed at `span` (of its kind) unless a node
+  /// inside placed it first: the innermost node names the place.
   template <class F>
   value located(source_span span, F f) {
     try {
       value v = f();
       if constexpr (checks_results<Backend>) backend_.check_result(v);
       return v;
-    } catch (const located_error&) {
+    } catch (error& err) {
+      err.at(span);
       throw;
-    } catch (const domain_error& err) {
-      throw eval_error(err.what(), span, true);
-    } catch (const error& err) {
-      throw eval_error(err.what(), span);
     } catch (const std::bad_alloc&) {
       throw;
     } catch (const std::exception& err) {
       // A library's own exception (GiNaC's), placed at the innermost node and worded as ours.
-      throw eval_error(foreign_message(err), span);
+      throw error(foreign_message(err), span);
     }
   }
 
@@ -539,15 +524,15 @@ class evaluator {
     if (const auto* f = find_function(c.callee)) return call_function(*f, c.args, c.callee_span, 1)[0];
     auto const info = find_builtin(c.callee);
     if (!info) {
-      if (find_constant(c.callee)) throw eval_error("'" + c.callee + "' is a constant, not a function", c.callee_span);
-      throw eval_error("undefined function '" + c.callee + "'" + octave_hint(c.callee), c.callee_span);
+      if (find_constant(c.callee)) throw error("'" + c.callee + "' is a constant, not a function", c.callee_span);
+      throw error("undefined function '" + c.callee + "'" + octave_hint(c.callee), c.callee_span);
     }
     if (info->overloads[0].mapping == mapping::statement)
-      throw eval_error("QuaternionMode(...) is a statement: it has no value", c.callee_span);
+      throw error("QuaternionMode(...) is a statement: it has no value", c.callee_span);
     if (static_cast<int>(c.args.size()) != info->arity)
-      throw eval_error(std::string(info->name) + " takes " + std::to_string(info->arity) + " argument" +
-                           (info->arity == 1 ? "" : "s") + ", got " + std::to_string(c.args.size()),
-                       c.callee_span);
+      throw error(std::string(info->name) + " takes " + std::to_string(info->arity) + " argument" +
+                      (info->arity == 1 ? "" : "s") + ", got " + std::to_string(c.args.size()),
+                  c.callee_span);
     std::vector<value> args;
     for (const auto& a : c.args) args.push_back(evaluate(*a));
     if (const rebinding* r = rebinding_for(info->id, args)) {
@@ -610,7 +595,7 @@ class evaluator {
     }
     std::string got;
     for (const auto& a : args) got += (got.empty() ? "" : ", ") + shape_of(a);
-    throw shape_error(std::string(f.name) + ": expected " + expected_shapes(f) + ", got " + got);
+    throw error(std::string(f.name) + ": expected " + expected_shapes(f) + ", got " + got);
   }
 
   // ---- helpers
@@ -639,16 +624,16 @@ class evaluator {
     if (const auto* r = std::get_if<range>(&e.node)) {
       long const first = integer_of(*r->first), last = integer_of(*r->last);
       if (first <= last && (first < 0 || static_cast<std::size_t>(last) >= extent))
-        throw eval_error(var + "(" + std::to_string(first) + ":" + std::to_string(last) + ") but " + var + " has " +
-                             has + ", indexed from 0",
-                         e.span);
+        throw error(var + "(" + std::to_string(first) + ":" + std::to_string(last) + ") but " + var + " has " + has +
+                        ", indexed from 0",
+                    e.span);
       std::vector<std::size_t> out;
       for (long k = first; k <= last; ++k) out.push_back(static_cast<std::size_t>(k));
       return out;
     }
     long const k = integer_of(e);
     if (k < 0 || static_cast<std::size_t>(k) >= extent)
-      throw eval_error(var + "(" + std::to_string(k) + ") but " + var + " has " + has + ", indexed from 0", e.span);
+      throw error(var + "(" + std::to_string(k) + ") but " + var + " has " + has + ", indexed from 0", e.span);
     return {static_cast<std::size_t>(k)};
   }
 
@@ -658,14 +643,14 @@ class evaluator {
     try {
       if (v.is_scalar()) k = backend_.as_integer(v.elements[0]);
     } catch (const error& err) {
-      throw eval_error(std::string("an index must be an integer constant: ") + err.what(), e.span);
+      throw error(std::string("an index must be an integer constant: ") + err.what(), e.span);
     }
-    if (!k) throw eval_error("an index must be an integer constant, got a " + shape_of(v) + " value", e.span);
+    if (!k) throw error("an index must be an integer constant, got a " + shape_of(v) + " value", e.span);
     if (std::abs(*k) > max_index) {
       // Checked before the conversion to long, which is undefined out of its range.
       char text[32];
       std::snprintf(text, sizeof text, "%g", *k);
-      throw eval_error(std::string("index ") + text + " is out of range", e.span);
+      throw error(std::string("index ") + text + " is out of range", e.span);
     }
     return static_cast<long>(*k);
   }

@@ -38,7 +38,9 @@ class descriptor {
   int fd_;
 };
 
-file_error system_error(int e) { return file_error(std::strerror(e)); }
+error file_failure(std::string why) { return error(std::move(why), error_kind::file); }
+
+error system_error(int e) { return file_failure(std::strerror(e)); }
 
 const char* kind_of(mode_t mode) {
   if (S_ISDIR(mode)) return "a folder";
@@ -50,7 +52,7 @@ const char* kind_of(mode_t mode) {
   return "not a plain file";
 }
 
-file_error not_regular(mode_t mode) { return file_error(std::string("not a regular file (") + kind_of(mode) + ")"); }
+error not_regular(mode_t mode) { return file_failure(std::string("not a regular file (") + kind_of(mode) + ")"); }
 
 int write_all(int fd, std::string_view text) {
   while (!text.empty()) {
@@ -94,7 +96,7 @@ std::string fresh_name(const std::string& path, int* fd, bool unnamed) {
     }
     if (errno != EEXIST) throw system_error(errno);
   }
-  throw file_error("no free temporary name beside it");
+  throw file_failure("no free temporary name beside it");
 }
 
 }  // namespace
@@ -106,7 +108,7 @@ std::string read_file(const std::string& path, std::size_t limit, const std::str
   struct stat info {};
   if (::fstat(fd.get(), &info) != 0) throw system_error(errno);
   if (!S_ISREG(info.st_mode)) throw not_regular(info.st_mode);
-  if (static_cast<std::uintmax_t>(info.st_size) > limit) throw file_error(too_large);
+  if (static_cast<std::uintmax_t>(info.st_size) > limit) throw file_failure(too_large);
   std::string text;
   char buffer[1 << 16];
   for (;;) {
@@ -115,7 +117,7 @@ std::string read_file(const std::string& path, std::size_t limit, const std::str
     if (n < 0) throw system_error(errno);
     if (n == 0) return text;
     // A file that grows while it is read (a log) is held to the limit too.
-    if (text.size() + static_cast<std::size_t>(n) > limit) throw file_error(too_large);
+    if (text.size() + static_cast<std::size_t>(n) > limit) throw file_failure(too_large);
     text.append(buffer, static_cast<std::size_t>(n));
   }
 }

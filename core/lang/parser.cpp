@@ -52,8 +52,8 @@ class parser {
    public:
     nesting(parser& p, const token& at) : p_(p) {
       if (p_.depth_ >= max_nesting)
-        throw parse_error("expression nested too deeply (more than " + std::to_string(max_nesting) + " levels)",
-                          at.span);
+        throw error("expression nested too deeply (more than " + std::to_string(max_nesting) + " levels)", at.span,
+                    error_kind::syntax);
       ++p_.depth_;
     }
     ~nesting() { --p_.depth_; }
@@ -93,14 +93,14 @@ class parser {
   /// "expected X, got Y" at `got`; an invalid token is reported as what is wrong with it instead.
   [[noreturn]] void fail(const std::string& expected, const token& got) const {
     if (got.kind == token_kind::invalid)
-      throw parse_error(std::string(got.problem) + " " + describe(got, text_), got.span);
-    throw parse_error("expected " + expected + ", got " + describe(got, text_), got.span);
+      throw error(std::string(got.problem) + " " + describe(got, text_), got.span, error_kind::syntax);
+    throw error("expected " + expected + ", got " + describe(got, text_), got.span, error_kind::syntax);
   }
 
   /// A ':' outside an argument: Octave's `1:4`, which Math-c has only as an index.
   [[noreturn]] static void fail_range(const token& colon) {
-    throw parse_error("a range a:b is only an index in Math-c, as in q(1:3); write a vector's elements: [1 2 3 4]",
-                      colon.span);
+    throw error("a range a:b is only an index in Math-c, as in q(1:3); write a vector's elements: [1 2 3 4]",
+                colon.span, error_kind::syntax);
   }
 
   /// True if `t` can begin an expression (so, inside brackets, a new element).
@@ -188,7 +188,8 @@ statement parser::parse_top_statement(std::map<std::string, source_span>& define
   statement s;
   auto f = parse_function();
   if (auto it = defined.find(f->name); it != defined.end())
-    throw parse_error("redefining '" + f->name + "' (first defined at " + where(it->second) + ")", f->name_span);
+    throw error("redefining '" + f->name + "' (first defined at " + where(it->second) + ")", f->name_span,
+                error_kind::syntax);
   defined[f->name] = f->span;
   s.span = f->span;
   s.node = function_statement{std::move(f)};
@@ -209,7 +210,7 @@ std::shared_ptr<const function_definition> parser::parse_function() {
   token const keyword = take();
   auto check_unique = [&](const std::vector<std::string>& names, const token& t, const char* what) {
     for (const auto& n : names)
-      if (n == spelling(t)) throw parse_error(std::string(what) + " '" + n + "' appears twice", t.span);
+      if (n == spelling(t)) throw error(std::string(what) + " '" + n + "' appears twice", t.span, error_kind::syntax);
   };
   if (at(token_kind::lbracket)) {
     take();
@@ -235,11 +236,12 @@ std::shared_ptr<const function_definition> parser::parse_function() {
   f->name = spelling(name);
   f->name_span = name.span;
   if (find_builtin(f->name))
-    throw parse_error("'" + f->name + "' is a built-in function and cannot be redefined (a variant file can rebind it)",
-                      name.span);
-  if (find_constant(f->name)) throw parse_error("'" + f->name + "' is a constant and cannot be a function", name.span);
+    throw error("'" + f->name + "' is a built-in function and cannot be redefined (a variant file can rebind it)",
+                name.span, error_kind::syntax);
+  if (find_constant(f->name))
+    throw error("'" + f->name + "' is a constant and cannot be a function", name.span, error_kind::syntax);
   if (f->name == "function" || f->name == "end" || f->name == "endfunction")
-    throw parse_error("'" + f->name + "' is a keyword and cannot be a function's name", name.span);
+    throw error("'" + f->name + "' is a keyword and cannot be a function's name", name.span, error_kind::syntax);
   if (at(token_kind::lparen)) {
     inside const in(*this, context::paren);
     take();
@@ -275,9 +277,9 @@ std::shared_ptr<const function_definition> parser::parse_function() {
       }
     }
     if (at_word("function"))
-      throw parse_error("a function cannot be defined inside another (function '" + f->name + "', opened at " +
-                            opened + ", has no 'end' before this)",
-                        peek().span);
+      throw error("a function cannot be defined inside another (function '" + f->name + "', opened at " + opened +
+                      ", has no 'end' before this)",
+                  peek().span, error_kind::syntax);
     f->body.push_back(parse_statement());
   }
   f->file = shared_file();
@@ -298,7 +300,7 @@ definitions parser::parse_definitions(definitions_kind kind) {
     if (variant && at_word("variant")) {
       token const t = take();
       if (!out.variant.empty())
-        throw parse_error("a second 'variant' line (this file is variant '" + out.variant + "')", t.span);
+        throw error("a second 'variant' line (this file is variant '" + out.variant + "')", t.span, error_kind::syntax);
       if (!at(token_kind::identifier)) fail("the variant's name", peek());
       out.variant = spelling(take());
       end_of_line("the variant's name");
@@ -331,7 +333,7 @@ void parser::parse_rebind(definitions& out) {
   token const first = take();
   auto add_param = [&](const token& t) {
     for (const auto& p : r->params)
-      if (p == spelling(t)) throw parse_error("parameter '" + p + "' appears twice", t.span);
+      if (p == spelling(t)) throw error("parameter '" + p + "' appears twice", t.span, error_kind::syntax);
     r->params.push_back(spelling(t));
     r->kinds.push_back(std::nullopt);
   };
@@ -341,11 +343,13 @@ void parser::parse_rebind(definitions& out) {
     auto const info = find_builtin(r->spelling);
     if (!info) {
       if (find_constant(r->spelling))
-        throw parse_error("cannot rebind '" + r->spelling + "': it is a constant, not a built-in function", first.span);
-      throw parse_error("cannot rebind '" + r->spelling + "': not a built-in function", first.span);
+        throw error("cannot rebind '" + r->spelling + "': it is a constant, not a built-in function", first.span,
+                    error_kind::syntax);
+      throw error("cannot rebind '" + r->spelling + "': not a built-in function", first.span, error_kind::syntax);
     }
     if (info->id == builtin::quaternion_mode)
-      throw parse_error("cannot rebind 'QuaternionMode': it sets the mode, it computes nothing", first.span);
+      throw error("cannot rebind 'QuaternionMode': it sets the mode, it computes nothing", first.span,
+                  error_kind::syntax);
     r->target = info->id;
     inside const in(*this, context::paren);
     token const open = take();
@@ -362,15 +366,16 @@ void parser::parse_rebind(definitions& out) {
         token const k = take();
         auto const kind = parse_input_kind(spelling(k));
         if (!kind)
-          throw parse_error("unknown kind '" + spelling(k) + "' (expected real, complex, quat or cquat)", k.span);
+          throw error("unknown kind '" + spelling(k) + "' (expected real, complex, quat or cquat)", k.span,
+                      error_kind::syntax);
         r->kinds.back() = kind;
       }
     }
     token const close = take();
     if (static_cast<int>(r->params.size()) != info->arity)
-      throw parse_error(r->spelling + " takes " + std::to_string(info->arity) + " argument" +
-                            (info->arity == 1 ? "" : "s") + ", the rebinding has " + std::to_string(r->params.size()),
-                        merge(open.span, close.span));
+      throw error(r->spelling + " takes " + std::to_string(info->arity) + " argument" + (info->arity == 1 ? "" : "s") +
+                      ", the rebinding has " + std::to_string(r->params.size()),
+                  merge(open.span, close.span), error_kind::syntax);
   } else if (at(token_kind::star) || at(token_kind::caret)) {
     token const op = take();
     r->target = op.kind == token_kind::star ? quat_operator::cb : quat_operator::hamilton;
@@ -387,10 +392,10 @@ void parser::parse_rebind(definitions& out) {
   } else if (at(token_kind::plus) || at(token_kind::minus) || at(token_kind::slash) || at(token_kind::concat) ||
              at(token_kind::equal_equal)) {
     token const op = peek();
-    throw parse_error("cannot rebind '" + spelling(op) +
-                          "': only the quaternion operators '*' (the CB product), '^' (the Hamilton product) and "
-                          "'°' can be rebound",
-                      op.span);
+    throw error("cannot rebind '" + spelling(op) +
+                    "': only the quaternion operators '*' (the CB product), '^' (the Hamilton product) and "
+                    "'°' can be rebound",
+                op.span, error_kind::syntax);
   } else {
     fail("'(', '*', '^' or '°' after '" + spelling(first) + "'", peek());
   }
@@ -402,7 +407,8 @@ void parser::parse_rebind(definitions& out) {
   r->file = shared_file();
   for (const auto& q : out.rebindings)
     if (overlap(*q, *r))
-      throw parse_error("rebinding '" + r->spelling + "' twice (first at " + where(q->span) + ")", target_span);
+      throw error("rebinding '" + r->spelling + "' twice (first at " + where(q->span) + ")", target_span,
+                  error_kind::syntax);
   out.rebindings.push_back(std::move(r));
 }
 
@@ -450,7 +456,7 @@ statement parser::make_assignment(expr_ptr target, expr_ptr value) {
     multi_assignment multi;
     for (const auto& element : m->rows[0]) {
       auto* n = std::get_if<name>(&element->node);
-      if (!n || !bare(*element)) throw parse_error("invalid assignment target", element->span);
+      if (!n || !bare(*element)) throw error("invalid assignment target", element->span, error_kind::syntax);
       multi.targets.push_back(n->id);
       multi.target_spans.push_back(element->span);
     }
@@ -458,7 +464,7 @@ statement parser::make_assignment(expr_ptr target, expr_ptr value) {
     s.node = std::move(multi);
     return s;
   }
-  throw parse_error("invalid assignment target", target->span);
+  throw error("invalid assignment target", target->span, error_kind::syntax);
 }
 
 /// expression: concat [ '==' concat ]
@@ -468,7 +474,7 @@ expr_ptr parser::parse_expression() {
   if (!at(token_kind::equal_equal)) return lhs;
   take();
   expr_ptr rhs = parse_concat();
-  if (at(token_kind::equal_equal)) throw parse_error("'==' cannot be chained", peek().span);
+  if (at(token_kind::equal_equal)) throw error("'==' cannot be chained", peek().span, error_kind::syntax);
   source_span const span = merge(lhs->span, rhs->span);
   return make(binary{binary_op::equal, std::move(lhs), std::move(rhs)}, span);
 }

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // core/lang/parser.hpp: the Math-c parser, recursive descent, one function per grammar rule
-// (docs/language.md has the grammar). Errors are parse_error with the span of the offending token.
+// (docs/language.md has the grammar). Errors are of kind `syntax`, at the span of the offending token.
 #pragma once
 
 #include "core/lang/ast.hpp"

@@ -63,8 +63,10 @@ source_file checked_text(source_file file) {
   std::size_t const nul = file.text.find('\0');
   if (nul == std::string::npos) return file;
   location const at = locate(file.text, nul);
-  throw read_error(file.name, "not Math-c source: a NUL byte at line " + std::to_string(at.line) + ", column " +
-                                  std::to_string(at.column));
+  throw error(
+      "not Math-c source: a NUL byte at line " + std::to_string(at.line) + ", column " + std::to_string(at.column),
+      error_kind::file)
+      .named(file.name);
 }
 
 }  // namespace
@@ -74,22 +76,26 @@ void set_input_limit(std::size_t bytes) { limit.store(bytes); }
 
 source_file read_source(const std::string& path) {
   std::string const too_large = too_large_message();
+  std::string text;
   try {
-    return checked_text({path, read_file(path, input_limit(), too_large)});
-  } catch (const file_error& e) {
+    text = read_file(path, input_limit(), too_large);
+  } catch (const error& e) {
+    if (e.kind() != error_kind::file) throw;
     std::string const why = e.what();
-    throw read_error(path, why == too_large ? why : "cannot read the file: " + why);
+    throw error(why == too_large ? why : "cannot read the file: " + why, error_kind::file).named(path);
   }
+  return checked_text({path, std::move(text)});
 }
 
 source_file read_source(std::istream& in, const std::string& name) {
   source_file out{name, {}};
   char buffer[1 << 16];
   while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
-    if (out.text.size() + static_cast<std::size_t>(in.gcount()) > input_limit()) throw read_error(name, too_large_message());
+    if (out.text.size() + static_cast<std::size_t>(in.gcount()) > input_limit())
+      throw error(too_large_message(), error_kind::file).named(name);
     out.text.append(buffer, static_cast<std::size_t>(in.gcount()));
   }
-  if (in.bad()) throw read_error(name, "cannot read it");
+  if (in.bad()) throw error("cannot read it", error_kind::file).named(name);
   return checked_text(std::move(out));
 }
 

@@ -3,8 +3,6 @@
 // are computed from the offset when a message is rendered (core/lang/diagnostic.hpp).
 #pragma once
 
-#include "core/lang/error.hpp"
-
 #include <cstddef>
 #include <iosfwd>
 #include <string>
@@ -47,11 +45,12 @@ location locate(std::string_view text, std::size_t offset);
 std::size_t input_limit();
 void set_input_limit(std::size_t bytes);
 
-/// The whole of `path` (at most input_limit() bytes), named by its path; a read_error (core/lang/diagnostic.hpp)
-/// saying why not.
+/// The whole of `path` (at most input_limit() bytes), named by its path; else a mathc::error of kind `file`
+/// (core/lang/error.hpp), named by the path, saying why not.
 source_file read_source(const std::string& path);
 
-/// The whole of `in` (at most input_limit() bytes), named `name`; a read_error when it is longer or fails.
+/// The whole of `in` (at most input_limit() bytes), named `name`; an error of kind `file`, named `name`, when it
+/// is longer or fails.
 source_file read_source(std::istream& in, const std::string& name);
 
 }  // namespace mathc::lang

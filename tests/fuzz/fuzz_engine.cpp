@@ -730,12 +730,10 @@ proofs::result decide(const proofs::identity& id, const proofs::run_options& opt
     auto const points = proofs::exact_points(id, options, ev, pr);
     lap("exact_points");
     return proofs::judge(id, options, std::move(ev), pr, points, 0);
-  } catch (const lang::located_error& e) {
-    proofs::result r = proofs::failed(id, e.what(), 0);
-    r.diagnostic = lang::diagnostic_of(id.file, e);
-    return r;
   } catch (const error& e) {
-    return proofs::failed(id, e.what(), 0);
+    proofs::result r = proofs::failed(id, e.what(), 0);
+    if (e.span()) r.diagnostic = lang::diagnostic_of(e, id.file);
+    return r;
   }
 }
 
@@ -751,19 +749,14 @@ void decide_all(const generated& g) {
         auto const defs = std::make_shared<const lang::definitions>(lang::parse_definitions(
             defs_file, g.variant ? lang::definitions_kind::variant : lang::definitions_kind::functions));
         proofs::add_definitions(s, defs);
-      } catch (const lang::located_error& e) {
+      } catch (const error& e) {
         (void)lang::render(*defs_file, e);
         return;
       }
     }
     for (const auto& id : s.identities) proofs::check_names(id);
-  } catch (const lang::located_error& e) {
+  } catch (const error& e) {
     (void)lang::render(*file, e);
-    return;
-  } catch (const lang::diagnosed_error& e) {
-    (void)e.rendered();
-    return;
-  } catch (const error&) {
     return;
   }
 

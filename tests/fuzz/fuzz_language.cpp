@@ -22,9 +22,8 @@ void run_numeric(const lang::source_file& file) {
   num::session session;
   try {
     session.run(file, [](const std::string&) {});
-  } catch (const lang::located_error& e) {
+  } catch (const error& e) {
     (void)lang::render(file, e);
-  } catch (const error&) {
   }
 }
 
@@ -32,7 +31,7 @@ void run_symbolic(const lang::source_file& file) {
   lang::expr_ptr expr;
   try {
     expr = lang::parse_expression(file);
-  } catch (const lang::located_error&) {
+  } catch (const error&) {
     return;  // not one expression: the numeric run covered the parser
   }
   sym::symbolic_backend backend;
@@ -44,9 +43,8 @@ void run_symbolic(const lang::source_file& file) {
   lang::evaluator<sym::symbolic_backend> ev(backend, env);
   try {
     (void)ev.evaluate(*expr);
-  } catch (const lang::located_error& e) {
+  } catch (const error& e) {
     (void)lang::render(file, e);
-  } catch (const error&) {
   }
 }
 

@@ -5,6 +5,8 @@
 
 #include "tests/proofs/fixtures.hpp"
 
+#include "tests/support/error_matchers.hpp"
+
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
@@ -120,15 +122,16 @@ TEST_CASE("a baseline is written atomically", "[proofs][baseline]") {
     CHECK(read_text(path).find("xxxx") == std::string::npos);
   }
   SECTION("a directory that does not exist is an error and leaves nothing") {
-    CHECK_THROWS_AS(proofs::write_baseline(dir.path() + "/missing/baseline.json", test::sample_results()),
-                    proofs::baseline_error);
+    CHECK_THROWS_MATCHES(proofs::write_baseline(dir.path() + "/missing/baseline.json", test::sample_results()),
+                         mathc::error, mathc::test::is_error(mathc::error_kind::other));
     CHECK(dir.files().empty());
   }
   SECTION("a target that cannot be replaced is an error and leaves the temporary removed") {
     std::string const blocked = dir.path() + "/blocked";
     REQUIRE(::mkdir(blocked.c_str(), 0700) == 0);
     write_text(blocked + "/keep", "x");  // rename() cannot replace a non-empty directory
-    CHECK_THROWS_AS(proofs::write_baseline(blocked, test::sample_results()), proofs::baseline_error);
+    CHECK_THROWS_MATCHES(proofs::write_baseline(blocked, test::sample_results()), mathc::error,
+                         mathc::test::is_error(mathc::error_kind::other));
     CHECK(dir.files() == std::vector<std::string>{"blocked"});
     std::remove((blocked + "/keep").c_str());
     ::rmdir(blocked.c_str());
@@ -159,7 +162,7 @@ TEST_CASE("a baseline that is missing or not a baseline is a clear error", "[pro
   }
   SECTION("a later version") {
     write_text(path, R"({"format": "mathc-verify baseline", "version": 2, "identities": {}})");
-    CHECK_THROWS_AS(proofs::read_baseline(path), proofs::baseline_error);
+    CHECK_THROWS_MATCHES(proofs::read_baseline(path), mathc::error, mathc::test::is_error(mathc::error_kind::other));
   }
 }
 

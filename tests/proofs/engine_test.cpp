@@ -242,7 +242,7 @@ TEST_CASE("suite syntax errors carry their place", "[proofs][suite]") {
     lang::source_file const file{"bad.mcv", text};
     try {
       parse_suite(std::make_shared<lang::source_file>(file));
-    } catch (const lang::parse_error& e) {
+    } catch (const mathc::error& e) {
       return lang::render(file, e);
     }
     return std::string("no error");

@@ -51,7 +51,8 @@ TEST_CASE("no mutant of a true identity is falsely proved", "[proofs][mutation]"
       auto const mutated = std::make_shared<lang::source_file>(lang::source_file{file->name, test::suite_with(original, {m})});
       try {
         suites.push_back(parse_suite(mutated));
-      } catch (const lang::parse_error&) {
+      } catch (const mathc::error& e) {
+        if (e.kind() != mathc::error_kind::syntax) throw;
         ++unparsable;
         continue;
       }

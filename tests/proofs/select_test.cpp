@@ -2,6 +2,8 @@
 // tests/proofs/select_test.cpp: tests proofs/select.hpp: `--shard I/N` partitions, `--filter` globs, `--seed`.
 #include "proofs/select.hpp"
 
+#include "tests/support/error_matchers.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -29,10 +31,10 @@ TEST_CASE("a --shard I/N argument is parsed and checked", "[proofs][select]") {
   CHECK_THROWS_WITH(proofs::parse_shard("5/4"), "--shard 5/4: I must be between 1 and 4");
   CHECK_THROWS_WITH(proofs::parse_shard("1/0"), "--shard 1/0: N must be at least 1");
   CHECK_THROWS_WITH(proofs::parse_shard("2"), "--shard 2: expected I/N, e.g. 2/4");
-  CHECK_THROWS_AS(proofs::parse_shard("a/b"), proofs::selection_error);
-  CHECK_THROWS_AS(proofs::parse_shard("-1/3"), proofs::selection_error);
-  CHECK_THROWS_AS(proofs::parse_shard("1/3/"), proofs::selection_error);
-  CHECK_THROWS_AS(proofs::parse_shard(""), proofs::selection_error);
+  CHECK_THROWS_MATCHES(proofs::parse_shard("a/b"), mathc::error, mathc::test::is_error(mathc::error_kind::other));
+  CHECK_THROWS_MATCHES(proofs::parse_shard("-1/3"), mathc::error, mathc::test::is_error(mathc::error_kind::other));
+  CHECK_THROWS_MATCHES(proofs::parse_shard("1/3/"), mathc::error, mathc::test::is_error(mathc::error_kind::other));
+  CHECK_THROWS_MATCHES(proofs::parse_shard(""), mathc::error, mathc::test::is_error(mathc::error_kind::other));
 }
 
 TEST_CASE("the shards of a run hold every identity exactly once", "[proofs][select][shard]") {
@@ -83,10 +85,11 @@ TEST_CASE("a --seed is a number or 'random'", "[proofs][select][seed]") {
   CHECK(proofs::parse_seed("0") == 0u);
   CHECK(proofs::parse_seed("18446744073709551615") == 18446744073709551615ull);
   CHECK(proofs::parse_seed("0xff") == 255u);
-  CHECK_THROWS_AS(proofs::parse_seed("18446744073709551616"), proofs::selection_error);
-  CHECK_THROWS_AS(proofs::parse_seed("-1"), proofs::selection_error);
-  CHECK_THROWS_AS(proofs::parse_seed("12x"), proofs::selection_error);
-  CHECK_THROWS_AS(proofs::parse_seed(""), proofs::selection_error);
+  CHECK_THROWS_MATCHES(proofs::parse_seed("18446744073709551616"), mathc::error,
+                       mathc::test::is_error(mathc::error_kind::other));
+  CHECK_THROWS_MATCHES(proofs::parse_seed("-1"), mathc::error, mathc::test::is_error(mathc::error_kind::other));
+  CHECK_THROWS_MATCHES(proofs::parse_seed("12x"), mathc::error, mathc::test::is_error(mathc::error_kind::other));
+  CHECK_THROWS_MATCHES(proofs::parse_seed(""), mathc::error, mathc::test::is_error(mathc::error_kind::other));
   CHECK(proofs::parse_seed("random") != proofs::parse_seed("random"));
   CHECK(proofs::default_seed == 20261213u);
 }

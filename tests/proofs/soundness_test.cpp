@@ -5,6 +5,8 @@
 #include "proofs/prove.hpp"
 #include "proofs/runner.hpp"
 
+#include "tests/support/error_matchers.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <memory>
@@ -205,9 +207,9 @@ TEST_CASE("several conditions: `given P == Q and R == S`", "[proofs][soundness][
   CHECK(u[0] == v[0]);
   CHECK(u[1] == v[1]);
   SECTION("a missing condition after 'and' is a syntax error at its place") {
-    CHECK_THROWS_AS(parse_suite(std::make_shared<lang::source_file>(
-                        lang::source_file{"t.mcv", "suite t\nvars U : quat\nholds a: U == U given U(0) == 0 and\n"})),
-                    lang::parse_error);
+    CHECK_THROWS_MATCHES(parse_suite(std::make_shared<lang::source_file>(lang::source_file{
+                             "t.mcv", "suite t\nvars U : quat\nholds a: U == U given U(0) == 0 and\n"})),
+                         mathc::error, mathc::test::is_error(mathc::error_kind::syntax));
   }
 }
 

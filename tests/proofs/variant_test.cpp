@@ -6,6 +6,8 @@
 #include "proofs/runner.hpp"
 #include "proofs/select.hpp"
 
+#include "tests/support/error_matchers.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -151,6 +153,7 @@ TEST_CASE("a variant's rebindings are in force for trials, exact checks and proo
   SECTION("a function of a variant clashing with a suite's is an error") {
     suite s = make_suite("s.mcv", "suite s\nvars U : quat\nholds t: U == U\n");
     add_definitions(s, variant("variant a\nfunction y = f(x)\ny = x;\nend\n"));
-    CHECK_THROWS_AS(add_definitions(s, variant("variant a\n\nfunction y = f(x)\ny = 2*x;\nend\n")), lang::definitions_error);
+    CHECK_THROWS_MATCHES(add_definitions(s, variant("variant a\n\nfunction y = f(x)\ny = 2*x;\nend\n")), mathc::error,
+                         mathc::test::is_error(mathc::error_kind::syntax));
   }
 }

@@ -310,18 +310,19 @@ TEST_CASE("an exact point: inputs substituted or given as constants evaluate exa
 }
 
 TEST_CASE("errors are located at the node that fails", "[symbolic][evaluate][error]") {
-  // `domain`: a value outside the operation's domain (mathc::domain_error), not a limit of the backend.
+  // `domain`: a value outside the operation's domain (error_kind::domain), not a limit of the backend.
   auto const throws = [](const std::string& text, const std::string& message, std::size_t offset,
                          std::size_t length, bool domain) {
     CAPTURE(text);
     try {
       evaluate(text);
       FAIL("no error");
-    } catch (const mathc::lang::eval_error& e) {
+    } catch (const mathc::error& e) {
       CHECK(std::string(e.what()) == message);
-      CHECK(e.span().offset == offset);
-      CHECK(e.span().length == length);
-      CHECK(e.domain() == domain);
+      REQUIRE(e.span());
+      CHECK(e.span()->offset == offset);
+      CHECK(e.span()->length == length);
+      CHECK((e.kind() == mathc::error_kind::domain) == domain);
     }
   };
   throws("U + qinv([0 0 0 0])", "qinv: [0 0 0 0] is not invertible (sumsq is 0)", 4, 15, true);
@@ -464,8 +465,8 @@ void compare(const std::string& text, const batch& inputs, quat_mode mode, tally
   nvalue nv;
   try {
     nv = evaluator<numeric_backend>(nb, nscope).evaluate(*tree);
-  } catch (const mathc::lang::eval_error& e) {
-    CHECK(e.domain());  // the expressions make no shape errors
+  } catch (const mathc::error& e) {
+    CHECK(e.kind() == mathc::error_kind::domain);  // the expressions make no shape errors
     ++out.skipped;
     return;
   }
@@ -474,9 +475,9 @@ void compare(const std::string& text, const batch& inputs, quat_mode mode, tally
   svalue sv;
   try {
     sv = evaluator<symbolic_backend>(sb, sscope).evaluate(*tree);
-  } catch (const mathc::lang::eval_error& e) {
+  } catch (const mathc::error& e) {
     // Zero after normal(), but not exactly 0.0 in every lane: say qinv(((U+V)-V)-U).
-    CHECK(e.domain());
+    CHECK(e.kind() == mathc::error_kind::domain);
     ++out.skipped;
     return;
   }

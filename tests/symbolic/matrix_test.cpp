@@ -8,6 +8,7 @@
 #include "core/lang/parser.hpp"
 #include "symbolic/quat.hpp"
 #include "symbolic/residual.hpp"
+#include "tests/support/error_matchers.hpp"
 #include "tests/support/symbolic_evaluate.hpp"
 
 #include <catch2/catch.hpp>
@@ -21,6 +22,8 @@ namespace sym = mathc::sym;
 namespace lang = mathc::lang;
 using GiNaC::ex;
 using lang::input_kind;
+using mathc::error_kind;
+using mathc::test::is_error;
 
 namespace {
 
@@ -115,7 +118,7 @@ TEST_CASE("matrix of A^B by B for complex quaternions: 8x8, [L(Ar) -L(Ai); L(Ai)
 }
 
 TEST_CASE("matrix refuses an expression that is not linear in V", "[symbolic][matrix][errors]") {
-  CHECK_THROWS_AS(matrix("U*V*V", quats, 1), sym::not_linear);
+  CHECK_THROWS_MATCHES(matrix("U*V*V", quats, 1), mathc::error, is_error(error_kind::other));
   CHECK_THROWS_WITH(matrix("U(0)*V(0)*V(1) + V", quats, 1),
                     "U(0)*V(0)*V(1) + V is not linear in V: the derivative of [0] by V0 and V1 is U0, not 0");
   CHECK_THROWS_WITH(matrix("U*V + x0", quats, 1), "U*V + x0 is not linear in V: [0] is 1 where V = 0, not 0");
@@ -132,7 +135,7 @@ TEST_CASE("matrix refuses every component that is not a polynomial of degree 1 i
                            "V/sumsq(V)", "V/sqrt(sumsq(V))", "cos(V(0))*V", "sin(V(1))", "V*2^V(0)", "V(0)^V(1)*V",
                            "0^V(1)*V", "0^(V(1)-1)*V", "V/0^V(1)", "V*V(0)^-k", "V*(V(0)^2)^(1/2)", "V*V", "V + x0"}) {
     INFO(text);
-    CHECK_THROWS_AS(matrix(text, with_k, 1), sym::not_linear);
+    CHECK_THROWS_MATCHES(matrix(text, with_k, 1), mathc::error, is_error(error_kind::other));
   }
   CHECK_THROWS_WITH(matrix("V*2^V(0)", quats, 1),
                     Catch::Contains("[0] is not a polynomial in V's components: it has 2^(V0)"));
@@ -153,7 +156,7 @@ TEST_CASE("matrix refuses every component that is not a polynomial of degree 1 i
 
 TEST_CASE("matrix: GiNaC's exceptions become our words, never its function names", "[symbolic][matrix][errors]") {
   // Expanding 0^(U1-1) divides by zero inside GiNaC (0^U1 * 0^-1): linear in V, but it has no value.
-  CHECK_THROWS_AS(matrix("V*0^(U(1)-1)", quats, 1), sym::no_value);
+  CHECK_THROWS_MATCHES(matrix("V*0^(U(1)-1)", quats, 1), mathc::error, is_error(error_kind::domain));
   CHECK_THROWS_WITH(matrix("V*0^(U(1)-1)", quats, 1), "division by zero in component [0]");
   CHECK(sym::symbolic_failure(std::overflow_error("power::eval(): division by zero")) == "division by zero");
   CHECK(sym::symbolic_failure(std::domain_error("power::eval(): pow(0,0) is undefined")) == "0^0 is undefined");

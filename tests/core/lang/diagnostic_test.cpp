@@ -24,7 +24,7 @@ std::string program_error(const std::string& text) {
   source_file const file{"<eval>", text};
   try {
     parse_program(file);
-  } catch (const parse_error& e) {
+  } catch (const mathc::error& e) {
     return render(file, e);
   }
   return "no error";
@@ -34,7 +34,7 @@ std::string expression_error(const std::string& text) {
   source_file const file{"<eval>", text};
   try {
     parse_expression(file);
-  } catch (const parse_error& e) {
+  } catch (const mathc::error& e) {
     return render(file, e);
   }
   return "no error";
@@ -101,7 +101,7 @@ TEST_CASE("the style guide's example renders as shown", "[core][lang][diagnostic
   try {
     parse_expression_at(file, offset);
     FAIL("no error");
-  } catch (const parse_error& e) {
+  } catch (const mathc::error& e) {
     CHECK(render(file, e) ==
           "proofs/cb.mcv:3:27: error: expected ')' to close '(', got '=='\n"
           "holds inv_right: U^qinv(U == x0\n"

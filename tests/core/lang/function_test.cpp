@@ -33,7 +33,7 @@ std::string dump_program(const std::string& text) {
     std::string out;
     for (const auto& s : parse_program(file).statements) out += (out.empty() ? "" : " | ") + dump(s);
     return out;
-  } catch (const parse_error& e) {
+  } catch (const mathc::error& e) {
     return "error: " + render(file, e);
   }
 }
@@ -44,7 +44,7 @@ std::string definitions_error_of(const std::string& text, definitions_kind kind)
   try {
     parse_definitions(file, kind);
     return "no error";
-  } catch (const parse_error& e) {
+  } catch (const mathc::error& e) {
     std::string const r = render(*file, e);
     return r.substr(0, r.find('\n'));
   }
@@ -57,7 +57,7 @@ std::string run(const std::string& text) {
   std::string out;
   try {
     s.run(file, [&](const std::string& printed) { out += printed; });
-  } catch (const located_error& e) {
+  } catch (const mathc::error& e) {
     std::string const r = render(file, e);
     return out + "error: " + r.substr(0, r.find('\n'));
   }
@@ -80,7 +80,7 @@ std::string run_with(const std::shared_ptr<const definitions>& variant, const st
   try {
     for (const auto& st : parse_program(file).statements)
       for (const auto& [name, v] : eval.execute(st)) out += format_assignment(name, backend.lane(v, 0)) + "\n";
-  } catch (const located_error& e) {
+  } catch (const mathc::error& e) {
     std::string const r = render(file, e);
     return out + "error: " + r.substr(0, r.find('\n'));
   }
@@ -271,9 +271,9 @@ TEST_CASE("functions have their own scope", "[core][lang][function]") {
     try {
       exec("bad([1 2 3])");
       FAIL("no error");
-    } catch (const eval_error& e) {
+    } catch (const mathc::error& e) {
       CHECK(std::string(e.what()) == "+ between 1x3 and 1x2 (in 'bad' at <doctest>:2:7)");
-      CHECK(e.span().offset == 0);
+      CHECK(e.span()->offset == 0);
     }
   }
 }
@@ -333,9 +333,10 @@ TEST_CASE("rebindings replace built-ins and operators", "[core][lang][variant]")
     try {
       merge(a, b);
       FAIL("no error");
-    } catch (const definitions_error& e) {
+    } catch (const mathc::error& e) {
+      CHECK(e.kind() == mathc::error_kind::syntax);
       CHECK(std::string(e.what()) == "redefining 'f' (first defined at a.m:1:1)");
-      CHECK(e.rendered().rfind("b.m:2:14: error: redefining 'f' (first defined at a.m:1:1)\n", 0) == 0);
+      CHECK(render(e).rfind("b.m:2:14: error: redefining 'f' (first defined at a.m:1:1)\n", 0) == 0);
     }
   }
 }

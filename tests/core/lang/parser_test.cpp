@@ -5,6 +5,8 @@
 
 #include "core/lang/diagnostic.hpp"
 
+#include "tests/support/error_matchers.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <sstream>
@@ -12,6 +14,8 @@
 #include <vector>
 
 using namespace mathc::lang;
+using mathc::error_kind;
+using mathc::test::is_error;
 
 namespace {
 
@@ -24,7 +28,7 @@ std::string dump_expression(const std::string& text) {
   source_file const file{"<test>", text};
   try {
     return dump(*parse_expression(file));
-  } catch (const parse_error& e) {
+  } catch (const mathc::error& e) {
     return "error: " + render(file, e);
   }
 }
@@ -36,7 +40,7 @@ std::string dump_program(const std::string& text) {
     std::string out;
     for (const auto& s : parse_program(file).statements) out += (out.empty() ? "" : " | ") + dump(s);
     return out;
-  } catch (const parse_error& e) {
+  } catch (const mathc::error& e) {
     return "error: " + render(file, e);
   }
 }
@@ -338,18 +342,18 @@ TEST_CASE("parse_expression_at reads the longest expression and stops", "[core][
   SECTION("a missing expression is an error") {
     source_file const f{"<suite>", "holds x:\n"};
     std::size_t at = 8;
-    CHECK_THROWS_MATCHES(parse_expression_at(f, at), parse_error,
-                         Catch::Message("expected an expression, got end of line"));
+    CHECK_THROWS_MATCHES(parse_expression_at(f, at), mathc::error,
+                         is_error(error_kind::syntax, "expected an expression, got end of line"));
   }
 }
 
 TEST_CASE("deep nesting is an error, not a stack overflow", "[core][lang][parser][nesting]") {
-  auto const message = Catch::Message("expression nested too deeply (more than 256 levels)");
+  auto const message = is_error(error_kind::syntax, "expression nested too deeply (more than 256 levels)");
   auto nested_error_offset = [](const std::string& text) -> std::size_t {
     try {
       parse_expression({"<test>", text});
-    } catch (const parse_error& e) {
-      if (std::string(e.what()) == "expression nested too deeply (more than 256 levels)") return e.span().offset;
+    } catch (const mathc::error& e) {
+      if (std::string(e.what()) == "expression nested too deeply (more than 256 levels)") return e.span()->offset;
       throw;
     }
     return std::string::npos;
@@ -361,24 +365,23 @@ TEST_CASE("deep nesting is an error, not a stack overflow", "[core][lang][parser
     CHECK(nested_error_offset(std::string(257, '(') + "1" + std::string(257, ')')) == 256);
   }
   SECTION("10,000 open parentheses or brackets") {
-    CHECK_THROWS_MATCHES(parse_expression({"<test>", std::string(10000, '(')}), parse_error, message);
-    CHECK_THROWS_MATCHES(parse_expression({"<test>", std::string(10000, '[')}), parse_error, message);
+    CHECK_THROWS_MATCHES(parse_expression({"<test>", std::string(10000, '(')}), mathc::error, message);
+    CHECK_THROWS_MATCHES(parse_expression({"<test>", std::string(10000, '[')}), mathc::error, message);
     CHECK(nested_error_offset(std::string(10000, '[')) == 256);
-    CHECK_THROWS_MATCHES(parse_program({"<test>", "x = " + std::string(10000, '(')}), parse_error, message);
+    CHECK_THROWS_MATCHES(parse_program({"<test>", "x = " + std::string(10000, '(')}), mathc::error, message);
   }
   SECTION("nested calls") {
     std::string text;
     for (int i = 0; i < 10000; ++i) text += "f(";
-    CHECK_THROWS_MATCHES(parse_expression({"<test>", text}), parse_error, message);
+    CHECK_THROWS_MATCHES(parse_expression({"<test>", text}), mathc::error, message);
   }
   SECTION("signs and parentheses: -(-(-(...") {
     std::string text;
     for (int i = 0; i < 100000; ++i) text += "-(";
     text += "1" + std::string(100000, ')');
     CHECK(nested_error_offset(text) == 256);
-    CHECK_THROWS_MATCHES(parse_expression({"<test>", std::string(100000, '-') + "1"}), parse_error, message);
-    CHECK_THROWS_MATCHES(parse_expression({"<test>", "2^" + std::string(100000, '-') + "1"}), parse_error,
-                         message);
+    CHECK_THROWS_MATCHES(parse_expression({"<test>", std::string(100000, '-') + "1"}), mathc::error, message);
+    CHECK_THROWS_MATCHES(parse_expression({"<test>", "2^" + std::string(100000, '-') + "1"}), mathc::error, message);
   }
   SECTION("a 100,000-long left-associative chain parses, since it nests nothing") {
     for (const char* op : {"+", "*", "^", "<->"}) {
