@@ -24,7 +24,8 @@ mathc_add_test(mathc_core_tests core
 
 mathc_add_test(mathc_lang_tests lang
   LIBRARIES mathc::core
-  SOURCES core/lang/lexer_test.cpp core/lang/parser_test.cpp core/lang/diagnostic_test.cpp core/lang/function_test.cpp)
+  SOURCES core/lang/lexer_test.cpp core/lang/parser_test.cpp core/lang/diagnostic_test.cpp core/lang/function_test.cpp
+          core/lang/error_test.cpp)
 if(MATHC_NUMERIC_ONLY)  # the numeric algebra and the language alone
   return()
 endif()
