@@ -48,7 +48,7 @@ class numeric_backend {
   element real(const element& a, bool) const { return a.real().cast<std::complex<double>>(); }
   element imag(const element& a, bool) const { return a.imag().cast<std::complex<double>>(); }
   element abs(const element& a, bool) const { return a.abs().cast<std::complex<double>>(); }
-  /// Real kind: a negative lane is a mathc::domain_error.
+  /// Real kind: a negative lane is a domain error.
   element sqrt(const element& a, bool complex) const;
   element cos(const element& a, bool) const { return a.cos(); }
   element sin(const element& a, bool) const { return a.sin(); }
@@ -62,7 +62,7 @@ class numeric_backend {
 
   element sumsq(const value& v) const;
   element dot(const value& a, const value& b) const;
-  /// Each lane by Eigen's FullPivLU: a singular lane is a mathc::domain_error.
+  /// Each lane by Eigen's FullPivLU: a singular lane is a domain error.
   std::vector<element> inv(const value& square) const;
   element det(const value& square) const;
 
