@@ -55,7 +55,7 @@ if(NOT MATHC_NUMERIC_ONLY)
   if(NOT GINAC_FOUND)
     message(FATAL_ERROR "GiNaC not found: install the Debian package libginac-dev")
   endif()
-  # FLINT's multivariate polynomials, for the gcds and factors of proofs (proofs/polynomial.hpp); Arb's balls and
+  # FLINT's multivariate polynomials, for the gcds and factors of proofs (proofs/prove/polynomial.hpp); Arb's balls and
   # Calcium's exact numbers, for the certified decisions about constants (symbolic/certified.hpp). Debian ships
   # no CMake package or .pc file for them: cmake/FindFLINT.cmake makes FLINT::FLINT, FLINT::Arb, FLINT::Calcium.
   find_package(FLINT QUIET COMPONENTS Arb Calcium)

@@ -3,7 +3,7 @@
 // (cli/cmd_expand.cpp, cli/cmd_matrix.cpp, cli/cmd_classify.cpp), and the symbolic evaluation they share.
 #pragma once
 
-#include "proofs/worker.hpp"
+#include "proofs/run/worker.hpp"
 #include "symbolic/print.hpp"
 #include "symbolic/symbolic_backend.hpp"
 

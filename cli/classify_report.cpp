@@ -4,8 +4,8 @@
 
 #include "cli/evidence_text.hpp"
 #include "cli/json_output.hpp"
-#include "proofs/select.hpp"
-#include "proofs/verdict.hpp"
+#include "proofs/identity/select.hpp"
+#include "proofs/judge/verdict.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// cli/classify_report.hpp: the classification of `mathc-verify classify` (proofs/classify.hpp) as a text or
+// cli/classify_report.hpp: the classification of `mathc-verify classify` (proofs/compare/classify.hpp) as a text or
 // Markdown table with footnotes, or as JSON.
 #pragma once
 
-#include "proofs/classify.hpp"
+#include "proofs/compare/classify.hpp"
 
 #include <iosfwd>
 #include <optional>

@@ -7,8 +7,8 @@
 #include "cli/suggest.hpp"
 #include "cli/version.hpp"
 #include "core/lang/source.hpp"
-#include "proofs/runner.hpp"
-#include "proofs/suite.hpp"
+#include "proofs/run/runner.hpp"
+#include "proofs/identity/suite.hpp"
 
 #include <CLI/CLI.hpp>
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // cli/cmd_classify.cpp: `mathc-verify classify [FILE]`: the properties of each product, decided by the engine
-// from proofs/suites/classify.mcv (or FILE) and laid out as a table (proofs/classify.hpp).
+// from proofs/suites/classify.mcv (or FILE) and laid out as a table (proofs/compare/classify.hpp).
 #include "cli/algebra.hpp"
 
 #include "cli/cli.hpp"
@@ -9,9 +9,9 @@
 #include "cli/run_options.hpp"
 
 #include "cli/classify_report.hpp"
-#include "proofs/classify.hpp"
+#include "proofs/compare/classify.hpp"
 #include "cli/report.hpp"
-#include "proofs/select.hpp"
+#include "proofs/identity/select.hpp"
 
 #include <CLI/CLI.hpp>
 

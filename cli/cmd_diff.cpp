@@ -7,7 +7,7 @@
 #include "cli/run_options.hpp"
 #include "cli/suggest.hpp"
 
-#include "proofs/baseline.hpp"
+#include "proofs/compare/baseline.hpp"
 #include "cli/report.hpp"
 
 #include <CLI/CLI.hpp>

@@ -13,7 +13,7 @@
 #include "core/lang/diagnostic.hpp"
 #include "core/lang/evaluate.hpp"
 #include "core/lang/parser.hpp"
-#include "proofs/suite.hpp"
+#include "proofs/identity/suite.hpp"
 #include "symbolic/print.hpp"
 #include "symbolic/symbolic_backend.hpp"
 

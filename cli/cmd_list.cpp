@@ -8,8 +8,8 @@
 #include "cli/run_options.hpp"
 
 #include "core/lang/error.hpp"
-#include "proofs/select.hpp"
-#include "proofs/sides.hpp"
+#include "proofs/identity/select.hpp"
+#include "proofs/identity/sides.hpp"
 #include "symbolic/print.hpp"
 #include "symbolic/symbolic_backend.hpp"
 

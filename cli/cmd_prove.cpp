@@ -9,9 +9,9 @@
 
 #include "core/lang/diagnostic.hpp"
 #include "cli/report.hpp"
-#include "proofs/runner.hpp"
-#include "proofs/select.hpp"
-#include "proofs/suite.hpp"
+#include "proofs/run/runner.hpp"
+#include "proofs/identity/select.hpp"
+#include "proofs/identity/suite.hpp"
 
 #include <CLI/CLI.hpp>
 

@@ -8,10 +8,10 @@
 
 #include "cli/last_failed.hpp"
 #include "core/lang/files.hpp"
-#include "proofs/baseline.hpp"
+#include "proofs/compare/baseline.hpp"
 #include "cli/report.hpp"
-#include "proofs/runner.hpp"
-#include "proofs/select.hpp"
+#include "proofs/run/runner.hpp"
+#include "proofs/identity/select.hpp"
 
 #include <CLI/CLI.hpp>
 

@@ -4,8 +4,8 @@
 #include "cli/cli.hpp"
 #include "core/lang/definitions.hpp"
 #include "core/lang/source.hpp"
-#include "proofs/runner.hpp"
-#include "proofs/suite.hpp"
+#include "proofs/run/runner.hpp"
+#include "proofs/identity/suite.hpp"
 
 #include <ostream>
 

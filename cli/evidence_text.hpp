@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// cli/evidence_text.hpp: the evidence of a verdict (proofs/evidence.hpp) in words, for the text and JUnit reports
+// cli/evidence_text.hpp: the evidence of a verdict (proofs/judge/evidence.hpp) in words, for the text and JUnit reports
 // and the `message` of the JSON one: the engine's records become sentences here and nowhere else.
 #pragma once
 
-#include "proofs/evidence.hpp"
-#include "proofs/verdict.hpp"
+#include "proofs/judge/evidence.hpp"
+#include "proofs/judge/verdict.hpp"
 
 #include <optional>
 #include <string>

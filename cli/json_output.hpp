@@ -3,7 +3,7 @@
 // the data symbolic/ returns; and the inputs of a counterexample, as every report writes them. One line each, ending in a newline where it is a whole output.
 #pragma once
 
-#include "proofs/verdict.hpp"
+#include "proofs/judge/verdict.hpp"
 #include "symbolic/matrix.hpp"
 #include "symbolic/print.hpp"
 

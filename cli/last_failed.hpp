@@ -3,7 +3,7 @@
 // verdict did not meet their expectation the last time they were decided.
 #pragma once
 
-#include "proofs/verdict.hpp"
+#include "proofs/judge/verdict.hpp"
 
 #include <set>
 #include <string>

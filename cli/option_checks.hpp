@@ -4,7 +4,7 @@
 #pragma once
 
 #include "core/lang/deadline.hpp"
-#include "proofs/worker.hpp"
+#include "proofs/run/worker.hpp"
 
 #include <CLI/CLI.hpp>
 

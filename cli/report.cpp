@@ -4,7 +4,7 @@
 
 #include "cli/evidence_text.hpp"
 #include "cli/json_output.hpp"
-#include "proofs/evidence_json.hpp"
+#include "proofs/judge/evidence_json.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -223,7 +223,7 @@ json result_json(const report& rep, const result& r) {
   std::string const replay = replay_of(rep, r);
   j["replay"] = r.counter && !r.counter->replay.empty() ? json(r.counter->replay) : json(nullptr);
   j["replay_command"] = replay.empty() ? json(nullptr) : json(replay);
-  // The evidence as data, every figure a number (proofs/evidence_json.hpp).
+  // The evidence as data, every figure a number (proofs/judge/evidence_json.hpp).
   j["record"] = json{{"method", name_of(r.how)},
                      {"trials", json(nlohmann::json(r.trials))},
                      {"exact_points", r.points ? json(nlohmann::json(*r.points)) : json(nullptr)},

@@ -4,9 +4,9 @@
 #pragma once
 
 #include "core/lang/diagnostic.hpp"
-#include "proofs/baseline.hpp"
-#include "proofs/select.hpp"
-#include "proofs/verdict.hpp"
+#include "proofs/compare/baseline.hpp"
+#include "proofs/identity/select.hpp"
+#include "proofs/judge/verdict.hpp"
 
 #include <chrono>
 #include <cstdint>

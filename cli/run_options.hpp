@@ -5,8 +5,8 @@
 
 #include "cli/option_checks.hpp"
 #include "core/lang/definitions.hpp"
-#include "proofs/runner.hpp"
-#include "proofs/select.hpp"
+#include "proofs/run/runner.hpp"
+#include "proofs/identity/select.hpp"
 
 #include <CLI/CLI.hpp>
 

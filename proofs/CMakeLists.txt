@@ -7,11 +7,17 @@ endif()
 # cli/ and tests/ link it by name too; an imported target is otherwise seen only in this directory.
 set_target_properties(nlohmann_json::nlohmann_json PROPERTIES IMPORTED_GLOBAL TRUE)
 
+# By stage, as an identity meets them: read and selected, its trials gathered, proved, evaluated exactly, judged;
+# the runner and its workers around them; baselines and the classification table over many verdicts.
 add_library(mathc_proofs
-  suite.cpp sides.cpp trial.cpp exact.cpp condition.cpp definite.cpp fraction.cpp polynomial.cpp roots.cpp variety.cpp degree.cpp shrink.cpp
-  prove.cpp gather.cpp counterexample.cpp exact_points.cpp judge.cpp runner.cpp schedule.cpp worker.cpp wire.cpp
-  evidence.cpp evidence_json.cpp
-  verdict.cpp baseline.cpp select.cpp classify.cpp)
+  identity/suite.cpp identity/sides.cpp identity/select.cpp
+  gather/gather.cpp gather/trial.cpp gather/shrink.cpp
+  prove/prove.cpp prove/variety.cpp prove/roots.cpp prove/definite.cpp prove/fraction.cpp prove/polynomial.cpp
+  prove/degree.cpp
+  exact/exact.cpp exact/exact_points.cpp exact/counterexample.cpp exact/condition.cpp
+  judge/judge.cpp judge/verdict.cpp judge/evidence.cpp judge/evidence_json.cpp
+  run/runner.cpp run/schedule.cpp run/worker.cpp run/wire.cpp
+  compare/baseline.cpp compare/classify.cpp)
 add_library(mathc::proofs ALIAS mathc_proofs)
 target_include_directories(mathc_proofs PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/mathc>)

@@ -37,7 +37,7 @@ enum class mapping {
   statement,          ///< QuaternionMode: not a function at all
 };
 
-/// The degree of a result in the components of the arguments (for the Schwartz-Zippel bound, proofs/degree.hpp):
+/// The degree of a result in the components of the arguments (for the Schwartz-Zippel bound, proofs/prove/degree.hpp):
 /// each element of the result is P/Q with P of degree `numerator` and one Q, real, of degree `denominator` for
 /// all of them. A built-in that is not rational in its arguments (a root, a cosine) has none.
 struct degree_rule {

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // core/lang/deadline.hpp: the time limit of the commands that evaluate in their own process (`eval`, `doctest`,
 // `repl`): a deadline the evaluator checks as it goes, so that 2^40 calls of fan-out functions end with a message
-// where they ran, not never. The engine's own work is bounded by its workers (proofs/worker.hpp) instead.
+// where they ran, not never. The engine's own work is bounded by its workers (proofs/run/worker.hpp) instead.
 #pragma once
 
 #include <optional>

@@ -49,7 +49,7 @@ void evaluate_lanes(benchmark::State& state, Eigen::Index lanes_per_walk) {
 
 /// The baseline: one tree walk per trial.
 void per_trial(benchmark::State& state) { evaluate_lanes(state, 1); }
-/// A batch of 250 trials per walk, as proofs/trial.cpp evaluates them.
+/// A batch of 250 trials per walk, as proofs/gather/trial.cpp evaluates them.
 void batch_of_250(benchmark::State& state) { evaluate_lanes(state, 250); }
 void batch_of_1000(benchmark::State& state) { evaluate_lanes(state, 1000); }
 

@@ -4,9 +4,9 @@
 // the same distribution and evaluates the same two sides written out, in the same run. The counter to read is
 // `ratio`: the evaluator's time over the loop's, per trial; `ratio_to_normals` is against the same loop drawing
 // plain normals, the cheapest draw.
-#include "proofs/random.hpp"
-#include "proofs/suite.hpp"
-#include "proofs/trial.hpp"
+#include "proofs/gather/random.hpp"
+#include "proofs/identity/suite.hpp"
+#include "proofs/gather/trial.hpp"
 
 #include <benchmark/benchmark.h>
 

@@ -3,7 +3,7 @@
 // stream of choices from which a well-formed suite is built (inputs of the four kinds, `let`s and fixed values,
 // `mode dual`, identities with `given` conditions, and optionally a definitions file of user functions and
 // rebindings, a variant), so that nearly every input reaches the engine. Each identity is then decided in this
-// process by the stages a runner's worker runs (proofs/runner.cpp): the trials and the exact check of a failing
+// process by the stages a runner's worker runs (proofs/run/runner.cpp): the trials and the exact check of a failing
 // one (gather), the provisional verdict, the proof, the exact random points, the judge; then the result goes
 // through the worker's wire format and the reports' formatting, and a counterexample is replayed from its token.
 // Budgets are small (few trials, a low max_terms), and nothing forks.
@@ -19,14 +19,14 @@
 #include "core/lang/definitions.hpp"
 #include "core/lang/diagnostic.hpp"
 #include "core/lang/error.hpp"
-#include "proofs/exact_points.hpp"
-#include "proofs/gather.hpp"
-#include "proofs/judge.hpp"
-#include "proofs/options.hpp"
-#include "proofs/prove.hpp"
-#include "proofs/suite.hpp"
-#include "proofs/verdict.hpp"
-#include "proofs/wire.hpp"
+#include "proofs/exact/exact_points.hpp"
+#include "proofs/gather/gather.hpp"
+#include "proofs/judge/judge.hpp"
+#include "proofs/identity/options.hpp"
+#include "proofs/prove/prove.hpp"
+#include "proofs/identity/suite.hpp"
+#include "proofs/judge/verdict.hpp"
+#include "proofs/run/wire.hpp"
 
 #include <cxxabi.h>
 

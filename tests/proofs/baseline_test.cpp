@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// tests/proofs/baseline_test.cpp: tests proofs/baseline.hpp: the round trip, the atomic write, change detection
+// tests/proofs/baseline_test.cpp: tests proofs/compare/baseline.hpp: the round trip, the atomic write, change detection
 // and which changes are regressions.
-#include "proofs/baseline.hpp"
+#include "proofs/compare/baseline.hpp"
 
 #include "tests/proofs/fixtures.hpp"
 

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// tests/proofs/classify_test.cpp: the classification report (proofs/classify.hpp): the rows of proofs/suites/classify.mcv
+// tests/proofs/classify_test.cpp: the classification report (proofs/compare/classify.hpp): the rows of proofs/suites/classify.mcv
 // for the Hamilton product against the known facts about quaternions, the CB product's row as the engine decides
 // it, and the text, Markdown and JSON tables of hand-built results.
-#include "proofs/classify.hpp"
+#include "proofs/compare/classify.hpp"
 
-#include "proofs/select.hpp"
+#include "proofs/identity/select.hpp"
 #include "tests/proofs/fixtures.hpp"
 
 #include <catch2/catch.hpp>

@@ -3,8 +3,8 @@
 // integer, degree) or on the real points of a condition, each with the outcome established by hand and at 400
 // digits (tests/proofs/redteam/ has 311 more, with mpmath's truth). With X = (1 + sqrt(2)*1e-150)^(1e150 + 0.5),
 // about exp(sqrt(2)) = 4.11325, which CLN's floats at 60 and 120 digits take for 1.
-#include "proofs/degree.hpp"
-#include "proofs/runner.hpp"
+#include "proofs/prove/degree.hpp"
+#include "proofs/run/runner.hpp"
 
 #include <catch2/catch.hpp>
 

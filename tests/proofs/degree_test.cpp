@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// tests/proofs/degree_test.cpp: the degree backend (proofs/degree.hpp) against the degree of the numerator that
+// tests/proofs/degree_test.cpp: the degree backend (proofs/prove/degree.hpp) against the degree of the numerator that
 // GiNaC computes, for every rational identity of proofs/suites/: a bound below it would make the Schwartz-Zippel error
 // probability of an exact-random-point verdict a lie.
-#include "proofs/degree.hpp"
-#include "proofs/select.hpp"
-#include "proofs/sides.hpp"
+#include "proofs/prove/degree.hpp"
+#include "proofs/identity/select.hpp"
+#include "proofs/identity/sides.hpp"
 #include "symbolic/symbolic_backend.hpp"
 
 #include <catch2/catch.hpp>

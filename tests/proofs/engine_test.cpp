@@ -2,11 +2,11 @@
 // tests/proofs/engine_test.cpp: the verdict engine on small suites: verdicts, the shrinker, the exact re-check,
 // the tolerance, conditions, `given`, replay, --jobs determinism and the timeout.
 #include "core/lang/diagnostic.hpp"
-#include "proofs/exact.hpp"
-#include "proofs/prove.hpp"
-#include "proofs/runner.hpp"
-#include "proofs/shrink.hpp"
-#include "proofs/trial.hpp"
+#include "proofs/exact/exact.hpp"
+#include "proofs/prove/prove.hpp"
+#include "proofs/run/runner.hpp"
+#include "proofs/gather/shrink.hpp"
+#include "proofs/gather/trial.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -2,7 +2,7 @@
 // tests/proofs/fixtures.hpp: results built by hand, one of each verdict, so reports are tested without the engine.
 #pragma once
 
-#include "proofs/verdict.hpp"
+#include "proofs/judge/verdict.hpp"
 
 #include <complex>
 #include <string>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // tests/proofs/judge_test.cpp: the last stage alone, on hand-made evidence and proofs: only an exact
 // counterexample refutes, only a checked proof proves, and the two disagreeing is an error.
-#include "proofs/judge.hpp"
+#include "proofs/judge/judge.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // tests/proofs/method_test.cpp: the prover's methods one at a time, on polynomials whose answers can be checked by
-// hand: definiteness (proofs/definite.hpp), roots and their signs (proofs/roots.hpp), case splits over a condition
-// and exact points on it (proofs/variety.hpp).
-#include "proofs/definite.hpp"
-#include "proofs/fraction.hpp"
-#include "proofs/polynomial.hpp"
-#include "proofs/roots.hpp"
-#include "proofs/variety.hpp"
+// hand: definiteness (proofs/prove/definite.hpp), roots and their signs (proofs/prove/roots.hpp), case splits over a condition
+// and exact points on it (proofs/prove/variety.hpp).
+#include "proofs/prove/definite.hpp"
+#include "proofs/prove/fraction.hpp"
+#include "proofs/prove/polynomial.hpp"
+#include "proofs/prove/roots.hpp"
+#include "proofs/prove/variety.hpp"
 #include "symbolic/residual.hpp"
 
 #include <catch2/catch.hpp>

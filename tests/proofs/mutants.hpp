@@ -5,7 +5,7 @@
 // engine must never prove one of those.
 #pragma once
 
-#include "proofs/suite.hpp"
+#include "proofs/identity/suite.hpp"
 
 #include <string>
 #include <vector>

@@ -2,9 +2,9 @@
 // tests/proofs/mutation_test.cpp: the engine on mutants of every true identity of proofs/suites/ (tests/proofs/mutants.hpp).
 // A mutant the engine proves is re-decided here by exact evaluation at points the engine did not choose (on the
 // condition, for `given`); a non-zero value there is a false proof, the one failure this product must not have.
-#include "proofs/condition.hpp"
+#include "proofs/exact/condition.hpp"
 #include "cli/report.hpp"
-#include "proofs/runner.hpp"
+#include "proofs/run/runner.hpp"
 #include "tests/proofs/mutants.hpp"
 
 #include <catch2/catch.hpp>

@@ -2,9 +2,9 @@
 // tests/proofs/schedule_test.cpp: the runner's decisions driven without a process: what a free worker is given,
 // with what budget, and what an identity's result is after its worker finished, broke a limit or died; and the
 // messages between them, read back whole.
-#include "proofs/judge.hpp"
-#include "proofs/schedule.hpp"
-#include "proofs/wire.hpp"
+#include "proofs/judge/judge.hpp"
+#include "proofs/run/schedule.hpp"
+#include "proofs/run/wire.hpp"
 
 #include "core/lang/error.hpp"
 

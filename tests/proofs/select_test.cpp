@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// tests/proofs/select_test.cpp: tests proofs/select.hpp: `--shard I/N` partitions, `--filter` globs, `--seed`.
-#include "proofs/select.hpp"
+// tests/proofs/select_test.cpp: tests proofs/identity/select.hpp: `--shard I/N` partitions, `--filter` globs, `--seed`.
+#include "proofs/identity/select.hpp"
 
 #include "tests/support/error_matchers.hpp"
 

@@ -2,9 +2,9 @@
 // tests/proofs/soundness_test.cpp: verdicts that were once wrong, each with the outcome a careful person checks by
 // hand: no false proof, no condition that restates the identity or lies where it is undefined, no lost condition,
 // no vacuous pass, counterexamples exactly on the condition.
-#include "proofs/exact_points.hpp"
-#include "proofs/prove.hpp"
-#include "proofs/runner.hpp"
+#include "proofs/exact/exact_points.hpp"
+#include "proofs/prove/prove.hpp"
+#include "proofs/run/runner.hpp"
 
 #include "tests/support/error_matchers.hpp"
 

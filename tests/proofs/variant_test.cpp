@@ -3,8 +3,8 @@
 // rebindings, decided by the engine: trials, the exact check and the symbolic proof all see them.
 #include "core/lang/definitions.hpp"
 #include "core/lang/diagnostic.hpp"
-#include "proofs/runner.hpp"
-#include "proofs/select.hpp"
+#include "proofs/run/runner.hpp"
+#include "proofs/identity/select.hpp"
 
 #include "tests/support/error_matchers.hpp"
 

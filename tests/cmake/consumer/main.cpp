@@ -2,7 +2,7 @@
 // tests/cmake/consumer/main.cpp: a Hamilton product with mathc::core and with mathc::symbolic, and a verdict's name
 // from mathc::proofs, so that each library is linked.
 #include "core/hamilton.hpp"
-#include "proofs/verdict.hpp"
+#include "proofs/judge/verdict.hpp"
 #include "symbolic/hamilton.hpp"
 
 #include <iostream>

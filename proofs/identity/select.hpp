@@ -1,0 +1,69 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// proofs/identity/select.hpp: what a run decides and with which seed: the suite files it reads, `--filter GLOB`,
+// `--shard I/N`, `--seed S`.
+#pragma once
+
+#include "core/lang/diagnostic.hpp"
+#include "core/lang/error.hpp"
+#include "proofs/identity/suite.hpp"
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace mathc::proofs {
+
+/// A suite file that could not be read or parsed. None of its identities ran, so none is reported as passed.
+struct file_error {
+  std::string file;  ///< the path as given
+  lang::diagnostic diagnostic;
+};
+
+/// The seed when none is given, so two runs of the same suites decide the same inputs.
+inline constexpr std::uint64_t default_seed = 20261213;
+
+/// Shard `index` of `count`, 1-based as `--shard 2/4` writes it.
+struct shard {
+  std::size_t index = 1, count = 1;
+};
+
+/// `I/N` with 1 <= I <= N; anything else is a mathc::error saying what is wrong (the CLI exits 2 on it).
+shard parse_shard(std::string_view text);
+
+/// A decimal (or 0x hexadecimal) 64-bit seed, or `random` for one taken from the clock.
+std::uint64_t parse_seed(std::string_view text);
+
+/// A seed from the clock and the process, for `--seed random`.
+std::uint64_t random_seed();
+
+/// Whether `qualified` (`suite.name`) matches a shell glob (fnmatch: `*`, `?`, `[...]`); `*` crosses the `.`.
+bool matches_glob(const std::string& glob, const std::string& qualified);
+
+/// The positions in `qualified` (every identity's `suite.name`, in run order) that a run decides: those matching
+/// any of `filters` (all when `filters` is empty), then, numbering the matches k = 0, 1, ..., those with
+/// k mod count == index - 1. The shards of one list are disjoint and together hold every match, and adding an
+/// identity at the end moves no other.
+std::vector<std::size_t> select(const std::vector<std::string>& qualified, const std::vector<std::string>& filters,
+                                shard part = {});
+
+/// The suite files of a run: `named` when not empty, else every `*.mcv` directly in the first of `dirs` that
+/// holds one, sorted by name. Throws a mathc::error when none of `dirs` holds a suite.
+std::vector<std::string> suite_files(const std::vector<std::string>& named, const std::vector<std::string>& dirs);
+
+/// Suites read from files, with `extra` (may be null: `--load` and `--variant`) in force for each identity. A
+/// file that cannot be read, does not parse (nor a file it loads), names what nothing defines (check_names),
+/// clashes with `extra`, or repeats another file's suite name is a file_error with its rendered diagnostic, and
+/// contributes no identity.
+struct loaded_suites {
+  std::vector<suite> suites;
+  std::vector<std::string> paths;  ///< paths[k] is the file of suites[k]
+  std::vector<file_error> errors;
+};
+loaded_suites load_suites(const std::vector<std::string>& paths,
+                          const std::shared_ptr<const lang::definitions>& extra = nullptr);
+
+/// Every identity of `suites`, in file order, then line order.
+std::vector<const identity*> identities_of(const std::vector<suite>& suites);
+
+}  // namespace mathc::proofs

@@ -1,0 +1,32 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include "proofs/identity/sides.hpp"
+
+#include <set>
+
+namespace mathc::proofs {
+namespace {
+
+void collect_names(const lang::expr& e, std::set<std::string>& out) {
+  for_each_name(e, [&](const std::string& name, lang::source_span, bool) { out.insert(name); });
+}
+
+}  // namespace
+
+std::vector<std::string> used_inputs(const identity& id) {
+  std::set<std::string> names;
+  collect_names(*id.lhs, names);
+  collect_names(*id.rhs, names);
+  if (id.given_lhs) {
+    collect_names(*id.given_lhs, names);
+    collect_names(*id.given_rhs, names);
+  }
+  // A binding's value may use earlier bindings: walk them from the last back.
+  for (auto it = id.scope.rbegin(); it != id.scope.rend(); ++it)
+    if ((*it)->value && names.count((*it)->name)) collect_names(*(*it)->value, names);
+  std::vector<std::string> out;
+  for (const auto& b : id.scope)
+    if (b->from == binding::source::input && names.count(b->name)) out.push_back(b->name);
+  return out;
+}
+
+}  // namespace mathc::proofs

@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// proofs/identity/sides.hpp: an identity's two sides (and its condition's) evaluated by either backend, its bindings
+// first, in declaration order, in the identity's mode.
+#pragma once
+
+#include "core/lang/error.hpp"
+#include "core/lang/evaluate.hpp"
+#include "proofs/identity/suite.hpp"
+#include "symbolic/print.hpp"
+
+#include <optional>
+#include <string>
+
+namespace mathc::proofs {
+
+template <class Backend>
+struct sides {
+  typename Backend::value lhs, rhs;
+  std::optional<typename Backend::value> given_lhs, given_rhs;
+};
+
+/// Evaluates `id` with `backend`; `input(b, k)` gives the value of the k-th input binding `b`.
+template <class Backend, class Input>
+sides<Backend> evaluate_sides(Backend& backend, const identity& id, Input input) {
+  lang::scope<typename Backend::value> env;
+  env.mode = id.mode;
+  env.functions = id.functions;
+  lang::evaluator<Backend> eval(backend, env);
+  std::size_t k = 0;
+  for (const auto& b : id.scope) {
+    if (b->from == binding::source::input) env.variables[b->name] = input(*b, k++);
+    else env.variables[b->name] = eval.evaluate(*b->value);
+  }
+  sides<Backend> out{eval.evaluate(*id.lhs), eval.evaluate(*id.rhs), std::nullopt, std::nullopt};
+  if (id.given_lhs) {
+    out.given_lhs = eval.evaluate(*id.given_lhs);
+    out.given_rhs = eval.evaluate(*id.given_rhs);
+  }
+  // A mismatch is reported at the two sides it is between.
+  auto same_shape = [](const auto& a, const auto& b, const char* what, const lang::expr& p, const lang::expr& q) {
+    if (a.rows != b.rows || a.cols != b.cols)
+      throw error(std::string(what) + " have different shapes: " + lang::shape_of(a) + " and " + lang::shape_of(b),
+                  merge(p.span, q.span));
+  };
+  same_shape(out.lhs, out.rhs, "the identity's sides", *id.lhs, *id.rhs);
+  if (out.given_lhs) same_shape(*out.given_lhs, *out.given_rhs, "the condition's sides", *id.given_lhs, *id.given_rhs);
+  // `P == Q and R == S`: each equation's sides, not only the joined ones, must have one shape.
+  const lang::expr* p = id.given_lhs.get();
+  const lang::expr* q = id.given_rhs.get();
+  for (std::size_t k = 1; k < id.given_parts; ++k) {
+    const auto& pj = std::get<lang::binary>(p->node);
+    const auto& qj = std::get<lang::binary>(q->node);
+    same_shape(eval.evaluate(*pj.rhs), eval.evaluate(*qj.rhs), "the sides of a condition after 'and'", *pj.rhs, *qj.rhs);
+    p = pj.lhs.get();
+    q = qj.lhs.get();
+  }
+  if (id.given_parts > 1)
+    same_shape(eval.evaluate(*p), eval.evaluate(*q), "the sides of the condition's first equation", *p, *q);
+  return out;
+}
+
+/// The inputs of `id` in declaration order: every expression printed about it orders its terms by them.
+inline std::vector<sym::variable> variables_of(const identity& id) {
+  std::vector<sym::variable> out;
+  for (const auto& b : id.scope)
+    if (b->from == binding::source::input) out.push_back({b->name, b->kind});
+  return out;
+}
+
+/// The number of input bindings of `id`.
+inline std::size_t input_count(const identity& id) {
+  std::size_t n = 0;
+  for (const auto& b : id.scope) n += b->from == binding::source::input;
+  return n;
+}
+
+}  // namespace mathc::proofs
+
+namespace mathc::proofs {
+
+/// The names of the inputs that `id` uses, through its sides, its condition and the bindings they use.
+std::vector<std::string> used_inputs(const identity& id);
+
+}  // namespace mathc::proofs
