@@ -14,6 +14,7 @@ build=$(cd "$2" && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail() { echo "FAILED: $*"; exit 1; }
+source "$source/tests/cmake/consumer/check_consumer.sh"
 
 cmake --install "$build" --prefix "$work/prefix" >/dev/null
 [ -x "$work/prefix/bin/mathc-verify" ] || fail "no bin/mathc-verify"
@@ -27,13 +28,7 @@ while read -r file; do
   cmp -s "$source/proofs/suites/$file" "$work/prefix/share/mathc-verify/proofs/$file" || fail "not installed: $file"
 done <"$work/data.txt"
 
-cmake -S "$source/tests/cmake/consumer" -B "$work/consumer" -DCMAKE_PREFIX_PATH="$work/prefix" >"$work/configure.log" 2>&1 ||
-  fail "find_package(mathc): $(tail -20 "$work/configure.log")"
-cmake --build "$work/consumer" >"$work/build.log" 2>&1 || fail "the consumer does not build: $(tail -20 "$work/build.log")"
-out=$("$work/consumer/consumer")
-# GiNaC orders a product's factors by hash, which varies from run to run.
-[ "$out" = "$(printf '0 0 0 1\na*b\nproved')" ] || [ "$out" = "$(printf '0 0 0 1\nb*a\nproved')" ] ||
-  fail "the consumer printed: $out"
+check_consumer "$source" "$work" "of the install" -DCMAKE_PREFIX_PATH="$work/prefix"
 
 # pkg-config: the same program, compiled by hand.
 export PKG_CONFIG_PATH="$work/prefix/lib/pkgconfig"

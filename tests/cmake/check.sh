@@ -12,17 +12,12 @@ build=$(cd "$3" && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail() { echo "FAILED: $*"; exit 1; }
+source "$source/tests/cmake/consumer/check_consumer.sh"
 
 case $case in
   build-tree)
     [ -f "$build/mathc-targets.cmake" ] || fail "no mathc-targets.cmake in $build"
-    cmake -S "$source/tests/cmake/consumer" -B "$work/consumer" -Dmathc_DIR="$build" >"$work/configure.log" 2>&1 ||
-      fail "find_package(mathc) of the build tree: $(tail -20 "$work/configure.log")"
-    cmake --build "$work/consumer" >"$work/build.log" 2>&1 || fail "the consumer: $(tail -20 "$work/build.log")"
-    out=$("$work/consumer/consumer")
-    # GiNaC orders a product's factors by hash, which varies from run to run.
-    [ "$out" = "$(printf '0 0 0 1\na*b\nproved')" ] || [ "$out" = "$(printf '0 0 0 1\nb*a\nproved')" ] ||
-      fail "the consumer printed: $out"
+    check_consumer "$source" "$work" "of the build tree" -Dmathc_DIR="$build"
     echo "the build tree is used through mathc-targets.cmake"
     ;;
   subproject)
