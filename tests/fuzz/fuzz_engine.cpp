@@ -731,7 +731,7 @@ proofs::result decide(const proofs::identity& id, const proofs::run_options& opt
     lap("exact_points");
     return proofs::judge(id, options, std::move(ev), pr, points, 0);
   } catch (const error& e) {
-    proofs::result r = proofs::failed(id, e.what(), 0);
+    proofs::result r = proofs::failed(id, {proofs::failure::kind::evaluation, e.what(), {}}, 0);
     if (e.span()) r.diagnostic = lang::diagnostic_of(e, id.file);
     return r;
   }
