@@ -18,13 +18,13 @@ using GiNaC::ex;
 std::vector<ex> condition_equations(const identity& id) {
   if (!id.given_lhs) return {};
   sym::symbolic_backend backend;
-  auto const s = evaluate_sides(backend, id, [](const binding& b, std::size_t) {
+  auto const s = *evaluate_condition(backend, id, [](const binding& b, std::size_t) {
     return sym::symbolic_input(b.name, b.kind);
   });
   std::vector<ex> out;
-  for (std::size_t k = 0; k < s.given_lhs->size(); ++k)
-    for (const ex& d : {s.given_lhs->elements[k].re - s.given_rhs->elements[k].re,
-                        s.given_lhs->elements[k].im - s.given_rhs->elements[k].im}) {
+  for (std::size_t k = 0; k < s.first.size(); ++k)
+    for (const ex& d : {s.first.elements[k].re - s.second.elements[k].re,
+                        s.first.elements[k].im - s.second.elements[k].im}) {
       // A sum of squares is 0 where each square is (proofs/prove/definite.hpp): its points are those of the bases.
       if (std::optional<std::vector<ex>> const parts = vanishing_parts(d)) {
         out.insert(out.end(), parts->begin(), parts->end());

@@ -122,33 +122,29 @@ std::vector<component_ref> component_symbols(const identity& id) {
 class condition_solver {
  public:
   explicit condition_solver(const identity& id) : symbols_(component_symbols(id)) {
-    sym::symbolic_backend backend;
-    auto const s = evaluate_sides(backend, id, [](const binding& b, std::size_t) {
-      return sym::symbolic_input(b.name, b.kind);
-    });
-    for (std::size_t e = 0; e < s.given_lhs->size(); ++e)
-      for (const GiNaC::ex& d : {s.given_lhs->elements[e].re - s.given_rhs->elements[e].re,
-                                 s.given_lhs->elements[e].im - s.given_rhs->elements[e].im}) {
-        GiNaC::ex const g = GiNaC::numer(GiNaC::normal(d)).expand();
-        if (g.is_zero()) continue;
-        std::vector<solvable> ways;
-        for (std::size_t k = symbols_.size(); k-- > 0;) {
-          if (!g.is_polynomial(symbols_[k].symbol)) continue;  // degree() throws on a root of the symbol
-          int const degree = g.degree(symbols_[k].symbol);
-          if (degree < 1 || degree > 2) continue;
-          ways.push_back({k, {g.coeff(symbols_[k].symbol, 0), g.coeff(symbols_[k].symbol, 1),
-                              degree == 2 ? g.coeff(symbols_[k].symbol, 2) : GiNaC::ex(0)}});
-        }
-        if (ways.empty()) {
-          usable_ = false;  // for no input component: no trial can be drawn on it
-          return;
-        }
-        equations_.push_back(std::move(ways));
-        polynomials_.push_back(g);
-      }
+    try {
+      solve_for_components(id);
+    } catch (const error&) {
+      throw;
+    } catch (const std::exception&) {  // GiNaC's pole_error: a divisor that only normal() or eval() sees is 0
+      usable_ = false;
+    }
   }
 
   bool usable() const { return usable_; }
+
+  /// `e` at the point `values`, in doubles (a float pre-screen: exact_at decides); NaN where it is not a real
+  /// number, and at a pole of `e` (cos(1/sumsq(U)) at U = 0), where GiNaC throws.
+  static double value_at(const GiNaC::ex& e, const GiNaC::exmap& values) {
+    try {
+      GiNaC::ex const x = GiNaC::evalf(e.subs(values));
+      return GiNaC::is_a<GiNaC::numeric>(x) ? GiNaC::ex_to<GiNaC::numeric>(x).to_double() : std::nan("");
+    } catch (const error&) {
+      throw;
+    } catch (const std::exception&) {
+      return std::nan("");
+    }
+  }
 
   /// Moves `p` onto the condition; false when no component gives a real solution there.
   bool satisfy(point& p) const {
@@ -184,6 +180,35 @@ class condition_solver {
   }
 
  private:
+  /// Each equation of the condition, with the components it is linear or quadratic in.
+  void solve_for_components(const identity& id) {
+    sym::symbolic_backend backend;
+    auto const s = *evaluate_condition(backend, id, [](const binding& b, std::size_t) {
+      return sym::symbolic_input(b.name, b.kind);
+    });
+    for (std::size_t e = 0; e < s.first.size(); ++e)
+      for (const GiNaC::ex& d : {s.first.elements[e].re - s.second.elements[e].re,
+                                 s.first.elements[e].im - s.second.elements[e].im}) {
+        GiNaC::ex const g = GiNaC::numer(GiNaC::normal(d)).expand();
+        if (g.is_zero()) continue;
+        std::vector<solvable> ways;
+        for (std::size_t k = symbols_.size(); k-- > 0;) {
+          if (!g.is_polynomial(symbols_[k].symbol)) continue;  // degree() throws on a root of the symbol
+          int const degree = g.degree(symbols_[k].symbol);
+          if (degree < 1 || degree > 2) continue;
+          ways.push_back({k, {g.coeff(symbols_[k].symbol, 0), g.coeff(symbols_[k].symbol, 1),
+                              degree == 2 ? g.coeff(symbols_[k].symbol, 2) : GiNaC::ex(0)}});
+        }
+        if (ways.empty()) {
+          usable_ = false;  // for no input component: no trial can be drawn on it
+          return;
+        }
+        equations_.push_back(std::move(ways));
+        polynomials_.push_back(g);
+      }
+  }
+
+
   struct solvable {
     std::size_t symbol;
     std::array<GiNaC::ex, 3> coefficients;  ///< of x^0, x^1, x^2
@@ -198,10 +223,7 @@ class condition_solver {
       complex const z = p[r.input].components[r.component];
       values[r.symbol] = GiNaC::numeric(r.imaginary ? z.imag() : z.real());
     }
-    auto value_of = [&](const GiNaC::ex& e) {
-      GiNaC::ex const x = GiNaC::evalf(e.subs(values));
-      return GiNaC::is_a<GiNaC::numeric>(x) ? GiNaC::ex_to<GiNaC::numeric>(x).to_double() : std::nan("");
-    };
+    auto value_of = [&](const GiNaC::ex& e) { return value_at(e, values); };
     double const c0 = value_of(s.coefficients[0]), c1 = value_of(s.coefficients[1]), c2 = value_of(s.coefficients[2]);
     double x;
     if (c2 != 0) {
@@ -231,9 +253,8 @@ class condition_solver {
     }
     double value = 0, scale = 0;
     for (std::size_t k = 0; k < (GiNaC::is_a<GiNaC::add>(g) ? g.nops() : 1); ++k) {
-      GiNaC::ex const x = GiNaC::evalf((GiNaC::is_a<GiNaC::add>(g) ? g.op(k) : g).subs(values));
-      if (!GiNaC::is_a<GiNaC::numeric>(x)) return false;
-      double const t = GiNaC::ex_to<GiNaC::numeric>(x).to_double();
+      double const t = value_at(GiNaC::is_a<GiNaC::add>(g) ? g.op(k) : g, values);
+      if (std::isnan(t)) return false;
       value += t;
       scale += std::abs(t);
     }

@@ -12,6 +12,16 @@ void collect_names(const lang::expr& e, std::set<std::string>& out) {
 
 }  // namespace
 
+std::set<std::string> bindings_of_condition(const identity& id) {
+  std::set<std::string> names;
+  if (!id.given_lhs) return names;
+  collect_names(*id.given_lhs, names);
+  collect_names(*id.given_rhs, names);
+  for (auto it = id.scope.rbegin(); it != id.scope.rend(); ++it)
+    if ((*it)->value && names.count((*it)->name)) collect_names(*(*it)->value, names);
+  return names;
+}
+
 std::vector<std::string> used_inputs(const identity& id) {
   std::set<std::string> names;
   collect_names(*id.lhs, names);

@@ -9,6 +9,8 @@
 #include "symbolic/print.hpp"
 
 #include <optional>
+#include <set>
+#include <utility>
 #include <string>
 
 namespace mathc::proofs {
@@ -19,6 +21,47 @@ struct sides {
   std::optional<typename Backend::value> given_lhs, given_rhs;
 };
 
+/// A mismatch of shapes is an error at the two sides `p` and `q` it is between.
+template <class Value>
+void same_shape(const Value& a, const Value& b, const char* what, const lang::expr& p, const lang::expr& q) {
+  if (a.rows != b.rows || a.cols != b.cols)
+    throw error(std::string(what) + " have different shapes: " + lang::shape_of(a) + " and " + lang::shape_of(b),
+                merge(p.span, q.span));
+}
+
+/// The names of the `let` bindings of `id` that the condition uses, directly or through other bindings.
+std::set<std::string> bindings_of_condition(const identity& id);
+
+/// Binds `id`'s scope in `env`: every input, by `input(b, k)` for the k-th input binding `b`, and each `let`
+/// that `wanted` accepts (by name), evaluated by `eval` in declaration order.
+template <class Backend, class Input, class Wanted>
+void bind_scope(const identity& id, lang::evaluator<Backend>& eval, lang::scope<typename Backend::value>& env,
+                Input& input, Wanted wanted) {
+  std::size_t k = 0;
+  for (const auto& b : id.scope) {
+    if (b->from == binding::source::input) env.variables[b->name] = input(*b, k++);
+    else if (wanted(b->name)) env.variables[b->name] = eval.evaluate(*b->value);
+  }
+}
+
+/// The two sides of `id`'s condition evaluated with `backend`, and only the bindings they use: a `let` the
+/// condition does not need can neither fail nor cost anything there. Nullopt without a condition.
+template <class Backend, class Input>
+std::optional<std::pair<typename Backend::value, typename Backend::value>> evaluate_condition(Backend& backend,
+                                                                                            const identity& id,
+                                                                                            Input input) {
+  if (!id.given_lhs) return std::nullopt;
+  lang::scope<typename Backend::value> env;
+  env.mode = id.mode;
+  env.functions = id.functions;
+  lang::evaluator<Backend> eval(backend, env);
+  std::set<std::string> const used = bindings_of_condition(id);
+  bind_scope(id, eval, env, input, [&](const std::string& name) { return used.count(name) != 0; });
+  auto out = std::pair{eval.evaluate(*id.given_lhs), eval.evaluate(*id.given_rhs)};
+  same_shape(out.first, out.second, "the condition's sides", *id.given_lhs, *id.given_rhs);
+  return out;
+}
+
 /// Evaluates `id` with `backend`; `input(b, k)` gives the value of the k-th input binding `b`.
 template <class Backend, class Input>
 sides<Backend> evaluate_sides(Backend& backend, const identity& id, Input input) {
@@ -26,22 +69,12 @@ sides<Backend> evaluate_sides(Backend& backend, const identity& id, Input input)
   env.mode = id.mode;
   env.functions = id.functions;
   lang::evaluator<Backend> eval(backend, env);
-  std::size_t k = 0;
-  for (const auto& b : id.scope) {
-    if (b->from == binding::source::input) env.variables[b->name] = input(*b, k++);
-    else env.variables[b->name] = eval.evaluate(*b->value);
-  }
+  bind_scope(id, eval, env, input, [](const std::string&) { return true; });
   sides<Backend> out{eval.evaluate(*id.lhs), eval.evaluate(*id.rhs), std::nullopt, std::nullopt};
   if (id.given_lhs) {
     out.given_lhs = eval.evaluate(*id.given_lhs);
     out.given_rhs = eval.evaluate(*id.given_rhs);
   }
-  // A mismatch is reported at the two sides it is between.
-  auto same_shape = [](const auto& a, const auto& b, const char* what, const lang::expr& p, const lang::expr& q) {
-    if (a.rows != b.rows || a.cols != b.cols)
-      throw error(std::string(what) + " have different shapes: " + lang::shape_of(a) + " and " + lang::shape_of(b),
-                  merge(p.span, q.span));
-  };
   same_shape(out.lhs, out.rhs, "the identity's sides", *id.lhs, *id.rhs);
   if (out.given_lhs) same_shape(*out.given_lhs, *out.given_rhs, "the condition's sides", *id.given_lhs, *id.given_rhs);
   // `P == Q and R == S`: each equation's sides, not only the joined ones, must have one shape.

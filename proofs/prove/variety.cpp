@@ -254,6 +254,21 @@ std::vector<std::vector<ex>> components(const std::vector<ex>& conditions, std::
   return out;
 }
 
+namespace {
+
+/// The size past which point_on() does not normal() a substituted condition: 50,000 nodes, about 0.15 s.
+constexpr std::size_t max_normal_nodes = 50000;
+
+/// Whether `e` has more than `n` nodes, counted only as far as n.
+bool larger_than(const ex& e, std::size_t n) {
+  std::size_t count = 0;
+  for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it)
+    if (++count > n) return true;
+  return false;
+}
+
+}  // namespace
+
 std::optional<GiNaC::exmap> point_on(const std::vector<ex>& conditions, const std::vector<ex>& symbols,
                                      const std::function<ex(const ex&)>& draw, unsigned pick) {
   // Each condition, with the earlier ones' solutions put in, is solved for one more symbol, a*x^2 + b*x + c = 0
@@ -271,8 +286,14 @@ std::optional<GiNaC::exmap> point_on(const std::vector<ex>& conditions, const st
     pick = pick * 1103515245u + 12345u;  // each condition its own choices
     ex e = condition;
     for (const step& t : steps) e = e.subs(t.x == t.solution);
-    // A polynomial already (a condition as given, before any substitution) needs no normal().
-    if (!e.info(GiNaC::info_flags::rational_polynomial)) e = GiNaC::numer(GiNaC::normal(e));
+    // A polynomial already (a condition as given, before any substitution) needs no normal(). One that the
+    // earlier solutions have made huge is given up for this choice of symbols: normal()'s gcds grow faster than
+    // its size (98,000 nodes took 0.3 s, and a condition of three such choices 9 s in all), and another
+    // attempt chooses again.
+    if (!e.info(GiNaC::info_flags::rational_polynomial)) {
+      if (larger_than(e, max_normal_nodes)) return std::nullopt;
+      e = GiNaC::numer(GiNaC::normal(e));
+    }
     e = e.expand();
     if (e.is_zero()) continue;
     if (GiNaC::is_a<GiNaC::numeric>(e)) return std::nullopt;
