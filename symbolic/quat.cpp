@@ -12,6 +12,7 @@
 #include <cln/real.h>
 
 #include <cmath>
+#include <limits>
 #include <map>
 #include <mutex>
 
@@ -66,7 +67,14 @@ cquat make_cquat(const quat& re) { return {re, zero()}; }
 GiNaC::ex from_numeric(double x) {
   if (!std::isfinite(x)) throw error("from_numeric: " + std::to_string(x) + " has no exact rational value");
   // GiNaC::numeric(double) would keep a floating-point number, which contaminates every exact coefficient it
-  // meets; cln::rational is the exact value of the double-float.
+  // meets; cln::rational is the exact value of the double-float. CLN has no subnormal double-floats (cl_DF
+  // throws an underflow on 5e-324): those are their 53-bit mantissa times a power of two, exactly.
+  if (x != 0 && std::abs(x) < std::numeric_limits<double>::min()) {
+    int exponent = 0;
+    double const mantissa = std::frexp(x, &exponent);  // x = mantissa * 2^exponent, 0.5 <= |mantissa| < 1
+    auto const integer = static_cast<long long>(std::ldexp(mantissa, 53));
+    return GiNaC::numeric(cln::cl_I(integer)).mul(GiNaC::numeric(2).power(exponent - 53));
+  }
   return GiNaC::numeric(cln::cl_N(cln::rational(cln::cl_DF(x))));
 }
 

@@ -52,6 +52,17 @@ TEST_CASE("from_numeric is the exact rational value of the double", "[symbolic][
   CHECK_THROWS_AS(sym::from_numeric(std::numeric_limits<double>::quiet_NaN()), mathc::error);
 }
 
+TEST_CASE("from_numeric takes subnormal doubles exactly, which CLN's double-floats do not have", "[symbolic][quat]") {
+  double const smallest = std::numeric_limits<double>::denorm_min();  // 2^-1074
+  CHECK(sym::from_numeric(smallest).is_equal(GiNaC::pow(2, -1074)));
+  CHECK(sym::from_numeric(-3 * smallest).is_equal(-3 * GiNaC::pow(2, -1074)));
+  // The largest subnormal, (2^52 - 1) * 2^-1074, and the smallest normal, 2^-1022, on either side of the switch.
+  double const largest = std::numeric_limits<double>::min() - smallest;
+  CHECK(sym::from_numeric(largest).is_equal((GiNaC::pow(2, 52) - 1) * GiNaC::pow(2, -1074)));
+  CHECK(sym::from_numeric(std::numeric_limits<double>::min()).is_equal(GiNaC::pow(2, -1022)));
+  CHECK(sym::to_numeric(sym::from_numeric(largest)) == largest);
+}
+
 TEST_CASE("to_numeric evaluates to double and refuses what is not a real number", "[symbolic][quat]") {
   CHECK(sym::to_numeric(GiNaC::ex(GiNaC::numeric(1, 4))) == 0.25);
   CHECK(sym::to_numeric(GiNaC::sqrt(GiNaC::ex(2))) == Approx(std::sqrt(2.0)).epsilon(1e-15));
