@@ -42,6 +42,7 @@ action add_expand_command(CLI::App& app);    // cli/cmd_expand.cpp
 action add_matrix_command(CLI::App& app);    // cli/cmd_matrix.cpp
 action add_classify_command(CLI::App& app);  // cli/cmd_classify.cpp
 action add_repl_command(CLI::App& app);      // cli/cmd_repl.cpp
+action add_conform_command(CLI::App& app);   // cli/cmd_conform.cpp
 
 struct limit_settings;  // cli/option_checks.hpp
 

@@ -8,7 +8,8 @@ endif()
 set_target_properties(nlohmann_json::nlohmann_json PROPERTIES IMPORTED_GLOBAL TRUE)
 
 # By stage, as an identity meets them: read and selected, its trials gathered, proved, evaluated exactly, judged;
-# the runner and its workers around them; baselines and the classification table over many verdicts.
+# the runner and its workers around them; baselines and the classification table over many verdicts; and conform/,
+# which holds a user's implementation of the operators against the reference.
 add_library(mathc_proofs
   identity/suite.cpp identity/sides.cpp identity/select.cpp
   gather/gather.cpp gather/trial.cpp gather/shrink.cpp
@@ -17,11 +18,16 @@ add_library(mathc_proofs
   exact/exact.cpp exact/exact_points.cpp exact/counterexample.cpp exact/condition.cpp
   judge/judge.cpp judge/verdict.cpp judge/evidence.cpp judge/evidence_json.cpp
   run/runner.cpp run/schedule.cpp run/worker.cpp run/wire.cpp
-  compare/baseline.cpp compare/classify.cpp)
+  compare/baseline.cpp compare/classify.cpp
+  conform/operators.cpp conform/inputs.cpp conform/compare.cpp conform/shrink.cpp conform/conventions.cpp
+  conform/conform.cpp conform/plugin.cpp conform/program.cpp conform/storage.cpp)
 add_library(mathc::proofs ALIAS mathc_proofs)
 target_include_directories(mathc_proofs PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/mathc>)
 set_target_properties(mathc_proofs PROPERTIES EXPORT_NAME proofs)
-target_link_libraries(mathc_proofs PUBLIC mathc::symbolic nlohmann_json::nlohmann_json PRIVATE FLINT::FLINT)
+target_link_libraries(mathc_proofs PUBLIC mathc::symbolic nlohmann_json::nlohmann_json PRIVATE FLINT::FLINT ${CMAKE_DL_LIBS})
 mathc_setup_target(mathc_proofs)
 mathc_precompile(mathc_proofs <ginac/ginac.h> <Eigen/Core> <nlohmann/json.hpp>)
+
+# The shipped adapters of `conform --adapter` (proofs/conform/adapters/).
+add_subdirectory(conform/adapters)

@@ -144,3 +144,7 @@ mathc_cli_test("prove without --load does not know them" 2 "<prove>:4:17: error:
   prove "cbflip(U, V) == V°^U" --vars "U V : quat")
 mathc_cli_test("prove --variant puts its rebindings in force" 0 "^prove.identity  proved"
   prove "U*cinv(U) == x0" --vars "U : quat" --variant ${PROJECT_SOURCE_DIR}/proofs/suites/variants/cinv_prose.variant)
+
+# A condition with a pole at some drawn inputs is solved around it (tests/cli/inputs/condition_pole.mcv).
+mathc_cli_test("a pole of the condition at a drawn input is no solution there" 0 "^pole.t0  proved"
+  run ${CMAKE_CURRENT_SOURCE_DIR}/inputs/condition_pole.mcv)

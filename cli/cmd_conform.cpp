@@ -1,0 +1,230 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// cli/cmd_conform.cpp: `mathc-verify conform`, a user's implementation of the operators held against the
+// reference (docs/conform.md): a plugin, a program, or a shipped adapter.
+#include "cli/cli.hpp"
+#include "cli/command.hpp"
+#include "cli/conform_report.hpp"
+#include "cli/option_checks.hpp"
+#include "cli/report.hpp"
+
+#include "core/lang/error.hpp"
+#include "proofs/conform/conform.hpp"
+#include "proofs/conform/storage.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+namespace mathc::cli {
+namespace {
+
+namespace cf = proofs::conform;
+
+/// A shipped adapter: a plugin of the C interface, or a program of the line protocol run by python3.
+struct adapter {
+  const char* name;
+  const char* what;
+  const char* file;
+  bool program;
+};
+
+constexpr adapter adapters[] = {
+    {"eigen", "Eigen's Eigen::Quaterniond (storage x y z w, as Eigen keeps it)", "mathc-adapter-eigen.so", false},
+    {"boost", "Boost.Math's boost::math::quaternion<double>", "mathc-adapter-boost.so", false},
+    {"sympy", "SymPy's Quaternion, exactly, through the line protocol (python3 with sympy)", "sympy_adapter.py", true},
+};
+
+/// Where the adapters are: $MATHC_ADAPTERS, else lib/mathc-verify/adapters beside this program's bin/ (installed,
+/// or the build tree's).
+std::filesystem::path adapter_dir() {
+  if (char const* chosen = std::getenv("MATHC_ADAPTERS"); chosen && *chosen) return chosen;
+  std::error_code ec;
+  std::filesystem::path const self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return self.parent_path().parent_path() / "lib" / "mathc-verify" / "adapters";
+}
+
+const adapter& adapter_named(const std::string& name) {
+  for (const adapter& a : adapters)
+    if (name == a.name) return a;
+  std::string known;
+  for (const adapter& a : adapters) known += std::string(known.empty() ? "" : ", ") + a.name;
+  throw error("no adapter '" + name + "'; the adapters are " + known + " (conform --list-adapters)");
+}
+
+struct conform_settings {
+  std::vector<std::string> plugins, programs, adapter_names, ops;
+  std::string mode = "both", format = "text", at, storage = "wxyz";
+  std::size_t random = 500;
+  std::uint64_t seed = 1;
+  double ulps = 16, timeout = 10;
+  bool list = false;
+};
+
+/// An implementation to test, and the words that select it again.
+struct selected {
+  std::unique_ptr<cf::implementation> impl;
+  std::string name, selector;
+};
+
+std::vector<selected> select_implementations(const conform_settings& s) {
+  std::vector<selected> out;
+  for (const auto& p : s.plugins) out.push_back({cf::load_plugin(p), p, "--plugin " + shell_quote(p)});
+  for (const auto& c : s.programs) out.push_back({cf::start_program(c, s.timeout), c, "--exec " + shell_quote(c)});
+  for (const auto& n : s.adapter_names) {
+    const adapter& a = adapter_named(n);
+    std::filesystem::path const file = adapter_dir() / a.file;
+    if (!std::filesystem::exists(file))
+      throw error(std::string("the adapter ") + a.name + " is not installed: no " + file.string(), error_kind::file);
+    out.push_back({a.program ? cf::start_program("python3 " + shell_quote(file.string()), s.timeout)
+                             : cf::load_plugin(file.string()),
+                   a.name, "--adapter " + std::string(a.name)});
+  }
+  cf::storage const order = *cf::parse_storage(s.storage);
+  for (selected& i : out) {
+    i.impl = cf::reordered(std::move(i.impl), order);
+    if (order != cf::storage::scalar_first) i.selector += " --storage " + s.storage;
+  }
+  return out;
+}
+
+std::vector<quat_mode> modes_of(const std::string& mode) {
+  if (mode == "both") return {quat_mode::standard, quat_mode::dual};
+  return {*parse_mode(mode)};
+}
+
+/// `--at '1 2 3 4; 0 1 0 0'`: the arguments of one call, `;` between them, as replay lines write them.
+cf::call parse_at(const std::string& text, cf::op id, quat_mode mode) {
+  const cf::operator_info& o = cf::info(id);
+  cf::call c{id, {}, mode};
+  std::stringstream arguments(text);
+  std::string argument;
+  int a = 0;
+  while (std::getline(arguments, argument, ';')) {
+    if (a == o.arguments) break;
+    std::stringstream words(argument);
+    std::string word;
+    int k = 0;
+    while (words >> word) {
+      char* end = nullptr;
+      double const v = std::strtod(word.c_str(), &end);
+      if (*end != '\0' || !std::isfinite(v))
+        throw error("--at: '" + word + "' in argument " + std::to_string(a + 1) + " is not a finite number");
+      if (k == o.width) break;
+      c.x[a * o.width + k++] = v;
+    }
+    if (k != o.width || words >> word)
+      throw error("--at: argument " + std::to_string(a + 1) + " of " + o.name + " takes " + std::to_string(o.width) +
+                  " numbers" + (o.width == 8 ? " (the real parts, then the imaginary parts)" : ""));
+    ++a;
+  }
+  if (a != o.arguments || std::getline(arguments, argument, ';'))
+    throw error(std::string("--at: ") + o.name + " takes " + std::to_string(o.arguments) +
+                " argument(s), separated by ';'");
+  return c;
+}
+
+int list_adapters(std::ostream& out) {
+  std::filesystem::path const dir = adapter_dir();
+  for (const adapter& a : adapters) {
+    bool const here = std::filesystem::exists(dir / a.file);
+    out << std::left << std::setw(7) << a.name << "  " << a.what << (here ? "" : "  [not installed]") << "\n";
+  }
+  return exit_ok;
+}
+
+int conform_command(const conform_settings& s, std::ostream& out) {
+  if (s.list) return list_adapters(out);
+  std::vector<cf::op> only;
+  for (const auto& name : s.ops) {
+    auto const id = cf::operator_named(name);
+    if (!id) {
+      std::string known;
+      for (const auto& o : cf::operators()) known += std::string(known.empty() ? "" : " ") + o.name;
+      throw error("--op: no operator '" + name + "'; the operators are " + known);
+    }
+    only.push_back(*id);
+  }
+  std::vector<selected> impls = select_implementations(s);
+  if (impls.empty()) throw error("name an implementation: --plugin LIB.so, --exec 'COMMAND' or --adapter NAME");
+  if (!s.at.empty()) {
+    if (only.size() != 1 || impls.size() != 1) throw error("--at replays one call: give one implementation and one --op");
+    if (!impls[0].impl->provides(only[0])) throw error(impls[0].name + " does not provide " + s.ops[0]);
+    cf::call const c = parse_at(s.at, only[0], modes_of(s.mode).front());
+    cf::replayed const r = cf::replay(*impls[0].impl, c, s.ulps);
+    write_replay(out, c, r, s.ulps);
+    return cf::fails(r.how.what) ? exit_unexpected_verdict : exit_ok;
+  }
+  cf::conform_options options;
+  options.only = only;
+  options.modes = modes_of(s.mode);
+  options.random = s.random;
+  options.seed = s.seed;
+  options.ulps = s.ulps;
+  std::vector<conform_run> runs;
+  bool passed = true;
+  for (selected& i : impls) {
+    conform_run run{cf::conform(*i.impl, options), i.selector};
+    run.report.implementation = i.name;
+    if (run.report.results.empty())
+      throw error(i.name + " provides none of the operators asked for");
+    passed = passed && run.report.passed();
+    runs.push_back(std::move(run));
+  }
+  if (s.format == "json") write_conform_json(out, runs);
+  else if (s.format == "junit") write_conform_junit(out, runs);
+  else if (s.format == "md") write_conform_table(out, runs);
+  else write_conform_text(out, runs);
+  return passed ? exit_ok : exit_unexpected_verdict;
+}
+
+}  // namespace
+
+action add_conform_command(CLI::App& app) {
+  auto s = std::make_shared<conform_settings>();
+  auto* cmd = app.add_subcommand("conform", "Hold your own implementation of the operators against the reference");
+  cmd->add_option("--plugin", s->plugins, "A shared library exporting mathc_<operator> functions (mathc_conform.h)")
+      ->type_name("LIB.so");
+  cmd->add_option("--exec", s->programs, "A program speaking the line protocol on stdin/stdout (docs/conform.md)")
+      ->type_name("'COMMAND ARGS'");
+  cmd->add_option("--adapter", s->adapter_names, "A shipped adapter: eigen, boost or sympy")->type_name("NAME");
+  cmd->add_flag("--list-adapters", s->list, "List the shipped adapters and whether each is installed");
+  cmd->add_option("--op", s->ops, "Test only these operators (hamilton, cb, conj, qinv, ...)")
+      ->delimiter(',')
+      ->type_name("NAME[,NAME...]");
+  cmd->add_option("--mode", s->mode, "The complex quaternions' mode: default, dual or both")
+      ->check(CLI::IsMember({"default", "dual", "both"}))
+      ->capture_default_str();
+  cmd->add_option("--storage", s->storage,
+                  "The implementation's component order: wxyz (scalar first, as Math-c) or xyzw (scalar last, as Eigen)")
+      ->check(CLI::IsMember({"wxyz", "xyzw"}))
+      ->capture_default_str();
+  cmd->add_option("--calls", s->random, "Random calls per operator and mode, after the edge cases")
+      ->check(count_check(100000000))
+      ->capture_default_str();
+  cmd->add_option("--seed", s->seed, "The seed of the random calls")->capture_default_str();
+  cmd->add_option("--ulps", s->ulps, "The tolerance: each component within ULPS * 2^-52 * the operation's scale")
+      ->check(positive_check())
+      ->capture_default_str();
+  cmd->add_option("--timeout", s->timeout, "Seconds a program may take to answer one request")
+      ->check(seconds_check())
+      ->capture_default_str();
+  cmd->add_option("--at", s->at, "Replay one call of --op: its arguments, ';' between them")->type_name("'ARGS'");
+  cmd->add_option("--format", s->format, "text, json, junit, or md (the table of conventions)")
+      ->check(CLI::IsMember({"text", "json", "junit", "md"}))
+      ->capture_default_str();
+  cmd->footer(
+      "Exit status: 0 when every operator agrees with the reference, 1 on a disagreement, 2 on bad usage or an\n"
+      "implementation that cannot be driven (a plugin that does not load, a program that stops answering).\n"
+      "Example: mathc-verify conform --plugin ./libmyquat.so\n"
+      "         mathc-verify conform --adapter eigen --adapter boost --adapter sympy --format md\n"
+      "         mathc-verify conform --exec 'python3 mine.py' --op hamilton,qinv");
+  return [s] { return conform_command(*s, std::cout); };
+}
+
+}  // namespace mathc::cli

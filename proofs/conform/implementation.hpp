@@ -1,0 +1,34 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// proofs/conform/implementation.hpp: an implementation of the algebra under test, whatever drives it: a C plugin
+// loaded into this process (mathc_conform.h) or a program spoken to over a line protocol (docs/conform.md).
+#pragma once
+
+#include "proofs/conform/operators.hpp"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace mathc::proofs::conform {
+
+class implementation {
+ public:
+  virtual ~implementation() = default;
+  /// How reports name it: the plugin's file, the program's command line.
+  virtual std::string name() const = 0;
+  virtual bool provides(op id) const = 0;
+  /// The answers to `calls`, each of one operator this implementation provides, in order. What the
+  /// implementation does wrong is an answer; what makes it unusable (a broken reply, a program that died or
+  /// stopped answering) is a mathc::error.
+  virtual std::vector<answer> evaluate(const std::vector<call>& calls) = 0;
+};
+
+/// The shared library at `path`, with the mathc_* functions it exports. A library that does not load, or exports
+/// none of them, is a mathc::error of kind file.
+std::unique_ptr<implementation> load_plugin(const std::string& path);
+
+/// The program `command` (run by /bin/sh), asked which operators it provides, then one request a line. A reply
+/// that takes longer than `timeout_seconds` is a mathc::error, and the program is stopped.
+std::unique_ptr<implementation> start_program(const std::string& command, double timeout_seconds);
+
+}  // namespace mathc::proofs::conform
