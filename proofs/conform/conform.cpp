@@ -91,6 +91,21 @@ operator_result test_operator(implementation& impl, op id, std::optional<quat_mo
 
 }  // namespace
 
+void implementation::evaluate_arrays(op id, quat_mode mode, std::size_t n, const double* a, const double* b,
+                                     double* r, int* status) {
+  const operator_info& o = info(id);
+  std::vector<call> calls(n, call{id, {}, mode});
+  for (std::size_t t = 0; t < n; ++t) {
+    std::copy(a + t * o.width, a + (t + 1) * o.width, calls[t].x.begin());
+    if (o.arguments == 2) std::copy(b + t * o.width, b + (t + 1) * o.width, calls[t].x.begin() + o.width);
+  }
+  std::vector<answer> const got = evaluate(calls);
+  for (std::size_t t = 0; t < n; ++t) {
+    status[t] = got[t].defined ? 0 : 1;
+    std::copy(got[t].value.begin(), got[t].value.begin() + o.result_width, r + t * o.result_width);
+  }
+}
+
 bool conform_report::passed() const {
   return std::none_of(results.begin(), results.end(), [](const operator_result& r) { return r.failure.has_value(); });
 }

@@ -21,6 +21,12 @@ class implementation {
   /// implementation does wrong is an answer; what makes it unusable (a broken reply, a program that died or
   /// stopped answering) is a mathc::error.
   virtual std::vector<answer> evaluate(const std::vector<call>& calls) = 0;
+  /// `n` calls of `id` in `mode` on arrays laid out as the batched functions of mathc_conform.h take them:
+  /// arguments `a` (and `b`) of n * width doubles, results `r` of n * result_width, `status[t]` 0 for a value.
+  /// A plugin calls its mathc_<name>_n on them as they are, the rate `conform` can drive it at; the default
+  /// goes through evaluate().
+  virtual void evaluate_arrays(op id, quat_mode mode, std::size_t n, const double* a, const double* b, double* r,
+                               int* status);
 };
 
 /// The shared library at `path`, with the mathc_* functions it exports. A library that does not load, or exports

@@ -68,33 +68,39 @@ class plugin final : public implementation {
     for (std::size_t first = 0; first < calls.size();) {
       std::size_t last = first + 1;
       while (last < calls.size() && calls[last].id == calls[first].id && calls[last].mode == calls[first].mode) ++last;
-      const entry& e = entries_[static_cast<std::size_t>(calls[first].id)];
-      if (e.batched) batch(e.batched, calls, first, last, out);
-      else
-        for (std::size_t t = first; t < last; ++t) out[t] = one(e.one, calls[t]);
+      batch(calls, first, last, out);
       first = last;
     }
     return out;
   }
 
- private:
-  static answer one(void* f, const call& c) {
-    const operator_info& o = info(c.id);
-    answer a;
-    const double* x = c.x.data();
-    const double* y = x + o.width;
-    int status = 0;
-    if (o.moded && o.arguments == 2) status = reinterpret_cast<binary_moded>(f)(x, y, mode_number(c.mode), a.value.data());
-    else if (o.moded) status = reinterpret_cast<unary_moded>(f)(x, mode_number(c.mode), a.value.data());
-    else if (o.arguments == 2) status = reinterpret_cast<binary>(f)(x, y, a.value.data());
-    else status = reinterpret_cast<unary>(f)(x, a.value.data());
-    a.defined = status == 0;
-    if (!a.defined) a.reason = "returned " + std::to_string(status);
-    return a;
+  void evaluate_arrays(op id, quat_mode mode, std::size_t n, const double* a, const double* b, double* r,
+                       int* status) override {
+    const operator_info& o = info(id);
+    const entry& e = entries_[static_cast<std::size_t>(id)];
+    int const m = mode_number(mode);
+    if (void* f = e.batched) {
+      if (o.moded && o.arguments == 2) reinterpret_cast<binary_moded_n>(f)(n, a, b, m, r, status);
+      else if (o.moded) reinterpret_cast<unary_moded_n>(f)(n, a, m, r, status);
+      else if (o.arguments == 2) reinterpret_cast<binary_n>(f)(n, a, b, r, status);
+      else reinterpret_cast<unary_n>(f)(n, a, r, status);
+      return;
+    }
+    for (std::size_t t = 0; t < n; ++t) {
+      const double* x = a + t * o.width;
+      const double* y = b ? b + t * o.width : nullptr;
+      double* out = r + t * o.result_width;
+      void* f = e.one;
+      if (o.moded && o.arguments == 2) status[t] = reinterpret_cast<binary_moded>(f)(x, y, m, out);
+      else if (o.moded) status[t] = reinterpret_cast<unary_moded>(f)(x, m, out);
+      else if (o.arguments == 2) status[t] = reinterpret_cast<binary>(f)(x, y, out);
+      else status[t] = reinterpret_cast<unary>(f)(x, out);
+    }
   }
 
-  static void batch(void* f, const std::vector<call>& calls, std::size_t first, std::size_t last,
-                    std::vector<answer>& out) {
+ private:
+  /// Calls [first, last) of one operator and mode, through evaluate_arrays.
+  void batch(const std::vector<call>& calls, std::size_t first, std::size_t last, std::vector<answer>& out) {
     const operator_info& o = info(calls[first].id);
     std::size_t const n = last - first;
     std::vector<double> x(n * o.width), y(o.arguments == 2 ? n * o.width : 0), r(n * o.result_width);
@@ -104,11 +110,8 @@ class plugin final : public implementation {
       std::copy(in, in + o.width, x.data() + t * o.width);
       if (o.arguments == 2) std::copy(in + o.width, in + 2 * o.width, y.data() + t * o.width);
     }
-    int const mode = mode_number(calls[first].mode);
-    if (o.moded && o.arguments == 2) reinterpret_cast<binary_moded_n>(f)(n, x.data(), y.data(), mode, r.data(), status.data());
-    else if (o.moded) reinterpret_cast<unary_moded_n>(f)(n, x.data(), mode, r.data(), status.data());
-    else if (o.arguments == 2) reinterpret_cast<binary_n>(f)(n, x.data(), y.data(), r.data(), status.data());
-    else reinterpret_cast<unary_n>(f)(n, x.data(), r.data(), status.data());
+    evaluate_arrays(calls[first].id, calls[first].mode, n, x.data(), o.arguments == 2 ? y.data() : nullptr, r.data(),
+                    status.data());
     for (std::size_t t = 0; t < n; ++t) {
       answer& a = out[first + t];
       a.defined = status[t] == 0;

@@ -4,3 +4,11 @@
 add_executable(mathc_bench evaluate_bench.cpp trials_bench.cpp)
 target_link_libraries(mathc_bench PRIVATE mathc::proofs benchmark::benchmark benchmark::benchmark_main)
 mathc_setup_target(mathc_bench)
+
+# The plugin interface's rate, with a plugin of tests/conform/ (built where the tests are).
+if(TARGET conform-good)
+  target_sources(mathc_bench PRIVATE conform_bench.cpp)
+  target_compile_definitions(mathc_bench PRIVATE MATHC_BENCH_PLUGIN="$<TARGET_FILE:conform-good>")
+  target_link_libraries(mathc_bench PRIVATE ${CMAKE_DL_LIBS})
+  add_dependencies(mathc_bench conform-good)
+endif()

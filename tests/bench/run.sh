@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-2.0-or-later
 # tests/bench/run.sh [BUILD]: every benchmark of docs/performance.md, each a ratio against its peer measured in
-# the same run: trials against a hand-written Eigen loop (mathc_bench), proofs against SymPy
+# the same run: trials against a hand-written Eigen loop (mathc_bench), the plugin interface of `conform`
+# against a C loop (mathc_bench), proofs against SymPy
 # (sympy_bench.py), random dual-mode identities with a time limit and against SymPy (dual_bench.py), the
 # re-bracketing family by method (rebracketing.py), and `run --jobs 2` against `--jobs 1`. The JSON of each goes
 # to BUILD/bench/.
@@ -20,6 +21,15 @@ b = json.load(open(sys.argv[1]))["benchmarks"][0]
 print(f'trials: {b["suite_ns_per_trial"]:.0f} ns a trial through the suite evaluator, {b["loop_ns_per_trial"]:.0f} ns '
       f'in the Eigen loop drawing from the same distribution: {b["ratio"]:.2f}x '
       f'({b["ratio_to_normals"]:.2f}x a loop drawing plain normals, {b["normals_loop_ns_per_trial"]:.0f} ns)')
+PY
+
+"$build/tests/bench/mathc_bench" --benchmark_filter=plugin --benchmark_format=json >"$out/conform.json"
+$python - "$out/conform.json" <<'PY'
+import json, sys
+b = json.load(open(sys.argv[1]))["benchmarks"][0]
+print(f'conform: {b["batched_per_s"] / 1e6:.0f} M hamilton a second through the batched plugin interface, '
+      f'{b["loop_per_s"] / 1e6:.0f} M in a C loop calling the same function: {b["batched_over_loop"]:.2f}x its rate '
+      f'({b["calls_per_s"] / 1e6:.0f} M, {b["calls_over_loop"]:.2f}x, through conform\'s calls and answers)')
 PY
 
 $python tests/bench/sympy_bench.py "$bin" "$out/sympy.json" proofs/suites/*.mcv
