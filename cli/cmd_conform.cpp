@@ -10,6 +10,10 @@
 #include "core/lang/error.hpp"
 #include "proofs/conform/conform.hpp"
 #include "proofs/conform/storage.hpp"
+#include "proofs/conform/suites.hpp"
+#include "proofs/identity/select.hpp"
+#include "cli/run_options.hpp"
+#include "core/lang/diagnostic.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -58,7 +62,9 @@ const adapter& adapter_named(const std::string& name) {
 }
 
 struct conform_settings {
-  std::vector<std::string> plugins, programs, adapter_names, ops;
+  std::vector<std::string> plugins, programs, adapter_names, ops, suites;
+  bool under_suites = false;  ///< --suites given, with files or without
+  std::size_t trials = 200;
   std::string mode = "both", format = "text", at, storage = "wxyz";
   std::size_t random = 500;
   std::uint64_t seed = 1;
@@ -152,6 +158,16 @@ int conform_command(const conform_settings& s, std::ostream& out) {
   }
   std::vector<selected> impls = select_implementations(s);
   if (impls.empty()) throw error("name an implementation: --plugin LIB.so, --exec 'COMMAND' or --adapter NAME");
+  if (s.under_suites) {
+    if (impls.size() != 1) throw error("--suites runs the suites under one implementation");
+    proofs::loaded_suites const loaded = proofs::load_suites(proofs::suite_files(s.suites, proofs_dirs()));
+    for (const auto& e : loaded.errors) std::cerr << lang::render(e.diagnostic);
+    if (!loaded.errors.empty()) return exit_bad_input;
+    auto const results = cf::run_suites(*impls[0].impl, loaded.suites, s.trials, s.seed);
+    write_suites_text(out, impls[0].name, results, s.trials);
+    bool const differs = std::any_of(results.begin(), results.end(), [](const auto& r) { return r.differs(); });
+    return differs ? exit_unexpected_verdict : exit_ok;
+  }
   if (!s.at.empty()) {
     if (only.size() != 1 || impls.size() != 1) throw error("--at replays one call: give one implementation and one --op");
     if (!impls[0].impl->provides(only[0])) throw error(impls[0].name + " does not provide " + s.ops[0]);
@@ -214,6 +230,15 @@ action add_conform_command(CLI::App& app) {
   cmd->add_option("--timeout", s->timeout, "Seconds a program may take to answer one request")
       ->check(seconds_check())
       ->capture_default_str();
+  auto* suites = cmd->add_option("--suites", s->suites,
+                                 "Run the identity suites (FILES, or every one of proofs/suites) with the "
+                                 "implementation's operators in place of the reference's, numerically, and report "
+                                 "the identities whose trials differ")
+                     ->expected(0, 1 << 20)
+                     ->type_name("[FILES...]");
+  cmd->add_option("--trials", s->trials, "With --suites, random trials per identity")
+      ->check(count_check(100000000))
+      ->capture_default_str();
   cmd->add_option("--at", s->at, "Replay one call of --op: its arguments, ';' between them")->type_name("'ARGS'");
   cmd->add_option("--format", s->format, "text, json, junit, or md (the table of conventions)")
       ->check(CLI::IsMember({"text", "json", "junit", "md"}))
@@ -224,7 +249,11 @@ action add_conform_command(CLI::App& app) {
       "Example: mathc-verify conform --plugin ./libmyquat.so\n"
       "         mathc-verify conform --adapter eigen --adapter boost --adapter sympy --format md\n"
       "         mathc-verify conform --exec 'python3 mine.py' --op hamilton,qinv");
-  return [s] { return conform_command(*s, std::cout); };
+  return [s, suites] {
+    s->under_suites = suites->count() > 0;
+    std::erase(s->suites, std::string());  // what CLI11 stores for `--suites` without files
+    return conform_command(*s, std::cout);
+  };
 }
 
 }  // namespace mathc::cli

@@ -2,6 +2,7 @@
 // cli/conform_report.cpp: every sentence `conform` prints.
 #include "cli/conform_report.hpp"
 
+#include "cli/evidence_text.hpp"
 #include "cli/report.hpp"
 
 #include <nlohmann/json.hpp>
@@ -142,7 +143,7 @@ void write_conform_text(std::ostream& out, const std::vector<conform_run>& runs)
     for (const auto& r : rep.results) {
       ++tested;
       failing += r.failure.has_value();
-      out << "  " << std::left << std::setw(18) << label(r) << std::setw(11)
+      out << "  " << std::left << std::setw(20) << label(r) << std::setw(11)
           << (r.failure ? "DISAGREES" : "agrees") << r.calls << " calls";
       if (r.skipped) out << " (" << r.skipped << " skipped)";
       out << "; " << conventions(r);
@@ -284,6 +285,33 @@ void write_conform_table(std::ostream& out, const std::vector<conform_run>& runs
     }
     out << "\n";
   }
+}
+
+void write_suites_text(std::ostream& out, const std::string& name,
+                       const std::vector<cf::identity_under_implementation>& results, std::size_t trials) {
+  std::size_t alike = 0, differ = 0, errors = 0;
+  for (const auto& r : results) {
+    std::string const who = proofs::qualified_name(*r.id);
+    if (r.error) {
+      ++errors;
+      out << "  " << who << "  error  " << *r.error << "\n";
+      continue;
+    }
+    if (!r.differs()) {
+      ++alike;
+      continue;
+    }
+    ++differ;
+    if (r.fails_with_implementation())
+      out << "  " << who << "  FAILS with " << name << " at " << format_inputs(r.with_implementation.failures[0])
+          << "; holds in " << r.with_reference.record.run << " trials with the reference\n";
+    else
+      out << "  " << who << "  holds with " << name << " in " << r.with_implementation.record.run
+          << " trials; fails with the reference at " << format_inputs(r.with_reference.failures[0]) << "\n";
+  }
+  out << "conform --suites: " << results.size() << " identities, " << trials << " trials each, under " << name << ": "
+      << alike << " as with the reference, " << differ << " differ" << (errors ? ", " + std::to_string(errors) + " errors" : "")
+      << "\n";
 }
 
 void write_replay(std::ostream& out, const cf::call& c, const cf::replayed& r, double ulps) {

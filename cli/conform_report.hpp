@@ -4,6 +4,7 @@
 #pragma once
 
 #include "proofs/conform/conform.hpp"
+#include "proofs/conform/suites.hpp"
 
 #include <iosfwd>
 #include <string>
@@ -24,6 +25,11 @@ void write_conform_junit(std::ostream& out, const std::vector<conform_run>& runs
 /// A Markdown table: a row per operator, a column per implementation, each cell its conventions and null
 /// behaviour, and whether it agrees with the reference.
 void write_conform_table(std::ostream& out, const std::vector<conform_run>& runs);
+
+/// The identities whose trials differ under the implementation `name` from the reference's, each with the first
+/// input where it fails (or holds), and a count of those that behave alike.
+void write_suites_text(std::ostream& out, const std::string& name,
+                       const std::vector<proofs::conform::identity_under_implementation>& results, std::size_t trials);
 
 /// One replayed call (`--at`), as text: both answers and the verdict.
 void write_replay(std::ostream& out, const proofs::conform::call& c, const proofs::conform::replayed& r, double ulps);

@@ -13,7 +13,7 @@ mathc_setup_target(mathc_lang)
 # mathc::core: the numeric algebra (Eigen), the numeric backend of the language and the numeric session.
 add_library(mathc_core
   quat.cpp format.cpp hamilton.cpp cb.cpp norm.cpp inverse.cpp det.cpp
-  numeric_backend.cpp numeric_input.cpp print.cpp session.cpp)
+  numeric_backend.cpp numeric_input.cpp print.cpp session.cpp external.cpp)
 add_library(mathc::core ALIAS mathc_core)
 target_include_directories(mathc_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/mathc>)

@@ -3,6 +3,7 @@
 
 #include "core/cb.hpp"
 #include "core/det.hpp"
+#include "core/external.hpp"
 #include "core/lang/backend.hpp"
 #include "core/lang/error.hpp"
 #include "core/format.hpp"
@@ -14,6 +15,8 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <vector>
 
 namespace mathc::num {
 namespace {
@@ -45,7 +48,59 @@ numeric_backend::element per_lane_scalar(Eigen::Index lanes, F f) {
 
 num::cquat complexified(const num::quat& q) { return q.cast<complex>(); }
 
+/// The lanes of four elements as the external operators take them: 4 real parts a lane, or 8 (the real parts,
+/// then the imaginary parts).
+std::vector<double> packed(const std::array<numeric_backend::element, 4>& q, Eigen::Index lanes, int width) {
+  std::vector<double> x(static_cast<std::size_t>(lanes * width));
+  for (Eigen::Index t = 0; t < lanes; ++t)
+    for (int k = 0; k < 4; ++k) {
+      x[t * width + k] = q[k](t).real();
+      if (width == 8) x[t * width + 4 + k] = q[k](t).imag();
+    }
+  return x;
+}
+
+/// The external operator `name` on the lanes of `a` (and `b`), its results `result_width` doubles a lane;
+/// nullopt where none of that name is set. A lane it says is undefined is a domain error, as core/'s are.
+std::optional<std::vector<double>> external_call(const char* name, quat_mode mode, Eigen::Index lanes, int width,
+                                                 int result_width, const numeric_backend::quat4& a,
+                                                 const numeric_backend::quat4* b = nullptr) {
+  const external_operators* ops = external();
+  if (!ops || !ops->provides(name)) return std::nullopt;
+  std::vector<double> const x = packed(a, lanes, width), y = b ? packed(*b, lanes, width) : std::vector<double>{};
+  std::vector<double> r(static_cast<std::size_t>(lanes * result_width));
+  std::vector<int> status(static_cast<std::size_t>(lanes), 0);
+  ops->evaluate(name, mode, static_cast<std::size_t>(lanes), x.data(), b ? y.data() : nullptr, r.data(), status.data());
+  for (int s : status)
+    if (s != 0) throw error(std::string(name) + ": undefined here, says the implementation", error_kind::domain);
+  return r;
+}
+
+/// Results of width 4 or 8 as four elements.
+numeric_backend::quat4 unpacked(const std::vector<double>& r, Eigen::Index lanes, int width) {
+  numeric_backend::quat4 out;
+  for (auto& e : out) e.resize(lanes);
+  for (Eigen::Index t = 0; t < lanes; ++t)
+    for (int k = 0; k < 4; ++k) out[k](t) = complex(r[t * width + k], width == 8 ? r[t * width + 4 + k] : 0.0);
+  return out;
+}
+
+/// A binary quaternion operator by the external operators: `real_name` for real quaternions, `complex_name` for
+/// complex ones (null: none).
+std::optional<numeric_backend::quat4> external_product(const char* real_name, const char* complex_name,
+                                                       bool complex_kind, quat_mode mode, Eigen::Index lanes,
+                                                       const numeric_backend::quat4& a,
+                                                       const numeric_backend::quat4* b) {
+  const char* name = complex_kind ? complex_name : real_name;
+  if (!name) return std::nullopt;
+  int const width = complex_kind ? 8 : 4;
+  auto const r = external_call(name, mode, lanes, width, width, a, b);
+  if (!r) return std::nullopt;
+  return unpacked(*r, lanes, width);
+}
+
 }  // namespace
+
 
 std::optional<double> numeric_backend::as_integer(const element& e) const {
   if (e.size() == 0 || !(e == e(0)).all()) return std::nullopt;
@@ -90,6 +145,7 @@ numeric_backend::element numeric_backend::sqrt(const element& a, bool complex_ki
 
 numeric_backend::quat4 numeric_backend::hamilton(const quat4& a, const quat4& b, bool complex_kind,
                                                  quat_mode mode) const {
+  if (auto r = external_product("hamilton", "chamilton", complex_kind, mode, lanes_, a, &b)) return *r;
   return per_lane(lanes_, [&](Eigen::Index t) {
     if (complex_kind) return num::hamilton(lane_of(a, t), lane_of(b, t), mode);
     return complexified(num::hamilton(real_lane_of(a, t), real_lane_of(b, t)));
@@ -97,6 +153,7 @@ numeric_backend::quat4 numeric_backend::hamilton(const quat4& a, const quat4& b,
 }
 
 numeric_backend::quat4 numeric_backend::cb(const quat4& a, const quat4& b, bool complex_kind, quat_mode mode) const {
+  if (auto r = external_product("cb", "ccb", complex_kind, mode, lanes_, a, &b)) return *r;
   return per_lane(lanes_, [&](Eigen::Index t) {
     if (complex_kind) return num::cb(lane_of(a, t), lane_of(b, t), mode);
     return complexified(num::cb(real_lane_of(a, t), real_lane_of(b, t)));
@@ -104,6 +161,7 @@ numeric_backend::quat4 numeric_backend::cb(const quat4& a, const quat4& b, bool 
 }
 
 numeric_backend::quat4 numeric_backend::conj(const quat4& a, bool complex_kind) const {
+  if (auto r = external_product("conj", nullptr, complex_kind, quat_mode::standard, lanes_, a, nullptr)) return *r;
   return per_lane(lanes_, [&](Eigen::Index t) {
     if (complex_kind) return num::conj(lane_of(a, t));
     return complexified(num::conj(real_lane_of(a, t)));
@@ -111,6 +169,7 @@ numeric_backend::quat4 numeric_backend::conj(const quat4& a, bool complex_kind) 
 }
 
 numeric_backend::quat4 numeric_backend::qinv(const quat4& a, bool complex_kind, quat_mode mode) const {
+  if (auto r = external_product("qinv", "cqinv", complex_kind, mode, lanes_, a, nullptr)) return *r;
   return per_lane(lanes_, [&](Eigen::Index t) {
     if (complex_kind) return num::qinv(lane_of(a, t), mode);
     return complexified(num::qinv(real_lane_of(a, t)));
@@ -118,10 +177,13 @@ numeric_backend::quat4 numeric_backend::qinv(const quat4& a, bool complex_kind, 
 }
 
 numeric_backend::quat4 numeric_backend::cinv(const quat4& a, bool, quat_mode) const {
+  if (auto r = external_product("cinv", nullptr, false, quat_mode::standard, lanes_, a, nullptr)) return *r;
   return per_lane(lanes_, [&](Eigen::Index t) { return complexified(num::cinv(real_lane_of(a, t))); });
 }
 
 numeric_backend::quat4 numeric_backend::det(const quat4& a, bool complex_kind, quat_mode) const {
+  if (complex_kind)
+    if (auto r = external_call("det", quat_mode::standard, lanes_, 8, 4, a)) return unpacked(*r, lanes_, 4);
   return per_lane(lanes_, [&](Eigen::Index t) {
     num::cquat q = lane_of(a, t);
     if (!complex_kind) q = q.real().cast<complex>();
@@ -130,6 +192,7 @@ numeric_backend::quat4 numeric_backend::det(const quat4& a, bool complex_kind, q
 }
 
 numeric_backend::quat4 numeric_backend::unit_v(const quat4& a, bool complex_kind, quat_mode) const {
+  if (auto r = external_product("unitV", nullptr, complex_kind, quat_mode::standard, lanes_, a, nullptr)) return *r;
   return per_lane(lanes_, [&](Eigen::Index t) {
     if (complex_kind) return num::unit_v(lane_of(a, t));
     return complexified(num::unit_v(real_lane_of(a, t)));
@@ -137,12 +200,21 @@ numeric_backend::quat4 numeric_backend::unit_v(const quat4& a, bool complex_kind
 }
 
 numeric_backend::element numeric_backend::sumsq(const value& v) const {
+  if (v.is_quat() && !v.complex)
+    if (auto r = external_call("sumsq", quat_mode::standard, lanes_, 4, 1, {v.elements[0], v.elements[1], v.elements[2], v.elements[3]}))
+      return Eigen::Map<const Eigen::ArrayXd>(r->data(), lanes_).cast<complex>();
   Eigen::ArrayXd sum = Eigen::ArrayXd::Zero(lanes_);
   for (const auto& e : v.elements) sum += e.abs2();
   return sum.cast<complex>();
 }
 
 numeric_backend::element numeric_backend::dot(const value& a, const value& b) const {
+  if (a.is_quat() && b.is_quat() && !a.complex && !b.complex) {
+    quat4 const u{a.elements[0], a.elements[1], a.elements[2], a.elements[3]};
+    quat4 const v{b.elements[0], b.elements[1], b.elements[2], b.elements[3]};
+    if (auto r = external_call("dot", quat_mode::standard, lanes_, 4, 1, u, &v))
+      return Eigen::Map<const Eigen::ArrayXd>(r->data(), lanes_).cast<complex>();
+  }
   element sum = constant(0);
   for (std::size_t k = 0; k < a.size(); ++k)
     sum += a.elements[k].conjugate() * b.elements[k];  // Octave conjugates the left side

@@ -20,7 +20,7 @@ add_library(mathc_proofs
   run/runner.cpp run/schedule.cpp run/worker.cpp run/wire.cpp
   compare/baseline.cpp compare/classify.cpp
   conform/operators.cpp conform/inputs.cpp conform/compare.cpp conform/shrink.cpp conform/conventions.cpp
-  conform/conform.cpp conform/plugin.cpp conform/program.cpp conform/storage.cpp)
+  conform/conform.cpp conform/plugin.cpp conform/program.cpp conform/storage.cpp conform/suites.cpp)
 add_library(mathc::proofs ALIAS mathc_proofs)
 target_include_directories(mathc_proofs PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/mathc>)

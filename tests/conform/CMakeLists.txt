@@ -26,7 +26,7 @@ add_dependencies(mathc_conform_tests conform-good conform-sign conform-large_k c
                  conform-only_hamilton)
 
 # The command, through the real binary.
-set(conform_checks usage plugin only_hamilton replay formats program adapters)
+set(conform_checks usage plugin only_hamilton replay formats program adapters suites)
 if(MATHC_SYMPY AND TARGET mathc-adapter-boost)
   list(APPEND conform_checks table)
 endif()

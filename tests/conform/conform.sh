@@ -8,6 +8,8 @@
 #   formats        JSON (parsed) and JUnit (well-formed, a failure per disagreeing operator)
 #   program        --exec: a correct program, a wrong one, one that stops answering
 #   adapters       --list-adapters names them; eigen and boost run and show their conventions
+#   suites         --suites: the suites under a correct plugin behave as with the reference; under a buggy one, the
+#                  identities that use its operator fail
 #   table          the table of docs/conform.md is what the tool prints (SymPy and Boost present)
 set -u
 bin=$(realpath "$1") plugins=$2 src=$3 case=$4
@@ -108,6 +110,16 @@ adapters)
   else
     expect 0 "hamilton +agrees .*U\^V \(ij = k\), w x y z order" conform --adapter boost --op hamilton --calls 100
   fi
+  ;;
+suites)
+  expect 0 "^conform --suites: [0-9]+ identities, 200 trials each, under .*conform-good.so: [0-9]+ as with the reference, 0 differ$" \
+    conform --plugin "$plugins/conform-good.so" --suites
+  # cb.transform is U*V == (x0*V)^(U*x0): the Hamilton product with its sign error makes it fail; the identities of
+  # cb.mcv written with * alone are untouched.
+  expect 1 "^  cb.transform  FAILS with .*conform-sign.so at U=.*; holds in [0-9]+ trials with the reference$" \
+    conform --plugin "$plugins/conform-sign.so" --suites "$src/proofs/suites/cb.mcv"
+  expect 1 ": 15 as with the reference, 1 differ$" conform --plugin "$plugins/conform-sign.so" --suites "$src/proofs/suites/cb.mcv"
+  expect 2 "runs the suites under one implementation" conform --plugin "$plugins/conform-good.so" --adapter eigen --suites
   ;;
 table)
   MATHC_PROGRESS=none bash "$src/tests/cli/doc_commands.sh" "$bin" "$src" "$src/docs/conform.md" || fail "docs/conform.md"
