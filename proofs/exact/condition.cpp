@@ -67,16 +67,18 @@ std::vector<exact_sample> samples_on(const identity& id, const std::vector<ex>& 
   std::vector<std::vector<ex>> const parts = equations.empty() ? std::vector<std::vector<ex>>{{}} : components(equations);
   std::mt19937_64 rng(seed);
   std::vector<exact_sample> out;
+  // The symbolic work of all the attempts, in nodes given to normal() (proofs/prove/variety.hpp): about a second.
+  std::size_t budget = 300000;
   for (const auto& part : parts) {
     std::vector<exact_sample> rational, other;
-    for (int a = 0; a < attempts && rational.size() < count; ++a) {
+    for (int a = 0; a < attempts && rational.size() < count && budget > 0; ++a) {
       // Small integers first, as a person would try them; fifths, which keep a quadratic such as
       // sumsq(U) = 1 solvable; then larger integers, which avoid special positions.
       int const kind = a % 4;
       int const range = kind == 0 ? 3 : kind == 1 ? 4 : kind == 2 ? 20 : 1000;
       std::uniform_int_distribution<int> draw(-range, range);
       auto drawn = [&](const ex&) { return kind == 1 ? ex(GiNaC::numeric(draw(rng), 5)) : ex(draw(rng)); };
-      std::optional<GiNaC::exmap> p = point_on(part, symbols, drawn, static_cast<unsigned>(rng()));
+      std::optional<GiNaC::exmap> p = point_on(part, symbols, drawn, static_cast<unsigned>(rng()), &budget);
       // A set of a lower dimension (sumsq(U) = 0, Motzkin's polynomial = 0): univariate roots, with values
       // drawn from 0, 1, -1, 2, -2 mostly, as such sets lie on coordinate planes and at small integers. Finding
       // no root is cheap, so it is tried a few times.

@@ -9,6 +9,7 @@
 #include "symbolic/residual.hpp"
 
 #include <algorithm>
+#include <ginac/hash_map.h>
 #include <map>
 
 namespace mathc::proofs {
@@ -259,18 +260,29 @@ namespace {
 /// The size past which point_on() does not normal() a substituted condition: 50,000 nodes, about 0.15 s.
 constexpr std::size_t max_normal_nodes = 50000;
 
-/// Whether `e` has more than `n` nodes, counted only as far as n.
-bool larger_than(const ex& e, std::size_t n) {
+/// The number of nodes of `e`, counted only as far as n + 1.
+std::size_t nodes_of(const ex& e, std::size_t n) {
   std::size_t count = 0;
-  for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it)
-    if (++count > n) return true;
-  return false;
+  for (auto it = e.preorder_begin(); it != e.preorder_end() && count <= n; ++it) ++count;
+  return count;
+}
+
+/// numer(normal(e)), remembered for the last few `e`: samples_on() tries many points of one condition, and each
+/// attempt that makes the same choice of symbols substitutes the same solutions again (one condition of the fuzzer
+/// took 120 normal()s, 9 s, for 15 distinct results).
+ex normal_numerator(const ex& e) {
+  thread_local GiNaC::exhashmap<ex> memo;
+  if (auto const it = memo.find(e); it != memo.end()) return it->second;
+  ex const n = GiNaC::numer(GiNaC::normal(e));
+  if (memo.size() >= 32) memo.clear();  // bounded: the expressions can be tens of thousands of nodes each
+  memo.emplace(e, n);
+  return n;
 }
 
 }  // namespace
 
 std::optional<GiNaC::exmap> point_on(const std::vector<ex>& conditions, const std::vector<ex>& symbols,
-                                     const std::function<ex(const ex&)>& draw, unsigned pick) {
+                                     const std::function<ex(const ex&)>& draw, unsigned pick, std::size_t* budget) {
   // Each condition, with the earlier ones' solutions put in, is solved for one more symbol, a*x^2 + b*x + c = 0
   // with a, b, c in the symbols not solved yet; then those are drawn and the solutions evaluated, last first.
   struct step {
@@ -291,8 +303,16 @@ std::optional<GiNaC::exmap> point_on(const std::vector<ex>& conditions, const st
     // its size (98,000 nodes took 0.3 s, and a condition of three such choices 9 s in all), and another
     // attempt chooses again.
     if (!e.info(GiNaC::info_flags::rational_polynomial)) {
-      if (larger_than(e, max_normal_nodes)) return std::nullopt;
-      e = GiNaC::numer(GiNaC::normal(e));
+      std::size_t const size = nodes_of(e, max_normal_nodes);
+      if (size > max_normal_nodes) return std::nullopt;
+      if (budget) {
+        if (*budget < size) {
+          *budget = 0;
+          return std::nullopt;
+        }
+        *budget -= size;
+      }
+      e = normal_numerator(e);
     }
     e = e.expand();
     if (e.is_zero()) continue;

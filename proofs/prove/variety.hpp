@@ -44,9 +44,12 @@ std::vector<std::vector<GiNaC::ex>> components(const std::vector<GiNaC::ex>& con
 /// a trial's value) but one per condition, solved for exactly (a linear one rationally, a quadratic one with an
 /// exact square root). `pick` chooses among the symbols a condition could be solved for, and the sign of the root,
 /// so that different picks reach different parts of the set. Nullopt when there is no real solution there, or a
-/// condition is of a higher degree in each symbol.
+/// condition is of a higher degree in each symbol. With `budget`, the size in nodes of what each normal() of a
+/// substituted condition takes is spent from it, and nullopt is the answer once it is spent: a caller trying
+/// many points bounds its work, the same on every run.
 std::optional<GiNaC::exmap> point_on(const std::vector<GiNaC::ex>& conditions, const std::vector<GiNaC::ex>& symbols,
-                                     const std::function<GiNaC::ex(const GiNaC::ex&)>& draw, unsigned pick = 0);
+                                     const std::function<GiNaC::ex(const GiNaC::ex&)>& draw, unsigned pick = 0,
+                                     std::size_t* budget = nullptr);
 
 /// An exact real point of the set by univariate roots, for sets point_on() misses (a point where a sum of squares
 /// is 0, a condition of degree 4 in each input such as Motzkin's): the conditions, fewest unknowns first, each with
