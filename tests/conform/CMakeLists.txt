@@ -2,7 +2,7 @@
 # `conform`: plugins with and without deliberate bugs (reference_plugin.c), a program of the line protocol
 # (hamilton_program.py), the library's tests and the command's.
 set(plugin_dir ${CMAKE_CURRENT_BINARY_DIR}/plugins)
-foreach(variant good sign large_k null order only_hamilton)
+foreach(variant good sign large_k null order only_hamilton only_hamilton_large_k)
   add_library(conform-${variant} MODULE reference_plugin.c)
   target_include_directories(conform-${variant} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_options(conform-${variant} PRIVATE -Wall -Wextra $<$<BOOL:${MATHC_WERROR}>:-Werror>)
@@ -10,7 +10,9 @@ foreach(variant good sign large_k null order only_hamilton)
   set_target_properties(conform-${variant} PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${plugin_dir})
   if(NOT variant STREQUAL "good")
     string(TOUPPER ${variant} flag)
-    if(NOT variant STREQUAL "only_hamilton")
+    if(variant STREQUAL "only_hamilton_large_k")
+      set(flag ONLY_HAMILTON BUG_LARGE_K)
+    elseif(NOT variant STREQUAL "only_hamilton")
       set(flag BUG_${flag})
     endif()
     target_compile_definitions(conform-${variant} PRIVATE ${flag})
@@ -23,7 +25,7 @@ mathc_add_test(mathc_conform_tests conform
 target_compile_definitions(mathc_conform_tests PRIVATE MATHC_TEST_PLUGINS="${plugin_dir}"
                            MATHC_TEST_PROGRAM="${CMAKE_CURRENT_SOURCE_DIR}/hamilton_program.py")
 add_dependencies(mathc_conform_tests conform-good conform-sign conform-large_k conform-null conform-order
-                 conform-only_hamilton)
+                 conform-only_hamilton conform-only_hamilton_large_k)
 
 # The command, through the real binary.
 set(conform_checks usage plugin only_hamilton replay formats program adapters suites)

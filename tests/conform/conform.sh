@@ -54,9 +54,10 @@ plugin)
 only_hamilton)
   expect 0 "^  hamilton +agrees" conform --plugin "$plugins/conform-only_hamilton.so"
   expect 0 "^not provided: cb conj qinv cinv unitV sumsq dot chamilton ccb cqinv det$" conform --plugin "$plugins/conform-only_hamilton.so"
-  expect 1 "^  hamilton\(\[0 0 0 -?1\], \[0 0 0 2e\+06\]\)$" conform --plugin "$plugins/conform-large_k.so" --op hamilton
-  expect 1 "replay: mathc-verify conform --plugin .*conform-large_k.so --op hamilton --at '0 0 0 -?1; 0 0 0 2e\+06'" \
-    conform --plugin "$plugins/conform-large_k.so" --op hamilton
+  expect 1 "^  hamilton\(\[0 0 0 -?1\], \[0 0 0 2e\+06\]\)$" conform --plugin "$plugins/conform-only_hamilton_large_k.so"
+  expect 1 "replay: mathc-verify conform --plugin .*conform-only_hamilton_large_k.so --op hamilton --at '0 0 0 -?1; 0 0 0 2e\+06'" \
+    conform --plugin "$plugins/conform-only_hamilton_large_k.so"
+  expect 1 "^conform: 1 of 1 operator test\(s\) disagree with the reference$" conform --plugin "$plugins/conform-only_hamilton_large_k.so"
   ;;
 replay)
   line=$("$bin" conform --plugin "$plugins/conform-large_k.so" --op hamilton | sed -n 's/^  replay: mathc-verify //p')

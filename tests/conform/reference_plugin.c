@@ -6,7 +6,8 @@
  *   BUG_LARGE_K    hamilton drops a term once |b[3]|, the k component of the right factor, is above 1e6
  *   BUG_NULL       qinv(0) is 0 (status 0) instead of "undefined"
  *   BUG_ORDER      hamilton with the scalar stored last, (x, y, z, w), as Eigen stores it
- *   ONLY_HAMILTON  exports mathc_hamilton and nothing else
+ *   ONLY_HAMILTON  exports mathc_hamilton (and mathc_hamilton_n) and nothing else; with BUG_LARGE_K too, the
+ *                  plugin of the issue: only the product, wrong only for large k
  */
 #include "proofs/conform/mathc_conform.h"
 
