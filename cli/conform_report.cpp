@@ -108,16 +108,6 @@ nlohmann::ordered_json answer_json(const cf::answer& a, int width) {
   return {{"value", v}};
 }
 
-nlohmann::ordered_json call_json(const cf::call& c) {
-  const cf::operator_info& o = cf::info(c.id);
-  nlohmann::ordered_json args = nlohmann::ordered_json::array();
-  for (int a = 0; a < o.arguments; ++a)
-    args.push_back(std::vector<double>(c.x.begin() + a * o.width, c.x.begin() + (a + 1) * o.width));
-  nlohmann::ordered_json j = {{"op", o.name}, {"args", args}};
-  if (o.moded) j["mode"] = to_string(c.mode);
-  return j;
-}
-
 }  // namespace
 
 std::string conform_replay_command(const conform_run& run, const cf::operator_result& r) {
@@ -187,8 +177,8 @@ void write_conform_json(std::ostream& out, const std::vector<conform_run>& runs)
       if (r.failure) {
         const cf::disagreement& d = *r.failure;
         failure = {{"count", d.count},
-                   {"found", call_json(d.found)},
-                   {"shrunk", call_json(d.shrunk)},
+                   {"found", cf::request_of(d.found)},
+                   {"shrunk", cf::request_of(d.shrunk)},
                    {"implementation", answer_json(d.got, width)},
                    {"reference", answer_json(d.how.reference, width)},
                    {"mismatch", mismatch_name(d.how.what)},

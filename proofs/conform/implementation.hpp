@@ -5,6 +5,8 @@
 
 #include "proofs/conform/operators.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <memory>
 #include <string>
 #include <vector>
@@ -28,6 +30,10 @@ class implementation {
   virtual void evaluate_arrays(op id, quat_mode mode, std::size_t n, const double* a, const double* b, double* r,
                                int* status);
 };
+
+/// A call as the line protocol asks it, {"op": "hamilton", "args": [[...], [...]]} with "mode" where the operator
+/// has one; the JSON report writes calls the same way.
+nlohmann::ordered_json request_of(const call& c);
 
 /// The shared library at `path`, with the mathc_* functions it exports. A library that does not load, or exports
 /// none of them, is a mathc::error of kind file.

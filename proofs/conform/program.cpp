@@ -91,7 +91,7 @@ class program final : public implementation {
 
   /// Asks which operators the program provides. Apart from the constructor, so that a failure stops the program.
   void handshake() {
-    nlohmann::json const reply = ask({{"request", "operators"}});
+    nlohmann::json const reply = ask(nlohmann::ordered_json{{"request", "operators"}});
     if (!reply.contains("operators") || !reply["operators"].is_array())
       throw error("the program " + command_ + " answered " + reply.dump() + " to the request for its operators; " +
                   "expected {\"operators\": [\"hamilton\", ...]}");
@@ -126,21 +126,11 @@ class program final : public implementation {
   std::vector<answer> evaluate(const std::vector<call>& calls) override {
     std::vector<answer> out;
     out.reserve(calls.size());
-    for (const call& c : calls) out.push_back(answer_of(c, ask(request(c))));
+    for (const call& c : calls) out.push_back(answer_of(c, ask(request_of(c))));
     return out;
   }
 
  private:
-  static nlohmann::json request(const call& c) {
-    const operator_info& o = info(c.id);
-    nlohmann::json args = nlohmann::json::array();
-    for (int a = 0; a < o.arguments; ++a)
-      args.push_back(std::vector<double>(c.x.begin() + a * o.width, c.x.begin() + (a + 1) * o.width));
-    nlohmann::json r = {{"op", o.name}, {"args", args}};
-    if (o.moded) r["mode"] = to_string(c.mode);
-    return r;
-  }
-
   answer answer_of(const call& c, const nlohmann::json& reply) const {
     const operator_info& o = info(c.id);
     answer a;
@@ -149,7 +139,7 @@ class program final : public implementation {
       return a;
     }
     auto bad = [&](const std::string& why) {
-      return error("the program " + command_ + " answered " + reply.dump() + " to " + request(c).dump() + ": " + why);
+      return error("the program " + command_ + " answered " + reply.dump() + " to " + request_of(c).dump() + ": " + why);
     };
     if (!reply.contains("value")) throw bad("expected {\"value\": ...} or {\"undefined\": \"why\"}");
     nlohmann::json v = reply["value"];
@@ -165,7 +155,7 @@ class program final : public implementation {
     return a;
   }
 
-  nlohmann::json ask(const nlohmann::json& message) {
+  nlohmann::json ask(const nlohmann::ordered_json& message) {
     std::string const line = message.dump() + "\n";
     for (std::size_t sent = 0; sent < line.size();) {
       ssize_t const n = ::write(in_, line.data() + sent, line.size() - sent);
@@ -215,6 +205,16 @@ class program final : public implementation {
 };
 
 }  // namespace
+
+nlohmann::ordered_json request_of(const call& c) {
+  const operator_info& o = info(c.id);
+  nlohmann::ordered_json args = nlohmann::ordered_json::array();
+  for (int a = 0; a < o.arguments; ++a)
+    args.push_back(std::vector<double>(c.x.begin() + a * o.width, c.x.begin() + (a + 1) * o.width));
+  nlohmann::ordered_json r = {{"op", o.name}, {"args", args}};
+  if (o.moded) r["mode"] = to_string(c.mode);
+  return r;
+}
 
 std::unique_ptr<implementation> start_program(const std::string& command, double timeout_seconds) {
   auto p = std::make_unique<program>(command, timeout_seconds);
