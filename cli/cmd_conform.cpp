@@ -135,6 +135,18 @@ cf::call parse_at(const std::string& text, cf::op id, quat_mode mode) {
   return c;
 }
 
+/// The suites of `files` (every one of proofs/suites when none) under `impl`: exit 1 when an identity's trials differ.
+int suites_under(selected& impl, const std::vector<std::string>& files, std::size_t trials, std::uint64_t seed,
+                 std::ostream& out) {
+  proofs::loaded_suites const loaded = proofs::load_suites(proofs::suite_files(files, proofs_dirs()));
+  for (const auto& e : loaded.errors) std::cerr << lang::render(e.diagnostic);
+  if (!loaded.errors.empty()) return exit_bad_input;
+  auto const results = cf::run_suites(*impl.impl, loaded.suites, trials, seed);
+  write_suites_text(out, impl.name, results, trials);
+  bool const differs = std::any_of(results.begin(), results.end(), [](const auto& r) { return r.differs(); });
+  return differs ? exit_unexpected_verdict : exit_ok;
+}
+
 int list_adapters(std::ostream& out) {
   std::filesystem::path const dir = adapter_dir();
   for (const adapter& a : adapters) {
@@ -160,13 +172,7 @@ int conform_command(const conform_settings& s, std::ostream& out) {
   if (impls.empty()) throw error("name an implementation: --plugin LIB.so, --exec 'COMMAND' or --adapter NAME");
   if (s.under_suites) {
     if (impls.size() != 1) throw error("--suites runs the suites under one implementation");
-    proofs::loaded_suites const loaded = proofs::load_suites(proofs::suite_files(s.suites, proofs_dirs()));
-    for (const auto& e : loaded.errors) std::cerr << lang::render(e.diagnostic);
-    if (!loaded.errors.empty()) return exit_bad_input;
-    auto const results = cf::run_suites(*impls[0].impl, loaded.suites, s.trials, s.seed);
-    write_suites_text(out, impls[0].name, results, s.trials);
-    bool const differs = std::any_of(results.begin(), results.end(), [](const auto& r) { return r.differs(); });
-    return differs ? exit_unexpected_verdict : exit_ok;
+    return suites_under(impls[0], s.suites, s.trials, s.seed, out);
   }
   if (!s.at.empty()) {
     if (only.size() != 1 || impls.size() != 1) throw error("--at replays one call: give one implementation and one --op");
@@ -200,6 +206,17 @@ int conform_command(const conform_settings& s, std::ostream& out) {
 }
 
 }  // namespace
+
+int run_under_implementation(const std::string& impl, const std::vector<std::string>& files, std::size_t trials,
+                             std::uint64_t seed, std::ostream& out) {
+  conform_settings s;
+  bool const adapter = std::any_of(std::begin(adapters), std::end(adapters), [&](const auto& a) { return impl == a.name; });
+  if (adapter) s.adapter_names = {impl};
+  else if (impl.size() > 3 && impl.compare(impl.size() - 3, 3, ".so") == 0) s.plugins = {impl};
+  else s.programs = {impl};
+  std::vector<selected> impls = select_implementations(s);
+  return suites_under(impls[0], files, trials, seed, out);
+}
 
 action add_conform_command(CLI::App& app) {
   auto s = std::make_shared<conform_settings>();

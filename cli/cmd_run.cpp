@@ -38,6 +38,7 @@ struct run_settings : engine_settings {
   std::string baseline, write_baseline;
   bool last_failed = false;
   std::string replay;
+  std::string impl;  ///< `--impl`: the suites under a user's implementation (cli/cmd_conform.cpp)
 };
 
 /// The `n` slowest of `results`, slowest first, as pytest's --durations lists them.
@@ -58,6 +59,7 @@ int run_command(const run_settings& s) {
   std::ostream& out = std::cout;
   std::ostream& err = std::cerr;
   proofs::run_options options = decision_options(s);
+  if (!s.impl.empty()) return run_under_implementation(s.impl, s.files, s.trials, options.seed, out);
   if (!s.replay.empty()) options.replay = s.replay;
   options.exit_first = s.exit_first;
   proofs::shard const part = proofs::parse_shard(s.shard);
@@ -259,6 +261,11 @@ action add_run_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("run", "Decide every identity of the suites and report the verdicts");
   add_engine_options(*cmd, *s);
   add_variant_option(*cmd, s->variant);
+  cmd->add_option("--impl", s->impl,
+                  "Run the suites' trials with a user's implementation of the operators in place of the reference's: "
+                  "a plugin (LIB.so), a shipped adapter (eigen, boost, sympy) or a program's command line, as "
+                  "`conform --suites` does (docs/conform.md)")
+      ->type_name("IMPL");
   cmd->add_option("--shard", s->shard, "Decide the I-th of N stable parts of the selected identities (1-based)")
       ->type_name("I/N")
       ->capture_default_str();

@@ -4,6 +4,7 @@
 // becomes a message and exit status 2.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <iosfwd>
 #include <string>
@@ -43,6 +44,11 @@ action add_matrix_command(CLI::App& app);    // cli/cmd_matrix.cpp
 action add_classify_command(CLI::App& app);  // cli/cmd_classify.cpp
 action add_repl_command(CLI::App& app);      // cli/cmd_repl.cpp
 action add_conform_command(CLI::App& app);   // cli/cmd_conform.cpp
+
+/// `run --impl IMPL FILES`, which is `conform --suites FILES` under IMPL: a plugin (a path ending in .so), an
+/// adapter's name, or else a program's command line (cli/cmd_conform.cpp).
+int run_under_implementation(const std::string& impl, const std::vector<std::string>& files, std::size_t trials,
+                             std::uint64_t seed, std::ostream& out);
 
 struct limit_settings;  // cli/option_checks.hpp
 

@@ -121,6 +121,10 @@ suites)
     conform --plugin "$plugins/conform-sign.so" --suites "$src/proofs/suites/cb.mcv"
   expect 1 ": 15 as with the reference, 1 differ$" conform --plugin "$plugins/conform-sign.so" --suites "$src/proofs/suites/cb.mcv"
   expect 2 "runs the suites under one implementation" conform --plugin "$plugins/conform-good.so" --adapter eigen --suites
+  # run --impl is the same, by the run command: a plugin, an adapter or a program.
+  expect 1 "^  cb.transform  FAILS with .*conform-sign.so" run --impl "$plugins/conform-sign.so" "$src/proofs/suites/cb.mcv"
+  expect 0 ": 16 as with the reference, 0 differ$" run --impl "$program" "$src/proofs/suites/cb.mcv" --trials 50
+  expect 1 "under eigen: " run --impl eigen "$src/proofs/suites/rotation.mcv"
   ;;
 table)
   MATHC_PROGRESS=none bash "$src/tests/cli/doc_commands.sh" "$bin" "$src" "$src/docs/conform.md" || fail "docs/conform.md"
