@@ -17,9 +17,18 @@
 
 #include <CLI/CLI.hpp>
 
+#include <sys/mman.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
+#include <functional>
+#include <new>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -157,7 +166,6 @@ int list_adapters(std::ostream& out) {
 }
 
 int conform_command(const conform_settings& s, std::ostream& out) {
-  if (s.list) return list_adapters(out);
   std::vector<cf::op> only;
   for (const auto& name : s.ops) {
     auto const id = cf::operator_named(name);
@@ -205,6 +213,60 @@ int conform_command(const conform_settings& s, std::ostream& out) {
   return passed ? exit_ok : exit_unexpected_verdict;
 }
 
+/// `body` run in a child process, its plugins' activity in memory shared with this one: a plugin that crashes
+/// is reported with the function it was in, one whose call has not returned for `timeout` seconds is stopped
+/// and reported likewise, each an error, exit status 2; otherwise the child's own exit status.
+int watched(const char* command, double timeout, const std::function<int()>& body) {
+  void* page = ::mmap(nullptr, sizeof(cf::plugin_activity), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+  if (page == MAP_FAILED) return body();  // no shared page: run unwatched rather than not at all
+  auto* activity = new (page) cf::plugin_activity;
+  std::cout.flush();
+  std::cerr.flush();
+  pid_t const child = ::fork();
+  if (child < 0) {
+    ::munmap(page, sizeof(cf::plugin_activity));
+    return body();
+  }
+  if (child == 0) {
+    cf::record_plugin_activity(activity);
+    int const code = guarded(command, std::cerr, body);
+    std::cout.flush();
+    std::cerr.flush();
+    ::_exit(code);
+  }
+  using clock = std::chrono::steady_clock;
+  std::uint64_t seen = ~std::uint64_t(0);
+  auto since = clock::now();
+  int status = 0;
+  // A poll of the child, 10 ms apart: what it waits for is the child's exit, or a plugin call past its timeout.
+  while (::waitpid(child, &status, WNOHANG) == 0) {
+    std::uint64_t const entered = activity->entered.load(), returned = activity->returned.load();
+    if (entered == returned || entered != seen) {
+      seen = entered == returned ? ~std::uint64_t(0) : entered;
+      since = clock::now();
+    } else if (std::chrono::duration<double>(clock::now() - since).count() > timeout) {
+      ::kill(child, SIGKILL);
+      ::waitpid(child, &status, 0);
+      std::cerr << "mathc-verify " << command << ": error: the plugin's " << activity->function
+                << " did not return within " << timeout << " s (--timeout); it was stopped\n";
+      ::munmap(page, sizeof(cf::plugin_activity));
+      return exit_bad_input;
+    }
+    ::usleep(10000);
+  }
+  std::string const function = activity->function;
+  bool const inside = activity->entered.load() != activity->returned.load();
+  ::munmap(page, sizeof(cf::plugin_activity));
+  if (WIFSIGNALED(status)) {
+    int const signal = WTERMSIG(status);
+    if (signal == SIGINT || signal == SIGTERM) return signal_status(signal);
+    std::cerr << "mathc-verify " << command << ": error: the implementation crashed (signal " << signal << ", "
+              << ::strsignal(signal) << ")" << (inside ? " in the plugin's " + function : std::string()) << "\n";
+    return exit_bad_input;
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : exit_bad_input;
+}
+
 }  // namespace
 
 int run_under_implementation(const std::string& impl, const std::vector<std::string>& files, std::size_t trials,
@@ -214,8 +276,10 @@ int run_under_implementation(const std::string& impl, const std::vector<std::str
   if (adapter) s.adapter_names = {impl};
   else if (impl.size() > 3 && impl.compare(impl.size() - 3, 3, ".so") == 0) s.plugins = {impl};
   else s.programs = {impl};
-  std::vector<selected> impls = select_implementations(s);
-  return suites_under(impls[0], files, trials, seed, out);
+  return watched("run", s.timeout, [&] {
+    std::vector<selected> impls = select_implementations(s);
+    return suites_under(impls[0], files, trials, seed, out);
+  });
 }
 
 action add_conform_command(CLI::App& app) {
@@ -244,7 +308,7 @@ action add_conform_command(CLI::App& app) {
   cmd->add_option("--ulps", s->ulps, "The tolerance: each component within ULPS * 2^-52 * the operation's scale")
       ->check(positive_check())
       ->capture_default_str();
-  cmd->add_option("--timeout", s->timeout, "Seconds a program may take to answer one request")
+  cmd->add_option("--timeout", s->timeout, "Seconds a program may take to answer a request, a plugin to return")
       ->check(seconds_check())
       ->capture_default_str();
   auto* suites = cmd->add_option("--suites", s->suites,
@@ -269,7 +333,8 @@ action add_conform_command(CLI::App& app) {
   return [s, suites] {
     s->under_suites = suites->count() > 0;
     std::erase(s->suites, std::string());  // what CLI11 stores for `--suites` without files
-    return conform_command(*s, std::cout);
+    if (s->list) return list_adapters(std::cout);
+    return watched("conform", s->timeout, [s] { return conform_command(*s, std::cout); });
   };
 }
 

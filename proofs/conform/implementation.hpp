@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <atomic>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -34,6 +36,18 @@ class implementation {
 /// A call as the line protocol asks it, {"op": "hamilton", "args": [[...], [...]]} with "mode" where the operator
 /// has one; the JSON report writes calls the same way.
 nlohmann::ordered_json request_of(const call& c);
+
+/// What the plugins are doing, for a process that watches this one from outside (`conform` runs a plugin in a
+/// child it watches, so that a plugin that crashes or never returns is reported, not fatal): the function it is
+/// in, and counts of calls into plugins begun and ended.
+struct plugin_activity {
+  std::atomic<std::uint64_t> entered{0}, returned{0};
+  char function[32] = {};
+};
+
+/// Where load_plugin()'s plugins record their activity from now on (memory shared with the watcher); null for
+/// nowhere, the default.
+void record_plugin_activity(plugin_activity* where);
 
 /// The shared library at `path`, with the mathc_* functions it exports. A library that does not load, or exports
 /// none of them, is a mathc::error of kind file.

@@ -8,6 +8,7 @@
 #include <dlfcn.h>
 
 #include <array>
+#include <cstdio>
 #include <filesystem>
 
 namespace mathc::proofs::conform {
@@ -28,6 +29,23 @@ struct entry {
 };
 
 int mode_number(quat_mode m) { return m == quat_mode::dual ? 1 : 0; }
+
+plugin_activity* activity = nullptr;
+
+/// A call into the plugin, recorded around it for a watcher.
+class entering {
+ public:
+  entering(const char* name, bool batched) {
+    if (!activity) return;
+    std::snprintf(activity->function, sizeof activity->function, "mathc_%s%s", name, batched ? "_n" : "");
+    activity->entered.fetch_add(1);
+  }
+  ~entering() {
+    if (activity) activity->returned.fetch_add(1);
+  }
+  entering(const entering&) = delete;
+  entering& operator=(const entering&) = delete;
+};
 
 class plugin final : public implementation {
  public:
@@ -80,12 +98,14 @@ class plugin final : public implementation {
     const entry& e = entries_[static_cast<std::size_t>(id)];
     int const m = mode_number(mode);
     if (void* f = e.batched) {
+      entering const in(o.name, true);
       if (o.moded && o.arguments == 2) reinterpret_cast<binary_moded_n>(f)(n, a, b, m, r, status);
       else if (o.moded) reinterpret_cast<unary_moded_n>(f)(n, a, m, r, status);
       else if (o.arguments == 2) reinterpret_cast<binary_n>(f)(n, a, b, r, status);
       else reinterpret_cast<unary_n>(f)(n, a, r, status);
       return;
     }
+    entering const in(o.name, false);
     for (std::size_t t = 0; t < n; ++t) {
       const double* x = a + t * o.width;
       const double* y = b ? b + t * o.width : nullptr;
@@ -126,6 +146,8 @@ class plugin final : public implementation {
 };
 
 }  // namespace
+
+void record_plugin_activity(plugin_activity* where) { activity = where; }
 
 std::unique_ptr<implementation> load_plugin(const std::string& path) { return std::make_unique<plugin>(path); }
 

@@ -10,6 +10,8 @@
 #   adapters       --list-adapters names them; eigen and boost run and show their conventions
 #   suites         --suites: the suites under a correct plugin behave as with the reference; under a buggy one, the
 #                  identities that use its operator fail
+#   isolation      a plugin that crashes, or never returns, is an error naming its function, never conform's crash
+#                  or hang
 #   table          the table of docs/conform.md is what the tool prints (SymPy and Boost present)
 set -u
 bin=$(realpath "$1") plugins=$2 src=$3 case=$4
@@ -125,6 +127,15 @@ suites)
   expect 1 "^  cb.transform  FAILS with .*conform-sign.so" run --impl "$plugins/conform-sign.so" "$src/proofs/suites/cb.mcv"
   expect 0 ": 16 as with the reference, 0 differ$" run --impl "$program" "$src/proofs/suites/cb.mcv" --trials 50
   expect 1 "under eigen: " run --impl eigen "$src/proofs/suites/rotation.mcv"
+  ;;
+isolation)
+  expect 2 "^mathc-verify conform: error: the implementation crashed \(signal 11, Segmentation fault\) in the plugin's mathc_qinv$" \
+    conform --plugin "$plugins/conform-crash.so" --op qinv
+  expect 2 "^mathc-verify conform: error: the plugin's mathc_cb did not return within 1 s \(--timeout\); it was stopped$" \
+    conform --plugin "$plugins/conform-hang.so" --op cb --timeout 1
+  expect 2 "^mathc-verify run: error: the implementation crashed .* in the plugin's mathc_qinv$" \
+    run --impl "$plugins/conform-crash.so" "$src/proofs/suites/inverse.mcv"
+  expect 0 "^  agrees$" conform --plugin "$plugins/conform-crash.so" --op qinv --at '1 2 3 4'
   ;;
 table)
   MATHC_PROGRESS=none bash "$src/tests/cli/doc_commands.sh" "$bin" "$src" "$src/docs/conform.md" || fail "docs/conform.md"

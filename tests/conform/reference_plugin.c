@@ -6,6 +6,8 @@
  *   BUG_LARGE_K    hamilton drops a term once |b[3]|, the k component of the right factor, is above 1e6
  *   BUG_NULL       qinv(0) is 0 (status 0) instead of "undefined"
  *   BUG_ORDER      hamilton with the scalar stored last, (x, y, z, w), as Eigen stores it
+ *   BUG_CRASH      qinv(0) writes through a null pointer
+ *   BUG_HANG       cb never returns when both arguments' scalars are 0
  *   ONLY_HAMILTON  exports mathc_hamilton (and mathc_hamilton_n) and nothing else; with BUG_LARGE_K too, the
  *                  plugin of the issue: only the product, wrong only for large k
  */
@@ -70,6 +72,10 @@ static void cb4(const double* u, const double* v, double* r) {
 }
 
 int mathc_cb(const double a[4], const double b[4], double r[4]) {
+#ifdef BUG_HANG
+  for (volatile int spin = 1; spin && a[0] == 0 && b[0] == 0;) {
+  }
+#endif
   cb4(a, b, r);
   return 0;
 }
@@ -87,6 +93,9 @@ static int inverse4(const double* a, double* r, int cinv) {
     r[0] = r[1] = r[2] = r[3] = 0;
     return 0;
   }
+#endif
+#ifdef BUG_CRASH
+  if (s == 0) *(volatile int*)0 = 0;
 #endif
   if (s == 0) return 1;
   double u[4] = {a[0] / s, a[1] / s, a[2] / s, a[3] / s};
