@@ -87,13 +87,17 @@ const char* mismatch_name(cf::mismatch m) {
   return "";
 }
 
-std::string error_words(const cf::comparison& c, double ulps) {
+/// How far a wrong value is: "component 0 is 4.5e+15 eps*scale from the exact value, where the tolerance is 16".
+std::string distance_words(const cf::comparison& c, double ulps) {
   std::ostringstream s;
-  s << mismatch_words(c.what);
-  if (c.what == cf::mismatch::value)
-    s << ": component " << c.component << " is " << std::setprecision(3) << c.error
-      << " eps*scale from the exact value, where the tolerance is " << ulps;
+  s << "component " << c.component << " is " << std::setprecision(3) << c.error
+    << " eps*scale from the exact value, where the tolerance is " << ulps;
   return s.str();
+}
+
+std::string error_words(const cf::comparison& c, double ulps) {
+  if (c.what == cf::mismatch::value) return std::string(mismatch_words(c.what)) + ": " + distance_words(c, ulps);
+  return mismatch_words(c.what);
 }
 
 std::string call_text(const cf::call& c) {
@@ -110,8 +114,8 @@ nlohmann::ordered_json answer_json(const cf::answer& a, int width) {
 
 }  // namespace
 
-std::string conform_replay_command(const conform_run& run, const cf::operator_result& r) {
-  const cf::call& c = r.failure->shrunk;
+std::string conform_replay_command(const conform_run& run, const cf::operator_result& r, const cf::disagreement& d) {
+  const cf::call& c = d.shrunk;
   const cf::operator_info& o = cf::info(c.id);
   std::string at;
   for (int a = 0; a < o.arguments; ++a) {
@@ -132,25 +136,25 @@ void write_conform_text(std::ostream& out, const std::vector<conform_run>& runs)
         << rep.options.seed << ", tolerance " << rep.options.ulps << " eps*scale\n";
     for (const auto& r : rep.results) {
       ++tested;
-      failing += r.failure.has_value();
+      failing += !r.failures.empty();
       out << "  " << std::left << std::setw(20) << label(r) << std::setw(11)
-          << (r.failure ? "DISAGREES" : "agrees") << r.calls << " calls";
+          << (r.failures.empty() ? "agrees" : "DISAGREES") << r.calls << " calls";
       if (r.skipped) out << " (" << r.skipped << " skipped)";
       out << "; " << conventions(r);
       if (r.at_null) out << "; " << null_place(r) << ": " << null_words(r);
       out << "\n";
     }
-    for (const auto& r : rep.results) {
-      if (!r.failure) continue;
-      const cf::disagreement& d = *r.failure;
-      int const width = cf::info(r.id).result_width;
-      out << "\n" << label(r) << ": " << d.count << " of " << r.calls << " calls disagree; the simplest, shrunk:\n"
-          << "  " << call_text(d.shrunk) << "\n"
-          << "  implementation  " << values(d.got, width) << "\n"
-          << "  reference       " << values(d.how.reference, width) << "\n"
-          << "  " << error_words(d.how, rep.options.ulps) << "\n"
-          << "  replay: " << conform_replay_command(run, r) << "\n";
-    }
+    for (const auto& r : rep.results)
+      for (const cf::disagreement& d : r.failures) {
+        int const width = cf::info(r.id).result_width;
+        out << "\n" << label(r) << ": " << d.count << " of " << r.calls << " calls: " << mismatch_words(d.how.what)
+            << "; the simplest, shrunk:\n"
+            << "  " << call_text(d.shrunk) << "\n"
+            << "  implementation  " << values(d.got, width) << "\n"
+            << "  reference       " << values(d.how.reference, width) << "\n";
+        if (d.how.what == cf::mismatch::value) out << "  " << distance_words(d.how, rep.options.ulps) << "\n";
+        out << "  replay: " << conform_replay_command(run, r, d) << "\n";
+      }
     if (!rep.missing.empty()) {
       out << "not provided:";
       for (cf::op m : rep.missing) out << " " << cf::info(m).name;
@@ -173,29 +177,27 @@ void write_conform_json(std::ostream& out, const std::vector<conform_run>& runs)
         for (cf::storage s : c.storages) st.push_back(s == cf::storage::scalar_first ? "wxyz" : "xyzw");
         conv.push_back({{"formula", c.formula}, {"storage", st}});
       }
-      nlohmann::ordered_json failure = nullptr;
-      if (r.failure) {
-        const cf::disagreement& d = *r.failure;
-        failure = {{"count", d.count},
-                   {"found", cf::request_of(d.found)},
-                   {"shrunk", cf::request_of(d.shrunk)},
-                   {"implementation", answer_json(d.got, width)},
-                   {"reference", answer_json(d.how.reference, width)},
-                   {"mismatch", mismatch_name(d.how.what)},
-                   {"component", d.how.component >= 0 ? nlohmann::ordered_json(d.how.component) : nullptr},
-                   {"error", d.how.what == cf::mismatch::value && std::isfinite(d.how.error)
-                                 ? nlohmann::ordered_json(d.how.error) : nullptr},
-                   {"replay", conform_replay_command(run, r)}};
-      }
+      nlohmann::ordered_json failures = nlohmann::ordered_json::array();
+      for (const cf::disagreement& d : r.failures)
+        failures.push_back({{"count", d.count},
+                            {"found", cf::request_of(d.found)},
+                            {"shrunk", cf::request_of(d.shrunk)},
+                            {"implementation", answer_json(d.got, width)},
+                            {"reference", answer_json(d.how.reference, width)},
+                            {"mismatch", mismatch_name(d.how.what)},
+                            {"component", d.how.component >= 0 ? nlohmann::ordered_json(d.how.component) : nullptr},
+                            {"error", d.how.what == cf::mismatch::value && std::isfinite(d.how.error)
+                                          ? nlohmann::ordered_json(d.how.error) : nullptr},
+                            {"replay", conform_replay_command(run, r, d)}});
       ops.push_back({{"op", cf::info(r.id).name},
                      {"mode", r.mode ? nlohmann::ordered_json(to_string(*r.mode)) : nullptr},
-                     {"agrees", !r.failure},
+                     {"agrees", r.failures.empty()},
                      {"calls", r.calls},
                      {"agreed", r.agreed},
                      {"skipped", r.skipped},
                      {"conventions", conv},
                      {"at_null", r.at_null ? nlohmann::ordered_json(null_words(r)) : nullptr},
-                     {"failure", failure}});
+                     {"failures", failures}});
     }
     nlohmann::ordered_json missing = nlohmann::ordered_json::array();
     for (cf::op m : rep.missing) missing.push_back(cf::info(m).name);
@@ -214,28 +216,31 @@ void write_conform_json(std::ostream& out, const std::vector<conform_run>& runs)
 void write_conform_junit(std::ostream& out, const std::vector<conform_run>& runs) {
   std::size_t tests = 0, failures = 0;
   for (const auto& run : runs)
-    for (const auto& r : run.report.results) ++tests, failures += r.failure.has_value();
+    for (const auto& r : run.report.results) ++tests, failures += !r.failures.empty();
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
       << "<testsuites name=\"mathc-verify conform\" tests=\"" << tests << "\" failures=\"" << failures << "\">\n";
   for (const auto& run : runs) {
     const cf::conform_report& rep = run.report;
     std::size_t f = 0;
-    for (const auto& r : rep.results) f += r.failure.has_value();
+    for (const auto& r : rep.results) f += !r.failures.empty();
     out << "  <testsuite name=\"" << xml_escape(rep.implementation, true) << "\" tests=\"" << rep.results.size()
         << "\" failures=\"" << f << "\" errors=\"0\">\n";
     for (const auto& r : rep.results) {
       out << "    <testcase classname=\"conform\" name=\"" << xml_escape(label(r), true) << "\"";
-      if (!r.failure) {
+      if (r.failures.empty()) {
         out << "/>\n";
         continue;
       }
-      const cf::disagreement& d = *r.failure;
       int const width = cf::info(r.id).result_width;
-      std::string const text = call_text(d.shrunk) + "\nimplementation  " + values(d.got, width) +
-                               "\nreference       " + values(d.how.reference, width) + "\nreplay: " +
-                               conform_replay_command(run, r);
-      out << ">\n      <failure message=\"" << xml_escape(error_words(d.how, rep.options.ulps), true) << "\">"
-          << xml_escape(text) << "</failure>\n    </testcase>\n";
+      out << ">\n";
+      for (const cf::disagreement& d : r.failures) {
+        std::string const text = call_text(d.shrunk) + "\nimplementation  " + values(d.got, width) +
+                                 "\nreference       " + values(d.how.reference, width) + "\nreplay: " +
+                                 conform_replay_command(run, r, d);
+        out << "      <failure message=\"" << xml_escape(error_words(d.how, rep.options.ulps), true) << "\">"
+            << xml_escape(text) << "</failure>\n";
+      }
+      out << "    </testcase>\n";
     }
     out << "  </testsuite>\n";
   }
@@ -269,8 +274,12 @@ void write_conform_table(std::ostream& out, const std::vector<conform_run>& runs
       }
       out << " " << conventions(*it);
       if (it->at_null) out << "; " << null_place(*it) << ": " << null_words(*it);
-      if (it->failure) out << "; **disagrees**: " << call_text(it->failure->shrunk) << " is " << values(it->failure->got, cf::info(it->id).result_width);
-      else out << "; agrees";
+      if (it->failures.empty()) out << "; agrees";
+      for (std::size_t k = 0; k < it->failures.size(); ++k) {
+        const cf::disagreement& d = it->failures[k];
+        out << (k ? ", " : "; **disagrees**: ") << call_text(d.shrunk) << " is "
+            << values(d.got, cf::info(it->id).result_width);
+      }
       out << " |";
     }
     out << "\n";

@@ -35,6 +35,7 @@ void write_suites_text(std::ostream& out, const std::string& name,
 void write_replay(std::ostream& out, const proofs::conform::call& c, const proofs::conform::replayed& r, double ulps);
 
 /// The replay line of a disagreement: `mathc-verify conform --plugin ./lib.so --op hamilton --at '...'`.
-std::string conform_replay_command(const conform_run& run, const proofs::conform::operator_result& r);
+std::string conform_replay_command(const conform_run& run, const proofs::conform::operator_result& r,
+                                   const proofs::conform::disagreement& d);
 
 }  // namespace mathc::cli

@@ -6,6 +6,7 @@
 #include "proofs/conform/shrink.hpp"
 
 #include <algorithm>
+#include <map>
 #include <cmath>
 
 namespace mathc::proofs::conform {
@@ -58,23 +59,31 @@ operator_result test_operator(implementation& impl, op id, std::optional<quat_mo
   std::vector<call> const calls = inputs_for(id, m, options.random, options.seed);
   std::vector<answer> const got = impl.evaluate(calls);
   out.calls = calls.size();
-  std::vector<std::size_t> failing;
+  // The failing calls by kind of mismatch: each kind is shrunk on its own, so that a plugin wrong at 0 and at
+  // large magnitudes shows both.
+  std::map<mismatch, std::vector<std::size_t>> failing;
   for (std::size_t t = 0; t < calls.size(); ++t) {
     comparison const c = compare(calls[t], got[t], options.ulps);
     if (c.what == mismatch::skipped) ++out.skipped;
-    else if (fails(c.what)) failing.push_back(t);
+    else if (fails(c.what)) failing[c.what].push_back(t);
     else ++out.agreed;
   }
-  if (!failing.empty()) {
+  for (const auto& [kind, indices] : failing) {
     // The simplest failing call is shrunk: the edge cases and small integers come first.
-    std::size_t const first = *std::min_element(failing.begin(), failing.end(), [&](std::size_t a, std::size_t b) {
+    std::size_t const first = *std::min_element(indices.begin(), indices.end(), [&](std::size_t a, std::size_t b) {
       return call_complexity(calls[a]) < call_complexity(calls[b]);
     });
-    auto still_fails = [&](const call& c) { return fails(compare(c, impl.evaluate({c})[0], options.ulps).what); };
+    auto still_fails = [&, kind = kind](const call& c) {
+      return compare(c, impl.evaluate({c})[0], options.ulps).what == kind;
+    };
     call const small = shrink(calls[first], still_fails);
     answer const at = impl.evaluate({small})[0];
-    out.failure = disagreement{calls[first], small, at, compare(small, at, options.ulps), failing.size()};
+    out.failures.push_back({calls[first], small, at, compare(small, at, options.ulps), indices.size()});
   }
+  // The simplest of them first: the one a report shows when it shows one.
+  std::stable_sort(out.failures.begin(), out.failures.end(), [](const disagreement& a, const disagreement& b) {
+    return call_complexity(a.shrunk) < call_complexity(b.shrunk);
+  });
   // The random calls alone: the edge cases include the ones where conventions cannot be told apart.
   std::size_t const edges = calls.size() - options.random;
   std::vector<call> const random(calls.begin() + static_cast<long>(edges), calls.end());
@@ -107,7 +116,7 @@ void implementation::evaluate_arrays(op id, quat_mode mode, std::size_t n, const
 }
 
 bool conform_report::passed() const {
-  return std::none_of(results.begin(), results.end(), [](const operator_result& r) { return r.failure.has_value(); });
+  return std::none_of(results.begin(), results.end(), [](const operator_result& r) { return !r.failures.empty(); });
 }
 
 conform_report conform(implementation& impl, const conform_options& options) {

@@ -28,7 +28,7 @@ struct disagreement {
   call found, shrunk;
   answer got;            ///< the implementation's answer at `shrunk`
   comparison how;        ///< at `shrunk`
-  std::size_t count = 0; ///< how many of the calls disagreed
+  std::size_t count = 0; ///< how many of the calls disagreed in this way (how.what)
 };
 
 /// A reading the implementation agrees with at every random call.
@@ -41,7 +41,9 @@ struct operator_result {
   op id = op::hamilton;
   std::optional<quat_mode> mode;  ///< for an operator whose meaning depends on it
   std::size_t calls = 0, agreed = 0, skipped = 0;
-  std::optional<disagreement> failure;
+  /// One disagreement for each kind of mismatch found (a wrong value, a value at a null element, ...), the
+  /// simplest first; empty when the operator agrees.
+  std::vector<disagreement> failures;
   std::vector<convention> conventions;       ///< empty: it follows none of the candidate readings
   std::optional<null_behaviour> at_null;     ///< for an operator with null elements
   std::optional<answer> null_answer;

@@ -84,10 +84,11 @@ i = d["implementations"][0]
 ops = {o["op"]: o for o in i["operators"]}
 h = ops["hamilton"]
 assert not i["passed"] and not h["agrees"] and ops["conj"]["agrees"], i
-assert h["failure"]["mismatch"] == "value" and h["failure"]["component"] == 2, h["failure"]
-assert all(abs(x) <= 1 for a in h["failure"]["shrunk"]["args"] for x in a), h["failure"]["shrunk"]
-assert h["failure"]["replay"].startswith("mathc-verify conform --plugin "), h["failure"]["replay"]
-assert ops["conj"]["failure"] is None and ops["conj"]["conventions"][0]["storage"] == ["wxyz"]
+f = h["failures"][0]
+assert len(h["failures"]) == 1 and f["mismatch"] == "value" and f["component"] == 2, h["failures"]
+assert all(abs(x) <= 1 for a in f["shrunk"]["args"] for x in a), f["shrunk"]
+assert f["replay"].startswith("mathc-verify conform --plugin "), f["replay"]
+assert ops["conj"]["failures"] == [] and ops["conj"]["conventions"][0]["storage"] == ["wxyz"]
 print("ok")' 2>&1)
   [ "$checked" = ok ] || fail "JSON: $checked"
   junit=$("$bin" conform --plugin "$plugins/conform-sign.so" --op hamilton,conj --format junit)

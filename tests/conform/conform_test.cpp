@@ -50,7 +50,7 @@ TEST_CASE("a correct plugin of every operator conforms, in both modes", "[confor
   CHECK(r.results.size() == 15);  // 12 operators, chamilton, ccb and cqinv in two modes
   for (const auto& x : r.results) {
     INFO(cf::info(x.id).name);
-    CHECK_FALSE(x.failure);
+    CHECK(x.failures.empty());
     CHECK(x.agreed + x.skipped == x.calls);
   }
   const auto& h = result_of(r, cf::op::hamilton);
@@ -67,16 +67,16 @@ TEST_CASE("a sign error in one component is caught and shrunk to units", "[confo
   auto impl = cf::load_plugin(plugin("sign"));
   cf::conform_report const r = run(*impl, {cf::op::hamilton});
   const auto& h = result_of(r, cf::op::hamilton);
-  REQUIRE(h.failure);
+  REQUIRE(h.failures.size() == 1);
   CHECK_FALSE(r.passed());
-  CHECK(h.failure->how.what == cf::mismatch::value);
-  CHECK(h.failure->how.component == 2);
+  CHECK(h.failures[0].how.what == cf::mismatch::value);
+  CHECK(h.failures[0].how.component == 2);
   // The wrong term is u3*v1: the shrunk call is k ^ i, whose j component is 1 where the plugin gives -1.
-  const cf::call& c = h.failure->shrunk;
+  const cf::call& c = h.failures[0].shrunk;
   CHECK(small_integers(c, 1));
   CHECK(c.x[3] != 0);
   CHECK(c.x[5] != 0);
-  CHECK(h.failure->got.value[2] == -h.failure->how.reference.value[2]);
+  CHECK(h.failures[0].got.value[2] == -h.failures[0].how.reference.value[2]);
   CHECK(h.conventions.empty());  // no candidate reading explains it
 }
 
@@ -84,26 +84,26 @@ TEST_CASE("a bug only for large k components is shrunk to the smallest such comp
   auto impl = cf::load_plugin(plugin("large_k"));
   cf::conform_report const r = run(*impl, {cf::op::hamilton});
   const auto& h = result_of(r, cf::op::hamilton);
-  REQUIRE(h.failure);
-  const cf::call& c = h.failure->shrunk;
+  REQUIRE(h.failures.size() == 1);
+  const cf::call& c = h.failures[0].shrunk;
   // The bug needs |b[3]| > 1e6 and drops u3*v3 from the scalar: 2e6, the first 1, 2 or 5 times a power of ten
   // above the threshold, and a 1 in u3.
   CHECK(c.x[4 + 3] == 2e6);
   CHECK(std::abs(c.x[3]) == 1);
   for (int k : {0, 1, 2, 4, 5, 6}) CHECK(c.x[k] == 0);
-  CHECK(h.failure->how.component == 0);
-  CHECK(h.failure->count < h.calls / 2);
+  CHECK(h.failures[0].how.component == 0);
+  CHECK(h.failures[0].count < h.calls / 2);
 }
 
 TEST_CASE("a value where the reference is undefined is a disagreement", "[conform]") {
   auto impl = cf::load_plugin(plugin("null"));
   cf::conform_report const r = run(*impl, {cf::op::qinv, cf::op::cinv});
   const auto& q = result_of(r, cf::op::qinv);
-  REQUIRE(q.failure);
-  CHECK(q.failure->how.what == cf::mismatch::value_at_null);
-  CHECK(small_integers(q.failure->shrunk, 0));  // qinv([0 0 0 0])
+  REQUIRE(q.failures.size() == 1);
+  CHECK(q.failures[0].how.what == cf::mismatch::value_at_null);
+  CHECK(small_integers(q.failures[0].shrunk, 0));  // qinv([0 0 0 0])
   CHECK(q.at_null == cf::null_behaviour::zero);
-  CHECK_FALSE(result_of(r, cf::op::cinv).failure);
+  CHECK(result_of(r, cf::op::cinv).failures.empty());
   CHECK(result_of(r, cf::op::cinv).at_null == cf::null_behaviour::undefined);
 }
 
@@ -111,8 +111,8 @@ TEST_CASE("a component-order swap is caught, and the table names the order", "[c
   auto impl = cf::load_plugin(plugin("order"));
   cf::conform_report const r = run(*impl, {cf::op::hamilton});
   const auto& h = result_of(r, cf::op::hamilton);
-  REQUIRE(h.failure);
-  CHECK(small_integers(h.failure->shrunk, 1));
+  REQUIRE(h.failures.size() == 1);
+  CHECK(small_integers(h.failures[0].shrunk, 1));
   REQUIRE(h.conventions.size() == 1);
   CHECK(h.conventions[0].formula == "U^V (ij = k)");
   CHECK(h.conventions[0].storages == std::vector<cf::storage>{cf::storage::scalar_last});
@@ -152,9 +152,9 @@ TEST_CASE("a program of the line protocol is held to the same reference", "[conf
     o.random = 100;
     o.only = {cf::op::hamilton};
     cf::conform_report const r = cf::conform(*impl, o);
-    REQUIRE(r.results[0].failure);
-    CHECK(r.results[0].failure->how.component == 1);
-    CHECK(small_integers(r.results[0].failure->shrunk, 1));
+    REQUIRE_FALSE(r.results[0].failures.empty());
+    CHECK(r.results[0].failures[0].how.component == 1);
+    CHECK(small_integers(r.results[0].failures[0].shrunk, 1));
   }
 }
 

@@ -4,7 +4,10 @@
 # product and the inverse, in floats. BUG: "wrong" flips the sign of the product's i component; "silent" answers
 # the first request and then nothing; "garbage" answers a line that is not JSON; "exit" exits after the first.
 import json
+import signal
 import sys
+
+signal.signal(signal.SIGPIPE, signal.SIG_DFL)  # conform may stop reading: end quietly, as a C program would
 
 bug = sys.argv[1] if len(sys.argv) > 1 else ""
 
