@@ -6,14 +6,14 @@
 #include "cli/conform_report.hpp"
 #include "cli/option_checks.hpp"
 #include "cli/report.hpp"
+#include "cli/run_options.hpp"
 
+#include "core/lang/diagnostic.hpp"
 #include "core/lang/error.hpp"
 #include "proofs/conform/conform.hpp"
 #include "proofs/conform/storage.hpp"
 #include "proofs/conform/suites.hpp"
 #include "proofs/identity/select.hpp"
-#include "cli/run_options.hpp"
-#include "core/lang/diagnostic.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -28,10 +28,10 @@
 #include <cstring>
 #include <filesystem>
 #include <functional>
-#include <new>
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <new>
 #include <sstream>
 
 namespace mathc::cli {

@@ -6,8 +6,8 @@
 #include "proofs/conform/shrink.hpp"
 
 #include <algorithm>
-#include <map>
 #include <cmath>
+#include <map>
 
 namespace mathc::proofs::conform {
 namespace {
