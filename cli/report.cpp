@@ -258,6 +258,31 @@ std::string case_text(const report& rep, const result& r) {
 
 }  // namespace
 
+/// Every identity whose verdict is not the expected one, named again after the report, a line each with its
+/// reason cut to fit 100 columns, as pytest's "short test summary info": the one place to look in a long run.
+/// Not after a report of one identity, which is its own summary.
+void write_failures(std::ostream& out, const std::vector<result>& results, bool colour) {
+  constexpr std::size_t width = 100;
+  if (results.size() < 2) return;
+  bool any = false;
+  for (const auto& r : results) {
+    if (r.ok()) continue;
+    if (!any) out << paint("unexpected:", ansi::bold_red, colour) << "\n";
+    any = true;
+    std::string line = "  " + qualified_name(r) + "  " + to_string(r.got) + " (expected " + to_string(r.expected) + ")";
+    std::string detail = lang::printable(evidence_detail(r));
+    detail = detail.substr(0, detail.find('\n'));
+    if (!detail.empty()) line += ": " + detail;
+    // Cut at a character, not inside one: a UTF-8 continuation byte is 10xxxxxx.
+    if (line.size() > width) {
+      std::size_t cut = width - 3;
+      while (cut > 0 && (static_cast<unsigned char>(line[cut]) & 0xC0) == 0x80) --cut;
+      line = line.substr(0, cut) + "...";
+    }
+    out << line << "\n";
+  }
+}
+
 // -------------------------------------------------------------------------------------------------------------------
 
 void write_text(std::ostream& out, const report& rep, bool colour) {
@@ -287,6 +312,7 @@ void write_text(std::ostream& out, const report& rep, bool colour) {
     if (!replay.empty()) out << "    replay: " << replay << "\n";
   }
   if (rep.baseline) write_baseline_text(out, *rep.baseline, colour);
+  write_failures(out, rep.results, colour);
 
   summary const s = summarize(rep.results);
   std::string line = std::to_string(s.total) + " identities: ";
