@@ -39,6 +39,7 @@ struct run_settings : engine_settings {
   bool last_failed = false;
   std::string replay;
   std::string impl;  ///< `--impl`: the suites under a user's implementation (cli/cmd_conform.cpp)
+  bool strict = false;
 };
 
 /// The `n` slowest of `results`, slowest first, as pytest's --durations lists them.
@@ -62,6 +63,7 @@ int run_command(const run_settings& s) {
   if (!s.impl.empty()) return run_under_implementation(s.impl, s.files, s.trials, options.seed, out);
   if (!s.replay.empty()) options.replay = s.replay;
   options.exit_first = s.exit_first;
+  options.strict = s.strict;
   proofs::shard const part = proofs::parse_shard(s.shard);
   auto const format = *cli::parse_report_format(s.format);  // CLI11 checked it
 
@@ -261,6 +263,9 @@ action add_run_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("run", "Decide every identity of the suites and report the verdicts");
   add_engine_options(*cmd, *s);
   add_variant_option(*cmd, s->variant);
+  cmd->add_flag("--strict", s->strict,
+                "An identity expected to hold must be proved: a numeric verdict (no counterexample, no proof) is "
+                "unexpected");
   cmd->add_option("--impl", s->impl,
                   "Run the suites' trials with a user's implementation of the operators in place of the reference's: "
                   "a plugin (LIB.so), a shipped adapter (eigen, boost, sympy) or a program's command line, as "

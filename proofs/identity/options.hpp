@@ -21,6 +21,8 @@ struct run_options {
   double max_terms = 100'000;
   /// Stop at the first identity whose verdict is not the expected one (`-x`): run() returns what was decided.
   bool exit_first = false;
+  /// `--strict`: each result is marked so, and a `numeric` verdict of a `holds` identity is then unexpected.
+  bool strict = false;
 };
 
 }  // namespace mathc::proofs

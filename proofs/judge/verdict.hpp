@@ -53,7 +53,10 @@ struct result {
   /// For an error at a node of the identity (a shape mismatch, an undefined call): the message at its place.
   std::optional<lang::diagnostic> diagnostic;
 
-  bool ok() const { return meets(got, expected); }
+  /// `run --strict`: a `holds` identity must be proved; `numeric`, no counterexample and no proof, does not meet it.
+  bool strict = false;
+
+  bool ok() const { return meets(got, expected) && !(strict && got == verdict::numeric); }
   /// The first step of kind S, if any.
   template <class S>
   const S* find_step() const {

@@ -76,6 +76,7 @@ void schedule::stopped(const assignment& a, std::optional<result> provisional, c
 }
 
 void schedule::finish(std::size_t index, result r) {
+  r.strict = options_.strict;
   running_follow_ups_.erase(std::remove_if(running_follow_ups_.begin(), running_follow_ups_.end(),
                                            [&](const follow_up& f) { return f.index == index; }),
                             running_follow_ups_.end());

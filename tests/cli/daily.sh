@@ -3,6 +3,8 @@
 # tests/cli/daily.sh BINARY CASE: what a run tells a person at a glance, through the real binary.
 #   failure_summary  a report of several identities names each unexpected one again before its last line, a
 #                    line each of at most 100 columns; a report of one identity, or of none unexpected, does not
+#   strict           --strict: a `holds` identity decided `numeric` (no counterexample, no proof) is unexpected, in the
+#                    text, the exit status, JUnit and JSON; a proved one is not
 set -u
 bin=$(realpath "$1") case=$2
 failures=0
@@ -36,6 +38,20 @@ failure_summary)
   printf 'suite ok\nvars U : quat\nholds a: U*x0 == U*x0\nfails b: U^U == x0\n' >ok.mcv
   fine=$("$bin" run ok.mcv 2>&1)
   case $fine in *"unexpected:"*) fail "a report with nothing unexpected has a summary: $fine" ;; esac
+  ;;
+strict)
+  printf 'suite s\nvars k : real\nholds root: k == 0 given sqrt(k) == -k\nholds easy: k + k == 2*k\n' >s.mcv
+  "$bin" run s.mcv >/dev/null 2>&1 || fail "without --strict a numeric verdict passes"
+  out=$("$bin" run s.mcv --strict 2>&1)
+  [ $? = 1 ] || fail "--strict does not fail the run: $out"
+  case $out in *"s.root  numeric  no counterexample"*"UNEXPECTED (expected holds)"*) ;; *) fail "text: $out" ;; esac
+  case $out in *"  s.root  numeric (expected holds)"*) ;; *) fail "summary: $out" ;; esac
+  case $out in *"2 identities: 1 ok, 1 unexpected, 0 errors (1 unproved)"*) ;; *) fail "count: $out" ;; esac
+  [ "$("$bin" run s.mcv --strict --format junit 2>/dev/null | grep -c '<failure')" = 1 ] || fail "JUnit: not one failure"
+  ok=$("$bin" run s.mcv --strict --format json 2>/dev/null |
+       python3 -c 'import json, sys; print(" ".join(r["name"] + "=" + str(r["ok"]) for r in json.load(sys.stdin)["results"]))')
+  [ "$ok" = "root=False easy=True" ] || fail "JSON ok: $ok"
+  "$bin" run s.mcv --strict --filter s.easy >/dev/null 2>&1 || fail "--strict fails a proved identity"
   ;;
 *)
   fail "no case $case"
