@@ -213,6 +213,22 @@ int conform_command(const conform_settings& s, std::ostream& out) {
   return passed ? exit_ok : exit_unexpected_verdict;
 }
 
+/// The watched child's activity page, for its fault handler.
+cf::plugin_activity* watched_activity = nullptr;
+struct sigaction fault_handlers[NSIG];
+
+/// A fault in the child: inside a plugin's call, the child dies of it, for the parent to report; anywhere else it
+/// goes back to what handled it before (a sanitizer's report, the default core dump), which the faulting
+/// instruction, run again, then meets.
+void on_fault(int signal) {
+  if (watched_activity && watched_activity->entered.load() != watched_activity->returned.load()) {
+    std::signal(signal, SIG_DFL);
+    std::raise(signal);
+    return;
+  }
+  ::sigaction(signal, &fault_handlers[signal], nullptr);
+}
+
 /// `body` run in a child process, its plugins' activity in memory shared with this one: a plugin that crashes
 /// is reported with the function it was in, one whose call has not returned for `timeout` seconds is stopped
 /// and reported likewise, each an error, exit status 2; otherwise the child's own exit status.
@@ -229,6 +245,12 @@ int watched(const char* command, double timeout, const std::function<int()>& bod
   }
   if (child == 0) {
     cf::record_plugin_activity(activity);
+    watched_activity = activity;
+    for (int signal : {SIGSEGV, SIGBUS, SIGILL, SIGFPE}) {
+      struct sigaction on{};
+      on.sa_handler = on_fault;
+      ::sigaction(signal, &on, &fault_handlers[signal]);
+    }
     int const code = guarded(command, std::cerr, body);
     std::cout.flush();
     std::cerr.flush();
