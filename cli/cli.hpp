@@ -12,6 +12,7 @@ namespace mathc::cli {
 inline constexpr int exit_ok = 0;
 inline constexpr int exit_unexpected_verdict = 1;  ///< a verdict, or a doctest output, is not the expected one
 inline constexpr int exit_bad_input = 2;           ///< bad usage, a file that does not parse, an evaluation error
+inline constexpr int exit_nothing_selected = 5;    ///< `run` selected no identity: pytest's "no tests ran"
 
 int main(int argc, char** argv);
 

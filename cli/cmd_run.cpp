@@ -24,6 +24,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <thread>
 
 namespace mathc::cli {
@@ -31,7 +32,8 @@ namespace {
 
 struct run_settings : engine_settings {
   bool exit_first = false;
-  std::size_t durations = 0;
+  std::optional<std::size_t> durations;  ///< `--durations N`; 0 lists every identity
+  std::string keywords;                  ///< `-k EXPR`
   std::string variant;
   std::string shard = "1/1";
   std::string format = "text";
@@ -42,12 +44,12 @@ struct run_settings : engine_settings {
   bool strict = false;
 };
 
-/// The `n` slowest of `results`, slowest first, as pytest's --durations lists them.
+/// The `n` slowest of `results` (all of them for 0), slowest first, as pytest's --durations lists them.
 void write_durations(std::ostream& out, const std::vector<proofs::result>& results, std::size_t n) {
   std::vector<const proofs::result*> slowest;
   for (const auto& r : results) slowest.push_back(&r);
   std::stable_sort(slowest.begin(), slowest.end(), [](const auto* a, const auto* b) { return a->seconds > b->seconds; });
-  slowest.resize(std::min(n, slowest.size()));
+  if (n > 0) slowest.resize(std::min(n, slowest.size()));
   out << "slowest " << slowest.size() << ":\n";
   for (const auto* r : slowest) {
     char seconds[32];
@@ -75,13 +77,19 @@ int run_command(const run_settings& s) {
   std::vector<const proofs::identity*> const all = proofs::identities_of(loaded.suites);
   std::vector<std::string> names;
   for (const auto* id : all) names.push_back(proofs::qualified_name(*id));
-  // A filter that matches nothing is a typo, unless the suites it meant did not parse (reported above).
-  if (!s.filters.empty() && loaded.errors.empty() && proofs::select(names, s.filters).empty()) {
-    err << no_match_message("run", s.filters, names);
-    return exit_bad_input;
+  std::optional<proofs::keyword_expression> keywords;
+  if (!s.keywords.empty()) keywords.emplace(s.keywords);
+  const proofs::keyword_expression* by_keywords = keywords ? &*keywords : nullptr;
+  // A selection of nothing (exit 5, as pytest's "no tests ran") is most often a typo, unless the suites it meant
+  // did not parse (reported above): a filter that matches no name gets the nearest names.
+  if (loaded.errors.empty() && proofs::select(names, s.filters, {}, by_keywords).empty()) {
+    if (!s.filters.empty() && proofs::select(names, s.filters).empty()) err << no_match_message("run", s.filters, names);
+    else if (by_keywords) err << "mathc-verify run: -k '" << s.keywords << "' selects no identity\n";
+    else err << "mathc-verify run: the suites hold no identity\n";
+    return exit_nothing_selected;
   }
   std::vector<const proofs::identity*> chosen;
-  for (std::size_t k : proofs::select(names, s.filters, part)) chosen.push_back(all[k]);
+  for (std::size_t k : proofs::select(names, s.filters, part, by_keywords)) chosen.push_back(all[k]);
   std::string const cache = last_failed_path(!s.baseline.empty() ? s.baseline : s.write_baseline);
   std::set<std::string> const failed_before = read_last_failed(cache);
   if (s.last_failed) {
@@ -126,7 +134,7 @@ int run_command(const run_settings& s) {
   rep.file_errors = loaded.errors;
   bool const cut_short = rep.results.size() < chosen.size();  // -x stopped at an unexpected verdict
   if (before && !stopped_by) {
-    bool const whole = s.filters.empty() && part.count == 1 && !cut_short;
+    bool const whole = s.filters.empty() && !by_keywords && part.count == 1 && !cut_short;
     rep.baseline = proofs::baseline_comparison{s.baseline, proofs::compare(*before, rep.results, whole)};
   }
   // The replay line names the file when the suites were named, so it runs from anywhere.
@@ -140,7 +148,7 @@ int run_command(const run_settings& s) {
     return command + " --replay " + cli::shell_quote(r.counter->replay);
   };
   cli::write_report(out, rep, format, format == cli::report_format::text && cli::stdout_wants_colour());
-  if (s.durations > 0 && format == cli::report_format::text) write_durations(out, rep.results, s.durations);
+  if (s.durations && format == cli::report_format::text) write_durations(out, rep.results, *s.durations);
   out << std::flush;
   if (cut_short && !stopped_by)
     err << "mathc-verify run: stopped at the first unexpected verdict (-x): " << rep.results.size() << " of "
@@ -178,8 +186,9 @@ int run_command(const run_settings& s) {
 }  // namespace
 
 void add_engine_options(CLI::App& cmd, engine_settings& s) {
-  cmd.add_option("suites", s.files, "Suite files (.mcv); every proofs/suites/*.mcv when none is named")
-      ->check(CLI::ExistingFile);
+  cmd.add_option("suites", s.files,
+                 "Suite files (.mcv) or folders of them; every proofs/suites/*.mcv when none is named")
+      ->check(CLI::ExistingPath);
   add_decision_options(cmd, s, "all the work on one identity: trials, exact checks, proof");
   cmd.add_option("--filter", s.filters, "Decide only the identities whose suite.name matches GLOB (repeatable)")
       ->type_name("GLOB")
@@ -263,6 +272,10 @@ action add_run_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("run", "Decide every identity of the suites and report the verdicts");
   add_engine_options(*cmd, *s);
   add_variant_option(*cmd, s->variant);
+  cmd->add_option("-k", s->keywords,
+                  "Decide only the identities whose suite.name holds these words (substrings, any case), joined by "
+                  "and, or, not and parentheses: -k 'cb and not assoc'")
+      ->type_name("EXPR");
   cmd->add_flag("--strict", s->strict,
                 "An identity expected to hold must be proved: a numeric verdict (no counterexample, no proof) is "
                 "unexpected");
@@ -284,7 +297,8 @@ action add_run_command(CLI::App& app) {
   cmd->add_flag("--lf,--last-failed", s->last_failed,
                 "Decide only the identities that failed last time (all when none did); the names are kept in\n"
                 "FILE.lastfailed beside --baseline/--write-baseline FILE, else in .mathc-verify-lastfailed");
-  cmd->add_option("--durations", s->durations, "After the report, list the N slowest identities and their seconds")
+  cmd->add_option("--durations", s->durations,
+                  "After the report, list the N slowest identities and their seconds (0: every one)")
       ->type_name("N")
       ->check(count_check(max_trials));
   cmd->add_option("--replay", s->replay, "Check a counterexample's inputs only, from a report's replay line")

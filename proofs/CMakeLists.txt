@@ -11,7 +11,7 @@ set_target_properties(nlohmann_json::nlohmann_json PROPERTIES IMPORTED_GLOBAL TR
 # the runner and its workers around them; baselines and the classification table over many verdicts; and conform/,
 # which holds a user's implementation of the operators against the reference.
 add_library(mathc_proofs
-  identity/suite.cpp identity/sides.cpp identity/select.cpp
+  identity/suite.cpp identity/sides.cpp identity/select.cpp identity/keywords.cpp
   gather/gather.cpp gather/trial.cpp gather/shrink.cpp
   prove/prove.cpp prove/variety.cpp prove/roots.cpp prove/definite.cpp prove/fraction.cpp prove/polynomial.cpp
   prove/degree.cpp

@@ -33,6 +33,17 @@ bool parse_unsigned(std::string_view text, int base, std::uint64_t& value) {
   return true;
 }
 
+/// The `*.mcv` files directly in `dir`, sorted by name.
+std::vector<std::string> suites_in(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  std::vector<std::string> found;
+  for (const auto& entry : fs::directory_iterator(dir, ec))
+    if (entry.path().extension() == ".mcv" && entry.is_regular_file(ec)) found.push_back(entry.path().string());
+  std::sort(found.begin(), found.end());
+  return found;
+}
+
 }  // namespace
 
 shard parse_shard(std::string_view text) {
@@ -72,14 +83,14 @@ bool matches_glob(const std::string& glob, const std::string& qualified) {
 }
 
 std::vector<std::size_t> select(const std::vector<std::string>& qualified, const std::vector<std::string>& filters,
-                                shard part) {
+                                shard part, const keyword_expression* keywords) {
   std::vector<std::size_t> chosen;
   if (part.count == 0) part = shard{};
   std::size_t matched = 0;
   for (std::size_t k = 0; k < qualified.size(); ++k) {
     bool match = filters.empty();
     for (const auto& glob : filters) match = match || matches_glob(glob, qualified[k]);
-    if (!match) continue;
+    if (!match || (keywords && !keywords->matches(qualified[k]))) continue;
     if (matched % part.count == part.index - 1) chosen.push_back(k);
     ++matched;
   }
@@ -87,17 +98,26 @@ std::vector<std::size_t> select(const std::vector<std::string>& qualified, const
 }
 
 std::vector<std::string> suite_files(const std::vector<std::string>& named, const std::vector<std::string>& dirs) {
-  if (!named.empty()) return named;
   namespace fs = std::filesystem;
+  if (!named.empty()) {
+    std::vector<std::string> out;
+    for (const auto& path : named) {
+      std::error_code ec;
+      if (!fs::is_directory(path, ec)) {
+        out.push_back(path);
+        continue;
+      }
+      std::vector<std::string> const found = suites_in(path);
+      if (found.empty()) throw error("no suite files (*.mcv) in " + path, error_kind::file);
+      out.insert(out.end(), found.begin(), found.end());
+    }
+    return out;
+  }
   for (const auto& dir : dirs) {
     std::error_code ec;
     if (!fs::is_directory(dir, ec)) continue;
-    std::vector<std::string> found;
-    for (const auto& entry : fs::directory_iterator(dir, ec))
-      if (entry.path().extension() == ".mcv" && entry.is_regular_file(ec)) found.push_back(entry.path().string());
-    if (found.empty()) continue;
-    std::sort(found.begin(), found.end());
-    return found;
+    std::vector<std::string> const found = suites_in(dir);
+    if (!found.empty()) return found;
   }
   std::string tried;
   for (const auto& dir : dirs) tried += (tried.empty() ? "" : ", ") + dir;

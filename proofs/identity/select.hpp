@@ -3,6 +3,8 @@
 // `--shard I/N`, `--seed S`.
 #pragma once
 
+#include "proofs/identity/keywords.hpp"
+
 #include "core/lang/diagnostic.hpp"
 #include "core/lang/error.hpp"
 #include "proofs/identity/suite.hpp"
@@ -44,11 +46,13 @@ bool matches_glob(const std::string& glob, const std::string& qualified);
 /// any of `filters` (all when `filters` is empty), then, numbering the matches k = 0, 1, ..., those with
 /// k mod count == index - 1. The shards of one list are disjoint and together hold every match, and adding an
 /// identity at the end moves no other.
+/// With `keywords`, only the names that satisfy it too (`-k`).
 std::vector<std::size_t> select(const std::vector<std::string>& qualified, const std::vector<std::string>& filters,
-                                shard part = {});
+                                shard part = {}, const keyword_expression* keywords = nullptr);
 
-/// The suite files of a run: `named` when not empty, else every `*.mcv` directly in the first of `dirs` that
-/// holds one, sorted by name. Throws a mathc::error when none of `dirs` holds a suite.
+/// The suite files of a run: `named` when not empty, each directory among them replaced by the `*.mcv` directly
+/// in it, sorted by name; else every `*.mcv` directly in the first of `dirs` that holds one. Throws a
+/// mathc::error when none of `dirs` holds a suite, or a named directory holds none.
 std::vector<std::string> suite_files(const std::vector<std::string>& named, const std::vector<std::string>& dirs);
 
 /// Suites read from files, with `extra` (may be null: `--load` and `--variant`) in force for each identity. A

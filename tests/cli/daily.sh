@@ -3,6 +3,8 @@
 # tests/cli/daily.sh BINARY CASE: what a run tells a person at a glance, through the real binary.
 #   failure_summary  a report of several identities names each unexpected one again before its last line, a
 #                    line each of at most 100 columns; a report of one identity, or of none unexpected, does not
+#   selection        -k EXPR, a folder of suites, --durations 0 listing every identity; a selection of nothing
+#                    exits 5 (pytest's "no tests ran"), with the nearest names for a --filter typo
 #   strict           --strict: a `holds` identity decided `numeric` (no counterexample, no proof) is unexpected, in the
 #                    text, the exit status, JUnit and JSON; a proved one is not
 set -u
@@ -38,6 +40,30 @@ failure_summary)
   printf 'suite ok\nvars U : quat\nholds a: U*x0 == U*x0\nfails b: U^U == x0\n' >ok.mcv
   fine=$("$bin" run ok.mcv 2>&1)
   case $fine in *"unexpected:"*) fail "a report with nothing unexpected has a summary: $fine" ;; esac
+  ;;
+selection)
+  mkdir suites
+  printf 'suite alpha\nvars U V : quat\nholds cb_one: U*x0 == U*x0\nholds cb_two: U^x0 == U\nholds other: V == V\n' >suites/a.mcv
+  printf 'suite beta\nvars U : quat\nholds cb_three: U == U\n' >suites/b.mcv
+  printf 'not a suite' >suites/notes.txt
+  out=$("$bin" run suites 2>/dev/null)
+  [ $? = 0 ] || fail "run DIR: $out"
+  case $out in *"4 identities: 4 ok"*) ;; *) fail "run DIR decides its suites: $out" ;; esac
+  out=$("$bin" run suites -k 'cb and not two' 2>/dev/null)
+  names=$(printf '%s\n' "$out" | awk '/  proved/ {print $1}' | tr '\n' ' ')
+  [ "$names" = "alpha.cb_one beta.cb_three " ] || fail "-k 'cb and not two' selects [$names]"
+  out=$("$bin" run suites -k 'zebra' 2>&1)
+  [ $? = 5 ] || fail "-k matching nothing does not exit 5: $out"
+  case $out in *"-k 'zebra' selects no identity"*) ;; *) fail "-k matching nothing: $out" ;; esac
+  out=$("$bin" run suites --filter 'alpha.cb_on' 2>&1)
+  [ $? = 5 ] || fail "--filter matching nothing does not exit 5: $out"
+  case $out in *"the nearest: alpha.cb_one"*) ;; *) fail "--filter typo: $out" ;; esac
+  out=$("$bin" run suites -k 'cb and' 2>&1)
+  [ $? = 2 ] || fail "a malformed -k is not bad usage: $out"
+  out=$("$bin" run suites --durations 0 2>/dev/null)
+  [ "$(printf '%s\n' "$out" | sed -n '/^slowest 4:$/,$p' | grep -c ' s  ')" = 4 ] || fail "--durations 0: $out"
+  out=$("$bin" run suites --durations 1 2>/dev/null)
+  [ "$(printf '%s\n' "$out" | sed -n '/^slowest 1:$/,$p' | grep -c ' s  ')" = 1 ] || fail "--durations 1: $out"
   ;;
 strict)
   printf 'suite s\nvars k : real\nholds root: k == 0 given sqrt(k) == -k\nholds easy: k + k == 2*k\n' >s.mcv

@@ -39,9 +39,9 @@ mathc_run_test("run --format json has the documented summary" 0
   "\"summary\": \\{\"total\":2,\"ok\":2,\"unexpected\":0,\"errors\":0" run ${inputs}/small.mcv --format json)
 mathc_run_test("run --shard checks its argument" 2 "--shard 3/2: I must be between 1 and 2"
   run ${inputs}/small.mcv --shard 3/2)
-mathc_run_test("run --filter that matches nothing is an error" 2 "--filter nothing\\* matches no identity"
+mathc_run_test("run --filter that matches nothing selects nothing, exit 5" 5 "--filter nothing\\* matches no identity"
   run ${inputs}/small.mcv --filter "nothing*")
-mathc_run_test("run --filter names the nearest identities" 2
+mathc_run_test("run --filter names the nearest identities" 5
   "matches no identity; names are suite.name, as small.[a-z_]+; the nearest: small.associative"
   run ${inputs}/small.mcv --filter associativ)
 mathc_run_test("an unknown command names the nearest" 2

@@ -93,3 +93,33 @@ TEST_CASE("a --seed is a number or 'random'", "[proofs][select][seed]") {
   CHECK(proofs::parse_seed("random") != proofs::parse_seed("random"));
   CHECK(proofs::default_seed == 20261213u);
 }
+
+TEST_CASE("keyword expressions (run -k): words are substrings of suite.name in any case, with and, or, not and parentheses", "[select]") {
+  using mathc::proofs::keyword_expression;
+  CHECK(keyword_expression("cb").matches("cb.transform"));
+  CHECK(keyword_expression("CB").matches("classify.cb.flexible"));
+  CHECK_FALSE(keyword_expression("cb and not transform").matches("cb.transform"));
+  CHECK(keyword_expression("cb and not transform").matches("cb.square"));
+  CHECK(keyword_expression("inverse or qinv").matches("cquat.qinv_left"));
+  CHECK_FALSE(keyword_expression("inverse or qinv").matches("cb.square"));
+  // not binds tighter than and, and tighter than or; parentheses group.
+  CHECK(keyword_expression("not cb and square").matches("rotation.square"));
+  CHECK_FALSE(keyword_expression("not (cb or rotation) and square").matches("rotation.square"));
+  CHECK(keyword_expression("a or b and c").matches("x.a"));
+  CHECK_FALSE(keyword_expression("(a or b) and c").matches("x.a"));
+  // The words are not keywords inside a name: "cbandy" is one word.
+  CHECK(keyword_expression("cbandy").matches("s.cbandy"));
+  CHECK_THROWS_WITH(keyword_expression("cb and"), "-k 'cb and': at column 7: expected a word, got the end");
+  CHECK_THROWS_WITH(keyword_expression("(cb"), "-k '(cb': at column 4: expected ')' to close the '('");
+  CHECK_THROWS_WITH(keyword_expression("cb square"), "-k 'cb square': at column 4: expected 'and', 'or' or the end, got 'square'");
+  CHECK_THROWS_WITH(keyword_expression(""), "-k '': at column 1: expected a word, got the end");
+}
+
+TEST_CASE("keyword expressions (run -k) select before the shard: the shards of a selection are disjoint and cover it", "[select]") {
+  std::vector<std::string> const names = {"cb.a", "cb.b", "hamilton.a", "cb.c", "cb.d"};
+  mathc::proofs::keyword_expression const k("cb");
+  CHECK(mathc::proofs::select(names, {}, {}, &k) == std::vector<std::size_t>{0, 1, 3, 4});
+  CHECK(mathc::proofs::select(names, {}, {1, 2}, &k) == std::vector<std::size_t>{0, 3});
+  CHECK(mathc::proofs::select(names, {}, {2, 2}, &k) == std::vector<std::size_t>{1, 4});
+  CHECK(mathc::proofs::select(names, {"*.a"}, {}, &k) == std::vector<std::size_t>{0});
+}
