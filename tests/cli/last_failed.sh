@@ -10,7 +10,7 @@ fail() { echo "FAILED: $*"; exit 1; }
 cd "$work" || exit 1
 export MATHC_PROGRESS=none
 printf 'suite t\nvars U V : quat\nholds a: U^V == V^U\nholds b: U + V == V + U\nfails c: U*V == V*U\nholds d: U*V == V*U\n' >t.mcv
-decided() { grep -v '^ ' | grep -v ' identities: ' | cut -d' ' -f1 | tr '\n' ' '; }
+decided() { grep -v '^ ' | grep -v ' identities: ' | grep -v '^unexpected:$' | cut -d' ' -f1 | tr '\n' ' '; }
 
 "$bin" run t.mcv --trials 20 >/dev/null
 [ "$(cat .mathc-verify-lastfailed | tr '\n' ' ')" = "t.a t.d " ] || fail "the cache: $(cat .mathc-verify-lastfailed)"
