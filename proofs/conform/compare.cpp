@@ -13,12 +13,6 @@ namespace {
 
 constexpr double eps = std::numeric_limits<double>::epsilon();
 
-bool finite(const answer& a, int n) {
-  for (int k = 0; k < n; ++k)
-    if (!std::isfinite(a.value[k])) return false;
-  return true;
-}
-
 /// The exact verdict on a finite answer: the first component whose error is certified above `tol`.
 comparison exact_check(const call& c, const answer& got, const std::vector<GiNaC::ex>& exact, double tol,
                        comparison out) {

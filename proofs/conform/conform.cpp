@@ -30,10 +30,7 @@ std::vector<convention> conventions_of(op id, quat_mode mode, const std::vector<
       bool agrees = true, compared = false;
       for (std::size_t t = 0; t < calls.size() && agrees; ++t) {
         answer const want = in_storage(r, s, calls[t]);
-        if (!want.defined) continue;
-        bool finite = true;
-        for (int k = 0; k < o.result_width; ++k) finite = finite && std::isfinite(want.value[k]);
-        if (!finite) continue;
+        if (!want.defined || !finite(want, o.result_width)) continue;
         compared = true;
         if (!got[t].defined) {
           agrees = false;

@@ -9,6 +9,7 @@
 #include "core/lang/error.hpp"
 #include "core/norm.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace mathc::proofs::conform {
@@ -17,36 +18,15 @@ namespace {
 using num::cquat;
 using num::quat;
 
-quat q(const call& c, int argument) {
-  const double* x = c.x.data() + argument * info(c.id).width;
-  return quat(x[0], x[1], x[2], x[3]);
-}
-
-cquat cq(const call& c, int argument) {
-  const double* x = c.x.data() + argument * 8;
-  return num::make_cquat(quat(x[0], x[1], x[2], x[3]), quat(x[4], x[5], x[6], x[7]));
-}
-
-answer of(const quat& v) {
-  answer a{true, {}, {}};
-  for (int k = 0; k < 4; ++k) a.value[k] = v[k];
-  return a;
-}
-
-answer of(const cquat& v) {
-  answer a{true, {}, {}};
-  for (int k = 0; k < 4; ++k) a.value[k] = v[k].real(), a.value[k + 4] = v[k].imag();
-  return a;
-}
-
-answer of(double v) { return {true, {v}, {}}; }
+quat q(const call& c, int argument) { return quat_argument(c, argument); }
+cquat cq(const call& c, int argument) { return cquat_argument(c, argument); }
 
 /// A reading whose formula throws a domain error where it is undefined.
 template <class F>
 reading make(std::string formula, F f) {
   return {std::move(formula), [f](const call& c) {
             try {
-              return of(f(c));
+              return answer_of(f(c));
             } catch (const error& e) {
               if (e.kind() != error_kind::domain) throw;
               return answer{false, {}, e.message()};
@@ -115,11 +95,8 @@ answer in_storage(const reading& r, storage s, const call& c) {
 
 null_behaviour classify_null(const answer& a, int width) {
   if (!a.defined) return null_behaviour::undefined;
-  bool zero = true;
-  for (int k = 0; k < width; ++k) {
-    if (!std::isfinite(a.value[k])) return null_behaviour::not_finite;
-    zero = zero && a.value[k] == 0;
-  }
+  if (!finite(a, width)) return null_behaviour::not_finite;
+  bool const zero = std::all_of(a.value.begin(), a.value.begin() + width, [](double x) { return x == 0; });
   return zero ? null_behaviour::zero : null_behaviour::value;
 }
 

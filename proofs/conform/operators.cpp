@@ -46,28 +46,23 @@ std::optional<op> operator_named(std::string_view name) {
   return std::nullopt;
 }
 
-namespace {
-
-num::quat quat_at(const call& c, int argument) {
+num::quat quat_argument(const call& c, int argument) {
   const double* x = c.x.data() + argument * info(c.id).width;
   return num::quat(x[0], x[1], x[2], x[3]);
 }
 
-num::cquat cquat_at(const call& c, int argument) {
+num::cquat cquat_argument(const call& c, int argument) {
   const double* x = c.x.data() + argument * 8;
   return num::make_cquat(num::quat(x[0], x[1], x[2], x[3]), num::quat(x[4], x[5], x[6], x[7]));
 }
 
-sym::quat exact_quat_at(const call& c, int argument) { return sym::from_numeric(quat_at(c, argument)); }
-sym::cquat exact_cquat_at(const call& c, int argument) { return sym::from_numeric(cquat_at(c, argument)); }
-
-answer value_of(const num::quat& q) {
+answer answer_of(const num::quat& q) {
   answer a{true, {}, {}};
   for (int k = 0; k < 4; ++k) a.value[k] = q[k];
   return a;
 }
 
-answer value_of(const num::cquat& q) {
+answer answer_of(const num::cquat& q) {
   answer a{true, {}, {}};
   for (int k = 0; k < 4; ++k) {
     a.value[k] = q[k].real();
@@ -75,6 +70,19 @@ answer value_of(const num::cquat& q) {
   }
   return a;
 }
+
+answer answer_of(double x) { return {true, {x}, {}}; }
+
+bool finite(const answer& a, int width) {
+  for (int k = 0; k < width; ++k)
+    if (!std::isfinite(a.value[k])) return false;
+  return true;
+}
+
+namespace {
+
+sym::quat exact_quat_at(const call& c, int argument) { return sym::from_numeric(quat_argument(c, argument)); }
+sym::cquat exact_cquat_at(const call& c, int argument) { return sym::from_numeric(cquat_argument(c, argument)); }
 
 std::vector<GiNaC::ex> exact_of(const sym::quat& q) { return {q.begin(), q.end()}; }
 
@@ -99,18 +107,18 @@ double norm(const double* x, int n) {
 answer reference(const call& c) {
   try {
     switch (c.id) {
-      case op::hamilton: return value_of(num::hamilton(quat_at(c, 0), quat_at(c, 1)));
-      case op::cb: return value_of(num::cb(quat_at(c, 0), quat_at(c, 1)));
-      case op::conj: return value_of(num::conj(quat_at(c, 0)));
-      case op::qinv: return value_of(num::qinv(quat_at(c, 0)));
-      case op::cinv: return value_of(num::cinv(quat_at(c, 0)));
-      case op::unit_v: return value_of(num::unit_v(quat_at(c, 0)));
-      case op::sumsq: return {true, {num::sumsq(quat_at(c, 0))}, {}};
-      case op::dot: return {true, {num::dot(quat_at(c, 0), quat_at(c, 1))}, {}};
-      case op::chamilton: return value_of(num::hamilton(cquat_at(c, 0), cquat_at(c, 1), c.mode));
-      case op::ccb: return value_of(num::cb(cquat_at(c, 0), cquat_at(c, 1), c.mode));
-      case op::cqinv: return value_of(num::qinv(cquat_at(c, 0), c.mode));
-      case op::det: return value_of(num::det(cquat_at(c, 0)));
+      case op::hamilton: return answer_of(num::hamilton(quat_argument(c, 0), quat_argument(c, 1)));
+      case op::cb: return answer_of(num::cb(quat_argument(c, 0), quat_argument(c, 1)));
+      case op::conj: return answer_of(num::conj(quat_argument(c, 0)));
+      case op::qinv: return answer_of(num::qinv(quat_argument(c, 0)));
+      case op::cinv: return answer_of(num::cinv(quat_argument(c, 0)));
+      case op::unit_v: return answer_of(num::unit_v(quat_argument(c, 0)));
+      case op::sumsq: return answer_of(num::sumsq(quat_argument(c, 0)));
+      case op::dot: return answer_of(num::dot(quat_argument(c, 0), quat_argument(c, 1)));
+      case op::chamilton: return answer_of(num::hamilton(cquat_argument(c, 0), cquat_argument(c, 1), c.mode));
+      case op::ccb: return answer_of(num::cb(cquat_argument(c, 0), cquat_argument(c, 1), c.mode));
+      case op::cqinv: return answer_of(num::qinv(cquat_argument(c, 0), c.mode));
+      case op::det: return answer_of(num::det(cquat_argument(c, 0)));
     }
   } catch (const error& e) {
     if (e.kind() != error_kind::domain) throw;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "core/lang/mode.hpp"
+#include "core/quat.hpp"
 
 #include <ginac/ginac.h>
 
@@ -50,6 +51,18 @@ struct answer {
   std::array<double, 8> value{};
   std::string reason;
 };
+
+/// Argument `argument` of `c` as the quaternion (or, for a complex operator, the complex quaternion) it is.
+num::quat quat_argument(const call& c, int argument);
+num::cquat cquat_argument(const call& c, int argument);
+
+/// A value as an answer: four doubles, eight (real parts, then imaginary parts), or one.
+answer answer_of(const num::quat& q);
+answer answer_of(const num::cquat& q);
+answer answer_of(double x);
+
+/// Whether the first `width` doubles of `a`'s value are finite.
+bool finite(const answer& a, int width);
 
 /// The reference's answer in doubles (core/): undefined where core/ throws a domain error.
 answer reference(const call& c);

@@ -14,8 +14,6 @@
 #include <string>
 #include <vector>
 
-namespace core_ops {}
-
 namespace mathc::proofs::conform {
 
 /// What the trials of one identity found, with the implementation and with the reference.
