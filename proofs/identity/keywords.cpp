@@ -38,25 +38,18 @@ class parser {
   }
 
  private:
-  std::unique_ptr<node> either() {
-    auto first = both();
-    if (!keyword("or")) return first;
-    auto n = std::make_unique<node>();
-    n->what = node::kind::any;
-    n->parts.push_back(std::move(first));
-    do n->parts.push_back(both());
-    while (keyword("or"));
-    return n;
-  }
+  std::unique_ptr<node> either() { return joined(node::kind::any, "or", &parser::both); }
+  std::unique_ptr<node> both() { return joined(node::kind::all, "and", &parser::unary); }
 
-  std::unique_ptr<node> both() {
-    auto first = unary();
-    if (!keyword("and")) return first;
+  /// One or more `operand`s with `word` between them; one alone is itself.
+  std::unique_ptr<node> joined(node::kind kind, std::string_view word, std::unique_ptr<node> (parser::*operand)()) {
+    auto first = (this->*operand)();
+    if (!keyword(word)) return first;
     auto n = std::make_unique<node>();
-    n->what = node::kind::all;
+    n->what = kind;
     n->parts.push_back(std::move(first));
-    do n->parts.push_back(unary());
-    while (keyword("and"));
+    do n->parts.push_back((this->*operand)());
+    while (keyword(word));
     return n;
   }
 
