@@ -10,6 +10,7 @@
 #include "proofs/identity/sides.hpp"
 #include "symbolic/symbolic_backend.hpp"
 
+#include <cln/exception.h>
 #include <ginac/ginac.h>
 
 #include <malloc.h>
@@ -122,11 +123,13 @@ std::vector<component_ref> component_symbols(const identity& id) {
 class condition_solver {
  public:
   explicit condition_solver(const identity& id) : symbols_(component_symbols(id)) {
+    // What the symbolic arithmetic itself throws, and only that: a divisor that only normal() or eval() sees is
+    // 0 (GiNaC's pole_error), a number past CLN's range. Running out of memory or an interruption goes on.
     try {
       solve_for_components(id);
-    } catch (const error&) {
-      throw;
-    } catch (const std::exception&) {  // GiNaC's pole_error: a divisor that only normal() or eval() sees is 0
+    } catch (const GiNaC::pole_error&) {
+      usable_ = false;
+    } catch (const cln::runtime_exception&) {
       usable_ = false;
     }
   }
@@ -139,9 +142,9 @@ class condition_solver {
     try {
       GiNaC::ex const x = GiNaC::evalf(e.subs(values));
       return GiNaC::is_a<GiNaC::numeric>(x) ? GiNaC::ex_to<GiNaC::numeric>(x).to_double() : std::nan("");
-    } catch (const error&) {
-      throw;
-    } catch (const std::exception&) {
+    } catch (const GiNaC::pole_error&) {
+      return std::nan("");
+    } catch (const cln::runtime_exception&) {
       return std::nan("");
     }
   }
