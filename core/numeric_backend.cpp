@@ -85,8 +85,8 @@ numeric_backend::quat4 unpacked(const std::vector<double>& r, Eigen::Index lanes
   return out;
 }
 
-/// A binary quaternion operator by the external operators: `real_name` for real quaternions, `complex_name` for
-/// complex ones (null: none).
+/// A quaternion operator of one argument or two (`b`) by the external operators: `real_name` for real
+/// quaternions, `complex_name` for complex ones (null: none).
 std::optional<numeric_backend::quat4> external_product(const char* real_name, const char* complex_name,
                                                        bool complex_kind, quat_mode mode, Eigen::Index lanes,
                                                        const numeric_backend::quat4& a,
@@ -100,7 +100,6 @@ std::optional<numeric_backend::quat4> external_product(const char* real_name, co
 }
 
 }  // namespace
-
 
 std::optional<double> numeric_backend::as_integer(const element& e) const {
   if (e.size() == 0 || !(e == e(0)).all()) return std::nullopt;
