@@ -15,6 +15,7 @@
 #include <cstring>
 #include <limits>
 #include <set>
+#include <sstream>
 
 #include <fcntl.h>
 #include <poll.h>
@@ -66,6 +67,13 @@ std::string with_non_finite_quoted(const std::string& line) {
     if (!matched) out += c;
   }
   return out;
+}
+
+/// 10, 1.5: a duration as the user wrote it.
+std::string seconds(double s) {
+  std::ostringstream out;
+  out << s;
+  return out.str();
 }
 
 class program final : public implementation {
@@ -183,7 +191,7 @@ class program final : public implementation {
       if (buffer_.size() > max_line) throw error("the program " + command_ + " wrote a line over 1 MiB");
       auto const left = std::chrono::duration_cast<std::chrono::milliseconds>(until - std::chrono::steady_clock::now());
       if (left.count() <= 0)
-        throw error("the program " + command_ + " did not answer within " + std::to_string(timeout_) + " s");
+        throw error("the program " + command_ + " did not answer within " + seconds(timeout_) + " s");
       pollfd p{out_, POLLIN, 0};
       int const ready = ::poll(&p, 1, static_cast<int>(left.count()));
       if (ready < 0 && errno == EINTR) continue;

@@ -161,11 +161,15 @@ TEST_CASE("a program of the line protocol is held to the same reference", "[conf
 TEST_CASE("a program that breaks the protocol is an error, never a verdict or a hang", "[conform]") {
   std::string const program = std::string("python3 ") + MATHC_TEST_PROGRAM;
   cf::call const c{cf::op::hamilton, {1, 2, 3, 4, 5, 6, 7, 8}, mathc::quat_mode::standard};
-  for (const char* bug : {"silent", "garbage", "exit"}) {
-    INFO(bug);
-    auto impl = cf::start_program(program + " " + bug, 1);
-    CHECK_THROWS_AS(impl->evaluate({c}), mathc::error);
-  }
+  // Started and asked at once, so that a slow start on a loaded machine (the silent program's 1 s covers its
+  // start too) is the same error, never a different exception outside the check.
+  auto ask = [&](const char* bug, double timeout) {
+    auto impl = cf::start_program(program + " " + bug, timeout);
+    impl->evaluate({c});
+  };
+  CHECK_THROWS_WITH(ask("silent", 1), Catch::Contains("did not answer within 1"));
+  CHECK_THROWS_WITH(ask("garbage", 30), Catch::Contains("answered a line that is not JSON: hello"));
+  CHECK_THROWS_WITH(ask("exit", 30), Catch::Contains("exited before it answered"));
   CHECK_THROWS_WITH(cf::start_program("echo '{\"operators\": [\"nope\"]}'", 5),
                     Catch::Contains("names an operator conform does not know"));
   CHECK_THROWS_WITH(cf::start_program("true", 5), Catch::Contains("exited before it answered"));
