@@ -42,6 +42,7 @@ struct run_settings : engine_settings {
   std::string replay;
   std::string impl;  ///< `--impl`: the suites under a user's implementation (cli/cmd_conform.cpp)
   bool strict = false;
+  bool quiet = false, verbose = false;  ///< `-q`, `-v`
 };
 
 /// The `n` slowest of `results` (all of them for 0), slowest first, as pytest's --durations lists them.
@@ -122,6 +123,8 @@ int run_command(const run_settings& s) {
   cli::progress_meter meter(err, cli::progress_style_for_terminals());
   cli::report rep;
   rep.seed = options.seed;
+  if (s.quiet) rep.detail = cli::report::verbosity::quiet;
+  if (s.verbose) rep.detail = cli::report::verbosity::verbose;
   int stopped_by = 0;
   try {
     rep.results = proofs::run(
@@ -276,6 +279,12 @@ action add_run_command(CLI::App& app) {
                   "Decide only the identities whose suite.name holds these words (substrings, any case), joined by "
                   "and, or, not and parentheses: -k 'cb and not assoc'")
       ->type_name("EXPR");
+  auto* quiet = cmd->add_flag("-q,--quiet", s->quiet,
+                              "Text report: only the unexpected identities, with their details, and the summary");
+  cmd->add_flag("-v,--verbose", s->verbose,
+                "Text report: every line whole, and every identity's details (counterexample, sides, first-found "
+                "inputs, replay command)")
+      ->excludes(quiet);
   cmd->add_flag("--strict", s->strict,
                 "An identity expected to hold must be proved: a numeric verdict (no counterexample, no proof) is "
                 "unexpected");

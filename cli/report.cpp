@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -256,13 +257,29 @@ std::string case_text(const report& rep, const result& r) {
   return text;
 }
 
-}  // namespace
+/// The width the default text report keeps to.
+constexpr std::size_t report_width = 100;
 
-/// Every identity whose verdict is not the expected one, named again after the report, a line each with its
+/// `line` cut to `width` bytes with "..." at its end, at a character, not inside one (a UTF-8 continuation byte is
+/// 10xxxxxx). ANSI colour codes count as columns here, so a coloured line is cut a little early, never late.
+std::string cut_to(std::string line, std::size_t width) {
+  if (line.size() <= width) return line;
+  std::size_t cut = width - 3;
+  while (cut > 0 && (static_cast<unsigned char>(line[cut]) & 0xC0) == 0x80) --cut;
+  return line.substr(0, cut) + "...";
+}
+
+/// The first line of a result's evidence, safe to print (a message may quote a hostile suite).
+std::string evidence_first_line(const result& r) {
+  std::string detail = lang::printable(evidence_detail(r));
+  return detail.substr(0, detail.find('\n'));
+}
+
+/// Each identity whose verdict is not the expected one, named again after the report, a line each with its
 /// reason cut to fit 100 columns, as pytest's "short test summary info": the one place to look in a long run.
-/// Not after a report of one identity, which is its own summary.
-void write_failures(std::ostream& out, const std::vector<result>& results, bool colour) {
-  constexpr std::size_t width = 100;
+/// Then, under "unproved:", each identity expected to hold that holds only numerically. Not after a report of one
+/// identity, which is its own summary.
+void write_summary_blocks(std::ostream& out, const std::vector<result>& results, bool colour) {
   if (results.size() < 2) return;
   bool any = false;
   for (const auto& r : results) {
@@ -270,49 +287,97 @@ void write_failures(std::ostream& out, const std::vector<result>& results, bool 
     if (!any) out << paint("unexpected:", ansi::bold_red, colour) << "\n";
     any = true;
     std::string line = "  " + qualified_name(r) + "  " + to_string(r.got) + " (expected " + to_string(r.expected) + ")";
-    std::string detail = lang::printable(evidence_detail(r));
-    detail = detail.substr(0, detail.find('\n'));
+    std::string const detail = evidence_first_line(r);
     if (!detail.empty()) line += ": " + detail;
-    // Cut at a character, not inside one: a UTF-8 continuation byte is 10xxxxxx.
-    if (line.size() > width) {
-      std::size_t cut = width - 3;
-      while (cut > 0 && (static_cast<unsigned char>(line[cut]) & 0xC0) == 0x80) --cut;
-      line = line.substr(0, cut) + "...";
-    }
-    out << line << "\n";
+    out << cut_to(line, report_width) << "\n";
+  }
+  any = false;
+  for (const auto& r : results) {
+    if (!r.ok() || r.got != verdict::numeric) continue;
+    if (!any) out << paint("unproved:", ansi::yellow, colour) << "\n";
+    any = true;
+    out << cut_to("  " + qualified_name(r) + ": " + evidence_first_line(r), report_width) << "\n";
   }
 }
 
-// -------------------------------------------------------------------------------------------------------------------
+/// `text` broken at spaces into lines of at most `width` bytes after `prefix` (a word longer than that stands
+/// alone on its line).
+std::string wrapped(const std::string& text, const std::string& prefix, std::size_t width) {
+  std::string out, line;
+  std::size_t at = 0;
+  while (at < text.size()) {
+    std::size_t const end = std::min(text.find(' ', at), text.size());
+    std::string const word = text.substr(at, end - at);
+    if (!line.empty() && prefix.size() + line.size() + 1 + word.size() > width) {
+      out += prefix + line + "\n";
+      line.clear();
+    }
+    line += (line.empty() ? "" : " ") + word;
+    at = end + 1;
+  }
+  if (!line.empty()) out += prefix + line + "\n";
+  return out;
+}
+
+/// The indented lines under a result: its whole evidence when its line had to be cut, the source excerpt,
+/// counterexample, sides, first-found inputs, replay command. The replay command is never cut: it is there to be
+/// copied whole.
+void write_details(std::ostream& out, const report& rep, const result& r, std::size_t width, bool line_cut) {
+  auto line = [&](const std::string& text) { out << cut_to("    " + text, width) << "\n"; };
+  if (line_cut) out << wrapped(lang::printable(evidence_detail(r)), "    ", width);
+  if (r.diagnostic) out << indented(source_excerpt(*r.diagnostic), "    ");
+  // A conditional's evidence is its condition; its counterexample, where the condition fails, goes below.
+  if (r.counter && r.got != verdict::refuted) line("counterexample: " + format_counterexample(*r.counter));
+  if (r.counter && !format_sides(*r.counter).empty()) {
+    std::string const sides = format_sides(*r.counter);
+    for (std::size_t at = 0; at <= sides.size();) {
+      std::size_t const end = std::min(sides.find('\n', at), sides.size());
+      line(sides.substr(at, end - at));
+      at = end + 1;
+    }
+  }
+  if (r.counter && !r.counter->first_found.empty()) {
+    std::string const found = format_inputs(r.counter->first_found);
+    if (found != format_inputs(r.counter->inputs)) line("first found: " + found);
+  }
+  std::string const replay = replay_of(rep, r);
+  if (!replay.empty()) out << "    replay: " << replay << "\n";
+}
+
+}  // namespace
 
 void write_text(std::ostream& out, const report& rep, bool colour) {
+  using verbosity = report::verbosity;
+  // A report of one identity (prove, or a run that selects one) is that identity's own page: all of it, whole.
+  bool const verbose = rep.detail == verbosity::verbose || rep.results.size() == 1;
+  std::size_t const width = verbose ? std::string::npos : report_width;
   std::size_t name_width = 0, verdict_width = 0;
   for (const auto& r : rep.results) {
+    if (rep.detail == verbosity::quiet && r.ok()) continue;
     name_width = std::max(name_width, qualified_name(r).size());
     verdict_width = std::max(verdict_width, std::string(to_string(r.got)).size());
   }
   for (const auto& r : rep.results) {
-    std::string const detail = lang::printable(evidence_detail(r));  // a message may quote a hostile suite
-    std::string line = pad(qualified_name(r), name_width) + "  ";
+    if (rep.detail == verbosity::quiet && r.ok()) continue;
+    // The line is cut before it is painted, so that no colour code is cut in two; the mark of an unexpected
+    // verdict is kept whole at its end.
+    std::string const head = pad(qualified_name(r), name_width) + "  ";
     std::string const name = to_string(r.got);
-    line += paint(name, verdict_colour(r), colour) + std::string(verdict_width - name.size(), ' ');
-    if (!detail.empty()) line += "  " + detail;
-    if (!r.ok()) line += "  " + paint(std::string("UNEXPECTED (expected ") + to_string(r.expected) + ")", ansi::bold_red, colour);
-    while (!line.empty() && line.back() == ' ') line.pop_back();
+    std::string const mark = r.ok() ? "" : std::string("UNEXPECTED (expected ") + to_string(r.expected) + ")";
+    std::string rest = std::string(verdict_width - name.size(), ' ');
+    std::string const detail = lang::printable(evidence_detail(r));
+    if (!detail.empty()) rest += "  " + detail;
+    while (!rest.empty() && rest.back() == ' ') rest.pop_back();
+    std::size_t const fixed = head.size() + name.size() + (mark.empty() ? 0 : mark.size() + 2);
+    bool const cut = width != std::string::npos && fixed + rest.size() > width;
+    if (cut) rest = cut_to(rest, width > fixed + 3 ? width - fixed : 3);
+    std::string line = head + paint(name, verdict_colour(r), colour) + rest;
+    if (!mark.empty()) line += "  " + paint(mark, ansi::bold_red, colour);
     out << line << "\n";
-    if (r.diagnostic) out << indented(source_excerpt(*r.diagnostic), "    ");
-    // A conditional's evidence is its condition; its counterexample, where the condition fails, goes below.
-    if (r.counter && r.got != verdict::refuted) out << "    counterexample: " << format_counterexample(*r.counter) << "\n";
-    if (r.counter && !format_sides(*r.counter).empty()) out << indented(format_sides(*r.counter) + "\n", "    ");
-    if (r.counter && !r.counter->first_found.empty()) {
-      std::string const found = format_inputs(r.counter->first_found);
-      if (found != format_inputs(r.counter->inputs)) out << "    first found: " << found << "\n";
-    }
-    std::string const replay = replay_of(rep, r);
-    if (!replay.empty()) out << "    replay: " << replay << "\n";
+    if (verbose || !r.ok()) write_details(out, rep, r, width, cut);
   }
   if (rep.baseline) write_baseline_text(out, *rep.baseline, colour);
-  write_failures(out, rep.results, colour);
+  write_summary_blocks(out, rep.results, colour);
 
   summary const s = summarize(rep.results);
   std::string line = std::to_string(s.total) + " identities: ";
@@ -451,6 +516,12 @@ void write_junit(std::ostream& out, const report& rep) {
   out << "</testsuites>\n";
 }
 
+bool same_file(int a, int b) {
+  struct ::stat sa{}, sb{};
+  if (::fstat(a, &sa) != 0 || ::fstat(b, &sb) != 0) return false;
+  return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+}
+
 progress_style progress_style_for_terminals() {
   if (const char* chosen = std::getenv("MATHC_PROGRESS")) {
     std::string_view const c = chosen;
@@ -458,6 +529,8 @@ progress_style progress_style_for_terminals() {
     if (c == "line") return progress_style::line;
     if (c == "stream") return progress_style::stream;
   }
+  // With 2>&1 the report already names every identity: a stream of them before it would say each twice.
+  if (same_file(STDOUT_FILENO, STDERR_FILENO) && ::isatty(STDERR_FILENO) != 1) return progress_style::none;
   if (::isatty(STDOUT_FILENO) != 1) return progress_style::stream;
   return ::isatty(STDERR_FILENO) == 1 ? progress_style::line : progress_style::none;
 }

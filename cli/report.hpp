@@ -31,6 +31,8 @@ struct report {
   std::optional<baseline_comparison> baseline;  ///< set with `--baseline`
   /// The command that replays a counterexample, given its result; default_replay_command when empty.
   std::function<std::string(const result&)> replay_command;
+  /// How much the text report says (`-q`, default, `-v`); the machine formats always say everything.
+  enum class verbosity { quiet, normal, verbose } detail = verbosity::normal;
 };
 
 enum class report_format { text, json, junit };
@@ -56,9 +58,14 @@ void set_colour_choice(colour_choice choice);
 bool stdout_wants_colour();
 
 /// One line per identity, `suite.name  verdict  evidence`, the unexpected ones marked `UNEXPECTED (expected
-/// holds)`, a counterexample's first-found inputs and replay command on indented lines after it, then the baseline
-/// changes and the summary line `N identities: N ok, N unexpected, N errors`, with the seed. ANSI colour (green
-/// ok, yellow unproved, red unexpected) when `colour`.
+/// holds)`, then the baseline changes, the unexpected and unproved identities named again, and the summary line
+/// `N identities: N ok, N unexpected, N errors`, with the seed. The details of a result (source excerpt,
+/// counterexample, sides, first-found inputs, replay command) follow its line on indented lines.
+///  - `normal`: each line cut to 100 columns, details only for an unexpected result; a report of one result is
+///    written as `verbose`;
+///  - `verbose`: whole lines, and the details of every result;
+///  - `quiet`: only the unexpected results, with their details, and the closing blocks.
+/// ANSI colour (green ok, yellow unproved, red unexpected) when `colour`.
 void write_text(std::ostream& out, const report& r, bool colour);
 
 /// The JSON report: `{"results": [...], "summary": {...}}` with the fields docs/reports.md lists, in its order,
@@ -78,8 +85,12 @@ enum class progress_style {
   stream,  ///< a line per result in the order decided, `[12/40] cb.transform  proved`: for a log
 };
 
+/// Whether file descriptors `a` and `b` are open on the same file (as with `2>&1`).
+bool same_file(int a, int b);
+
 /// `line` when standard error is a terminal and standard output too; `stream` when standard output is not a
-/// terminal (the report comes at the end, in a stable order; the stream shows the run as it goes); else none.
+/// terminal (the report comes at the end, in a stable order; the stream shows the run as it goes), but none when
+/// both go to the same file, where the report alone names each identity once; else none.
 /// $MATHC_PROGRESS set to none, line or stream chooses instead.
 progress_style progress_style_for_terminals();
 

@@ -7,6 +7,9 @@
 #                    exits 5 (pytest's "no tests ran"), with the nearest names for a --filter typo
 #   strict           --strict: a `holds` identity decided `numeric` (no counterexample, no proof) is unexpected, in the
 #                    text, the exit status, JUnit and JSON; a proved one is not
+#   verbosity        the default report of the shipped suites fits 100 columns and shows no details of an expected
+#                    verdict; -v prints every line whole with every detail; -q only the unexpected and the summary;
+#                    with 2>&1 into one file every identity is named once; unproved identities are named
 set -u
 bin=$(realpath "$1") case=$2
 failures=0
@@ -78,6 +81,33 @@ strict)
        python3 -c 'import json, sys; print(" ".join(r["name"] + "=" + str(r["ok"]) for r in json.load(sys.stdin)["results"]))')
   [ "$ok" = "root=False easy=True" ] || fail "JSON ok: $ok"
   "$bin" run s.mcv --strict --filter s.easy >/dev/null 2>&1 || fail "--strict fails a proved identity"
+  ;;
+verbosity)
+  unset MATHC_PROGRESS
+  "$bin" run >default.txt 2>/dev/null || fail "the shipped suites do not pass"
+  long=$(awk 'length($0) > 100' default.txt)
+  [ -z "$long" ] || fail "default lines over 100 columns: $long"
+  grep -q '^    ' default.txt && fail "details of expected verdicts by default: $(grep -m3 '^    ' default.txt)"
+  count=$(grep -c '^[a-z_]*\.[a-z_.0-9]*  ' default.txt)
+  total=$(tail -1 default.txt | cut -d' ' -f1)
+  [ "$count" = "$total" ] || fail "$count identity lines for $total identities"
+  "$bin" run -v >verbose.txt 2>/dev/null
+  grep -q '^    replay: mathc-verify run --filter cb.associative ' verbose.txt || fail "-v has no replay line"
+  grep -q '^    first found: ' verbose.txt || fail "-v has no first-found line"
+  [ "$(tail -1 verbose.txt)" = "$(tail -1 default.txt)" ] || fail "-v changes the count"
+  quiet=$("$bin" run -q 2>/dev/null)
+  [ "$quiet" = "$(tail -1 default.txt)" ] || fail "-q of an all-pass run is more than its count: $quiet"
+  "$bin" run -q -v >/dev/null 2>&1
+  [ $? = 2 ] || fail "-q with -v is not a usage error"
+  printf 'suite t\nvars U V : quat\nholds comm: U^V == V^U\nholds fine: U*x0 == U*x0\n' >t.mcv
+  printf 'holds num: sin(sumsq(U))^2 + cos(sumsq(U))^2 == 1 + 0*U(0)\n' >>t.mcv
+  "$bin" run t.mcv >both.txt 2>&1
+  [ "$(grep -c 't.fine' both.txt)" = 1 ] || fail "with 2>&1 an identity is named twice: $(cat both.txt)"
+  quiet=$("$bin" run -q t.mcv 2>/dev/null)
+  case $quiet in *t.fine*) fail "-q names an identity that met its expectation: $quiet" ;; esac
+  case $quiet in "t.comm  refuted  "*"UNEXPECTED (expected holds)"*"    replay: mathc-verify run t.mcv --filter t.comm"*) ;;
+  *) fail "-q does not show the unexpected identity with its details: $quiet" ;; esac
+  case $quiet in *"unproved:"*"  t.num: no counterexample in "*) ;; *) fail "the unproved identity is not named: $quiet" ;; esac
   ;;
 *)
   fail "no case $case"

@@ -156,9 +156,33 @@ TEST_CASE("the text report has a line per identity and a summary with the seed",
     auto const at = lines[0].find("proved");
     CHECK(lines[1].find("refuted") == at);
   }
-  SECTION("a counterexample shows the inputs first found and the replay command") {
-    CHECK(lines[2] == "    first found: U=[0.25 -1.5 3 7] V=[1e-09 2 0 1] S=[0 1 0 0]");
-    CHECK(lines[3] == "    replay: mathc-verify run --filter cb.associative --replay cb.associative:1:0:0:0:0:1:0:0:0:1:0:0");
+  SECTION("with -v, a counterexample shows the inputs first found and the replay command") {
+    auto verbose = rep;
+    verbose.detail = cli::report::verbosity::verbose;
+    auto const whole = lines_of(text_of(verbose, false));
+    CHECK(whole[2] == "    first found: U=[0.25 -1.5 3 7] V=[1e-09 2 0 1] S=[0 1 0 0]");
+    CHECK(whole[3] == "    replay: mathc-verify run --filter cb.associative --replay cb.associative:1:0:0:0:0:1:0:0:0:1:0:0");
+  }
+  SECTION("by default an expected verdict is one line, an unexpected one has its details, and no line is over 100") {
+    CHECK(lines[2].rfind("cb.", 0) == 0);  // cb.associative met its expectation: no details under it
+    bool bogus_details = false;
+    for (std::size_t k = 0; k + 1 < lines.size(); ++k)
+      if (lines[k].rfind("cb.bogus", 0) == 0) bogus_details = lines[k + 1].rfind("    ", 0) == 0;
+    CHECK(bogus_details);
+    for (const auto& line : lines)
+      if (line.rfind("    replay: ", 0) != 0) CHECK(line.size() <= 100);
+  }
+  SECTION("-q shows only the unexpected identities and the closing blocks") {
+    auto quiet = rep;
+    quiet.detail = cli::report::verbosity::quiet;
+    std::string const text = text_of(quiet, false);
+    CHECK(text.find("cb.transform") == std::string::npos);
+    CHECK(text.rfind("cb.bogus", 0) == 0);
+    CHECK(text.find("unexpected:\n  cb.bogus") != std::string::npos);
+    CHECK(lines_of(text).back() == lines.back());
+  }
+  SECTION("identities that hold only numerically are named under unproved:") {
+    CHECK(plain.find("unproved:\n  cquat.qinv: no counterexample") != std::string::npos);
   }
   SECTION("a verdict that misses its expectation is marked with what was expected") {
     CHECK(plain.find("cb.bogus") != std::string::npos);
@@ -208,6 +232,7 @@ TEST_CASE("the text report has a line per identity and a summary with the seed",
   SECTION("the replay command can be supplied") {
     auto custom = rep;
     custom.replay_command = [](const proofs::result& r) { return "mathc-verify prove ... --replay " + r.counter->replay; };
+    custom.detail = cli::report::verbosity::verbose;
     CHECK(lines_of(text_of(custom, false))[3] == "    replay: mathc-verify prove ... --replay cb.associative:1:0:0:0:0:1:0:0:0:1:0:0");
   }
 }
