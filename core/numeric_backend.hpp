@@ -4,6 +4,7 @@
 // Twin: symbolic/symbolic_backend.hpp.
 #pragma once
 
+#include "core/lang/ast.hpp"
 #include "core/lang/value.hpp"
 #include "core/lang/mode.hpp"
 #include "core/quat.hpp"
@@ -28,6 +29,10 @@ class numeric_backend {
   Eigen::Index lanes() const { return lanes_; }
 
   element constant(std::complex<double> c) const { return element::Constant(lanes_, c); }
+  /// A literal is its nearest double: Math-c's own semantics, which the exact backends check (docs/verdicts.md).
+  element literal(const lang::number& n) const {
+    return constant(n.imaginary ? std::complex<double>(0, n.value) : n.value);
+  }
   element pi() const { return constant(std::acos(-1.0)); }
   /// The integer every trial holds, when it is the same in all: the numeric semantics, where 1 + 1e-20 is 1, and
   /// a value within 4 ulps of an integer is that integer ((0.1 + 0.2)*10 is 3).

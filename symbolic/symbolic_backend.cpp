@@ -155,8 +155,36 @@ GiNaC::matrix ginac_matrix(const symbolic_backend::value& m, bool real) {
 
 GiNaC::numeric decimal_value(double x) { return GiNaC::ex_to<GiNaC::numeric>(shortest_decimal(x)); }
 
+GiNaC::numeric literal_value(const lang::number& n) {
+  if (n.digits.empty()) return decimal_value(n.value);
+  // digits ['.' digits] [('e'|'E') ['+'|'-'] digits], as the lexer took it: the digits form an integer m, and the
+  // value is m * 10^(exponent - digits after the point).
+  std::string mantissa;
+  long exponent = 0;
+  std::size_t at = 0;
+  std::string_view const d = n.digits;
+  for (bool fraction = false; at < d.size() && d[at] != 'e' && d[at] != 'E'; ++at) {
+    if (d[at] == '.') fraction = true;
+    else {
+      mantissa += d[at];
+      exponent -= fraction ? 1 : 0;
+    }
+  }
+  mantissa.erase(0, std::min(mantissa.find_first_not_of('0'), mantissa.size()));
+  if (mantissa.empty()) return 0;  // 0e999999999 is 0, without computing 10^999999999
+  // The lexer gave the literal a finite double, so the written exponent is within the digits' count of double's.
+  if (at < d.size()) exponent += std::strtol(std::string(d.substr(at + 1)).c_str(), nullptr, 10);
+  GiNaC::numeric const m(cln::cl_I(mantissa.c_str()));
+  return m * GiNaC::numeric(10).power(GiNaC::numeric(exponent));
+}
+
 element symbolic_backend::constant(std::complex<double> c) const {
   return {shortest_decimal(c.real()), shortest_decimal(c.imag())};
+}
+
+element symbolic_backend::literal(const lang::number& n) const {
+  GiNaC::numeric const v = literal_value(n);
+  return n.imaginary ? element{0, v} : element{v, 0};
 }
 
 std::optional<double> symbolic_backend::as_integer(const element& e) const {

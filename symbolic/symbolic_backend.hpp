@@ -7,6 +7,7 @@
 // Twin: core/numeric_backend.hpp. Interface: core/lang/evaluate.hpp.
 #pragma once
 
+#include "core/lang/ast.hpp"
 #include "core/lang/input.hpp"
 #include "core/lang/value.hpp"
 #include "core/lang/mode.hpp"
@@ -33,6 +34,8 @@ class symbolic_backend {
   /// The exact value of a literal: the shortest decimal that reads back as the same double, as a rational
   /// (0.1 is 1/10, not the double's dyadic 3602879701896397/36028797018963968), so that `0.1*10` is exactly 1.
   element constant(std::complex<double> c) const;
+  /// The exact value of a literal as written (sym::literal_value): 1.00000000000000000001 is not 1.
+  element literal(const lang::number& n) const;
   /// GiNaC's Pi, so that cos(pi/6) is sqrt(3)/2; a literal 3.141592653589793 stays the rational it reads as.
   element pi() const { return {GiNaC::Pi, 0}; }
   /// The integer a constant element provably is (symbolic/certified.hpp): 2^60*(sqrt(2)^2 - 2) + 1 is 1, and
@@ -98,6 +101,11 @@ class symbolic_backend {
 /// The exact rational a literal reads as: the shortest decimal that reads back as the double `x` (1e-150 is
 /// 10^-150, 0.1 is 1/10). !!! A NaN or an infinity has no value: a mathc::error.
 GiNaC::numeric decimal_value(double x);
+
+/// The exact rational a literal of the source is: the decimal as written (`9007199254740993` is that integer,
+/// which no double is; `1.00000000000000000001` is 1 + 10^-20); decimal_value of its double for a number the tool
+/// made. `i` is not part of it.
+GiNaC::numeric literal_value(const lang::number& n);
 
 /// The symbolic value of the declared variable `name` (docs/suites.md, "Symbols"): a real k is the
 /// 1x1 {k, 0}; a complex z the complex 1x1 {zr, zi}; a quat U the 1x4 [U0 U1 U2 U3]; a cquat A the complex 1x4

@@ -22,8 +22,11 @@ enum class binary_op { equal, concat, add, subtract, multiply, divide, power };
 
 /// A literal: `0.866025`, `1e-3`, or an imaginary `4i` / `1j` (value 4 or 1, imaginary set).
 struct number {
-  double value = 0;
+  double value = 0;  ///< the nearest double, which the numeric backend computes with
   bool imaginary = false;
+  /// The literal as written, without its `i`: `1.00000000000000000001`. Its exact value is the rational this
+  /// decimal is, which the double can miss; empty for a number the tool made, whose value is `value`.
+  std::string digits;
 };
 
 /// A name: a variable, a constant such as `pi` or `x0`, or a function called without arguments.

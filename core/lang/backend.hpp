@@ -4,6 +4,7 @@
 // (one expression). Each operation may throw mathc::error; the evaluator adds the place.
 #pragma once
 
+#include "core/lang/ast.hpp"
 #include "core/lang/builtin_member.hpp"
 #include "core/lang/builtins.hpp"
 #include "core/lang/mode.hpp"
@@ -76,11 +77,13 @@ concept computes_builtins = true
 
 template <class B>
 concept backend = requires(const B& b, const typename B::element& e, const typename B::quat4& q,
-                           std::complex<double> c, bool complex, quat_mode mode) {
+                           std::complex<double> c, const number& literal, bool complex, quat_mode mode) {
   requires std::same_as<typename B::value, basic_value<typename B::element>>;
   requires std::same_as<typename B::quat4, std::array<typename B::element, 4>>;
-  // Constants: a literal's double, and the named ones exactly (the symbolic backend's pi is Pi).
+  // Constants: a number the tool made, from its double; a literal of the source, which an exact backend reads
+  // from its digits (1.00000000000000000001 is not 1); the named ones exactly (the symbolic backend's pi is Pi).
   { b.constant(c) } -> std::same_as<typename B::element>;
+  { b.literal(literal) } -> std::same_as<typename B::element>;
   { b.pi() } -> std::same_as<typename B::element>;
   /// The integer the element is, the same in every trial and exactly (an index, a mode), as a double; nullopt
   /// when it is not a constant. A constant that is not an integer, or not provably one, throws mathc::error

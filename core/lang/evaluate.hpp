@@ -320,9 +320,7 @@ class evaluator {
 
   // ---- expressions
 
-  value eval(const number& n, source_span) {
-    return scalar(backend_.constant(n.imaginary ? std::complex<double>(0, n.value) : n.value), n.imaginary);
-  }
+  value eval(const number& n, source_span) { return scalar(backend_.literal(n), n.imaginary); }
 
   value eval(const name& n, source_span span) {
     if (auto it = env_->variables.find(n.id); it != env_->variables.end()) return it->second;

@@ -575,7 +575,12 @@ expr_ptr parser::parse_primary() {
     case token_kind::number:
     case token_kind::imaginary:
       take();
-      return make(number{t.value, t.kind == token_kind::imaginary}, t.span);
+    {
+      bool const imaginary = t.kind == token_kind::imaginary;
+      std::string digits = spelling(t);
+      if (imaginary) digits.pop_back();
+      return make(number{t.value, imaginary, std::move(digits)}, t.span);
+    }
     case token_kind::identifier: {
       take();
       // Inside [ ], `a (1)` is two elements and `a(1)` one call.

@@ -12,10 +12,13 @@ namespace {
 
 /// A trial failure as an exact counterexample, or nullopt when it was rounding. Without `given`, the shrunk point
 /// (or the one found) is evaluated exactly; with one, the point is first moved exactly onto the condition, since a
-/// trial's point is on it only up to rounding.
+/// trial's point is on it only up to rounding. `condition` empty with a `given`: none could be taken, or every
+/// equation is 0.
 std::optional<counterexample> checked(const identity& id, const point& found, bool shrinkable,
                                       const std::vector<GiNaC::ex>& condition) {
-  if (id.given_lhs) {
+  // A condition with no equation left (each coefficient certified 0) holds everywhere: the point is shrunk as
+  // without one, and exact_at still checks that the shrunk point is on it.
+  if (id.given_lhs && !condition.empty()) {
     std::optional<GiNaC::exmap> const on = project(id, condition, found);
     if (!on) return std::nullopt;
     exact_result const e = exact_at(id, *on);
@@ -25,7 +28,7 @@ std::optional<counterexample> checked(const identity& id, const point& found, bo
   point const small = shrinkable ? shrink(id, found) : found;
   for (const point* p : {&small, &found}) {
     exact_result const e = exact_at(id, *p);
-    if (e.defined && !e.zero) return counterexample_at(id, *p, found, e);
+    if (e.defined && e.on_condition && !e.zero) return counterexample_at(id, *p, found, e);
   }
   return std::nullopt;
 }

@@ -8,6 +8,7 @@
 #include "core/numeric_input.hpp"
 #include "proofs/gather/random.hpp"
 #include "proofs/identity/sides.hpp"
+#include "symbolic/certified.hpp"
 #include "symbolic/symbolic_backend.hpp"
 
 #include <cln/exception.h>
@@ -192,7 +193,9 @@ class condition_solver {
     for (std::size_t e = 0; e < s.first.size(); ++e)
       for (const GiNaC::ex& d : {s.first.elements[e].re - s.second.elements[e].re,
                                  s.first.elements[e].im - s.second.elements[e].im}) {
-        GiNaC::ex const g = GiNaC::numer(GiNaC::normal(d)).expand();
+        // A coefficient certified 0 drops out (U(3)*(sqrt(3 + 2*sqrt(2)) - 1 - sqrt(2)) is 0, which normal() does
+        // not see): an equation left 0 holds at every point, and is not solved for anything.
+        GiNaC::ex const g = sym::without_zero_coefficients(GiNaC::numer(GiNaC::normal(d)).expand());
         if (g.is_zero()) continue;
         std::vector<solvable> ways;
         for (std::size_t k = symbols_.size(); k-- > 0;) {

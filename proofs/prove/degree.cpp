@@ -93,6 +93,13 @@ degree degree_backend::constant(std::complex<double> c) const {
   return fresh(e);
 }
 
+degree degree_backend::literal(const lang::number& n) const {
+  degree e;
+  GiNaC::numeric const v = sym::literal_value(n);
+  e.value = n.imaginary ? GiNaC::numeric(0, 1) * v : v;
+  return fresh(e);
+}
+
 degree degree_backend::pi() const { return fresh(degree{}); }  // a constant, of no rational value
 
 std::optional<double> degree_backend::as_integer(const degree& e) const {

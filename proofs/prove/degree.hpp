@@ -6,6 +6,7 @@
 // them.
 #pragma once
 
+#include "core/lang/ast.hpp"
 #include "core/lang/builtins.hpp"
 #include "core/lang/mode.hpp"
 #include "core/lang/value.hpp"
@@ -59,6 +60,7 @@ class degree_backend {
   std::size_t denominator_degree(const element& e) const;
 
   element constant(std::complex<double> c) const;
+  element literal(const lang::number& n) const;
   element pi() const;
   std::optional<double> as_integer(const element& e) const;
 

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // tests/proofs/constants_test.cpp: identities whose verdict turns on a decision about a constant (zero, sign,
 // integer, degree) or on the real points of a condition, each with the outcome established by hand and at 400
-// digits (tests/proofs/redteam/ has 311 more, with mpmath's truth). With X = (1 + sqrt(2)*1e-150)^(1e150 + 0.5),
+// digits (tests/proofs/redteam/ has 372 more, with mpmath's truth). With X = (1 + sqrt(2)*1e-150)^(1e150 + 0.5),
 // about exp(sqrt(2)) = 4.11325, which CLN's floats at 60 and 120 digits take for 1.
+#include "core/lang/files.hpp"
 #include "proofs/prove/degree.hpp"
 #include "proofs/run/runner.hpp"
 
@@ -159,4 +160,79 @@ TEST_CASE("sums of squares as conditions are the zeros of each square", "[proofs
   CHECK(decide_one("k : real", "k^2 == 2 given (k^2 - 2)^2 == 0").got == verdict::proved);
   // k^3 = 2 has the one real point 2^(1/3), where k^2 is not 2.
   CHECK(decide_one("k : real", "k^2 == 2 given k^3 == 2").got == verdict::refuted);
+}
+
+TEST_CASE("a literal is the decimal it is written as, not its double", "[proofs][constants]") {
+  // Each pair is one double: the exact path reads the digits, so the identity is false.
+  CHECK(decide_one("", "1.00000000000000000001 == 1").got == verdict::refuted);
+  CHECK(decide_one("", "9007199254740993 == 9007199254740992").got == verdict::refuted);
+  CHECK(decide_one("", "9007199254740993 == 9007199254740992 + 1").got == verdict::proved);
+  CHECK(decide_one("", "0.30000000000000001 == 0.3").got == verdict::refuted);
+  CHECK(decide_one("", "0.1*3 == 0.3").got == verdict::proved);
+  // The integer nearest (1+sqrt(2))^100, written out whole: 5.3e-39 below it, as (1-sqrt(2))^100 says.
+  result const near = decide_one("", "(1+sqrt(2))^100 == 189482250299273866835746159841800035874");
+  REQUIRE(near.got == verdict::refuted);
+  REQUIRE(near.counter);
+  CHECK(near.counter->sides.difference_decimal == std::vector<std::string>{"-5.27754e-39"});
+  // An index written with more digits than a double holds is not an integer.
+  result const index = decide_one("U : quat", "U(1.00000000000000000001) == U(1)");
+  CHECK(index.got == verdict::error);
+  CHECK(evaluation_failed(index, "is not an integer"));
+}
+
+TEST_CASE("an index that is exactly 1, though 0 in doubles, gives its condition", "[proofs][constants]") {
+  // 1e20*(1+1e-20) - 1e20 is exactly 1, and 0 in doubles: the identity holds where U(1) = U(3).
+  result const r = decide_one("U : quat", "U(1e20*(1+1e-20) - 1e20) == U(3)");
+  CHECK(r.got == verdict::conditional);
+  CHECK(r.condition == std::optional<std::string>("U1-U3"));
+}
+
+TEST_CASE("the degree bound of a product of 2001 factors with an exact exponent is 2001", "[proofs][constants]") {
+  // e = (1e16+1) - 1e16 is exactly 1 and 0 in doubles, where the bound would be (0/2001)^8 = 0.
+  std::string product;
+  for (int j = -1000; j <= 1000; ++j) product += (j == -1000 ? "" : "*") + ("(k-(" + std::to_string(j) + "))^e");
+  suite const s = parse_suite(std::make_shared<lang::source_file>(lang::source_file{
+      "t.mcv", "suite t\nvars k : real\nlet e = (1e16+1) - 1e16\nholds it: 1e30 + " + product + " == 1e30\n"}));
+  CHECK(numerator_degree_bound(s.identities[0]) == std::optional<std::size_t>(2001));
+}
+
+TEST_CASE("an identity defined nowhere is an error, not numeric", "[proofs][constants]") {
+  // cos(k)^2 + sin(k)^2 - 1 is 0 for every k: every exact point divides by zero.
+  result const r = decide_one("k : real", "k/(cos(k)^2+sin(k)^2-1) == k/(cos(k)^2+sin(k)^2-1)");
+  CHECK(r.got == verdict::error);
+  REQUIRE(r.failure);
+  CHECK(r.failure->what != failure::kind::evaluation);
+}
+
+TEST_CASE("sumsq(B1) == 2^k1 in the inverse kinematics of proofs/suites/ik.mcv is decided", "[proofs][constants]") {
+  // Once `prem: arguments must be polynomials over the rationals`, with no trial run. It is false: at k1 = 3 a
+  // bone of length 3 has sumsq 9, not 8.
+  std::string const ik = lang::read_file(MATHC_SUITES_DIR "/ik.mcv", std::size_t(1) << 20, "too large");
+  std::string kept;  // the suite's setting: its lines up to the first identity
+  for (std::size_t at = 0; at < ik.size();) {
+    std::size_t const end = std::min(ik.find('\n', at), ik.size());
+    std::string const line = ik.substr(at, end - at);
+    if (line.rfind("holds", 0) == 0 || line.rfind("fails", 0) == 0) break;
+    kept += line + "\n";
+    at = end + 1;
+  }
+  suite const s = parse_suite(
+      std::make_shared<lang::source_file>(lang::source_file{"ik.mcv", kept + "holds pow: sumsq(B1) == 2^k1\n"}));
+  REQUIRE(s.identities.size() == 1);
+  run_options options;
+  options.trials = 300;
+  result const r = decide(s.identities.back(), options);
+  CHECK(r.got == verdict::refuted);
+  CHECK(r.trials.run > 0);
+}
+
+TEST_CASE("a condition whose every coefficient is 0 keeps its trials and shrinks its counterexample", "[proofs][given]") {
+  result const r = decide_one("U : quat", "U*x0 == U given U(3)*(sqrt(3 + 2*sqrt(2)) - 1 - sqrt(2)) == 0");
+  REQUIRE(r.got == verdict::refuted);
+  CHECK(r.trials.unsatisfiable == 0);
+  REQUIRE(r.counter);
+  REQUIRE(r.counter->inputs.size() == 1);
+  auto const& c = r.counter->inputs[0].components;
+  for (std::size_t k = 0; k < 3; ++k) CHECK(c[k] == std::complex<double>(0));
+  CHECK(std::abs(c[3].real()) == 1);
 }

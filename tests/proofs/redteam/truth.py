@@ -6,8 +6,8 @@ Every line of identities.txt (next to this file) states a truth; this script re-
 of the Math-c subset the corpus uses into exact rationals (Python's Fraction) where the value is rational and
 mpmath at 400 digits where it is not, and fails on every line whose stated truth it contradicts.
 
-  * Literals are exact decimals (`1e-150` is 10^-150). Each literal must also be the shortest decimal of its
-    double, so that Math-c's reading (a double, then its shortest decimal) is the same number: checked here.
+  * Literals are exact decimals as written (`1e-150` is 10^-150, `9007199254740993` that integer), as the
+    tool's exact path reads them. Each must be in the range of a double, as Math-c's lexer requires: checked here.
   * A value is exactly 0 when it is a rational 0, or an mpf below 1e-350 in magnitude; it is not 0 when it is a
     non-zero rational or an mpf above 1e-300 (at 400 digits). Every point is evaluated at 400 and at 1200 digits
     (every zero test there, of residuals, indices, exponents, denominators, radicands, signs, with 1e-800 and
@@ -783,7 +783,7 @@ def literal_problems(line):
         except OverflowError:
             bad.append(lit)
             continue
-        if exact != 0 and (f == 0 or Fraction(repr(f)) != exact):
+        if f in (float("inf"), float("-inf")) or (exact != 0 and f == 0):
             bad.append(lit)
     return bad
 
@@ -806,7 +806,7 @@ def main(argv):
     for line in lines:
         bad = literal_problems(line)
         if bad:
-            failed.append((line, "literals that are not the shortest decimal of their double: " + ", ".join(bad)))
+            failed.append((line, "literals out of the range of a double: " + ", ".join(bad)))
             continue
         if line.by_hand:
             skipped += 1
