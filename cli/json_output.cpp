@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "cli/json_output.hpp"
 
-#include <cmath>
+#include "proofs/judge/evidence_json.hpp"
+
+#include <ostream>
 
 namespace mathc::cli {
 namespace {
@@ -19,7 +21,25 @@ json value_of(const proofs::input_value& v) {
 
 }  // namespace
 
-json number_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+json number_or_null(double x) { return json(proofs::number_json(x)); }  // the one convention for a non-finite figure
+
+void write_json_document(std::ostream& out, const json& doc, const std::string& rows) {
+  auto dump = [](const json& j) { return j.dump(-1, ' ', false, json::error_handler_t::replace); };
+  out << "{";
+  bool first = true;
+  for (auto it = doc.begin(); it != doc.end(); ++it) {
+    out << (first ? "" : ",\n ") << dump(it.key()) << ": ";
+    first = false;
+    if (it.key() != rows || !it->is_array()) {
+      out << dump(*it);
+      continue;
+    }
+    out << "[";
+    for (std::size_t k = 0; k < it->size(); ++k) out << (k ? ",\n  " : "\n  ") << dump((*it)[k]);
+    out << (it->empty() ? "]" : "\n ]");
+  }
+  out << "}\n";
+}
 
 json inputs_json(const std::vector<proofs::input_value>& inputs) {
   json object = json::object();

@@ -318,10 +318,10 @@ sides<numeric_backend> evaluate_batch(const identity& id, const lanes& batch, Ei
 
 point_check classify(const sides<numeric_backend>& s, Eigen::Index t, double tolerance) {
   double const a = lane_norm(s.lhs, t), b = lane_norm(s.rhs, t), d = lane_difference(s.lhs, s.rhs, t);
-  if (!std::isfinite(a) || !std::isfinite(b)) return {check::undefined, 0, "a side is not finite (overflow)"};
+  if (!std::isfinite(a) || !std::isfinite(b)) return {check::undefined, 0, "a side is not finite (overflow)", 0};
   double const scale = std::max(a, b);
   double const error = scale > 0 ? d / scale : 0;
-  return {error > tolerance ? check::fails : check::holds, error, ""};
+  return {error > tolerance ? check::fails : check::holds, error, "", d};
 }
 
 /// Each trial of `batch` checked, the batch at once; a batch with a domain error is split into single trials.
@@ -341,7 +341,7 @@ std::vector<point_check> check_batch(const identity& id, const lanes& batch, Eig
       out.push_back(classify(evaluate_batch(id, batch, t, 1), 0, tolerance));
     } catch (const error& e) {
       if (e.kind() != error_kind::domain) throw;
-      out.push_back({check::undefined, 0, e.what()});
+      out.push_back({check::undefined, 0, e.what(), 0});
     }
   }
   return out;
@@ -359,8 +359,11 @@ std::uint64_t identity_seed(std::uint64_t run_seed, const identity& id) {
   return fnv1a(qualified_name(id)) ^ (run_seed * 0x9E3779B97F4A7C15ull);
 }
 
-point_check check_at(const identity& id, const point& p) {
-  return check_batch(id, lanes_of(input_bindings(id), {p}), 1)[0];
+point_check check_at(const identity& id, const point& p) { return check_points(id, {p})[0]; }
+
+std::vector<point_check> check_points(const identity& id, const std::vector<point>& points) {
+  if (points.empty()) return {};
+  return check_batch(id, lanes_of(input_bindings(id), points), static_cast<Eigen::Index>(points.size()));
 }
 
 trial_outcome run_trials(const identity& id, std::size_t count, std::uint64_t seed) {

@@ -30,11 +30,14 @@ struct point_check {
   check outcome = check::undefined;
   double error = 0;    ///< |LHS - RHS| / max(|LHS|, |RHS|)
   std::string reason;  ///< why it is undefined: "qinv: [0 0 0 0] is not invertible (sumsq is 0)"
+  double difference = 0;  ///< |LHS - RHS|, the norm of the difference (the HTML report's plots)
 };
 
 /// The identity at one point, numerically. Errors that do not depend on the point (a shape mismatch, an
 /// undefined name) are thrown.
 point_check check_at(const identity& id, const point& p);
+/// The same at each of `points`, evaluated as one batch.
+std::vector<point_check> check_points(const identity& id, const std::vector<point>& points);
 
 struct trial_outcome {
   trial_record record;          ///< what a verdict reports of them

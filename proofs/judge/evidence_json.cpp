@@ -39,10 +39,6 @@ constexpr std::array<const char*, std::variant_size_v<proof_step>> step_names{
     "rejected_factor", "proof_stopped", "proof_failed", "residual_without_counterexample", "undefined_in_doubles",
     "stopped"};
 
-// JSON has no NaN or infinity: a figure that is one is null.
-json number(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
-double number_from(const json& j) { return j.is_null() ? NAN : j.get<double>(); }
-
 template <class T>
 json optional_json(const std::optional<T>& v) { return v ? json(*v) : json(nullptr); }
 template <class T>
@@ -53,8 +49,8 @@ struct step_fields {
   json& j;
   void operator()(const step::declined& s) const {
     j["reason"] = name_of(s.why);
-    j["estimated_terms"] = s.estimated_terms ? number(*s.estimated_terms) : json(nullptr);
-    j["max_terms"] = number(s.max_terms);
+    j["estimated_terms"] = s.estimated_terms ? number_json(*s.estimated_terms) : json(nullptr);
+    j["max_terms"] = number_json(s.max_terms);
   }
   void operator()(const step::checked& s) const { j["points"] = s.points, j["on_condition"] = s.on_condition; }
   void operator()(const step::undecided_constant& s) const {
@@ -74,7 +70,7 @@ struct step_reader {
   void operator()(step::declined& s) const {
     s.why = named<step::declined::reason>(j.at("reason"), reason_names);
     if (!j.at("estimated_terms").is_null()) s.estimated_terms = j.at("estimated_terms").get<double>();
-    s.max_terms = number_from(j.at("max_terms"));
+    s.max_terms = number_from_json(j.at("max_terms"));
   }
   void operator()(step::checked& s) const {
     s.points = j.at("points").get<std::size_t>(), s.on_condition = j.at("on_condition").get<bool>();
@@ -104,6 +100,9 @@ proof_step step_named(std::size_t index) {
 
 }  // namespace
 
+json number_json(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+double number_from_json(const json& j) { return j.is_null() ? NAN : j.get<double>(); }
+
 const char* name_of(method m) { return method_names.at(static_cast<std::size_t>(m)); }
 const char* name_of(failure::kind k) { return failure_names.at(static_cast<std::size_t>(k)); }
 const char* name_of(step::declined::reason r) { return reason_names.at(static_cast<std::size_t>(r)); }
@@ -115,7 +114,7 @@ void to_json(json& j, const trial_record& t) {
            {"skip_reason", t.skip_reason.empty() ? json(nullptr) : json(t.skip_reason)},
            {"unsatisfiable", t.unsatisfiable},
            {"condition_unsolvable", t.condition_unsolvable},
-           {"max_error", number(t.max_error)},
+           {"max_error", number_json(t.max_error)},
            {"false_alarms", t.false_alarms}};
 }
 
@@ -125,7 +124,7 @@ void from_json(const json& j, trial_record& t) {
   t.skip_reason = j.at("skip_reason").is_null() ? std::string() : j.at("skip_reason").get<std::string>();
   t.unsatisfiable = j.at("unsatisfiable").get<std::size_t>();
   t.condition_unsolvable = j.at("condition_unsolvable").get<bool>();
-  t.max_error = number_from(j.at("max_error"));
+  t.max_error = number_from_json(j.at("max_error"));
   t.false_alarms = j.at("false_alarms").get<std::size_t>();
 }
 
@@ -137,7 +136,7 @@ void to_json(json& j, const exact_points& e) {
            {"fractions", e.fractions},
            {"degree", optional_json(e.degree)},
            {"bound_degree", optional_json(e.bound_degree())},
-           {"error_probability", p ? number(*p) : json(nullptr)}};
+           {"error_probability", p ? number_json(*p) : json(nullptr)}};
 }
 
 void from_json(const json& j, exact_points& e) {

@@ -27,6 +27,11 @@ void to_json(nlohmann::json& j, const proof_step& s);
 void from_json(const nlohmann::json& j, proof_step& s);
 }  // namespace step
 
+/// A figure as JSON, which has no NaN or infinity: null when it is not finite, so that every reader parses it; and
+/// back, null as NaN. The one convention of the worker's messages and of every JSON report.
+nlohmann::json number_json(double x);
+double number_from_json(const nlohmann::json& j);
+
 /// The snake_case name of each kind, as JSON and the reporters use it.
 const char* name_of(method m);
 const char* name_of(failure::kind k);

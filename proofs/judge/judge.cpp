@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "proofs/judge/judge.hpp"
 
+#include "core/lang/source.hpp"
+
 #include <utility>
 
 namespace mathc::proofs {
@@ -12,6 +14,10 @@ result started(const identity& id, double seconds) {
   r.suite = id.suite;
   r.name = id.name;
   r.statement = id.statement();
+  if (id.file) {
+    r.file = id.file->name;
+    r.line = lang::locate(id.file->text, id.span.offset).line;
+  }
   r.expected = id.expected;
   r.seconds = seconds;
   return r;

@@ -35,6 +35,10 @@ bool meets(verdict v, expectation e);
 struct result {
   std::string suite, name;
   std::string statement;  ///< the identity as written, `U*V == (x0*V)^(U*x0)`
+  /// Where the identity is written, for the links of a CI report: its suite file as named and its line (1-based);
+  /// empty and 0 for an identity with no file.
+  std::string file;
+  std::size_t line = 0;
   expectation expected = expectation::holds;
   verdict got = verdict::error;
   method how = method::none;

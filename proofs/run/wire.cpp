@@ -7,25 +7,17 @@
 
 #include <nlohmann/json.hpp>
 
-#include <cmath>
-#include <cstdlib>
 
 namespace mathc::proofs {
 namespace {
 
 using json = nlohmann::json;
 
-// JSON has no NaN or infinity; those travel as text.
-json number(double x) { return std::isfinite(x) ? json(x) : json(std::to_string(x)); }
-double number_from(const json& j) {
-  return j.is_string() ? std::strtod(j.get<std::string>().c_str(), nullptr) : j.get<double>();
-}
-
 json inputs_json(const std::vector<input_value>& inputs) {
   json out = json::array();
   for (const auto& v : inputs) {
     json components = json::array();
-    for (auto z : v.components) components.push_back({number(z.real()), number(z.imag())});
+    for (auto z : v.components) components.push_back({number_json(z.real()), number_json(z.imag())});
     out.push_back({{"name", v.name}, {"complex", v.complex}, {"components", components}, {"exact", v.exact}});
   }
   return out;
@@ -35,7 +27,7 @@ std::vector<input_value> inputs_from(const json& j) {
   std::vector<input_value> out;
   for (const auto& v : j) {
     input_value in{v.at("name").get<std::string>(), v.at("complex").get<bool>(), {}, {}};
-    for (const auto& z : v.at("components")) in.components.emplace_back(number_from(z.at(0)), number_from(z.at(1)));
+    for (const auto& z : v.at("components")) in.components.emplace_back(number_from_json(z.at(0)), number_from_json(z.at(1)));
     in.exact = v.at("exact").get<std::vector<std::string>>();
     out.push_back(std::move(in));
   }
@@ -46,11 +38,13 @@ json result_json(const result& r) {
   json j{{"suite", r.suite},
          {"name", r.name},
          {"statement", r.statement},
+         {"file", r.file},
+         {"line", r.line},
          {"expected", static_cast<int>(r.expected)},
          {"got", static_cast<int>(r.got)},
          {"how", r.how},
          {"trials", r.trials},
-         {"seconds", number(r.seconds)},
+         {"seconds", number_json(r.seconds)},
          {"residual", r.residual},
          {"condition_factors", r.condition_factors},
          {"steps", r.steps}};
@@ -77,6 +71,8 @@ result result_from(const json& j) {
   r.suite = j.at("suite").get<std::string>();
   r.name = j.at("name").get<std::string>();
   r.statement = j.at("statement").get<std::string>();
+  r.file = j.at("file").get<std::string>();
+  r.line = j.at("line").get<std::size_t>();
   int const expected = j.at("expected").get<int>(), got = j.at("got").get<int>();
   if (expected < 0 || expected > static_cast<int>(expectation::fails) || got < 0 ||
       got > static_cast<int>(verdict::error))
@@ -85,7 +81,7 @@ result result_from(const json& j) {
   r.got = static_cast<verdict>(got);
   r.how = j.at("how").get<method>();
   r.trials = j.at("trials").get<trial_record>();
-  r.seconds = number_from(j.at("seconds"));
+  r.seconds = number_from_json(j.at("seconds"));
   r.residual = j.at("residual").get<std::vector<std::string>>();
   r.condition_factors = j.at("condition_factors").get<std::vector<condition_factor>>();
   r.steps = j.at("steps").get<std::vector<proof_step>>();
