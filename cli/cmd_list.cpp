@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // cli/cmd_list.cpp: `mathc-verify list [SUITE.mcv ...]`: the suites' identities, `suite.name  expected  statement`,
-// or as JSON lines, with each side's expansion for a second engine to decide them (`--format json --expand`).
+// or as one JSON document, with each side's expansion for a second engine to decide them (`--format json --expand`).
 #include "cli/algebra.hpp"
 #include "cli/cli.hpp"
 #include "cli/command.hpp"
@@ -77,7 +77,10 @@ int list_command(const list_settings& s, std::ostream& out, std::ostream& err) {
   for (const auto* id : all) names.push_back(proofs::qualified_name(*id));
   std::vector<std::size_t> const chosen = proofs::select(names, s.filters);
   if (s.format == "json") {
-    for (std::size_t k : chosen) out << identity_json(*all[k], s.expand).dump() << "\n";
+    // One document, as `run --format json` writes (docs/reports.md), an identity per line.
+    json doc{{"format", "mathc-verify list"}, {"version", 1}, {"identities", json::array()}};
+    for (std::size_t k : chosen) doc["identities"].push_back(identity_json(*all[k], s.expand));
+    cli::write_json_document(out, doc, "identities");
     return loaded.errors.empty() ? exit_ok : exit_bad_input;
   }
   std::size_t width = 0;
@@ -101,7 +104,7 @@ action add_list_command(CLI::App& app) {
       ->type_name("GLOB")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  cmd->add_option("--format", s->format, "text, or json: an object per line with the inputs and the mode")
+  cmd->add_option("--format", s->format, "text, or json: one document, {\"identities\": [...]}, an identity per line with its inputs and mode")
       ->check(CLI::IsMember({"text", "json"}))
       ->capture_default_str();
   cmd->add_flag("--expand", s->expand,

@@ -10,6 +10,7 @@
 #include "core/lang/files.hpp"
 #include "proofs/compare/baseline.hpp"
 #include "cli/report.hpp"
+#include "cli/report_html.hpp"
 #include "proofs/run/runner.hpp"
 #include "proofs/identity/select.hpp"
 
@@ -17,6 +18,7 @@
 
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -122,6 +124,7 @@ int run_command(const run_settings& s) {
   cli::progress_meter meter(err, cli::progress_style_for_terminals());
   cli::report rep;
   rep.seed = options.seed;
+  rep.started = std::chrono::system_clock::now();
   int stopped_by = 0;
   try {
     rep.results = proofs::run(
@@ -146,6 +149,11 @@ int run_command(const run_settings& s) {
     if (named) command += " " + cli::shell_quote(file_of[r.suite]);
     command += " --filter " + cli::shell_quote(proofs::qualified_name(r));
     return command + " --replay " + cli::shell_quote(r.counter->replay);
+  };
+  std::map<std::string, const proofs::identity*> identity_of;
+  for (const auto* id : chosen) identity_of[proofs::qualified_name(*id)] = id;
+  rep.residuals = [&](const proofs::result& r, const std::vector<cli::input_point>& points) {
+    return cli::residuals_at(*identity_of.at(proofs::qualified_name(r)), points);
   };
   cli::write_report(out, rep, format, format == cli::report_format::text && cli::stdout_wants_colour());
   if (s.durations && format == cli::report_format::text) write_durations(out, rep.results, *s.durations);
@@ -288,7 +296,7 @@ action add_run_command(CLI::App& app) {
       ->type_name("I/N")
       ->capture_default_str();
   cmd->add_option("--format", s->format, "Report format")
-      ->check(CLI::IsMember({"text", "json", "junit"}))
+      ->check(CLI::IsMember({"text", "json", "junit", "html"}))
       ->capture_default_str();
   cmd->add_option("--baseline", s->baseline, "Compare with a baseline file; a regression exits 1")->type_name("FILE");
   cmd->add_option("--write-baseline", s->write_baseline, "Record every verdict and condition in FILE (atomically)")

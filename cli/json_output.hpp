@@ -9,6 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <iosfwd>
+#include <string>
 #include <vector>
 
 namespace mathc::cli {
@@ -19,6 +21,11 @@ nlohmann::ordered_json expansion_json(const sym::expansion& e);
 
 /// `{"matrix": [["U0", ...], ...], "rows": ["[0]", ...], "columns": ["V0", ...]}`.
 nlohmann::ordered_json matrix_json(const sym::linear_map& m, const std::vector<sym::variable>& variables);
+
+/// `doc`, an object, as one JSON document that reads, greps and diffs line by line: each element of its array
+/// `rows` on a line of its own, every other key on its own line, in the object's order. Invalid UTF-8 in a message
+/// is replaced rather than thrown on: the document is always written.
+void write_json_document(std::ostream& out, const nlohmann::ordered_json& doc, const std::string& rows);
 
 /// `x`, or null when it is not finite (JSON has no infinity or NaN).
 nlohmann::ordered_json number_or_null(double x);

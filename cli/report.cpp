@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// cli/report.cpp: the text, JSON and JUnit reports.
+// cli/report.cpp: the text, JSON and JUnit reports, and the choice of format.
 #include "cli/report.hpp"
 
 #include "cli/evidence_text.hpp"
 #include "cli/json_output.hpp"
+#include "cli/report_html.hpp"
 #include "proofs/judge/evidence_json.hpp"
 
 #include <nlohmann/json.hpp>
@@ -15,6 +16,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <ostream>
 
 namespace mathc::cli {
@@ -26,6 +28,7 @@ std::optional<report_format> parse_report_format(std::string_view name) {
   if (name == "text") return report_format::text;
   if (name == "json") return report_format::json;
   if (name == "junit") return report_format::junit;
+  if (name == "html") return report_format::html;
   return std::nullopt;
 }
 
@@ -208,18 +211,19 @@ json result_json(const report& rep, const result& r) {
   j["location"] = r.diagnostic ? location_json(*r.diagnostic) : json(nullptr);
   j["diagnostic"] = r.diagnostic ? json(lang::render(*r.diagnostic)) : json(nullptr);
   j["condition_factors"] = json(nlohmann::json(r.condition_factors));
-  if (r.counter) {
-    j["first_found"] = inputs_json(r.counter->first_found);
-    j["difference"] = r.counter->difference;
-    j["lhs"] = r.counter->sides.lhs.empty() ? json(nullptr) : json(r.counter->sides.lhs);
-    j["rhs"] = r.counter->sides.rhs.empty() ? json(nullptr) : json(r.counter->sides.rhs);
-    j["exact"] = r.counter->exact;
-    // Points solved onto a condition have values that are not doubles (1/3, sqrt(2)): their exact texts.
-    json exact_inputs = json::object();
-    for (const auto& v : r.counter->inputs)
+  // Every result has every key, null where it does not apply, so a reader need not test for one.
+  const counterexample* c = r.counter ? &*r.counter : nullptr;
+  j["first_found"] = c ? inputs_json(c->first_found) : json(nullptr);
+  j["difference"] = c ? json(c->difference) : json(nullptr);
+  j["lhs"] = c && !c->sides.lhs.empty() ? json(c->sides.lhs) : json(nullptr);
+  j["rhs"] = c && !c->sides.rhs.empty() ? json(c->sides.rhs) : json(nullptr);
+  j["exact"] = c ? json(c->exact) : json(nullptr);
+  // Points solved onto a condition have values that are not doubles (1/3, sqrt(2)): their exact texts.
+  json exact_inputs = json::object();
+  if (c)
+    for (const auto& v : c->inputs)
       if (!v.exact.empty()) exact_inputs[v.name] = v.exact;
-    if (!exact_inputs.empty()) j["exact_inputs"] = exact_inputs;
-  }
+  j["exact_inputs"] = exact_inputs.empty() ? json(nullptr) : exact_inputs;
   std::string const replay = replay_of(rep, r);
   j["replay"] = r.counter && !r.counter->replay.empty() ? json(r.counter->replay) : json(nullptr);
   j["replay_command"] = replay.empty() ? json(nullptr) : json(replay);
@@ -229,6 +233,8 @@ json result_json(const report& rep, const result& r) {
                      {"exact_points", r.points ? json(nlohmann::json(*r.points)) : json(nullptr)},
                      {"steps", json(nlohmann::json(r.steps))},
                      {"failure", r.failure ? json(nlohmann::json(*r.failure)) : json(nullptr)}};
+  j["file"] = r.file.empty() ? json(nullptr) : json(r.file);
+  j["line"] = r.line ? json(r.line) : json(nullptr);
   return j;
 }
 
@@ -238,6 +244,23 @@ json result_json(const report& rep, const result& r) {
 std::string seconds_attr(double s) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.3f", std::isfinite(s) && s > 0 ? s : 0.0);
+  return buffer;
+}
+
+/// `2026-12-24T11:07:05`, in UTC: the Ant schema's form, which has no zone.
+std::string junit_timestamp(std::chrono::system_clock::time_point when) {
+  std::time_t const t = std::chrono::system_clock::to_time_t(when);
+  std::tm utc{};
+  ::gmtime_r(&t, &utc);
+  char buffer[32];
+  std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%S", &utc);
+  return buffer;
+}
+
+/// This machine's name, `localhost` when it has none (the schema wants one).
+std::string host_name() {
+  char buffer[256] = {};
+  if (::gethostname(buffer, sizeof buffer - 1) != 0 || buffer[0] == '\0') return "localhost";
   return buffer;
 }
 
@@ -332,6 +355,8 @@ void write_text(std::ostream& out, const report& rep, bool colour) {
 
 void write_json(std::ostream& out, const report& rep) {
   json doc;
+  doc["format"] = json_report_format;
+  doc["version"] = json_report_version;
   json results = json::array();
   for (const auto& r : rep.results) results.push_back(result_json(rep, r));
   doc["results"] = std::move(results);
@@ -344,6 +369,7 @@ void write_json(std::ostream& out, const report& rep) {
     files.push_back(json{{"file", f.file}, {"message", f.diagnostic.message}, {"location", location_json(f.diagnostic)},
                          {"diagnostic", lang::render(f.diagnostic)}});
   doc["file_errors"] = std::move(files);
+  doc["baseline"] = nullptr;
   if (rep.baseline) {
     json changes = json::array();
     for (const auto& c : rep.baseline->changes)
@@ -353,15 +379,7 @@ void write_json(std::ostream& out, const report& rep) {
     doc["baseline"] =
         json{{"file", rep.baseline->file}, {"changes", std::move(changes)}, {"regressions", rep.baseline->regressions()}};
   }
-  // One result per line, so a report is readable and greppable and diffs line by line. Invalid UTF-8 in a
-  // message is replaced rather than thrown on: a report is always written.
-  auto dump = [](const json& j) { return j.dump(-1, ' ', false, json::error_handler_t::replace); };
-  out << "{\"results\": [";
-  for (std::size_t k = 0; k < doc["results"].size(); ++k) out << (k ? ",\n  " : "\n  ") << dump(doc["results"][k]);
-  out << (doc["results"].empty() ? "]" : "\n ]");
-  for (auto it = doc.begin(); it != doc.end(); ++it)
-    if (it.key() != "results") out << ",\n \"" << it.key() << "\": " << dump(it.value());
-  out << "}\n";
+  write_json_document(out, doc, "results");
 }
 
 void write_junit(std::ostream& out, const report& rep) {
@@ -380,8 +398,30 @@ void write_junit(std::ostream& out, const report& rep) {
   out << "<testsuites name=\"mathc-verify\" tests=\"" << all.total + rep.file_errors.size() + baseline_cases
       << "\" failures=\"" << all.unexpected + regressions << "\" errors=\"" << all.errors + rep.file_errors.size()
       << "\" time=\"" << seconds_attr(total_seconds) << "\">\n";
-  std::string const properties = "    <properties>\n      <property name=\"seed\" value=\"" +
-                                 std::to_string(rep.seed) + "\"/>\n    </properties>\n";
+  // The Ant schema requires on each testsuite an id, a package, the timestamp, the host, the properties, and the
+  // suite's standard output and error after its testcases (a testcase holds only its failure or error).
+  std::string const stamp = junit_timestamp(rep.started.value_or(std::chrono::system_clock::now()));
+  std::string const host = xml_escape(host_name(), true);
+  std::size_t id = 0;
+  auto open_suite = [&](const std::string& name, std::size_t tests, std::size_t failures, std::size_t errors,
+                        double seconds) {
+    out << "  <testsuite name=\"" << xml_escape(name, true) << "\" package=\"" << xml_escape(name, true) << "\" id=\""
+        << id++ << "\" tests=\"" << tests << "\" failures=\"" << failures << "\" errors=\"" << errors << "\" time=\""
+        << seconds_attr(seconds) << "\" timestamp=\"" << stamp << "\" hostname=\"" << host << "\">\n"
+        << "    <properties>\n      <property name=\"seed\" value=\"" << rep.seed << "\"/>\n    </properties>\n";
+  };
+  auto close_suite = [&](const std::string& system_out) {
+    out << "    <system-out>" << xml_escape(system_out) << "</system-out>\n    <system-err></system-err>\n"
+        << "  </testsuite>\n";
+  };
+  auto open_case = [&](const std::string& classname, const std::string& name, double seconds, const std::string& file,
+                       std::size_t line) {
+    out << "    <testcase classname=\"" << xml_escape(classname, true) << "\" name=\"" << xml_escape(name, true)
+        << "\" time=\"" << seconds_attr(seconds) << "\"";
+    if (!file.empty()) out << " file=\"" << xml_escape(file, true) << "\"";
+    if (!file.empty() && line > 0) out << " line=\"" << line << "\"";
+    out << ">\n";
+  };
 
   for (const auto& suite : suites) {
     summary s;
@@ -398,55 +438,51 @@ void write_junit(std::ostream& out, const report& rep) {
       else if (r->got == verdict::error) ++s.errors;
       else ++s.unexpected;
     }
-    out << "  <testsuite name=\"" << xml_escape(suite, true) << "\" tests=\"" << s.total << "\" failures=\""
-        << s.unexpected << "\" errors=\"" << s.errors << "\" skipped=\"0\" time=\"" << seconds_attr(seconds) << "\">\n"
-        << properties;
+    open_suite(suite, s.total, s.unexpected, s.errors, seconds);
+    std::string passed;  // the evidence of each expected verdict, the suite's standard output
     for (const auto* r : cases) {
-      out << "    <testcase classname=\"" << xml_escape(r->suite, true) << "\" name=\"" << xml_escape(r->name, true)
-          << "\" time=\"" << seconds_attr(r->seconds) << "\">\n";
-      std::string const text = xml_escape(case_text(rep, *r));
+      open_case(r->suite, r->name, r->seconds, r->file, r->line);
+      std::string const text = case_text(rep, *r);
       if (r->got == verdict::error) {
         std::string message = message_of(*r);
         if (message.empty()) message = "error";
-        out << "      <error message=\"" << xml_escape(message, true) << "\" type=\"error\">" << text << "</error>\n";
+        out << "      <error message=\"" << xml_escape(message, true) << "\" type=\"error\">" << xml_escape(text)
+            << "</error>\n";
       } else if (!r->ok()) {
         std::string const message = std::string("expected ") + to_string(r->expected) + ", got " + to_string(r->got);
         out << "      <failure message=\"" << xml_escape(message, true) << "\" type=\"" << to_string(r->got) << "\">"
-            << text << "</failure>\n";
-      }
-      else {
-        out << "      <system-out>" << text << "</system-out>\n";
+            << xml_escape(text) << "</failure>\n";
+      } else {
+        std::string const lines = indented(text, "  ");  // a line after the first indented under the name
+        passed += qualified_name(*r) + ": " + (lines.size() > 2 ? lines.substr(2) : "\n");
       }
       out << "    </testcase>\n";
     }
-    out << "  </testsuite>\n";
+    close_suite(passed);
   }
 
   // A suite file that did not parse is an error, so CI shows it rather than a shorter green list.
   for (const auto& f : rep.file_errors) {
-    out << "  <testsuite name=\"" << xml_escape(f.file, true)
-        << "\" tests=\"1\" failures=\"0\" errors=\"1\" skipped=\"0\" time=\"0.000\">\n"
-        << "    <testcase classname=\"" << xml_escape(f.file, true) << "\" name=\"parse\" time=\"0.000\">\n"
-        << "      <error message=\"" << xml_escape(f.diagnostic.message, true) << "\" type=\"parse\">"
-        << xml_escape(lang::render(f.diagnostic))
-        << "</error>\n"
-        << "    </testcase>\n"
-        << "  </testsuite>\n";
+    open_suite(f.file, 1, 0, 1, 0);
+    open_case(f.file, "parse", 0, f.file, f.diagnostic.file ? f.diagnostic.where().line : 0);
+    out << "      <error message=\"" << xml_escape(f.diagnostic.message, true) << "\" type=\"parse\">"
+        << xml_escape(lang::render(f.diagnostic)) << "</error>\n"
+        << "    </testcase>\n";
+    close_suite("");
   }
 
   if (rep.baseline) {
-    out << "  <testsuite name=\"baseline\" tests=\"" << baseline_cases << "\" failures=\"" << regressions
-        << "\" errors=\"0\" skipped=\"0\" time=\"0.000\">\n";
+    open_suite("baseline", baseline_cases, regressions, 0, 0);
+    std::string changes;
     for (const auto& c : rep.baseline->changes) {
-      out << "    <testcase classname=\"baseline\" name=\"" << xml_escape(c.identity, true) << "\" time=\"0.000\">\n";
-      std::string const text = xml_escape(c.describe());
+      open_case("baseline", c.identity, 0, "", 0);
       if (c.regression)
         out << "      <failure message=\"regressed from " << xml_escape(rep.baseline->file, true)
-            << "\" type=\"regression\">" << text << "</failure>\n";
-      out << "      <system-out>" << text << "</system-out>\n";
+            << "\" type=\"regression\">" << xml_escape(c.describe()) << "</failure>\n";
       out << "    </testcase>\n";
+      changes += c.describe() + "\n";
     }
-    out << "  </testsuite>\n";
+    close_suite(changes);
   }
   out << "</testsuites>\n";
 }
@@ -489,6 +525,7 @@ void write_report(std::ostream& out, const report& r, report_format format, bool
     case report_format::text: write_text(out, r, colour); break;
     case report_format::json: write_json(out, r); break;
     case report_format::junit: write_junit(out, r); break;
+    case report_format::html: write_html(out, r); break;
   }
 }
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// cli/report.hpp: a run's results written for people (text, coloured on a terminal), for scripts (JSON, as
-// docs/reports.md describes it) and for CI systems (JUnit XML).
+// cli/report.hpp: a run's results written for people (text, coloured on a terminal; HTML, cli/report_html.hpp),
+// for scripts (JSON, as docs/reports.md describes it) and for CI systems (JUnit XML).
 #pragma once
 
 #include "core/lang/diagnostic.hpp"
@@ -23,6 +23,16 @@ using proofs::baseline_comparison;
 using proofs::file_error;
 using proofs::result;
 
+/// A result's identity at one point, numerically (the HTML report's plots).
+struct residual_sample {
+  bool defined = false;
+  bool holds = false;      ///< within the numeric trials' tolerance
+  double difference = 0;  ///< |LHS - RHS|
+};
+
+/// Each input's value, in declaration order, as a counterexample has them.
+using input_point = std::vector<proofs::input_value>;
+
 /// Everything a report shows.
 struct report {
   std::vector<result> results;
@@ -31,11 +41,15 @@ struct report {
   std::optional<baseline_comparison> baseline;  ///< set with `--baseline`
   /// The command that replays a counterexample, given its result; default_replay_command when empty.
   std::function<std::string(const result&)> replay_command;
+  /// When the run began (JUnit's `timestamp`, the HTML report's date); the time of writing when unset.
+  std::optional<std::chrono::system_clock::time_point> started;
+  /// A result's identity evaluated numerically at each point; the HTML report plots no residual when unset.
+  std::function<std::vector<residual_sample>(const result&, const std::vector<input_point>&)> residuals;
 };
 
-enum class report_format { text, json, junit };
+enum class report_format { text, json, junit, html };
 
-/// "text", "json" or "junit"; nullopt for anything else.
+/// "text", "json", "junit" or "html"; nullopt for anything else.
 std::optional<report_format> parse_report_format(std::string_view name);
 
 /// `--color`: `auto`, `always` or `never`.
@@ -61,12 +75,18 @@ bool stdout_wants_colour();
 /// ok, yellow unproved, red unexpected) when `colour`.
 void write_text(std::ostream& out, const report& r, bool colour);
 
-/// The JSON report: `{"results": [...], "summary": {...}}` with the fields docs/reports.md lists, in its order,
-/// then the additions `seed`, `file_errors` and (with a baseline) `baseline`.
+/// The JSON report's `format` and `version` (docs/report.schema.json): the version goes up when a field changes
+/// its meaning or goes away, not when one is added.
+inline constexpr const char* json_report_format = "mathc-verify report";
+inline constexpr int json_report_version = 1;
+
+/// The JSON report: `{"format", "version", "results": [...], "summary", "seed", "file_errors", "baseline"}`, each
+/// result with every field docs/reports.md lists, in its order, null where it does not apply.
 void write_json(std::ostream& out, const report& r);
 
 /// JUnit XML: `<testsuites>`, a `<testsuite>` per suite and a `<testcase>` per identity; an unexpected verdict is
-/// a `<failure>`, the `error` verdict an `<error>`, each with the evidence as its text.
+/// a `<failure>`, the `error` verdict an `<error>`, each with the evidence as its text. Valid against the strict
+/// Ant schema (tests/cli/junit-ant.xsd) with the `file` and `line` of each testcase that GitLab and Jenkins read.
 void write_junit(std::ostream& out, const report& r);
 
 void write_report(std::ostream& out, const report& r, report_format format, bool colour);

@@ -81,8 +81,7 @@ def compare(binary, suites, timeout=60, limit=SYMPY_LIMIT, first=None):
     ours = {f'{r["suite"]}.{r["name"]}': r for r in json.loads(run.stdout)["results"]}
     listed = subprocess.run([binary, "list", *suites, "--format", "json", "--expand"], capture_output=True, text=True)
     rows = []
-    for line in listed.stdout.splitlines():
-        entry = json.loads(line)
+    for entry in json.loads(listed.stdout)["identities"]:
         name = f'{entry["suite"]}.{entry["name"]}'
         if entry.get("given") or name not in ours or "lhs" not in entry or entry["lhs"] is None:
             continue

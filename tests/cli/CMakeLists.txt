@@ -73,7 +73,8 @@ mathc_add_test(mathc_cli_tests cli
 # The JUnit report is also checked by a real XML parser when one is installed (Debian: libxml2-utils).
 find_program(MATHC_XMLLINT xmllint)
 if(MATHC_XMLLINT)
-  target_compile_definitions(mathc_cli_tests PRIVATE MATHC_XMLLINT="${MATHC_XMLLINT}")
+  target_compile_definitions(mathc_cli_tests PRIVATE MATHC_XMLLINT="${MATHC_XMLLINT}"
+                             MATHC_JUNIT_XSD="${CMAKE_CURRENT_SOURCE_DIR}/junit-ant.xsd")
 endif()
 include(variants.cmake)
 
@@ -153,4 +154,12 @@ mathc_cli_test("a pole of the condition at a drawn input is no solution there" 0
 foreach(case failure_summary strict selection)
   add_test(NAME "mathc-verify: daily use: ${case}"
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/daily.sh $<TARGET_FILE:mathc-verify> ${case})
+endforeach()
+
+# The reports for CI and for people (docs/reports.md): JUnit against the strict Ant schema, JSON against
+# docs/report.schema.json, the self-contained HTML page (ci_reports.sh; 77 when its checker is not installed).
+foreach(case junit json html)
+  add_test(NAME "mathc-verify: ci reports: ${case}"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ci_reports.sh $<TARGET_FILE:mathc-verify> ${PROJECT_SOURCE_DIR} ${case})
+  set_tests_properties("mathc-verify: ci reports: ${case}" PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()

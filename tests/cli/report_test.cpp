@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // tests/cli/report_test.cpp: tests cli/report.hpp and cli/evidence_text.hpp on hand-built results: the text
-// report with and without colour, the JSON report's documented fields and types, the JUnit report as XML.
+// report with and without colour, the JSON report's documented fields and types, the JUnit report as XML, the HTML
+// report's typeset statements.
 #include "cli/evidence_text.hpp"
 #include "cli/report.hpp"
+#include "cli/report_html.hpp"
 
 #include "tests/proofs/fixtures.hpp"
 #include "tests/proofs/xml.hpp"
@@ -10,6 +12,7 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -236,6 +239,23 @@ TEST_CASE("the JSON report has every documented field with its type", "[proofs][
   REQUIRE(doc.contains("results"));
   REQUIRE(doc["results"].is_array());
   REQUIRE(doc["results"].size() == 7);
+  CHECK(doc["format"] == "mathc-verify report");
+  CHECK(doc["version"] == 1);
+
+  SECTION("every result has the same keys, null where they do not apply") {
+    auto const ordered = nlohmann::ordered_json::parse(out.str());
+    std::vector<std::string> first;
+    for (auto it = ordered["results"][0].begin(); it != ordered["results"][0].end(); ++it) first.push_back(it.key());
+    CHECK(first.size() == 30);
+    for (const auto& r : ordered["results"]) {
+      std::vector<std::string> keys;
+      for (auto it = r.begin(); it != r.end(); ++it) keys.push_back(it.key());
+      CHECK(keys == first);
+    }
+    CHECK(doc["results"][0]["first_found"].is_null());
+    CHECK(doc["results"][0]["exact"].is_null());
+    CHECK(doc["baseline"].is_null());
+  }
 
   SECTION("every result has the documented fields, in the documented order") {
     std::vector<std::string> const documented = {"suite",   "name",           "expected", "verdict",
@@ -390,7 +410,10 @@ TEST_CASE("the JUnit report is XML with a testcase per identity", "[proofs][repo
     CHECK(cases[0]->attr("name") == "transform");
     CHECK(cases[0]->attr("time") == "0.010");
     CHECK(cases[0]->first("failure") == nullptr);
-    CHECK(cases[0]->first("system-out")->text == "proved");
+    // The Ant schema allows a testcase nothing but its failure or error: an expected verdict's evidence is in
+    // the suite's output.
+    CHECK(cases[0]->first("system-out") == nullptr);
+    CHECK(suites[0]->first("system-out")->text.rfind("cb.transform: proved\n", 0) == 0);
   }
   SECTION("an unexpected verdict is a failure whose text is the evidence") {
     auto const* bogus = suites[0]->all("testcase")[2];
@@ -405,6 +428,25 @@ TEST_CASE("the JUnit report is XML with a testcase per identity", "[proofs][repo
     REQUIRE(error != nullptr);
     CHECK(error->attr("message") == "undefined at every input tried; skipped 1000 inputs where it is undefined: division by zero");
     CHECK(det->first("failure") == nullptr);
+  }
+  SECTION("each testsuite has the Ant schema's id, package, timestamp and host; each testcase its place") {
+    CHECK(suites[0]->attr("id") == "0");
+    CHECK(suites[3]->attr("id") == "3");
+    CHECK(suites[0]->attr("package") == "cb");
+    CHECK(suites[0]->attr("timestamp").size() == 19);
+    CHECK_FALSE(suites[0]->attr("hostname").empty());
+    auto placed = rep;
+    placed.results[0].file = "proofs/suites/cb.mcv";
+    placed.results[0].line = 12;
+    placed.started = std::chrono::system_clock::time_point(std::chrono::seconds(1798110425));
+    std::ostringstream again;
+    cli::write_junit(again, placed);
+    auto const reread = test::parse_xml(again.str());
+    auto const* first = reread->all("testsuite")[0]->first("testcase");
+    CHECK(first->attr("file") == "proofs/suites/cb.mcv");
+    CHECK(first->attr("line") == "12");
+    CHECK(reread->all("testsuite")[0]->attr("timestamp") == "2026-12-24T11:07:05");
+    CHECK(reread->all("testsuite")[0]->all("testcase")[1]->attr("file").empty());
   }
   SECTION("the seed is a property") {
     auto const* properties = suites[0]->first("properties");
@@ -467,6 +509,30 @@ TEST_CASE("the JUnit report is XML with a testcase per identity", "[proofs][repo
     std::remove(path);
     CHECK(status == 0);
   }
+  SECTION("xmllint finds it valid against the strict Ant schema, with file errors and a baseline") {
+    char path[] = "/tmp/mathc-junit-XXXXXX";
+    int const fd = ::mkstemp(path);
+    REQUIRE(fd >= 0);
+    ::close(fd);
+    {
+      auto full = rep;
+      full.results[0].file = "cb.mcv";
+      full.results[0].line = 3;
+      full.file_errors.push_back({"proofs/suites/bad.mcv", bad_suite_diagnostic()});
+      proofs::baseline_comparison b{"base.json", {}};
+      b.changes.push_back({proofs::baseline_change::kind::removed, "cb.gone",
+                           proofs::baseline_entry{expectation::holds, verdict::proved, true, std::nullopt, std::nullopt},
+                           std::nullopt, true, false});
+      full.baseline = b;
+      std::ofstream file(path);
+      cli::write_junit(file, full);
+    }
+    std::string const command =
+        std::string(MATHC_XMLLINT) + " --noout --schema " + MATHC_JUNIT_XSD + " " + path + " 2>&1";
+    int const status = std::system(command.c_str());
+    std::remove(path);
+    CHECK(status == 0);
+  }
 #endif
 }
 
@@ -523,4 +589,15 @@ TEST_CASE("progress shows on one line once a run has taken its delay, or as a st
     meter.finish();
     CHECK(out.str().empty());
   }
+}
+
+TEST_CASE("a statement is typeset as HTML with every character escaped", "[proofs][report][html]") {
+  CHECK(cli::typeset_statement("U*V == V°") ==
+        "<var>U</var><span class=\"op\">*</span><var>V</var> <span class=\"op eq\">=</span> <var>V</var><span class=\"op\">°</span>");
+  CHECK(cli::typeset_statement("3i <-> θ") ==
+        "<span class=\"num\">3i</span> <span class=\"op\">&lt;-&gt;</span> <var>θ</var>");
+  std::string const hostile = cli::typeset_statement("a<b>&\"c\" given </td><script>");
+  CHECK(hostile.find("<script") == std::string::npos);
+  CHECK(hostile.find("</td") == std::string::npos);
+  CHECK(hostile.find("<span class=\"kw\">given</span>") != std::string::npos);
 }

@@ -302,7 +302,7 @@ def main():
     binary, suites = args[0], args[1:]
     listing = subprocess.run([binary, "list", "--format", "json", "--expand", *suites], check=True,
                              capture_output=True, text=True).stdout
-    entries = {(e["suite"], e["name"]): e for e in map(json.loads, listing.splitlines())}
+    entries = {(e["suite"], e["name"]): e for e in json.loads(listing)["identities"]}
     run = subprocess.run([binary, "run", "--format", "json", "--jobs", "2", *suites], capture_output=True, text=True)
     if run.returncode not in (0, 1):
         print(run.stderr)
