@@ -69,6 +69,14 @@ std::string default_replay_command(const result& r) {
   return "mathc-verify run --filter " + shell_quote(qualified_name(r)) + " --replay " + shell_quote(r.counter->replay);
 }
 
+std::string started_utc(const report& r, const char* format) {
+  std::time_t const t = std::chrono::system_clock::to_time_t(r.started.value_or(std::chrono::system_clock::now()));
+  std::tm utc{};
+  ::gmtime_r(&t, &utc);
+  char buffer[64];
+  return std::strftime(buffer, sizeof buffer, format, &utc) ? buffer : "";
+}
+
 std::string xml_escape(std::string_view raw, bool attribute) {
   // lang::printable leaves no character XML 1.0 forbids but newline and tab: no control, no U+FFFE, no
   // malformed UTF-8.
@@ -247,16 +255,6 @@ std::string seconds_attr(double s) {
   return buffer;
 }
 
-/// `2026-12-24T11:07:05`, in UTC: the Ant schema's form, which has no zone.
-std::string junit_timestamp(std::chrono::system_clock::time_point when) {
-  std::time_t const t = std::chrono::system_clock::to_time_t(when);
-  std::tm utc{};
-  ::gmtime_r(&t, &utc);
-  char buffer[32];
-  std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%S", &utc);
-  return buffer;
-}
-
 /// This machine's name, `localhost` when it has none (the schema wants one).
 std::string host_name() {
   char buffer[256] = {};
@@ -400,7 +398,7 @@ void write_junit(std::ostream& out, const report& rep) {
       << "\" time=\"" << seconds_attr(total_seconds) << "\">\n";
   // The Ant schema requires on each testsuite an id, a package, the timestamp, the host, the properties, and the
   // suite's standard output and error after its testcases (a testcase holds only its failure or error).
-  std::string const stamp = junit_timestamp(rep.started.value_or(std::chrono::system_clock::now()));
+  std::string const stamp = started_utc(rep, "%Y-%m-%dT%H:%M:%S");  // the Ant schema's form has no zone
   std::string const host = xml_escape(host_name(), true);
   std::size_t id = 0;
   auto open_suite = [&](const std::string& name, std::size_t tests, std::size_t failures, std::size_t errors,

@@ -120,6 +120,9 @@ class progress_meter {
   std::chrono::steady_clock::time_point start_;
 };
 
+/// When the run began (now, when `started` is unset), in UTC, as strftime's `format` writes it.
+std::string started_utc(const report& r, const char* format);
+
 /// `mathc-verify run --filter 'cb.associative' --replay TOKEN`.
 std::string default_replay_command(const result& r);
 

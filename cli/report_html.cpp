@@ -10,7 +10,6 @@
 #include <cmath>
 #include <complex>
 #include <cstdio>
-#include <ctime>
 #include <ostream>
 
 namespace mathc::cli {
@@ -238,15 +237,6 @@ bool plotted(const result& r) {
   return r.counter && (r.got == verdict::refuted || r.got == verdict::conditional);
 }
 
-std::string date_of(const report& rep) {
-  std::time_t const t = std::chrono::system_clock::to_time_t(rep.started.value_or(std::chrono::system_clock::now()));
-  std::tm utc{};
-  ::gmtime_r(&t, &utc);
-  char buffer[40];
-  std::strftime(buffer, sizeof buffer, "%Y-%m-%d %H:%M:%S UTC", &utc);
-  return buffer;
-}
-
 void write_details(std::ostream& out, const report& rep, const result& r, std::size_t k) {
   out << "<section id=\"" << anchor_of(k) << "\">\n<h2>" << xml_escape(qualified_name(r)) << " <span class=\"verdict "
       << to_string(r.got) << "\">" << to_string(r.got) << "</span></h2>\n";
@@ -350,7 +340,7 @@ void write_html(std::ostream& out, const report& rep) {
   out << "<p class=\"summary\">" << s.total << " identities: " << s.ok << " ok, " << s.unexpected << " unexpected, "
       << s.errors << " errors";
   if (s.unproved) out << " (" << s.unproved << " unproved)";
-  out << "; seed " << rep.seed << "; " << date_of(rep) << "</p>\n";
+  out << "; seed " << rep.seed << "; " << started_utc(rep, "%Y-%m-%d %H:%M:%S UTC") << "</p>\n";
   for (const auto& f : rep.file_errors)
     out << "<p class=\"error evidence\">suite file not run: " << xml_escape(lang::render(f.diagnostic)) << "</p>\n";
   out << "<table class=\"verdicts\">\n<thead><tr><th>identity</th><th>expected</th><th>verdict</th><th>result</th>"

@@ -54,6 +54,23 @@ std::vector<std::string> lines_of(const std::string& text) {
 
 }  // namespace
 
+#ifdef MATHC_XMLLINT
+/// The exit status of xmllint with `options` on the JUnit report of `r`, written to a temporary file.
+int xmllint_status(const cli::report& r, const std::string& options) {
+  char path[] = "/tmp/mathc-junit-XXXXXX";
+  int const fd = ::mkstemp(path);
+  if (fd < 0) return -1;
+  ::close(fd);
+  {
+    std::ofstream file(path);
+    cli::write_junit(file, r);
+  }
+  int const status = std::system((std::string(MATHC_XMLLINT) + " " + options + " " + path).c_str());
+  std::remove(path);
+  return status;
+}
+#endif
+
 /// `proofs/suites/bad.mcv:3:9: error: expected ':'`, at the `U` of its third line.
 lang::diagnostic bad_suite_diagnostic() {
   auto file = std::make_shared<const lang::source_file>(lang::source_file{"proofs/suites/bad.mcv", "suite bad\n\nholds a U == U\n"});
@@ -495,43 +512,21 @@ TEST_CASE("the JUnit report is XML with a testcase per identity", "[proofs][repo
   }
 #ifdef MATHC_XMLLINT
   SECTION("xmllint reads it as well-formed XML") {
-    char path[] = "/tmp/mathc-junit-XXXXXX";
-    int const fd = ::mkstemp(path);
-    REQUIRE(fd >= 0);
-    ::close(fd);
-    {
-      auto nasty = rep;
-      nasty.results[0].name = "x<&>\"'\x02";
-      std::ofstream file(path);
-      cli::write_junit(file, nasty);
-    }
-    int const status = std::system((std::string(MATHC_XMLLINT) + " --noout " + path).c_str());
-    std::remove(path);
-    CHECK(status == 0);
+    auto nasty = rep;
+    nasty.results[0].name = "x<&>\"'\x02";
+    CHECK(xmllint_status(nasty, "--noout") == 0);
   }
   SECTION("xmllint finds it valid against the strict Ant schema, with file errors and a baseline") {
-    char path[] = "/tmp/mathc-junit-XXXXXX";
-    int const fd = ::mkstemp(path);
-    REQUIRE(fd >= 0);
-    ::close(fd);
-    {
-      auto full = rep;
-      full.results[0].file = "cb.mcv";
-      full.results[0].line = 3;
-      full.file_errors.push_back({"proofs/suites/bad.mcv", bad_suite_diagnostic()});
-      proofs::baseline_comparison b{"base.json", {}};
-      b.changes.push_back({proofs::baseline_change::kind::removed, "cb.gone",
-                           proofs::baseline_entry{expectation::holds, verdict::proved, true, std::nullopt, std::nullopt},
-                           std::nullopt, true, false});
-      full.baseline = b;
-      std::ofstream file(path);
-      cli::write_junit(file, full);
-    }
-    std::string const command =
-        std::string(MATHC_XMLLINT) + " --noout --schema " + MATHC_JUNIT_XSD + " " + path + " 2>&1";
-    int const status = std::system(command.c_str());
-    std::remove(path);
-    CHECK(status == 0);
+    auto full = rep;
+    full.results[0].file = "cb.mcv";
+    full.results[0].line = 3;
+    full.file_errors.push_back({"proofs/suites/bad.mcv", bad_suite_diagnostic()});
+    proofs::baseline_comparison b{"base.json", {}};
+    b.changes.push_back({proofs::baseline_change::kind::removed, "cb.gone",
+                         proofs::baseline_entry{expectation::holds, verdict::proved, true, std::nullopt, std::nullopt},
+                         std::nullopt, true, false});
+    full.baseline = b;
+    CHECK(xmllint_status(full, std::string("--noout --schema ") + MATHC_JUNIT_XSD) == 0);
   }
 #endif
 }
