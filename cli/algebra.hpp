@@ -3,9 +3,9 @@
 // (cli/cmd_expand.cpp, cli/cmd_matrix.cpp, cli/cmd_classify.cpp), and the symbolic evaluation they share.
 #pragma once
 
+#include "proofs/identity/symbolic_value.hpp"
 #include "proofs/run/worker.hpp"
 #include "symbolic/print.hpp"
-#include "symbolic/symbolic_backend.hpp"
 
 #include <functional>
 #include <iosfwd>
@@ -15,19 +15,17 @@
 
 namespace mathc::cli {
 
-/// An expression evaluated over symbolic inputs.
-struct symbolic_result {
-  sym::symbolic_backend::value value;
-  std::vector<sym::variable> variables;  ///< the declared inputs, in order
-};
+using proofs::symbolic_result;
 
-/// Parses `text` as one expression (source name `<COMMAND>`) and `vars` as a suite's declarations (`vars` and
-/// `let` groups separated by `;`), and evaluates the expression with each input its symbols (docs/suites.md,
-/// "Symbols") in `mode` ("default" or "dual"). Errors are written to `err`, rendered with their place in the
-/// expression where they have one (`<expand>:1:5: error: ...` and a caret); nullopt then.
-std::optional<symbolic_result> evaluate_symbolically(const std::string& command, const std::string& text,
-                                                     const std::string& vars, const std::string& mode,
-                                                     std::ostream& err);
+/// proofs::evaluate_symbolically() for the command COMMAND: `text` is the source `<COMMAND>`, `mode` "default" or
+/// "dual", and an error without a place is "mathc-verify COMMAND: error: ...".
+inline std::optional<symbolic_result> evaluate_symbolically(const std::string& command, const std::string& text,
+                                                            const std::string& vars, const std::string& mode,
+                                                            std::ostream& err) {
+  return proofs::evaluate_symbolically({"<" + command + ">", text}, vars,
+                                       parse_mode(mode).value_or(quat_mode::standard),
+                                       "mathc-verify " + command + ": error: ", err);
+}
 
 /// Runs `body(out, err)` in a worker under `bounds` (`expand` and `matrix` may expand without end): its standard
 /// output is printed here, its errors go to standard error as it makes them. Returns its exit status, or 2 with

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // cli/cmd_expand.cpp: `mathc-verify expand 'EXPR' --vars 'U V : quat'`: each component of an expression over
-// symbolic inputs, expanded, as text, LaTeX, JSON or C (symbolic/print.hpp). Also the symbolic evaluation that
-// `matrix` shares.
+// symbolic inputs, expanded, as text, LaTeX, JSON or C (symbolic/print.hpp). Also the worker that bounds
+// `expand` and `matrix` (run_bounded).
 #include "cli/algebra.hpp"
 
 #include "cli/cli.hpp"
@@ -11,11 +11,7 @@
 #include "cli/option_checks.hpp"
 
 #include "core/lang/diagnostic.hpp"
-#include "core/lang/evaluate.hpp"
-#include "core/lang/parser.hpp"
-#include "proofs/identity/suite.hpp"
 #include "symbolic/print.hpp"
-#include "symbolic/symbolic_backend.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -28,58 +24,6 @@
 #include <sstream>
 
 namespace mathc::cli {
-
-std::optional<symbolic_result> evaluate_symbolically(const std::string& command, const std::string& text,
-                                                     const std::string& vars, const std::string& mode,
-                                                     std::ostream& err) {
-  std::string const who = "mathc-verify " + command + ": error: ";
-  lang::source_file const file{"<" + command + ">", text};
-  lang::expr_ptr expr;
-  try {
-    expr = lang::parse_expression(file);
-  } catch (const error& e) {
-    if (!e.span()) throw;
-    err << lang::render(file, e);
-    return std::nullopt;
-  }
-
-  quat_mode const m = parse_mode(mode).value_or(quat_mode::standard);
-  proofs::bindings declared;
-  try {
-    declared = proofs::parse_declarations(vars);
-  } catch (const error& e) {
-    if (e.kind() != error_kind::syntax) throw;
-    err << who << "--vars '" << vars << "': " << e.what() << "\n";
-    return std::nullopt;
-  }
-
-  symbolic_result out;
-  sym::symbolic_backend backend;
-  lang::scope<sym::symbolic_backend::value> env;
-  env.mode = m;
-  lang::evaluator<sym::symbolic_backend> ev(backend, env);
-  for (const auto& b : declared) {
-    if (b->from == proofs::binding::source::input) {
-      env.variables[b->name] = sym::symbolic_input(b->name, b->kind);
-      out.variables.push_back({b->name, b->kind});
-      continue;
-    }
-    try {
-      env.variables[b->name] = ev.evaluate(*b->value);
-    } catch (const error& e) {
-      err << who << "--vars: " << b->name << ": " << e.what() << "\n";
-      return std::nullopt;
-    }
-  }
-  try {
-    out.value = ev.evaluate(*expr);
-  } catch (const error& e) {
-    if (e.span()) err << lang::render(file, *e.span(), proofs::with_vars_hint(e.what(), vars));
-    else err << who << e.what() << "\n";
-    return std::nullopt;
-  }
-  return out;
-}
 
 int run_bounded(const std::string& command, const proofs::limits& bounds,
                 const std::function<int(std::ostream& out, std::ostream& err)>& body) {

@@ -11,7 +11,10 @@
 
 namespace mathc::num {
 
-/// `name = ...`, without a final newline; rows after the first start a new line.
+/// A value as Math-c prints it, `[1 2 3 4]` or `2`, without a final newline; rows after the first start a new line.
+std::string format_value(const Eigen::MatrixXcd& value, int digits = short_digits);
+
+/// `name = ` and format_value().
 std::string format_assignment(const std::string& name, const Eigen::MatrixXcd& value, int digits = short_digits);
 
 }  // namespace mathc::num

@@ -5,10 +5,16 @@
 
 namespace mathc::num {
 
-std::string session::execute(const lang::statement& s) {
+std::vector<std::pair<std::string, Eigen::MatrixXcd>> session::results(const lang::statement& s) {
   lang::evaluator<numeric_backend> eval(backend_, scope_);
+  std::vector<std::pair<std::string, Eigen::MatrixXcd>> out;
+  for (const auto& [name, v] : eval.execute(s)) out.emplace_back(name, backend_.lane(v, 0));
+  return out;
+}
+
+std::string session::execute(const lang::statement& s) {
   std::string out;
-  for (const auto& [name, v] : eval.execute(s)) out += format_assignment(name, backend_.lane(v, 0), digits_) + "\n";
+  for (const auto& [name, value] : results(s)) out += format_assignment(name, value, digits_) + "\n";
   return out;
 }
 

@@ -10,6 +10,8 @@
 #include "core/lang/source.hpp"
 
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace mathc::num {
 
@@ -17,6 +19,8 @@ class session {
  public:
   /// Runs one statement and returns what it prints, each `name = value` followed by a newline.
   std::string execute(const lang::statement& s);
+  /// Runs one statement and returns what it prints as values: each name with its value.
+  std::vector<std::pair<std::string, Eigen::MatrixXcd>> results(const lang::statement& s);
 
   /// Parses all of `file` first (a parse error runs nothing), then runs it statement by statement, passing
   /// each statement's printout to `emit` as soon as it is made. Throws a mathc::error, with a span in `file` when

@@ -9,9 +9,13 @@
 
 namespace mathc::proofs {
 
+/// The seed when none is given, the library's and the command's alike, so two runs of the same suites decide the
+/// same inputs.
+inline constexpr std::uint64_t default_seed = 20261213;
+
 struct run_options {
   std::size_t trials = 1000;
-  std::uint64_t seed = 0;  ///< every run prints it; each identity's inputs derive from it and its name
+  std::uint64_t seed = default_seed;  ///< every run prints it; each identity's inputs derive from it and its name
   double timeout = 10;     ///< seconds for everything done for one identity: trials, exact checks, proof
   std::uint64_t max_memory = std::uint64_t{2} << 30;  ///< bytes of address space for each identity's worker
   int jobs = 1;            ///< identities decided at once; results do not depend on it

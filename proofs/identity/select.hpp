@@ -6,6 +6,7 @@
 #include "proofs/identity/keywords.hpp"
 
 #include "core/lang/diagnostic.hpp"
+#include "proofs/identity/options.hpp"  // default_seed
 #include "core/lang/error.hpp"
 #include "proofs/identity/suite.hpp"
 
@@ -21,9 +22,6 @@ struct file_error {
   std::string file;  ///< the path as given
   lang::diagnostic diagnostic;
 };
-
-/// The seed when none is given, so two runs of the same suites decide the same inputs.
-inline constexpr std::uint64_t default_seed = 20261213;
 
 /// Shard `index` of `count`, 1-based as `--shard 2/4` writes it.
 struct shard {
