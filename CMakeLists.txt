@@ -99,6 +99,9 @@ function(mathc_setup_target target)
   endif()
 endfunction()
 
+# Two install components, a package each: `program` (the default: the program, its data, docs, man page,
+# completions and adapters) and `dev` (headers, libraries, the CMake package, the .pc files).
+set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME program)
 add_subdirectory(core)
 if(NOT MATHC_NUMERIC_ONLY)
   add_subdirectory(symbolic)
@@ -106,10 +109,11 @@ if(NOT MATHC_NUMERIC_ONLY)
   add_subdirectory(cli)
 endif()
 
-# Installed: the program, the libraries with their headers (under include/mathc, as core/quat.hpp), the suites
-# and variants, the docs, the man page and bash completion, a CMake package and pkg-config files.
-# find_package(mathc) gives mathc::lang, mathc::core, mathc::symbolic and mathc::proofs, their dependencies found
-# by mathc-config.cmake; pkg-config gives mathc (all four) and mathc-core (the numeric algebra). A numeric-only
+# Installed: the program, the libraries with their headers (under include/mathc, as core/quat.hpp, and the façade
+# include/mathc/mathc.hpp), the suites and variants, the docs and their examples, the man page and the bash, zsh
+# and fish completions, a CMake package and pkg-config files.
+# find_package(mathc) gives mathc::lang, mathc::core, mathc::symbolic and mathc::proofs, the dependencies of the
+# COMPONENTS asked for found by mathc-config.cmake; pkg-config gives mathc (all four) and mathc-core (the numeric algebra). A numeric-only
 # build installs mathc::lang and mathc::core, their headers, mathc-core.pc, and a package that needs only Eigen.
 if(MATHC_INSTALL)
   include(CMakePackageConfigHelpers)
@@ -122,34 +126,41 @@ if(MATHC_INSTALL)
   if(MATHC_SANITIZE)
     set(mathc_pc_link_options " -fsanitize=address,undefined,float-cast-overflow")
   endif()
-  if(MATHC_NUMERIC_ONLY)
-    install(TARGETS mathc_lang mathc_core EXPORT mathc-targets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-    install(DIRECTORY core/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mathc/core FILES_MATCHING PATTERN "*.hpp"
-            PATTERN "*.inc")
-  else()
-    install(TARGETS mathc-verify mathc_lang mathc_core mathc_symbolic mathc_proofs EXPORT mathc-targets
-      RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
-      ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-      LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-    foreach(dir core symbolic proofs)
-      install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mathc/${dir} FILES_MATCHING PATTERN "*.hpp"
-              PATTERN "*.inc")  # core/lang/builtins.inc, which the headers include
-    endforeach()
+  set(mathc_libraries mathc_lang mathc_core)
+  set(mathc_header_dirs core)
+  if(NOT MATHC_NUMERIC_ONLY)
+    list(APPEND mathc_libraries mathc_symbolic mathc_proofs)
+    list(APPEND mathc_header_dirs symbolic proofs)
+  endif()
+  install(TARGETS ${mathc_libraries} EXPORT mathc-targets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev)
+  foreach(dir IN LISTS mathc_header_dirs)
+    install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mathc/${dir} COMPONENT dev
+            FILES_MATCHING PATTERN "*.hpp" PATTERN "*.inc")  # core/lang/builtins.inc, which the headers include
+  endforeach()
+  if(NOT MATHC_NUMERIC_ONLY)
+    install(TARGETS mathc-verify RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+    # <mathc/mathc.hpp>: the embedding façade (docs/api.md).
+    install(FILES proofs/api/mathc.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mathc COMPONENT dev)
     # The data, all of it: the suites (*.mcv) and variants/.
     install(DIRECTORY proofs/suites/ DESTINATION ${CMAKE_INSTALL_DATADIR}/mathc-verify/proofs)
+    # The docs, with docs/examples/, the suites their commands run (share/doc/mathc-verify/examples, Debian's place).
     install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
     install(FILES README.md LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
+    # The completions, where each shell looks for them.
     install(FILES cli/mathc-verify.bash-completion DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
             RENAME mathc-verify)
+    install(FILES cli/mathc-verify.zsh-completion DESTINATION ${CMAKE_INSTALL_DATADIR}/zsh/vendor-completions
+            RENAME _mathc-verify)
+    install(FILES cli/mathc-verify.fish DESTINATION ${CMAKE_INSTALL_DATADIR}/fish/vendor_completions.d)
     # pkg-config, the whole library: static archives, so FLINT and GMP, which proofs links, are named too.
     configure_file(cli/mathc.pc.in ${PROJECT_BINARY_DIR}/mathc.pc @ONLY)
-    install(FILES ${PROJECT_BINARY_DIR}/mathc.pc DESTINATION ${mathc_pc_dir})
+    install(FILES ${PROJECT_BINARY_DIR}/mathc.pc DESTINATION ${mathc_pc_dir} COMPONENT dev)
     # mathc-config.cmake finds FLINT, Arb and Calcium with the module beside it, installed or in the build tree.
-    install(FILES cmake/FindFLINT.cmake DESTINATION ${mathc_cmake_dir})
+    install(FILES cmake/FindFLINT.cmake DESTINATION ${mathc_cmake_dir} COMPONENT dev)
     configure_file(cmake/FindFLINT.cmake ${PROJECT_BINARY_DIR}/FindFLINT.cmake COPYONLY)
   endif()
   configure_file(core/mathc-core.pc.in ${PROJECT_BINARY_DIR}/mathc-core.pc @ONLY)
-  install(FILES ${PROJECT_BINARY_DIR}/mathc-core.pc DESTINATION ${mathc_pc_dir})
+  install(FILES ${PROJECT_BINARY_DIR}/mathc-core.pc DESTINATION ${mathc_pc_dir} COMPONENT dev)
 
   # The CMake package, as fmt's: mathc-config.cmake from its template, a version file, and the targets, installed
   # and exported from the build tree (find_package(mathc) with -Dmathc_DIR=BUILD).
@@ -157,23 +168,15 @@ if(MATHC_INSTALL)
     INSTALL_DESTINATION ${mathc_cmake_dir})
   write_basic_package_version_file(${PROJECT_BINARY_DIR}/mathc-config-version.cmake COMPATIBILITY SameMinorVersion)
   install(FILES ${PROJECT_BINARY_DIR}/mathc-config.cmake ${PROJECT_BINARY_DIR}/mathc-config-version.cmake
-    DESTINATION ${mathc_cmake_dir})
-  install(EXPORT mathc-targets NAMESPACE mathc:: DESTINATION ${mathc_cmake_dir})
+    DESTINATION ${mathc_cmake_dir} COMPONENT dev)
+  install(EXPORT mathc-targets NAMESPACE mathc:: DESTINATION ${mathc_cmake_dir} COMPONENT dev)
   export(EXPORT mathc-targets NAMESPACE mathc:: FILE ${PROJECT_BINARY_DIR}/mathc-targets.cmake)
   # What build trees configured before held instead: find_package() would take mathcConfig.cmake first.
   file(REMOVE ${PROJECT_BINARY_DIR}/mathcConfig.cmake ${PROJECT_BINARY_DIR}/mathcConfigVersion.cmake)
 
-  # `cpack` in the build folder: a .deb of what is installed, whose dependencies are the Debian packages of the
-  # shared libraries the program links (found by dpkg-shlibdeps, from dpkg-dev).
-  set(CPACK_PACKAGE_NAME mathc-verify)
-  set(CPACK_PACKAGE_CONTACT "mathc-verify developers")
-  set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Executable, checkable Math-c quaternion algebra: proofs, counterexamples, expansions")
-  set(CPACK_GENERATOR DEB)
-  set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
-  set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-  set(CPACK_DEBIAN_PACKAGE_SECTION math)
-  set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
-  include(CPack)
+  if(NOT MATHC_NUMERIC_ONLY)
+    include(cmake/debian.cmake)
+  endif()
 endif()
 
 if(MATHC_BUILD_TESTS)

@@ -31,17 +31,17 @@ target_link_libraries(mathc-verify PRIVATE mathc::cli)
 # Symbols bound once at start, not lazily in every worker the runner forks.
 target_link_options(mathc-verify PRIVATE -Wl,-z,now)
 mathc_setup_target(mathc-verify)
-# The man page, from the --help pages (Debian: help2man), written at build time and installed.
+# The man page, from the --help pages (Debian: help2man), written at build time and installed compressed.
 find_program(MATHC_HELP2MAN help2man)
 if(MATHC_HELP2MAN)
-  add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/mathc-verify.1
+  add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/mathc-verify.1 ${PROJECT_BINARY_DIR}/mathc-verify.1.gz
     COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:mathc-verify> -DHELP2MAN=${MATHC_HELP2MAN}
             -DOUT=${PROJECT_BINARY_DIR}/mathc-verify.1 -P ${CMAKE_CURRENT_SOURCE_DIR}/man_page.cmake
     DEPENDS mathc-verify ${CMAKE_CURRENT_SOURCE_DIR}/man_page.cmake
     COMMENT "Writing the man page mathc-verify.1")
   add_custom_target(mathc_man ALL DEPENDS ${PROJECT_BINARY_DIR}/mathc-verify.1)
   if(MATHC_INSTALL)
-    install(FILES ${PROJECT_BINARY_DIR}/mathc-verify.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+    install(FILES ${PROJECT_BINARY_DIR}/mathc-verify.1.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
   endif()
 else()
   message(STATUS "help2man not found (Debian: help2man): no man page")

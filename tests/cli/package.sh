@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-2.0-or-later
 # tests/cli/package.sh SOURCE BUILD: the two other ways the project ships.
-#  - cpack in BUILD makes a .deb with the program, the man page, the completion, the suites and variants, whose
-#    dependencies are the Debian packages of the libraries it links (GiNaC, CLN, FLINT, libedit);
+#  - cpack in BUILD makes the .deb packages of cmake/debian.cmake: mathc-verify (the program, stripped, its man
+#    page, completions, suites and variants, docs and examples, a copyright file; its dependencies the Debian
+#    packages of the libraries it links), mathc-verify-dev and mathc-verify-dbgsym; lintian, where installed,
+#    reports no error on them;
 #  - a numeric-only build (-DMATHC_NUMERIC_ONLY=ON) configures without GiNaC or CLN, installs mathc::core whose
 #    package needs only Eigen, and a program built on it with find_package(mathc) runs.
 set -euo pipefail
@@ -11,24 +13,51 @@ build=$(cd "$2" && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail() { echo "FAILED: $*"; exit 1; }
+source "$source/tests/cmake/core_consumer/check_core_consumer.sh"
 
 if command -v dpkg-shlibdeps >/dev/null; then
   (cd "$work" && cpack --config "$build/CPackConfig.cmake" -B "$work/deb" >"$work/cpack.log" 2>&1) ||
     fail "cpack: $(tail -20 "$work/cpack.log")"
-  deb=$(ls "$work"/deb/*.deb)
-  depends=$(dpkg-deb -f "$deb" Depends)
+  deb_of() { ls "$work"/deb/"$1"_*.deb 2>/dev/null || fail "cpack made no $1 package: $(ls "$work/deb")"; }
+  program=$(deb_of mathc-verify) dev=$(deb_of mathc-verify-dev) dbgsym=$(deb_of mathc-verify-dbgsym)
+  depends=$(dpkg-deb -f "$program" Depends)
   for package in libginac libcln libflint libedit2; do
     [[ $depends == *"$package"* ]] || fail "the .deb does not depend on $package: $depends"
   done
-  contents=$(dpkg-deb -c "$deb")
+  [[ $(dpkg-deb -f "$program" Maintainer) =~ ^[^\<]+\ \<[^@\>]+@[^\>]+\>$ ]] ||
+    fail "a maintainer that is not 'Name <address>': $(dpkg-deb -f "$program" Maintainer)"
+  (($(dpkg-deb -f "$program" Description | wc -l) > 3)) || fail "no long description: $(dpkg-deb -f "$program" Description)"
+  # The program's files, the dev files in the -dev package alone, and the symbols by build id.
+  contents=$(dpkg-deb -c "$program")
   for path in ./usr/bin/mathc-verify ./usr/share/bash-completion/completions/mathc-verify \
-              ./usr/share/mathc-verify/proofs/cb.mcv ./usr/lib/cmake/mathc/mathc-config.cmake; do
-    [[ $contents == *"$path"* ]] || fail "the .deb has no $path"
+              ./usr/share/zsh/vendor-completions/_mathc-verify ./usr/share/fish/vendor_completions.d/mathc-verify.fish \
+              ./usr/share/man/man1/mathc-verify.1.gz ./usr/share/doc/mathc-verify/copyright \
+              ./usr/share/doc/mathc-verify/examples/first.mcv ./usr/share/mathc-verify/proofs/cb.mcv; do
+    [[ $contents == *"$path"* ]] || fail "the mathc-verify package has no $path"
   done
+  [[ $contents != *./usr/include/* && $contents != *./usr/lib/cmake/* ]] || fail "the program package holds dev files"
+  dev_contents=$(dpkg-deb -c "$dev")
+  for path in ./usr/include/mathc/mathc.hpp ./usr/lib/cmake/mathc/mathc-config.cmake ./usr/lib/pkgconfig/mathc.pc \
+              ./usr/lib/libmathc_proofs.a ./usr/share/doc/mathc-verify-dev/copyright; do
+    [[ $dev_contents == *"$path"* ]] || fail "the mathc-verify-dev package has no $path"
+  done
+  [[ $(dpkg-deb -c "$dbgsym") =~ \./usr/lib/debug/\.build-id/[0-9a-f]{2}/[0-9a-f]+\.debug ]] ||
+    fail "the dbgsym package has no .build-id/*.debug: $(dpkg-deb -c "$dbgsym")"
   # Every suite and variant, as install.sh checks an install.
   while read -r file; do
     [[ $contents == *"./usr/share/mathc-verify/proofs/${file#./}"* ]] || fail "the .deb has no suite file $file"
   done < <(cd "$source/proofs/suites" && find . -type f)
+  # The program stripped: its symbols are in the -dbgsym package.
+  dpkg-deb -x "$program" "$work/unpacked"
+  if readelf -S "$work/unpacked/usr/bin/mathc-verify" | grep -q '\.symtab\|\.debug_info'; then
+    fail "the program is not stripped"
+  fi
+  # lintian (Debian: lintian), where it is installed: no error.
+  if command -v lintian >/dev/null; then
+    lintian --no-tag-display-limit "$program" "$dev" "$dbgsym" >"$work/lintian.txt" 2>&1 || true
+    if grep '^E: ' "$work/lintian.txt"; then fail "lintian reports errors (above); all it said: $(cat "$work/lintian.txt")"; fi
+    echo "lintian: $(grep -c '^W: ' "$work/lintian.txt") warnings, no error"
+  fi
 fi
 
 cmake -S "$source" -B "$work/numeric" -DMATHC_NUMERIC_ONLY=ON -DMATHC_BUILD_TESTS=OFF >"$work/configure.log" 2>&1 ||
@@ -36,32 +65,5 @@ cmake -S "$source" -B "$work/numeric" -DMATHC_NUMERIC_ONLY=ON -DMATHC_BUILD_TEST
 cmake --build "$work/numeric" -j2 >"$work/build.log" 2>&1 || fail "the numeric-only build: $(tail -20 "$work/build.log")"
 cmake --install "$work/numeric" --prefix "$work/prefix" >/dev/null
 [ ! -e "$work/prefix/bin/mathc-verify" ] || fail "a numeric-only build installed the program"
-mkdir "$work/consumer"
-cat >"$work/consumer/CMakeLists.txt" <<'CMAKE'
-cmake_minimum_required(VERSION 3.19)
-project(consumer LANGUAGES CXX)
-find_package(mathc 0.1 REQUIRED)
-add_executable(consumer main.cpp)
-target_link_libraries(consumer PRIVATE mathc::core)
-CMAKE
-cat >"$work/consumer/main.cpp" <<'CPP'
-#include "core/cb.hpp"
-#include "core/hamilton.hpp"
-
-#include <iostream>
-
-int main() {
-  // i^j = k; and x0*x0 = [sumsq(x0) 0 0 0] = [1 0 0 0], as U*U is [sumsq(U) 0 0 0].
-  mathc::num::quat const i(0, 1, 0, 0), j(0, 0, 1, 0), x0(1, 0, 0, 0);
-  std::cout << mathc::num::hamilton(i, j).transpose() << "\n" << mathc::num::cb(x0, x0).transpose() << "\n";
-}
-CPP
-# The package must not look for GiNaC (through pkg-config), FLINT or nlohmann-json: each is refused here.
-cmake -S "$work/consumer" -B "$work/consumer/build" -DCMAKE_PREFIX_PATH="$work/prefix" \
-  -DCMAKE_DISABLE_FIND_PACKAGE_PkgConfig=ON -DCMAKE_DISABLE_FIND_PACKAGE_FLINT=ON \
-  -DCMAKE_DISABLE_FIND_PACKAGE_nlohmann_json=ON >"$work/consumer.log" 2>&1 ||
-  fail "find_package(mathc) of the numeric-only install: $(tail -20 "$work/consumer.log")"
-cmake --build "$work/consumer/build" >>"$work/consumer.log" 2>&1 || fail "the consumer: $(tail -20 "$work/consumer.log")"
-out=$("$work/consumer/build/consumer")
-[ "$out" = "$(printf '0 0 0 1\n1 0 0 0')" ] || fail "the numeric-only consumer printed: $out"
-echo "packaged: a .deb with its Debian dependencies, and a numeric-only build that needs Eigen alone"
+check_core_consumer "$source" "$work" "$work/prefix"
+echo "packaged: the program, -dev and -dbgsym packages, and a numeric-only build that needs Eigen alone"
