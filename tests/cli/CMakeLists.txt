@@ -99,11 +99,14 @@ endforeach()
 if(MATHC_INSTALL)
   add_test(NAME "mathc-verify: installed, found by find_package, run from anywhere"
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+  # The README's quick start and docs/api.md's example program, read from the pages, done with the install alone.
+  add_test(NAME "mathc-verify: installed, the README's quick start and docs/api.md's example work"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/installed_docs.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 endif()
 # run --last-failed and its cache.
 add_test(NAME "mathc-verify: run --last-failed decides what failed last time"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/last_failed.sh $<TARGET_FILE:mathc-verify>)
-# A .deb from cpack, and a numeric-only build that needs Eigen alone (a build of its own: not again under the
+# The .deb packages from cpack, checked by lintian, and a numeric-only build that needs Eigen alone (a build of its own: not again under the
 # sanitizers).
 if(MATHC_INSTALL AND NOT MATHC_SANITIZE)
   add_test(NAME "mathc-verify: cpack makes a .deb; a numeric-only build needs Eigen alone"
@@ -132,9 +135,10 @@ endforeach()
 add_test(NAME "mathc-verify: docs/repl.md examples print what they show"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/doc_commands.sh $<TARGET_FILE:mathc-verify> ${PROJECT_SOURCE_DIR}
                  ${PROJECT_SOURCE_DIR}/docs/repl.md)
-# Every `$ mathc-verify ...` example of docs/suites.md prints exactly what the page shows.
+# Every `$ mathc-verify ...` example of docs/suites.md prints exactly what the page shows, run beside it as a user
+# of the installed docs runs them (docs/examples/).
 add_test(NAME "mathc-verify: docs/suites.md examples print what they show"
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/doc_commands.sh $<TARGET_FILE:mathc-verify> ${PROJECT_SOURCE_DIR}
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/doc_commands.sh $<TARGET_FILE:mathc-verify> ${PROJECT_SOURCE_DIR}/docs
                  ${PROJECT_SOURCE_DIR}/docs/suites.md)
 
 # `prove` takes the definitions `run` takes: --load and --variant.
