@@ -90,7 +90,11 @@ in the current folder: the identities that failed last time, for
 the REPL's history
 ]=])
 file(WRITE ${OUT}.include "${include}")
-execute_process(COMMAND ${HELP2MAN} --no-info --section 1 --include ${OUT}.include
+# The version of the title from --version's first line: help2man would put the lines after it (the libraries'
+# versions) at the end of the description, under "Subcommands".
+execute_process(COMMAND ${PROGRAM} --version OUTPUT_VARIABLE version RESULT_VARIABLE status)
+string(REGEX MATCH "^[^\n]*" version "${version}")
+execute_process(COMMAND ${HELP2MAN} --no-info --section 1 --include ${OUT}.include --version-string "${version}"
                         --name "decide the identities of the Math-c quaternion algebra" --output ${OUT} ${PROGRAM}
                 RESULT_VARIABLE status)
 if(NOT status EQUAL 0)

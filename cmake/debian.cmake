@@ -33,31 +33,35 @@ set(CPACK_COMPONENTS_ALL program dev)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION math)
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
-# Stripped, the symbols kept in a -dbgsym package by build id.
-set(CPACK_STRIP_FILES ON)
+# The program stripped, its symbols kept in a -dbgsym package (a .ddeb) by build id: CPackDeb strips what it
+# extracts the symbols from, so CPACK_STRIP_FILES stays off.
 set(CPACK_DEBIAN_DEBUGINFO_PACKAGE ON)
 
 set(CPACK_DEBIAN_PROGRAM_PACKAGE_NAME mathc-verify)
 set(CPACK_DEBIAN_PROGRAM_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PROGRAM_PACKAGE_RECOMMENDS python3-sympy)  # the sympy adapter of `conform`
+# Each line prefixed with a space by CPackDeb, an empty one becoming " .": at most 79 columns each.
+set(CPACK_DEBIAN_PROGRAM_PACKAGE_DEPENDS python3)  # the sympy adapter of `conform` is a python3 script
 set(CPACK_DEBIAN_PROGRAM_DESCRIPTION [=[decide identities of the Math-c quaternion algebra
- mathc-verify makes the quaternion algebra of the Math-c calculator executable and
- checkable: the Hamilton product, the non-associative CB product, conjugates, the two
- inverses, the complex-quaternion determinant, in a default and a dual mode.
- .
- Given suites of identities, it proves each symbolically (GiNaC, FLINT) or refutes
- it with an exact, shrunk counterexample, and reports as text, JSON or JUnit. It
- also expands expressions to text, LaTeX or C, evaluates Math-c at a prompt, and
- holds a user's own implementation of the operators against the reference.]=])
+mathc-verify makes the quaternion algebra of the Math-c calculator executable
+and checkable: the Hamilton product, the non-associative CB product,
+conjugates, the two inverses, the complex-quaternion determinant, in a
+default and a dual mode.
+
+Given suites of identities, it proves each symbolically (GiNaC, FLINT) or
+refutes it with an exact, shrunk counterexample, and reports as text, JSON or
+JUnit. It also expands expressions to text, LaTeX or C, evaluates Math-c at a
+prompt, and holds a user's own implementation of the operators against the
+reference.]=])
 
 set(CPACK_DEBIAN_DEV_PACKAGE_NAME mathc-verify-dev)
 set(CPACK_DEBIAN_DEV_PACKAGE_SECTION libdevel)
 set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS
     "libeigen3-dev, libginac-dev, libcln-dev, nlohmann-json3-dev, libflint-dev, libflint-arb-dev, libcalcium-dev")
 set(CPACK_DEBIAN_DEV_DESCRIPTION [=[Math-c quaternion algebra and identity prover - development files
- The libraries of mathc-verify, static, with their headers, a CMake package
- (find_package(mathc COMPONENTS core symbolic proofs)) and pkg-config files:
- the numeric algebra over Eigen, the symbolic one over GiNaC, and the verdict
- engine, with the façade <mathc/mathc.hpp> to evaluate Math-c, decide an
- identity and expand an expression from a program of your own.]=])
+The libraries of mathc-verify, static, with their headers, a CMake package
+(find_package(mathc COMPONENTS core symbolic proofs)) and pkg-config files:
+the numeric algebra over Eigen, the symbolic one over GiNaC, and the verdict
+engine, with the facade <mathc/mathc.hpp> to evaluate Math-c, decide an
+identity and expand an expression from a program of your own.]=])
 include(CPack)

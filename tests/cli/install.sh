@@ -50,8 +50,8 @@ out=$("$work/by_pkg_config")
 [ "$out" = "$(printf '0 0 0 1\na*b\nproved')" ] || [ "$out" = "$(printf '0 0 0 1\nb*a\nproved')" ] ||
   fail "the pkg-config consumer printed: $out"
 
-# The man page has every command's options, and the sections the --help pages do not say; the version line of
-# --help's footer is not under a command.
+# The man page has every command's options, and the sections the --help pages do not say; the lines of --version
+# after the first are not under "Subcommands".
 if command -v help2man >/dev/null; then
   page="$work/prefix/share/man/man1/mathc-verify.1.gz"
   [ -f "$page" ] || fail "no man page"
@@ -60,8 +60,9 @@ if command -v help2man >/dev/null; then
                 'B MATHC_PROOFS' 'B MATHC_ADAPTERS' 'B NO_COLOR'; do
     grep -q -- "$needle" "$work/page.1" || fail "the man page does not have $needle"
   done
-  ! sed -n '/^\.SH "\?SUBCOMMANDS/,/^\.SH/p' "$work/page.1" | grep -n 'mathc-verify [0-9]' ||
-    fail "the version line is under Subcommands (above)"
+  libraries=$("$work/prefix/bin/mathc-verify" --version | sed -n 2p)
+  ! sed -n '/^\.SS "Subcommands:"/,/^\.SH/p' "$work/page.1" | grep -nF "$libraries" ||
+    fail "the version lines are under Subcommands (above)"
 fi
 bin=$work/prefix/bin/mathc-verify
 completion="$work/prefix/share/bash-completion/completions/mathc-verify"
@@ -101,13 +102,15 @@ fi
 fish_completion="$work/prefix/share/fish/vendor_completions.d/mathc-verify.fish"
 [ -f "$fish_completion" ] || fail "no fish completion"
 if command -v fish >/dev/null; then
-  fish_offers() { fish --no-config -c "source \$argv[1]; complete -C \"\$argv[2]\"" "$fish_completion" "$1" | cut -f1 | tr '\n' ' ' | sed 's/ $//'; }
+  # fish sorts what it offers: so are the words compared with it.
+  sorted() { tr ' ' '\n' | sort | tr '\n' ' ' | sed 's/ $//'; }
+  fish_offers() { fish --no-config -c "source \$argv[1]; complete -C \"\$argv[2]\"" "$fish_completion" "$1" | cut -f1 | sorted; }
   mkdir -p "$work/fishbin"
   ln -sf "$bin" "$work/fishbin/mathc-verify"
   export PATH=$work/fishbin:$PATH
   [ "$(fish_offers 'mathc-verify rep')" = repl ] || fail "fish completes commands with: $(fish_offers 'mathc-verify rep')"
   [[ " $(fish_offers 'mathc-verify run --tri') " == *" --trials "* ]] || fail "fish completes run's options with: $(fish_offers 'mathc-verify run --tri')"
-  [ "$(fish_offers 'mathc-verify run --format ')" = "$(formats_of run)" ] ||
+  [ "$(fish_offers 'mathc-verify run --format ')" = "$(formats_of run | sorted)" ] ||
     fail "fish completes run --format with: $(fish_offers 'mathc-verify run --format ')"
 fi
 

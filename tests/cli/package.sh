@@ -18,7 +18,8 @@ source "$source/tests/cmake/core_consumer/check_core_consumer.sh"
 if command -v dpkg-shlibdeps >/dev/null; then
   (cd "$work" && cpack --config "$build/CPackConfig.cmake" -B "$work/deb" >"$work/cpack.log" 2>&1) ||
     fail "cpack: $(tail -20 "$work/cpack.log")"
-  deb_of() { ls "$work"/deb/"$1"_*.deb 2>/dev/null || fail "cpack made no $1 package: $(ls "$work/deb")"; }
+  # The -dbgsym package is a .ddeb, as Debian names them.
+  deb_of() { ls "$work"/deb/"$1"_*.deb "$work"/deb/"$1"_*.ddeb 2>/dev/null || fail "cpack made no $1 package: $(ls "$work/deb")"; }
   program=$(deb_of mathc-verify) dev=$(deb_of mathc-verify-dev) dbgsym=$(deb_of mathc-verify-dbgsym)
   depends=$(dpkg-deb -f "$program" Depends)
   for package in libginac libcln libflint libedit2; do
