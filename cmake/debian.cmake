@@ -36,6 +36,8 @@ set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 # The program stripped, its symbols kept in a -dbgsym package (a .ddeb) by build id: CPackDeb strips what it
 # extracts the symbols from, so CPACK_STRIP_FILES stays off.
 set(CPACK_DEBIAN_DEBUGINFO_PACKAGE ON)
+# CPackDeb's -dbgsym package lacks what Debian requires of every package; mended after packaging.
+set(CPACK_POST_BUILD_SCRIPTS ${PROJECT_SOURCE_DIR}/cmake/debian_dbgsym.cmake)
 
 set(CPACK_DEBIAN_PROGRAM_PACKAGE_NAME mathc-verify)
 set(CPACK_DEBIAN_PROGRAM_PACKAGE_SHLIBDEPS ON)

@@ -56,7 +56,7 @@ json)
   "$bin" run t.mcv --baseline base.json --format json >baseline.json 2>/dev/null
   "$bin" run t.mcv --filter t.comm --replay "$(python3 -c 'import json,sys; print([r for r in json.load(open("all.json"))["results"] if r["name"] == "comm"][0]["replay"])')" --format json >replay.json 2>/dev/null
   "$bin" prove 'U^V == V^U' --vars 'U V : quat' --format json >prove.json 2>/dev/null
-  "$bin" run "$src/tests/cli/inputs/given.mcv" --format json >given.json 2>/dev/null
+  "$bin" run "$src/docs/examples/given.mcv" --format json >given.json 2>/dev/null
   "$bin" list t.mcv --format json >list.json
   python3 - "$src/docs/report.schema.json" all.json baseline.json replay.json prove.json given.json <<'EOF' || fail "a report is not valid"
 import json, sys

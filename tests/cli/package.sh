@@ -19,8 +19,15 @@ if command -v dpkg-shlibdeps >/dev/null; then
   (cd "$work" && cpack --config "$build/CPackConfig.cmake" -B "$work/deb" >"$work/cpack.log" 2>&1) ||
     fail "cpack: $(tail -20 "$work/cpack.log")"
   # The -dbgsym package is a .ddeb, as Debian names them.
-  deb_of() { ls "$work"/deb/"$1"_*.deb "$work"/deb/"$1"_*.ddeb 2>/dev/null || fail "cpack made no $1 package: $(ls "$work/deb")"; }
+  deb_of() {
+    local file
+    for file in "$work"/deb/"$1"_*.deb "$work"/deb/"$1"_*.ddeb; do
+      [ -f "$file" ] && { echo "$file"; return; }
+    done
+    fail "cpack made no $1 package: $(ls "$work/deb")"
+  }
   program=$(deb_of mathc-verify) dev=$(deb_of mathc-verify-dev) dbgsym=$(deb_of mathc-verify-dbgsym)
+  [ -f "$program" ] && [ -f "$dev" ] && [ -f "$dbgsym" ] || fail "the packages: $program $dev $dbgsym"
   depends=$(dpkg-deb -f "$program" Depends)
   for package in libginac libcln libflint libedit2; do
     [[ $depends == *"$package"* ]] || fail "the .deb does not depend on $package: $depends"
@@ -55,7 +62,7 @@ if command -v dpkg-shlibdeps >/dev/null; then
   fi
   # lintian (Debian: lintian), where it is installed: no error.
   if command -v lintian >/dev/null; then
-    lintian --no-tag-display-limit "$program" "$dev" "$dbgsym" >"$work/lintian.txt" 2>&1 || true
+    lintian --tag-display-limit 0 "$program" "$dev" "$dbgsym" >"$work/lintian.txt" 2>&1 || true
     if grep '^E: ' "$work/lintian.txt"; then fail "lintian reports errors (above); all it said: $(cat "$work/lintian.txt")"; fi
     echo "lintian: $(grep -c '^W: ' "$work/lintian.txt") warnings, no error"
   fi

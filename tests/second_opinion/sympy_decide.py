@@ -225,7 +225,7 @@ def decide(entry, result, rng):
         counter = result.get("counterexample")
         if not counter:
             return "unconfirmed: no counterexample in the report"
-        exact = result.get("exact_inputs", {})
+        exact = result.get("exact_inputs") or {}
         point = {}
         for v in entry["inputs"]:
             values = counter.get(v["name"])
@@ -263,7 +263,7 @@ def decide(entry, result, rng):
             if any(abs(g) > ZERO * 1e10 for g in on):
                 return f"DISAGREE: {verdict}, but its counterexample is not on the condition"
         if verdict == "conditional":
-            factors = [condition_factor(f, parse) for f in result.get("condition_factors", [])]
+            factors = [condition_factor(f, parse) for f in result.get("condition_factors") or []]
             for f in factors:
                 found = d.points([f], rng, 3)
                 if found is None:

@@ -9,6 +9,10 @@ function(mathc_adapter name)
   target_include_directories(mathc-adapter-${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_options(mathc-adapter-${name} PRIVATE -Wall -Wextra $<$<BOOL:${MATHC_WERROR}>:-Werror>)
   set_target_properties(mathc-adapter-${name} PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${adapter_dir})
+  # A plugin that calls nothing of libc still names it, as Debian wants of a shared object (lintian:
+  # library-not-linked-against-libc); --as-needed would drop it.
+  target_link_options(mathc-adapter-${name} PRIVATE "LINKER:--no-as-needed")
+  target_link_libraries(mathc-adapter-${name} PRIVATE c)
   if(MATHC_INSTALL)
     install(TARGETS mathc-adapter-${name} LIBRARY DESTINATION lib/mathc-verify/adapters)
   endif()
