@@ -215,8 +215,14 @@ int dispatch(int argc, char** argv) {
   try {
     app.parse(args);
   } catch (const CLI::ParseError& e) {
-    int const status = app.exit(e);
-    return status == 0 ? exit_ok : exit_bad_input;
+    if (e.get_exit_code() == 0) return app.exit(e) == 0 ? exit_ok : exit_bad_input;  // --help, --version
+    // CLI11's words, under the same prefix as every other error of the command.
+    std::string command = "mathc-verify";
+    for (const auto& [sub, run] : added)
+      if (sub->parsed()) command += " " + sub->get_name();
+    std::cerr << command << ": error: " << e.what() << "\n"
+              << "Run '" << command << " --help' for more information.\n";
+    return exit_bad_input;
   }
   lang::set_input_limit(*parse_bytes(max_input));
   set_colour_choice(*parse_colour_choice(colour));  // CLI11 checked it

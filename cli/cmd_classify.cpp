@@ -50,7 +50,7 @@ int classify_command(const classify_settings& s) {
 
   proofs::loaded_suites const loaded = proofs::load_suites({suite_path(s.file)});
   if (!loaded.errors.empty()) {
-    for (const auto& e : loaded.errors) err << lang::render(e.diagnostic);
+    for (const auto& e : loaded.errors) err << proofs::render(e);
     return exit_bad_input;
   }
   const proofs::suite& suite = loaded.suites.front();

@@ -148,7 +148,7 @@ cf::call parse_at(const std::string& text, cf::op id, quat_mode mode) {
 int suites_under(selected& impl, const std::vector<std::string>& files, std::size_t trials, std::uint64_t seed,
                  std::ostream& out) {
   proofs::loaded_suites const loaded = proofs::load_suites(proofs::suite_files(files, proofs_dirs()));
-  for (const auto& e : loaded.errors) std::cerr << lang::render(e.diagnostic);
+  for (const auto& e : loaded.errors) std::cerr << proofs::render(e);
   if (!loaded.errors.empty()) return exit_bad_input;
   auto const results = cf::run_suites(*impl.impl, loaded.suites, trials, seed);
   write_suites_text(out, impl.name, results, trials);

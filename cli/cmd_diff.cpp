@@ -56,7 +56,7 @@ nlohmann::ordered_json state_json(const proofs::result& r) {
 }
 
 void print_errors(std::ostream& err, const proofs::loaded_suites& loaded) {
-  for (const auto& e : loaded.errors) err << lang::render(e.diagnostic);
+  for (const auto& e : loaded.errors) err << proofs::render(e);
 }
 
 int diff_command(const diff_settings& s) {

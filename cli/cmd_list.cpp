@@ -70,7 +70,7 @@ json identity_json(const proofs::identity& id, bool expand) {
 
 int list_command(const list_settings& s, std::ostream& out, std::ostream& err) {
   proofs::loaded_suites const loaded = proofs::load_suites(proofs::suite_files(s.files, proofs_dirs()));
-  for (const auto& e : loaded.errors) err << lang::render(e.diagnostic);
+  for (const auto& e : loaded.errors) err << proofs::render(e);
 
   std::vector<const proofs::identity*> const all = proofs::identities_of(loaded.suites);
   std::vector<std::string> names;

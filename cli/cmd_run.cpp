@@ -75,7 +75,7 @@ int run_command(const run_settings& s) {
   std::shared_ptr<const lang::definitions> variant;
   if (!s.variant.empty()) variant = lang::load_definitions(s.variant, lang::definitions_kind::variant);
   proofs::loaded_suites const loaded = load_engine_suites(s, engine_definitions(s, variant));
-  for (const auto& e : loaded.errors) err << lang::render(e.diagnostic);
+  for (const auto& e : loaded.errors) err << proofs::render(e);
 
   std::vector<const proofs::identity*> const all = proofs::identities_of(loaded.suites);
   std::vector<std::string> names;

@@ -3,7 +3,7 @@
 # definitions and the evaluator template. No Eigen, no GiNaC: both backends build on it.
 add_library(mathc_lang
   lang/source.cpp lang/files.cpp lang/deadline.cpp lang/diagnostic.cpp lang/lexer.cpp lang/ast.cpp lang/parser.cpp lang/builtins.cpp
-  lang/definitions.cpp lang/mode.cpp lang/error.cpp)
+  lang/definitions.cpp lang/mode.cpp lang/error.cpp lang/suggest.cpp)
 add_library(mathc::lang ALIAS mathc_lang)
 target_include_directories(mathc_lang PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/mathc>)

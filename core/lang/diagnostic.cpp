@@ -61,7 +61,22 @@ std::string printable(std::string_view text) {
   return out;
 }
 
-std::string render(const source_file& file, source_span span, const std::string& message) {
+namespace {
+
+/// The argument `span` lies in, as a text of its own with the span moved into it; else `file` and `span`.
+std::pair<source_file, source_span> as_written(const source_file& file, source_span span) {
+  for (const auto& a : file.arguments)
+    if (span.offset >= a.offset && span.offset <= a.offset + a.length) {
+      source_span moved{span.offset - a.offset + a.start, std::min(span.length, a.offset + a.length - span.offset)};
+      return {source_file(a.name, a.whole), moved};
+    }
+  return {file, span};
+}
+
+}  // namespace
+
+std::string render(const source_file& whole, source_span whole_span, const std::string& message) {
+  auto const [file, span] = as_written(whole, whole_span);
   std::string_view const text = file.text;
   std::size_t offset = std::min(span.offset, text.size());
   // The end of a text that ends with a newline is shown just past its last character, not on an empty line.
@@ -112,10 +127,14 @@ std::string render(const source_file& file, source_span span, const std::string&
 std::string diagnostic::place() const {
   if (!file) return name;
   location const l = where();
-  return file->name + ":" + std::to_string(l.line) + ":" + std::to_string(l.column);
+  return as_written(*file, span).first.name + ":" + std::to_string(l.line) + ":" + std::to_string(l.column);
 }
 
-location diagnostic::where() const { return file ? locate(file->text, span.offset) : location{0, 0}; }
+location diagnostic::where() const {
+  if (!file) return location{0, 0};
+  auto const [text, at] = as_written(*file, span);
+  return locate(text.text, at.offset);
+}
 
 std::string render(const diagnostic& d) {
   if (d.file) return render(*d.file, d.span, d.message);

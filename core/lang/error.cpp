@@ -19,7 +19,13 @@ error& error::at(lang::source_span span) {
 }
 
 error& error::in(std::shared_ptr<const lang::source_file> file) {
+  for (auto& later : also_) later.in(file);
   if (span_ && !file_) file_ = std::move(file);
+  return *this;
+}
+
+error& error::followed_by(std::vector<error> more) {
+  for (auto& e : more) also_.push_back(std::move(e));
   return *this;
 }
 

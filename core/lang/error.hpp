@@ -56,6 +56,9 @@ class error : public std::exception {
   const std::string& name() const { return name_; }
   /// The calls it came out of, innermost first; the error is placed at the outermost call.
   const std::vector<call_frame>& trace() const { return trace_; }
+  /// The errors found after this one in the same text, where its reader went on (a suite's parser does, at the
+  /// next line), in order; empty for most.
+  const std::vector<error>& also() const { return also_; }
 
   /// Placed at `span`, unless it has a span already (an inner node placed it first).
   error& at(lang::source_span span);
@@ -66,6 +69,8 @@ class error : public std::exception {
   /// Out of a call of `callee`, defined in `file`: the place inside becomes a frame of the trace, and the error
   /// is placed at `call`, the outer place that called it.
   error& called_from(std::string callee, std::shared_ptr<const lang::source_file> file, lang::source_span call);
+  /// With `more` found after it (also()).
+  error& followed_by(std::vector<error> more);
 
  private:
   error_kind kind_;
@@ -75,6 +80,7 @@ class error : public std::exception {
   std::optional<lang::source_span> span_;
   std::string name_;
   std::vector<call_frame> trace_;
+  std::vector<error> also_;
 };
 
 /// An exception of a library (GiNaC's `power::eval(): division by zero`) in our words: "division by zero",

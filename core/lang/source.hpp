@@ -8,13 +8,28 @@
 #include <string>
 #include <string_view>
 #include <utility>
+#include <vector>
 
 namespace mathc::lang {
 
+/// A user's own command-line argument inside a text the tool made of it (`prove`'s identity inside a suite):
+/// a message about a place in it names the argument and shows it, not the made-up text.
+struct source_argument {
+  std::string name;  ///< as messages name it: `<identity>`, `<--vars>`
+  std::size_t offset = 0, length = 0;  ///< where a piece of it is in the made-up text
+  std::string whole;                   ///< the argument as the user wrote it
+  std::size_t start = 0;               ///< where that piece begins in `whole`
+};
+
 /// A Math-c text and the name it is reported under: a file path, `<eval>`, `<stdin>`.
 struct source_file {
+  source_file() = default;
+  source_file(std::string name, std::string text, std::vector<source_argument> arguments = {})
+      : name(std::move(name)), text(std::move(text)), arguments(std::move(arguments)) {}
+
   std::string name;
   std::string text;
+  std::vector<source_argument> arguments;  ///< usually none
 };
 
 /// Bytes [offset, offset + length) of a source_file's text.

@@ -125,6 +125,13 @@ std::vector<std::string> suite_files(const std::vector<std::string>& named, cons
               ": name them, or set MATHC_PROOFS to a directory of them");
 }
 
+std::string render(const file_error& f) {
+  std::string out = lang::render(f.diagnostic);
+  for (const auto& d : f.more) out += lang::render(d);
+  if (!f.more.empty()) out += f.file + ": " + std::to_string(f.more.size() + 1) + " errors\n";
+  return out;
+}
+
 loaded_suites load_suites(const std::vector<std::string>& paths, const std::shared_ptr<const lang::definitions>& extra) {
   loaded_suites out;
   for (const auto& path : paths) {
@@ -133,25 +140,42 @@ loaded_suites load_suites(const std::vector<std::string>& paths, const std::shar
       file = std::make_shared<lang::source_file>(lang::read_source(path));
     } catch (const error& e) {
       if (e.kind() != error_kind::file) throw;
-      out.errors.push_back({path, lang::diagnostic_of(e)});
+      out.errors.push_back({path, lang::diagnostic_of(e), {}});
       continue;
     }
     try {
-      suite s = parse_suite(file);
+      // Every error of the file at once: the lines that do not parse, then the names the others do not define.
+      std::vector<error> errors;
+      suite s = parse_suite(file, &errors);
       add_definitions(s, extra);
-      check_names(s);
+      try {
+        check_names(s);
+      } catch (const error& e) {
+        if (e.kind() != error_kind::syntax) throw;
+        errors.push_back(e);
+        errors.insert(errors.end(), e.also().begin(), e.also().end());
+      }
+      if (!errors.empty()) {
+        std::stable_sort(errors.begin(), errors.end(), [](const error& a, const error& b) {
+          return (a.span() ? a.span()->offset : 0) < (b.span() ? b.span()->offset : 0);
+        });
+        error first = errors.front();
+        throw first.followed_by({errors.begin() + 1, errors.end()});
+      }
       auto const same = std::find_if(out.suites.begin(), out.suites.end(), [&](const suite& t) { return t.name == s.name; });
       if (same != out.suites.end()) {
         std::string const message = "suite '" + s.name + "' is also defined in " +
                                     out.paths[static_cast<std::size_t>(same - out.suites.begin())];
-        out.errors.push_back({path, {message, nullptr, {}, path}});
+        out.errors.push_back({path, {message, nullptr, {}, path}, {}});
         continue;
       }
       out.suites.push_back(std::move(s));
       out.paths.push_back(path);
     } catch (const error& e) {
       // At its place: in this file, in a file it loads, or, without one, about this file.
-      out.errors.push_back({path, lang::diagnostic_of(e, file, path)});
+      file_error f{path, lang::diagnostic_of(e, file, path), {}};
+      for (const error& later : e.also()) f.more.push_back(lang::diagnostic_of(later, file, path));
+      out.errors.push_back(std::move(f));
     }
   }
   return out;

@@ -20,8 +20,12 @@ namespace mathc::proofs {
 /// A suite file that could not be read or parsed. None of its identities ran, so none is reported as passed.
 struct file_error {
   std::string file;  ///< the path as given
-  lang::diagnostic diagnostic;
+  lang::diagnostic diagnostic;          ///< the first error of the file
+  std::vector<lang::diagnostic> more;   ///< the errors after it, where the reader went on (mathc::error::also())
 };
+
+/// Every error of `f` rendered (lang::render), the first and then the others, and a count when there are several.
+std::string render(const file_error& f);
 
 /// Shard `index` of `count`, 1-based as `--shard 2/4` writes it.
 struct shard {

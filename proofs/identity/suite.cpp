@@ -6,6 +6,7 @@
 #include "core/lang/builtins.hpp"
 #include "core/lang/diagnostic.hpp"
 #include "core/lang/parser.hpp"
+#include "core/lang/suggest.hpp"
 
 #include <algorithm>
 #include <functional>
@@ -175,24 +176,41 @@ class suite_parser {
  public:
   explicit suite_parser(std::shared_ptr<const lang::source_file> file) : file_(std::move(file)) {}
 
+  /// The errors of one file reported, at most.
+  static constexpr std::size_t max_errors = 20;
+
+  /// The lines that did not parse, after parse(): the suite it returned has the others.
+  std::vector<error>& errors() { return errors_; }
+
   suite parse() {
     suite out;
     out.file = file_;
     const std::string& text = file_->text;
+    // A line that does not parse is reported, and the next one read, so that one run shows every error of a
+    // file; the first error is thrown with the others after it (error::also()).
+    std::vector<error> errors;
     for (std::size_t begin = 0; begin <= text.size();) {
       std::size_t end = text.find('\n', begin);
       if (end == std::string::npos) end = text.size();
-      line(out, begin, end);
+      try {
+        line(out, begin, end);
+      } catch (const error& e) {
+        if (e.kind() != error_kind::syntax) throw;
+        if (errors.size() < max_errors) errors.push_back(e);
+        if (out.name.empty()) break;  // without its suite line every later line would say so again
+      }
       begin = end + 1;
     }
-    if (out.name.empty())
+    if (out.name.empty() && errors.empty())
       throw error("expected a 'suite NAME' line, got end of input", {text.size(), 0}, error_kind::syntax);
+    errors_ = std::move(errors);
     for (auto& id : out.identities) id.functions = functions_;
     out.scope = scope_;
     return out;
   }
 
  private:
+  std::vector<error> errors_;
   void line(suite& out, std::size_t begin, std::size_t end) {
     line_reader in(*file_, begin, end);
     if (in.at_end()) return;
@@ -213,7 +231,10 @@ class suite_parser {
     if (directive == "load") return load(in, at, end);
     if (directive == "holds" || directive == "fails") return identity_line(out, in, directive, at, end);
     throw error("expected 'suite', 'vars', 'let', 'mode', 'load', 'holds' or 'fails', got " +
-                    (directive.empty() ? in.got() : "'" + directive + "'"),
+                    (directive.empty() ? in.got()
+                                       : "'" + directive + "'" +
+                                             lang::did_you_mean(directive, {"suite", "vars", "let", "mode", "load",
+                                                                            "holds", "fails"})),
                 directive.empty() ? in.here() : at, error_kind::syntax);
   }
 
@@ -243,7 +264,8 @@ class suite_parser {
     auto const kind = lang::parse_input_kind(kind_word);
     if (!kind)
       throw error("unknown variable kind " + (kind_word.empty() ? in.got() : "'" + kind_word + "'") +
-                      " (expected real, complex, quat or cquat)",
+                      " (expected real, complex, quat or cquat)" +
+                      lang::did_you_mean(kind_word, {"real", "complex", "quat", "cquat"}),
                   kind_at, error_kind::syntax);
     in.expect_end();
     for (auto& [n, s] : names) {
@@ -415,7 +437,17 @@ void allow_loads_from(std::vector<std::string> folders) {
   }
 }
 
-suite parse_suite(std::shared_ptr<const lang::source_file> file) { return suite_parser(std::move(file)).parse(); }
+suite parse_suite(std::shared_ptr<const lang::source_file> file, std::vector<error>* errors) {
+  suite_parser parser(std::move(file));
+  suite s = parser.parse();
+  if (errors) {
+    errors->insert(errors->end(), parser.errors().begin(), parser.errors().end());
+  } else if (!parser.errors().empty()) {
+    error first = parser.errors().front();
+    throw first.followed_by({parser.errors().begin() + 1, parser.errors().end()});
+  }
+  return s;
+}
 
 void add_definitions(suite& s, const std::shared_ptr<const lang::definitions>& extra) {
   if (!extra) return;
@@ -470,14 +502,29 @@ void check_names_in(const identity& id, const lang::expr& e) {
     return std::any_of(id.scope.begin(), id.scope.end(), [&](const auto& b) { return b->name == n; });
   };
   auto const user = [&](const std::string& n) { return id.functions && id.functions->functions.count(n) > 0; };
+  // What a mistyped name may have meant: the functions (built-in and the suite's), or the variables and constants.
+  auto const functions = [&] {
+    std::vector<std::string> out;
+    for (const auto& b : lang::all_builtins()) out.emplace_back(b.name);
+    if (id.functions)
+      for (const auto& [name, f] : id.functions->functions) out.push_back(name);
+    return out;
+  };
+  auto const values = [&] {
+    std::vector<std::string> out;
+    for (const auto& b : id.scope) out.push_back(b->name);
+    for (const char* c : {"pi", "x0", "i", "j"}) out.emplace_back(c);
+    return out;
+  };
   for_each_name(e, [&](const std::string& n, lang::source_span span, bool called) {
     if (bound(n) || lang::find_constant(n) || user(n)) return;
     if (called) {
-      if (!lang::find_builtin(n)) throw error("undefined function '" + n + "'", span, error_kind::syntax);
+      if (!lang::find_builtin(n))
+        throw error("undefined function '" + n + "'" + lang::did_you_mean(n, functions()), span, error_kind::syntax);
     } else if (lang::find_builtin(n)) {
       throw error("'" + n + "' is a function: call it with arguments", span, error_kind::syntax);
     } else {
-      throw error("undefined name '" + n + "'", span, error_kind::syntax);
+      throw error("undefined name '" + n + "'" + lang::did_you_mean(n, values()), span, error_kind::syntax);
     }
   });
 }
@@ -492,14 +539,31 @@ void check_names(const identity& id) {
 }
 
 void check_names(const suite& s) {
-  for (const auto& id : s.identities) check_names(id);
+  // Every undefined name of the file, each place once (a `let` is checked with each identity that uses it).
+  std::vector<error> errors;
+  auto const checked = [&](auto&& check) {
+    try {
+      check();
+    } catch (const error& e) {
+      if (e.kind() != error_kind::syntax) throw;
+      bool const seen = std::any_of(errors.begin(), errors.end(), [&](const error& f) {
+        return f.span() && e.span() && f.span()->offset == e.span()->offset && f.file() == e.file();
+      });
+      if (!seen) errors.push_back(e);
+    }
+  };
+  for (const auto& id : s.identities) checked([&] { check_names(id); });
   // The lets no identity uses, each with the bindings before it in scope, and the functions the last
   // identity sees.
   identity context;
   if (!s.identities.empty()) context.functions = s.identities.back().functions;
   for (const auto& b : s.scope) {
-    if (b->value) check_names_in(context, *b->value);
+    if (b->value) checked([&] { check_names_in(context, *b->value); });
     context.scope.push_back(b);
+  }
+  if (!errors.empty()) {
+    error first = errors.front();
+    throw first.followed_by({errors.begin() + 1, errors.end()});
   }
 }
 
@@ -507,19 +571,31 @@ namespace {
 
 /// A suite text of the command line's pieces: one `vars` line per `;`-separated group of `vars` (or the `let` or
 /// `vars` line the group is), then `tail`.
-std::shared_ptr<const lang::source_file> command_line_suite(const std::string& vars, const std::string& tail) {
+/// Each group is an argument of the text (lang::source_argument): a message about it shows the user's own words.
+/// So is `statement`, the identity, when the tail ends with it and a newline.
+std::shared_ptr<const lang::source_file> command_line_suite(const std::string& vars, const std::string& tail,
+                                                            const std::string& statement = {}) {
   std::string text = "suite prove\n";
+  std::vector<lang::source_argument> arguments;
   std::size_t begin = 0;
   while (begin <= vars.size()) {
     std::size_t end = vars.find(';', begin);
     if (end == std::string::npos) end = vars.size();
     std::string group = vars.substr(begin, end - begin);
-    group.erase(0, group.find_first_not_of(" \t"));
+    std::size_t const blank = std::min(group.find_first_not_of(" \t"), group.size());
+    group.erase(0, blank);
     bool const directive = group.rfind("let ", 0) == 0 || group.rfind("vars ", 0) == 0;
-    if (!group.empty()) text += (directive ? "" : "vars ") + group + "\n";
+    if (!group.empty()) {
+      text += directive ? "" : "vars ";
+      arguments.push_back({"<--vars>", text.size(), group.size(), vars, begin + blank});
+      text += group + "\n";
+    }
     begin = end + 1;
   }
-  return std::make_shared<lang::source_file>(lang::source_file{"<prove>", text + tail});
+  text += tail;
+  if (!statement.empty())
+    arguments.push_back({"<identity>", text.size() - statement.size() - 1, statement.size(), statement, 0});
+  return std::make_shared<lang::source_file>("<prove>", std::move(text), std::move(arguments));
 }
 
 /// Whether `e` is a syntax error in the text parsed here: placed by a span, in no file yet (an error in a file
@@ -549,7 +625,8 @@ std::string with_vars_hint(const std::string& message, const std::string& vars) 
 suite single_identity(const std::string& statement, const std::string& vars, quat_mode mode,
                       const std::shared_ptr<const lang::definitions>& extra) {
   // The same parser reads a suite made of the command line's pieces.
-  auto const file = command_line_suite(vars, std::string("mode ") + to_string(mode) + "\nholds identity: " + statement + "\n");
+  auto const file =
+      command_line_suite(vars, std::string("mode ") + to_string(mode) + "\nholds identity: " + statement + "\n", statement);
   try {
     suite s = parse_suite(file);
     add_definitions(s, extra);

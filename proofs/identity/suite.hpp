@@ -69,7 +69,10 @@ void allow_loads_from(std::vector<std::string> folders);
 
 /// Parses a suite; a syntax error is a mathc::error of kind `syntax` with its span, not yet in `file`. A `load`ed
 /// file that cannot be read is a syntax error at the `load` line; one that does not parse, a syntax error in it.
-suite parse_suite(std::shared_ptr<const lang::source_file> file);
+/// A line that does not parse is skipped and the next one read: the first error is thrown with the others after
+/// it (mathc::error::also()); with `errors`, they are appended there instead, and the suite of the other lines
+/// is returned.
+suite parse_suite(std::shared_ptr<const lang::source_file> file, std::vector<error>* errors = nullptr);
 
 /// Puts `extra` (functions from `--load`, a variant) in force for every identity of `s`, after the suite's own
 /// `load`s; a clash is a syntax error in the file of the later definition.

@@ -145,7 +145,7 @@ add_test(NAME "mathc-verify: docs/suites.md examples print what they show"
 # `prove` takes the definitions `run` takes: --load and --variant.
 mathc_cli_test("prove --load brings in functions" 0 "^prove.identity  proved"
   prove "cbflip(U, V) == V°^U" --vars "U V : quat" --load ${CMAKE_CURRENT_SOURCE_DIR}/inputs/functions.m)
-mathc_cli_test("prove without --load does not know them" 2 "<prove>:4:17: error: undefined function 'cbflip'"
+mathc_cli_test("prove without --load does not know them" 2 "<identity>:1:1: error: undefined function 'cbflip'"
   prove "cbflip(U, V) == V°^U" --vars "U V : quat")
 mathc_cli_test("prove --variant puts its rebindings in force" 0 "^prove.identity  proved"
   prove "U*cinv(U) == x0" --vars "U : quat" --variant ${PROJECT_SOURCE_DIR}/proofs/suites/variants/cinv_prose.variant)
@@ -155,7 +155,7 @@ mathc_cli_test("a pole of the condition at a drawn input is no solution there" 0
   run ${CMAKE_CURRENT_SOURCE_DIR}/inputs/condition_pole.mcv)
 
 # The failures named again after a report of several identities, each on one line of at most 100 columns; -q, -v.
-foreach(case failure_summary strict selection verbosity)
+foreach(case failure_summary strict selection verbosity errors)
   add_test(NAME "mathc-verify: daily use: ${case}"
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/daily.sh $<TARGET_FILE:mathc-verify> ${case})
 endforeach()

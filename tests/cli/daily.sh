@@ -10,6 +10,8 @@
 #   verbosity        the default report of the shipped suites fits 100 columns and shows no details of an expected
 #                    verdict; -v prints every line whole with every detail; -q only the unexpected and the summary;
 #                    with 2>&1 into one file every identity is named once; unproved identities are named
+#   errors           every error of a suite file at once, each with "did you mean" where a word is near; CLI11's
+#                    errors under the command's own prefix; prove's errors placed in the user's own argument
 set -u
 bin=$(realpath "$1") case=$2
 failures=0
@@ -108,6 +110,31 @@ verbosity)
   case $quiet in "t.comm  refuted  "*"UNEXPECTED (expected holds)"*"    replay: mathc-verify run t.mcv --filter t.comm"*) ;;
   *) fail "-q does not show the unexpected identity with its details: $quiet" ;; esac
   case $quiet in *"unproved:"*"  t.num: no counterexample in "*) ;; *) fail "the unproved identity is not named: $quiet" ;; esac
+  ;;
+errors)
+  printf 'suite t\nvars U : quat\nhold a: U == U\nvars V : quaternion\nholds b: qinverse(U) == U\nholds c: U == Uu\n' >bad.mcv
+  out=$("$bin" run bad.mcv 2>&1)
+  [ $? = 2 ] || fail "a suite with errors does not exit 2: $out"
+  for expected in "bad.mcv:3:1: error: expected 'suite', 'vars', 'let', 'mode', 'load', 'holds' or 'fails', got 'hold'; did you mean 'holds'?" \
+                  "bad.mcv:4:10: error: unknown variable kind 'quaternion' (expected real, complex, quat or cquat); did you mean 'quat'?" \
+                  "bad.mcv:5:10: error: undefined function 'qinverse'; did you mean 'qinv'?" \
+                  "bad.mcv:6:15: error: undefined name 'Uu'; did you mean 'U'?" \
+                  "bad.mcv: 4 errors"; do
+    printf '%s\n' "$out" | grep -qxF "$expected" || fail "missing: $expected
+in: $out"
+  done
+  for args in "run --trials abc" "run no-such-file.mcv" "run --format csv" "run -q -v" "prove"; do
+    # shellcheck disable=SC2086
+    out=$("$bin" $args 2>&1)
+    [ $? = 2 ] || fail "$args does not exit 2: $out"
+    command=$(printf '%s' "$args" | cut -d' ' -f1)
+    case $out in "mathc-verify $command: error: "*) ;; *) fail "$args: not under the command's prefix: $out" ;; esac
+  done
+  out=$("$bin" prove 'U ** V == U' --vars 'U V : quat' 2>&1)
+  case $out in "<identity>:1:4: error: expected an expression, got '*'"*"U ** V == U"*) ;; *) fail "prove's syntax error: $out" ;; esac
+  out=$("$bin" prove 'U == V' --vars 'U : quat; V : quaternion' 2>&1)
+  case $out in "<--vars>:1:15: error: unknown variable kind 'quaternion'"*"U : quat; V : quaternion"*) ;;
+  *) fail "an error in --vars: $out" ;; esac
   ;;
 *)
   fail "no case $case"

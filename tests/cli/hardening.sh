@@ -131,7 +131,7 @@ EOF
 limits)
   # Defect 4: --timeout bounds everything done for an identity, expand and matrix included; exact arithmetic
   # refuses what it cannot finish; memory has a limit of its own.
-  check 1 "prove.identity  error  <prove>:3:17: \^: 2\^1e\+300 has more than 2\^20 bits, too many to compute exactly" \
+  check 1 "prove.identity  error  <identity>:1:1: \^: 2\^1e\+300 has more than 2\^20 bits, too many to compute exactly" \
     "$bin" prove '2^1e300 == 2' --timeout 1
   squarings=k
   for k in $(seq 18); do squarings="($squarings)^2"; done
@@ -299,7 +299,7 @@ static)
   check 2 "undeclared.mcv:3:15: error: undefined name 'W'" "$bin" run undeclared.mcv
   printf 'suite t\nvars U : quat\nholds a: U == frob(U)\n' >unknown.mcv
   check 2 "unknown.mcv:3:15: error: undefined function 'frob'" "$bin" run unknown.mcv
-  check 2 "<prove>:[0-9]+:[0-9]+: error: undefined name 'W'" "$bin" prove 'U == W' --vars 'U : quat'
+  check 2 "<identity>:1:6: error: undefined name 'W'\$" "$bin" prove 'U == W' --vars 'U : quat'
   { printf 'suite chain\nvars k : real\nholds long: '
     for k in $(seq 5000); do printf 'k+'; done
     printf '0 == 5000*k\n'; } >chain.mcv

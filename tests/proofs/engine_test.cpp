@@ -265,7 +265,7 @@ TEST_CASE("suite syntax errors carry their place", "[proofs][suite]") {
     return std::string("no error");
   };
   CHECK(rendered("suite t\nvars U : quaternion\n") ==
-        "bad.mcv:2:10: error: unknown variable kind 'quaternion' (expected real, complex, quat or cquat)\n"
+        "bad.mcv:2:10: error: unknown variable kind 'quaternion' (expected real, complex, quat or cquat); did you mean 'quat'?\n"
         "vars U : quaternion\n         ^~~~~~~~~~\n");
   CHECK(rendered("suite t\nvars x : quat\n") ==
         "bad.mcv:2:6: error: a quat named 'x' would have a component x0, which is a built-in name (the constant "
