@@ -454,10 +454,51 @@ std::string numerator_text(const printer& p, const expansion& e, const ex& x) {
   return p.str(x);
 }
 
-/// One component whole: the numerator over `den` (a name, or the denominator's text) when there is one.
-std::string component_text(const printer& p, const expansion& e, const ex& x, const std::string& den) {
+/// The number of nodes of `x`, the size by which common subexpressions are taken smallest first.
+std::size_t tree_size(const ex& x) {
+  std::size_t n = 0;
+  for (auto it = x.preorder_begin(); it != x.preorder_end(); ++it) ++n;
+  return n;
+}
+
+/// `x / e.denominator` in lowest terms, as SymPy's cancel() gives it: the quotient and the denominator left, when
+/// the two share a factor (`d*V0/d` is `V0`); nullopt when they share none, or are too large to divide out.
+std::optional<std::pair<ex, ex>> cancelled(const expansion& e, const ex& x) {
+  constexpr std::size_t most_nodes = 20000;  // gcd() of larger ones can take long; they stay over d
+  if (tree_size(x) + tree_size(e.denominator) > most_nodes) return std::nullopt;
+  try {
+    ex const g = GiNaC::gcd(x, e.denominator);
+    if (is_a<numeric>(g)) return std::nullopt;
+    ex num, den;
+    if (!GiNaC::divide(x, g, num) || !GiNaC::divide(e.denominator, g, den)) return std::nullopt;
+    return std::make_pair(num.expand(), den.expand());
+  } catch (const std::exception&) {
+    return std::nullopt;  // not polynomials: as it is
+  }
+}
+
+/// Whether some component is written over the common denominator, once each is in lowest terms: else there is
+/// no `d = ...` to write.
+bool writes_denominator(const expansion& e) {
+  if (e.denominator.is_equal(1)) return false;
+  for (const ex& x : parts_of(e))
+    if (!x.is_zero() && !cancelled(e, x)) return true;
+  return false;
+}
+
+/// One component whole: the numerator over `den` (a name, or the denominator's text) when there is one; with
+/// `lowest`, in lowest terms: a component that shares a factor with the denominator is written over what is left
+/// of it, as its own text.
+std::string component_text(const printer& p, const expansion& e, const ex& x, const std::string& den,
+                           bool lowest_terms = true) {
+  if (e.denominator.is_equal(1) || x.is_zero()) return numerator_text(p, e, x);
+  if (auto const lowest = lowest_terms ? cancelled(e, x) : std::nullopt) {
+    expansion own = e;
+    own.denominator = lowest->second;
+    std::string const rest = lowest->second.is_equal(1) ? "" : p.operand(lowest->second);
+    return component_text(p, own, lowest->first, rest);
+  }
   std::string const num = numerator_text(p, e, x);
-  if (e.denominator.is_equal(1) || x.is_zero()) return num;
   bool const sum = is_a<GiNaC::add>(x) || (e.options.collect && num.find_first_of("+-", 1) != std::string::npos);
   if (p.style() == print_style::latex) {
     if (num[0] == '-' && !sum) return "-" + p.fraction(num.substr(1), den);
@@ -481,12 +522,6 @@ bool polynomial(const ex& x) {
   return x.is_polynomial(symbols);
 }
 
-/// The number of nodes of `x`, the size by which common subexpressions are taken smallest first.
-std::size_t tree_size(const ex& x) {
-  std::size_t n = 0;
-  for (auto it = x.preorder_begin(); it != x.preorder_end(); ++it) ++n;
-  return n;
-}
 
 }  // namespace
 
@@ -608,7 +643,7 @@ std::string to_text(const expansion& e) {
   printer const p = make_printer(e, print_style::text);
   std::string out;
   std::string const d = denominator_name(e);
-  if (!e.denominator.is_equal(1)) out += d + " = " + p.str(e.denominator) + "\n";
+  if (writes_denominator(e)) out += d + " = " + p.str(e.denominator) + "\n";
   for (int part = 0; part < (e.complex ? 2 : 1); ++part)
     for (std::size_t k = 0; k < e.re.size(); ++k) {
       std::string const label = std::string(e.complex ? (part ? "im" : "re") : "") + place(e, k);
@@ -621,7 +656,7 @@ std::string to_latex(const expansion& e) {
   printer const p = make_printer(e, print_style::latex);
   std::vector<std::string> rows;
   std::string const d = denominator_name(e);
-  if (!e.denominator.is_equal(1)) rows.push_back(d + " &= " + p.str(e.denominator));
+  if (writes_denominator(e)) rows.push_back(d + " &= " + p.str(e.denominator));
   for (int part = 0; part < (e.complex ? 2 : 1); ++part)
     for (std::size_t k = 0; k < e.re.size(); ++k) {
       // The braces keep `[` after a `\\` from being read as the `\\[length]` argument.
@@ -663,7 +698,7 @@ expansion_texts texts_of(const expansion& e) {
   expansion_texts out;
   for (const ex& x : e.re) out.re.push_back(component_text(p, e, x, den));
   for (const ex& x : e.im) out.im.push_back(component_text(p, e, x, den));
-  if (!e.denominator.is_equal(1)) out.denominator = p.str(e.denominator);
+  if (writes_denominator(e)) out.denominator = p.str(e.denominator);
   return out;
 }
 
@@ -729,7 +764,8 @@ std::string c_statements(const expansion& e, Target target) {
   named.denominator = denominator;
   for (std::size_t k = 0, j = 0; k < e.re.size(); ++k)
     for (int part = 0; part < (e.complex ? 2 : 1); ++part)
-      out += target(k, part) + " = " + component_text(p, named, parts[j++], d) + ";\n";
+      // Over d as it was computed: the temporaries hide the factors a component shares with it.
+      out += target(k, part) + " = " + component_text(p, named, parts[j++], d, false) + ";\n";
   return out;
 }
 

@@ -80,3 +80,10 @@ mathc_cli_test("classify --help explains the cells" 0 "ROW.PROPERTY" classify --
 mathc_cli_test("expand: pi is Pi" 0 "^\\[0\\] = k\\*Pi$" expand "pi*k" --vars "k : real")
 mathc_cli_test("expand: a literal equal to pi's double is that rational" 0 "^\\[0\\] = 3141592653589793\\*k/1000000000000000$"
   expand "3.141592653589793*k" --vars "k : real")
+
+# A component in lowest terms, as SymPy's cancel(): unitV(U)^V^unitV(U)° is V0 in its scalar part, not d*V0/d; a
+# component that shares only a factor with d is over what is left of it.
+mathc_cli_test("expand writes a component that d divides whole" 0 "^\\[0\\] = V0$"
+  expand "unitV(U)^V^unitV(U)°" --vars "U V : quat")
+mathc_cli_test("expand writes a component over what is left of d" 0 "^\\[0\\] = U0/\\(U0-U1\\)$"
+  expand "[U(0)*(U(0)+U(1))/(U(0)^2-U(1)^2) U(0)/(U(0)^2-U(1)^2)]" --vars "U : quat")

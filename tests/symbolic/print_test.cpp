@@ -93,9 +93,11 @@ TEST_CASE("expand qinv(U): one common denominator, shown once", "[symbolic][prin
         "[1] = -U1/d\n"
         "[2] = -U2/d\n"
         "[3] = -U3/d\n");
-  SECTION("components with different denominators are put over their least common multiple") {
-    std::string const text = sym::to_text(expand("[1/U(0) 1/U(1) 0 0]", quats));
-    CHECK(text == "d = U0*U1\n[0] = U1/d\n[1] = U0/d\n[2] = 0\n[3] = 0\n");
+  SECTION("components with different denominators are put over their least common multiple, in lowest terms") {
+    std::string const text = sym::to_text(expand("[1/(U(0)*U(1)) 1/U(1) U(2)/(U(0)*U(1)) 0]", quats));
+    CHECK(text == "d = U0*U1\n[0] = 1/d\n[1] = 1/U1\n[2] = U2/d\n[3] = 0\n");
+    // None over the common one: no `d =` line.
+    CHECK(sym::to_text(expand("[1/U(0) 1/U(1) 0 0]", quats)) == "[0] = 1/U0\n[1] = 1/U1\n[2] = 0\n[3] = 0\n");
   }
   SECTION("a numeric denominator stays in the coefficients") {
     CHECK(sym::to_text(expand("U/2", quats)) == "[0] = U0/2\n[1] = U1/2\n[2] = U2/2\n[3] = U3/2\n");
