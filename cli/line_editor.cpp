@@ -4,7 +4,10 @@
 #include "core/lang/files.hpp"
 #include "core/lang/source.hpp"
 
+#include <signal.h>
+
 #include <clocale>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -117,8 +120,28 @@ line_editor::~line_editor() {
   rl_attempted_completion_function = nullptr;
 }
 
+namespace {
+
+volatile std::sig_atomic_t interrupted = 0;
+void on_interrupt(int) { interrupted = 1; }
+
+}  // namespace
+
 std::optional<std::string> line_editor::read(const std::string& prompt) {
+  // Ctrl-C cancels the line being typed, as in Octave and Python, instead of ending the session: while libedit
+  // reads, SIGINT only sets a flag, and the read it interrupts (no SA_RESTART) returns.
+  struct sigaction cancel{}, before{};
+  cancel.sa_handler = on_interrupt;
+  sigemptyset(&cancel.sa_mask);
+  ::sigaction(SIGINT, &cancel, &before);
+  interrupted = 0;
   char* line = readline(prompt.c_str());
+  ::sigaction(SIGINT, &before, nullptr);
+  cancelled_ = interrupted != 0;
+  if (cancelled_) {
+    std::free(line);
+    return std::string();
+  }
   if (!line) return std::nullopt;
   std::string out(line);
   std::free(line);

@@ -23,14 +23,18 @@ class line_editor {
   line_editor(const line_editor&) = delete;
   line_editor& operator=(const line_editor&) = delete;
 
-  /// The next line without its newline, or nothing at the end of input (Ctrl-D).
+  /// The next line without its newline, or nothing at the end of input (Ctrl-D). Ctrl-C gives an empty line,
+  /// and cancelled() is true until the next read.
   std::optional<std::string> read(const std::string& prompt);
+  /// Whether Ctrl-C ended the last read.
+  bool cancelled() const { return cancelled_; }
 
   /// Adds a line to the history, and writes the history out at once: a session ended by a signal keeps it.
   void remember(const std::string& line);
 
  private:
   std::string history_file_;
+  bool cancelled_ = false;
 };
 
 }  // namespace mathc::cli

@@ -239,6 +239,11 @@ int run_repl(std::istream& in, std::ostream& out, std::ostream& err, bool termin
       return exit_bad_input;
     }
     if (!line) break;
+    if (editor && editor->cancelled()) {  // Ctrl-C: the input is dropped, the session and its variables go on
+      pending.clear();
+      out << "\n" << std::flush;
+      continue;
+    }
     if (editor) editor->remember(*line);
     pending += pending.empty() ? *line : "\n" + *line;
     lang::set_time_limit(seconds);

@@ -2,8 +2,9 @@
 # SPDX-License-Identifier: GPL-2.0-or-later
 # tests/cli/repl.sh BIN: `mathc-verify repl` at a real terminal, a tmux pane, typed into key by key: the prompt,
 # Tab completion of a built-in and of a variable, line editing (Ctrl-A, a multi-byte `°`), an error with its caret
-# and the session going on, a bracket continued on the next line, format long, who, help; then a second session
-# that finds the first one's lines in its history (Up); then a history file planted as a link or a FIFO.
+# and the session going on, a bracket continued on the next line, format long, who, Ctrl-C cancelling a line, help;
+# then a second session that finds the first one's lines in its history (Up); then a history file planted as a link
+# or a FIFO.
 set -euo pipefail
 bin=$1
 work=$(mktemp -d)
@@ -77,6 +78,12 @@ type_line 'pi'
 expect_line '^ans = 3.141592653589793$'
 type_line 'who'
 expect_line '^  Wide +1x1 real$'
+# Ctrl-C cancels the line being typed, and an input left open; the session and its variables go on.
+tmux_ send-keys -t repl -l 'Wide + [1'
+tmux_ send-keys -t repl C-c
+tmux_ send-keys -t repl -l 'Wide*21'
+tmux_ send-keys -t repl Enter
+expect_line '^ans = 42$'
 type_line 'help sumsq'
 expect_line '^sumsq\(x\): the sum of the squared magnitudes of the elements$'
 type_line 'exit'

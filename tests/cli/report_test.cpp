@@ -244,7 +244,7 @@ TEST_CASE("the text report has a line per identity and a summary with the seed",
   }
   SECTION("a suite file that did not parse is named in the summary") {
     auto broken = rep;
-    broken.file_errors.push_back({"proofs/suites/bad.mcv", bad_suite_diagnostic()});
+    broken.file_errors.push_back({"proofs/suites/bad.mcv", bad_suite_diagnostic(), {}});
     auto const last = lines_of(text_of(broken, false)).back();
     CHECK(last == "7 identities: 5 ok, 1 unexpected, 1 errors (1 unproved); 1 suite file not run: proofs/suites/bad.mcv; "
                   "seed 20261213");
@@ -510,7 +510,7 @@ TEST_CASE("the JUnit report is XML with a testcase per identity", "[proofs][repo
   }
   SECTION("a suite file that did not parse is an error testcase") {
     auto broken = rep;
-    broken.file_errors.push_back({"proofs/suites/bad.mcv", bad_suite_diagnostic()});
+    broken.file_errors.push_back({"proofs/suites/bad.mcv", bad_suite_diagnostic(), {}});
     std::ostringstream again;
     cli::write_junit(again, broken);
     auto const reread = test::parse_xml(again.str());
@@ -545,7 +545,7 @@ TEST_CASE("the JUnit report is XML with a testcase per identity", "[proofs][repo
     auto full = rep;
     full.results[0].file = "cb.mcv";
     full.results[0].line = 3;
-    full.file_errors.push_back({"proofs/suites/bad.mcv", bad_suite_diagnostic()});
+    full.file_errors.push_back({"proofs/suites/bad.mcv", bad_suite_diagnostic(), {}});
     proofs::baseline_comparison b{"base.json", {}};
     b.changes.push_back({proofs::baseline_change::kind::removed, "cb.gone",
                          proofs::baseline_entry{expectation::holds, verdict::proved, true, std::nullopt, std::nullopt},
