@@ -2,6 +2,8 @@
 // cli/cli.hpp: the `mathc-verify` command. main.cpp only calls mathc::cli::main, so tests can link every command.
 #pragma once
 
+#include "core/lang/mode.hpp"
+
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -17,8 +19,10 @@ inline constexpr int exit_nothing_selected = 5;    ///< `run` selected no identi
 int main(int argc, char** argv);
 
 /// `mathc-verify eval`: runs Math-c statements (from `text`, or standard input when empty), printing as Math-c
-/// prints. Errors go to `err` rendered with their place.
-int eval(const std::string& text, const std::string& source_name, std::ostream& out, std::ostream& err);
+/// prints, from `mode` (`--mode`); a line `format long|short` or `digits N` sets the digits as at the REPL.
+/// Errors go to `err` rendered with their place.
+int eval(const std::string& text, const std::string& source_name, std::ostream& out, std::ostream& err,
+         quat_mode mode = quat_mode::standard);
 
 struct limit_settings;  // cli/option_checks.hpp
 

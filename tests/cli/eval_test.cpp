@@ -14,9 +14,9 @@ struct run_result {
   std::string out, err;
 };
 
-run_result run_eval(const std::string& text) {
+run_result run_eval(const std::string& text, mathc::quat_mode mode = mathc::quat_mode::standard) {
   std::ostringstream out, err;
-  int const status = mathc::cli::eval(text, "<eval>", out, err);
+  int const status = mathc::cli::eval(text, "<eval>", out, err, mode);
   return {status, out.str(), err.str()};
 }
 
@@ -42,6 +42,25 @@ TEST_CASE("eval prints assignments, bare expressions and lone names as Math-c do
 TEST_CASE("QuaternionMode holds for what follows in the scope", "[cli][eval][mode]") {
   auto const r = run_eval("A = [1 0 0 0] + 1i*[0 1 0 0]; A^A\nQuaternionMode(1)\nA^A\nQuaternionMode(0); A^A");
   CHECK(r.out == "ans = [2 2i 0 0]\nans = [1 2i 0 0]\nans = [2 2i 0 0]\n");
+}
+
+TEST_CASE("--mode dual starts in QuaternionMode(1)", "[cli][eval][mode]") {
+  CHECK(run_eval("A = [1 0 0 0] + 1i*[0 1 0 0]; A^A", mathc::quat_mode::dual).out == "ans = [1 2i 0 0]\n");
+}
+
+TEST_CASE("format and digits lines set the digits as at the REPL", "[cli][eval][format]") {
+  CHECK(run_eval("format long\npi\nformat short\npi\ndigits 3\npi").out ==
+        "ans = 3.141592653589793\nans = 3.14159\nans = 3.14\n");
+  SECTION("a variable named format is not the command") { CHECK(run_eval("format = 2; format*3").out == "ans = 6\n"); }
+  SECTION("a bad argument is an error at its line, and exits 2") {
+    auto const r = run_eval("x = 1\nformat wide");
+    CHECK(r.status == mathc::cli::exit_bad_input);
+    CHECK(r.err == "<eval>:2: error: format takes 'long' or 'short'\n");
+  }
+  SECTION("an error after a format line keeps the line and column of the whole text") {
+    auto const r = run_eval("x = 1\nformat long\nz = W");
+    CHECK(r.err.rfind("<eval>:3:5: error: undefined name 'W'", 0) == 0);
+  }
 }
 
 TEST_CASE("a parse error runs nothing and exits 2", "[cli][eval][error]") {
