@@ -27,6 +27,8 @@ int eval(const std::string& text, const std::string& source_name, std::ostream& 
 struct limit_settings;  // cli/option_checks.hpp
 
 /// `mathc-verify doctest FILE...`, each file's examples under `bounds`.
-int doctest(const std::vector<std::string>& files, std::ostream& out, std::ostream& err, const limit_settings& bounds);
+/// With `update`, each console transcript's output shown is rewritten with what its command prints now.
+int doctest(const std::vector<std::string>& files, std::ostream& out, std::ostream& err, const limit_settings& bounds,
+            bool update = false);
 
 }  // namespace mathc::cli

@@ -132,15 +132,11 @@ foreach(case printer located layers)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/architecture.sh $<TARGET_FILE:mathc-verify> ${PROJECT_SOURCE_DIR} ${case})
 endforeach()
 
-# Every `$ ...` example of docs/repl.md prints exactly what the page shows.
-add_test(NAME "mathc-verify: docs/repl.md examples print what they show"
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/doc_commands.sh $<TARGET_FILE:mathc-verify> ${PROJECT_SOURCE_DIR}
-                 ${PROJECT_SOURCE_DIR}/docs/repl.md)
-# Every `$ mathc-verify ...` example of docs/suites.md prints exactly what the page shows, run beside it as a user
-# of the installed docs runs them (docs/examples/).
-add_test(NAME "mathc-verify: docs/suites.md examples print what they show"
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/doc_commands.sh $<TARGET_FILE:mathc-verify> ${PROJECT_SOURCE_DIR}/docs
-                 ${PROJECT_SOURCE_DIR}/docs/suites.md)
+# Every console transcript of the pages that have them prints exactly what the page shows, through doctest.
+add_test(NAME "mathc-verify: doctest runs the console transcripts of docs/"
+         COMMAND $<TARGET_FILE:mathc-verify> doctest --timeout 300 ${PROJECT_SOURCE_DIR}/docs/suites.md
+                 ${PROJECT_SOURCE_DIR}/docs/expand.md ${PROJECT_SOURCE_DIR}/docs/repl.md
+                 ${PROJECT_SOURCE_DIR}/docs/limits.md ${PROJECT_SOURCE_DIR}/docs/verdicts.md)
 
 # `prove` takes the definitions `run` takes: --load and --variant.
 mathc_cli_test("prove --load brings in functions" 0 "^prove.identity  proved"
@@ -155,7 +151,7 @@ mathc_cli_test("a pole of the condition at a drawn input is no solution there" 0
   run ${CMAKE_CURRENT_SOURCE_DIR}/inputs/condition_pole.mcv)
 
 # The failures named again after a report of several identities, each on one line of at most 100 columns; -q, -v.
-foreach(case failure_summary strict selection verbosity errors)
+foreach(case failure_summary strict selection verbosity errors doctest)
   add_test(NAME "mathc-verify: daily use: ${case}"
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/daily.sh $<TARGET_FILE:mathc-verify> ${case})
 endforeach()

@@ -10,6 +10,8 @@
 #   verbosity        the default report of the shipped suites fits 100 columns and shows no details of an expected
 #                    verdict; -v prints every line whole with every detail; -q only the unexpected and the summary;
 #                    with 2>&1 into one file every identity is named once; unproved identities are named
+#   doctest          doctest runs a page's console transcripts in its folder: a wrong output fails, naming the line,
+#                    and --update writes what the command prints; the >>> transcripts still count
 #   errors           every error of a suite file at once, each with "did you mean" where a word is near; CLI11's
 #                    errors under the command's own prefix; prove's errors placed in the user's own argument
 set -u
@@ -135,6 +137,21 @@ in: $out"
   out=$("$bin" prove 'U == V' --vars 'U : quat; V : quaternion' 2>&1)
   case $out in "<--vars>:1:15: error: unknown variable kind 'quaternion'"*"U : quat; V : quaternion"*) ;;
   *) fail "an error in --vars: $out" ;; esac
+  ;;
+doctest)
+  mkdir page
+  printf 'suite p\nvars U : quat\nholds a: U == U\n' >page/p.mcv
+  printf '# A page\n\n```console\n$ mathc-verify run p.mcv\np.a  proved  (wrong)\n1 identities: 9 ok\n```\n\n    $ mathc-verify eval 1+1\n    ans = 3\n\n>>> 2*3\nans = 6\n' >page/page.md
+  out=$("$bin" doctest page/page.md 2>&1)
+  [ $? = 1 ] || fail "a page with wrong outputs does not exit 1: $out"
+  case $out in *"page/page.md:4: mismatch in \$ mathc-verify run p.mcv"*"page/page.md:9: mismatch in \$ mathc-verify eval 1+1"*) ;;
+  *) fail "the mismatches are not named: $out" ;; esac
+  case $out in *"doctest: 1 passed, 2 failed"*) ;; *) fail "the count: $out" ;; esac
+  "$bin" doctest --update page/page.md >/dev/null 2>&1 || fail "--update fails"
+  grep -qx 'p.a  proved  (checked exactly at 3 random points)' page/page.md || fail "--update: $(cat page/page.md)"
+  grep -qx '    ans = 2' page/page.md || fail "--update of an indented block: $(cat page/page.md)"
+  out=$("$bin" doctest page/page.md 2>&1) || fail "after --update the page fails: $out"
+  case $out in *"doctest: 3 passed, 0 failed"*) ;; *) fail "after --update: $out" ;; esac
   ;;
 *)
   fail "no case $case"

@@ -1,13 +1,6 @@
 # SPDX-License-Identifier: GPL-2.0-or-later
 # tests/cli/expand.cmake: `expand`, `matrix` and `classify` on the real executable (included from
-# tests/cli/CMakeLists.txt, after mathc_cli_test), and the examples of docs/expand.md, run and compared.
-
-# Every `$ mathc-verify ...` example of docs/expand.md prints exactly what the page shows.
-add_test(NAME "mathc-verify: docs/expand.md examples print what they show"
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/doc_commands.sh $<TARGET_FILE:mathc-verify> ${PROJECT_SOURCE_DIR}
-                 ${PROJECT_SOURCE_DIR}/docs/expand.md)
-mathc_cli_test("docs/expand.md transcripts run as doctests" 0 "doctest: [0-9]+ passed, 0 failed"
-  doctest ${PROJECT_SOURCE_DIR}/docs/expand.md)
+# tests/cli/CMakeLists.txt, after mathc_cli_test); docs/expand.md's examples are run by doctest (tests/cli/CMakeLists.txt).
 
 # --name: a whole C function, compiled and held against the REPL; a named LaTeX matrix.
 find_program(MATHC_PYTHON3 python3)
