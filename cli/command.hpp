@@ -54,6 +54,6 @@ struct limit_settings;  // cli/option_checks.hpp
 
 /// `mathc-verify repl` on the standard streams under `bounds` (cli/cmd_repl.cpp); `eval` on a terminal without
 /// statements too.
-int repl(const limit_settings& bounds);
+int repl(const limit_settings& bounds, const std::vector<std::string>& loads = {});
 
 }  // namespace mathc::cli

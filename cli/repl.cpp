@@ -29,6 +29,7 @@ constexpr session_command session_commands[] = {
     {"clear", "clear [NAME...]", "forget every variable, or those named"},
     {"format", "format long|short", "print 16 or 6 significant digits (Math-c prints 6)"},
     {"digits", "digits [N]", "show, or set to N (1 to 17), the significant digits printed"},
+    {"load", "load FILE", "run the statements of FILE (a .m file of functions, say) in this session"},
     {"exit", "exit, quit", "end the session (so does Ctrl-D)"},
     {"quit", "quit", "end the session"},
 };
@@ -143,6 +144,14 @@ reply interpreter::command(const std::string& word, const std::vector<std::strin
     if (args.size() > 1 || (!args.empty() && args[0] != "long" && args[0] != "short"))
       return usage_error("format takes 'long' or 'short'");
     session_.set_digits(!args.empty() && args[0] == "long" ? num::long_digits : num::short_digits);
+  } else if (word == "load") {
+    if (args.size() != 1) return usage_error("load takes one file name");
+    try {
+      auto const file = std::make_shared<lang::source_file>(lang::read_source(args[0]));
+      session_.run(*file, [&](const std::string& printed) { r.out += printed; });
+    } catch (const error& e) {
+      r.err = lang::render(e);  // its place in the file, or the file that cannot be read
+    }
   } else if (word == "digits") {
     if (args.empty()) {
       r.out = std::to_string(session_.digits()) + "\n";
@@ -210,8 +219,14 @@ std::optional<std::string> bounded_line(std::istream& in, std::size_t line_numbe
 }  // namespace
 
 int run_repl(std::istream& in, std::ostream& out, std::ostream& err, bool terminal, const std::string& history_file,
-             std::optional<double> seconds) {
+             std::optional<double> seconds, const std::vector<std::string>& loads) {
   interpreter session;
+  for (const auto& path : loads) {  // --load: as `load FILE` typed first; a file that fails ends the start
+    reply const r = session.respond("load " + path);
+    out << r.out;
+    err << r.err;
+    if (!r.err.empty()) return exit_bad_input;
+  }
   std::optional<line_editor> editor;
   if (terminal) {
     editor.emplace(history_file, [&](std::string_view prefix) { return session.completions(prefix); });

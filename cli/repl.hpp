@@ -48,9 +48,10 @@ std::string help_text(std::string_view name);
 /// (`terminal`), through the line editor with a prompt, line editing, completion and the history kept in
 /// `history_file` (none when empty); otherwise line by line, without a prompt. Returns the exit status: 2 when
 /// input that is not a terminal had an error (a script fed to it failed), else 0. Each input may evaluate for
-/// `seconds` (--timeout); one that runs out of time or memory is an error, and the session goes on.
+/// `seconds` (--timeout); one that runs out of time or memory is an error, and the session goes on. Each of
+/// `loads` (--load) is run first, as `load FILE`; one that fails is exit status 2 before any input.
 int run_repl(std::istream& in, std::ostream& out, std::ostream& err, bool terminal, const std::string& history_file,
-             std::optional<double> seconds = std::nullopt);
+             std::optional<double> seconds = std::nullopt, const std::vector<std::string>& loads = {});
 
 /// Where the history is kept: $MATHC_HISTORY if set (empty: no history), else ~/.mathc_verify_history.
 std::string default_history_file();

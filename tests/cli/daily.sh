@@ -12,6 +12,8 @@
 #                    with 2>&1 into one file every identity is named once; unproved identities are named
 #   doctest          doctest runs a page's console transcripts in its folder: a wrong output fails, naming the line,
 #                    and --update writes what the command prints; the >>> transcripts still count
+#   repl_load        repl --load FILE and the `load FILE` command bring a file's functions into the session; a file
+#                    that cannot be read is an error, and the session goes on (exit 2 not at a terminal)
 #   errors           every error of a suite file at once, each with "did you mean" where a word is near; CLI11's
 #                    errors under the command's own prefix; prove's errors placed in the user's own argument
 set -u
@@ -152,6 +154,16 @@ doctest)
   grep -qx '    ans = 2' page/page.md || fail "--update of an indented block: $(cat page/page.md)"
   out=$("$bin" doctest page/page.md 2>&1) || fail "after --update the page fails: $out"
   case $out in *"doctest: 3 passed, 0 failed"*) ;; *) fail "after --update: $out" ;; esac
+  ;;
+repl_load)
+  printf 'function y = twice(x)\n  y = 2*x;\nend\n' >f.m
+  out=$(printf 'twice(21)\n' | "$bin" repl --load f.m 2>&1)
+  [ "$out" = "ans = 42" ] || fail "repl --load: $out"
+  out=$(printf 'load f.m\ntwice(4)\nload missing.m\ntwice(5)\n' | "$bin" repl 2>&1)
+  [ $? = 2 ] || fail "a load that fails does not make the exit status 2: $out"
+  case $out in "ans = 8"*"missing.m: error: cannot read the file"*"ans = 10") ;; *) fail "load FILE: $out" ;; esac
+  out=$("$bin" repl --load missing.m </dev/null 2>&1)
+  [ $? = 2 ] || fail "repl --load of a missing file does not exit 2: $out"
   ;;
 *)
   fail "no case $case"
