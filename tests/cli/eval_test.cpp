@@ -44,7 +44,7 @@ TEST_CASE("QuaternionMode holds for what follows in the scope", "[cli][eval][mod
   CHECK(r.out == "ans = [2 2i 0 0]\nans = [1 2i 0 0]\nans = [2 2i 0 0]\n");
 }
 
-TEST_CASE("--mode dual starts in QuaternionMode(1)", "[cli][eval][mode]") {
+TEST_CASE("eval in the dual mode starts in QuaternionMode(1)", "[cli][eval][mode]") {
   CHECK(run_eval("A = [1 0 0 0] + 1i*[0 1 0 0]; A^A", mathc::quat_mode::dual).out == "ans = [1 2i 0 0]\n");
 }
 
