@@ -13,6 +13,7 @@
 #include <cmath>
 #include <deque>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <unordered_set>
 #include <vector>
@@ -371,7 +372,12 @@ GiNaC::ex without_zero_coefficients(const GiNaC::ex& p) {
   if (!irrational) return expanded;
   GiNaC::lst symbols;
   collect_symbols(expanded, symbols);
-  ex const collected = symbols.nops() ? GiNaC::collect(expanded, symbols, true) : expanded;
+  ex collected = expanded;
+  try {
+    if (symbols.nops()) collected = GiNaC::collect(expanded, symbols, true);
+  } catch (const std::runtime_error&) {
+    return expanded;  // collect() takes polynomials: a root of a symbol (heronf(k, k, k)) leaves `p` as it is
+  }
   ex out = 0;
   for (std::size_t k = 0; k < (GiNaC::is_a<GiNaC::add>(collected) ? collected.nops() : 1); ++k) {
     ex const term = GiNaC::is_a<GiNaC::add>(collected) ? collected.op(k) : collected;

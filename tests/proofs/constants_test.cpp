@@ -236,3 +236,8 @@ TEST_CASE("a condition whose every coefficient is 0 keeps its trials and shrinks
   for (std::size_t k = 0; k < 3; ++k) CHECK(c[k] == std::complex<double>(0));
   CHECK(std::abs(c[3].real()) == 1);
 }
+
+TEST_CASE("a condition that is not a polynomial keeps its coefficients", "[proofs][given]") {
+  // The fuzzer's: collect() refuses the root inside heronf(k, k, k); the condition is used as it is.
+  CHECK_NOTHROW(decide_one("k : real", "k == k given unitV(heronf(k, k, k)) == 3 and k == 3"));
+}
