@@ -242,7 +242,7 @@ std::string message_of(const result& r) {
   for (const auto& s : r.steps)
     if (std::holds_alternative<step::stopped>(s)) notes.push_back(describe(s));
   if (r.failure) notes.push_back(describe(*r.failure, r.counter));
-  if (r.how == method::replay && r.got == verdict::numeric) notes.push_back("holds at the replayed inputs");
+  if (r.how == method::replay && r.got == verdict::numeric) notes.push_back("holds exactly at the replayed inputs " + r.trials.replayed);
   if (r.points) notes.push_back(describe(*r.points));
   for (const auto& s : r.steps)
     if (said_first(s)) notes.push_back(describe(s));

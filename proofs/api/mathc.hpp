@@ -50,7 +50,7 @@ struct decision {
   bool holds = false;   ///< proved, or numeric: nothing found against it
   std::vector<input> counterexample;  ///< the shrunk inputs where LHS != RHS; empty without a counterexample
   std::vector<std::string> difference;  ///< LHS - RHS there, exactly, each component: {"0", "2", "0", "0"}
-  std::string replay;     ///< the counterexample as text, `U=0,0,0,-1;V=0,0,1,0`, as `prove --replay` takes it
+  std::string replay;     ///< the counterexample as text, `U=0,1,0,0;V=0,0,1,0`, as `prove --replay` takes it
   std::string condition;  ///< for `conditional`: where it holds, `U3 * V0 = 0` (each factor = 0)
   std::string error;      ///< for `error`: why, with its place when it has one
 };

@@ -7,30 +7,53 @@
 #include "proofs/gather/shrink.hpp"
 #include "proofs/identity/sides.hpp"
 
+#include <algorithm>
+
+
 namespace mathc::proofs {
 namespace {
 
-/// A trial failure as an exact counterexample, or nullopt when it was rounding. Without `given`, the shrunk point
-/// (or the one found) is evaluated exactly; with one, the point is first moved exactly onto the condition, since a
-/// trial's point is on it only up to rounding. `condition` empty with a `given`: none could be taken, or every
-/// equation is 0.
-std::optional<counterexample> checked(const identity& id, const point& found, bool shrinkable,
-                                      const std::vector<GiNaC::ex>& condition) {
-  // A condition with no equation left (each coefficient certified 0) holds everywhere: the point is shrunk as
-  // without one, and exact_at still checks that the shrunk point is on it.
-  if (id.given_lhs && !condition.empty()) {
-    std::optional<GiNaC::exmap> const on = project(id, condition, found);
-    if (!on) return std::nullopt;
-    exact_result const e = exact_at(id, *on);
-    if (!e.defined || !e.on_condition || e.zero) return std::nullopt;
-    return counterexample_at(id, as_point(id, *on), found, e);
-  }
-  point const small = shrinkable ? shrink(id, found) : found;
-  for (const point* p : {&small, &found}) {
-    exact_result const e = exact_at(id, *p);
-    if (e.defined && e.on_condition && !e.zero) return counterexample_at(id, *p, found, e);
+/// A trial failure as an exact refutation: with `given`, moved exactly onto the condition first, since a trial's
+/// point is on it only up to rounding. Nullopt when it was rounding, or could not be moved onto the condition;
+/// `uncomputed` is set where its exact value could not be computed (a power past the limit of bits).
+std::optional<refutation> checked(const identity& id, const point& found, const std::vector<GiNaC::ex>& condition,
+                                  bool& uncomputed) {
+  try {
+    if (id.given_lhs && !condition.empty()) {
+      std::optional<GiNaC::exmap> const on = project(id, condition, found);
+      if (!on) return std::nullopt;
+      exact_result e = exact_at(id, *on);
+      if (e.defined && e.on_condition && !e.zero) return refutation{as_point(id, *on), std::move(e)};
+      return std::nullopt;
+    }
+    exact_result e = exact_at(id, found);
+    if (e.defined && e.on_condition && !e.zero) return refutation{found, std::move(e)};
+  } catch (const error&) {
+    uncomputed = true;
   }
   return std::nullopt;
+}
+
+/// The replayed inputs alone, exactly: the point as given, never moved onto a `given` condition. One off it is an
+/// error that says so.
+numeric_evidence replayed(const identity& id, const std::string& token) {
+  numeric_evidence out;
+  point const p = parse_replay(id, token);
+  exact_result const e = exact_at(id, p);
+  out.trials.replayed = replay_token(id, p);
+  if (!e.defined) {
+    out.trials.skipped = 1;
+    out.trials.skip_reason = e.reason;
+    return out;
+  }
+  if (!e.on_condition)
+    throw error("--replay: the inputs " + replay_token(id, p) + " are not on the condition `" +
+                id.file->text.substr(id.given_lhs->span.offset, id.given_rhs->span.end() - id.given_lhs->span.offset) +
+                "`, so they neither refute nor confirm it");
+  out.trials.run = 1;
+  if (!e.zero) out.counter = counterexample_at(id, p, p, e);
+  else out.trials.max_error = check_at(id, p).error;
+  return out;
 }
 
 /// The condition's equations, for moving trial failures onto it; none when it cannot be evaluated symbolically.
@@ -44,27 +67,46 @@ std::vector<GiNaC::ex> equations_of(const identity& id) {
 
 }  // namespace
 
-numeric_evidence gather(const identity& id, const run_options& options) {
-  numeric_evidence out;
-  if (options.replay) {
-    point const p = parse_replay(id, *options.replay);
-    point_check const c = check_at(id, p);
-    out.trials.run = c.outcome == check::undefined ? 0 : 1;
-    out.trials.skipped = c.outcome == check::undefined ? 1 : 0;
-    out.trials.skip_reason = c.reason;
-    if (c.outcome != check::undefined) {
-      if (auto ce = checked(id, p, false, equations_of(id))) out.counter = ce;
-      else out.trials.max_error = c.error;
-    }
-    return out;
+counterexample smallest_counterexample(const identity& id, const counterexample& c) {
+  // A point of doubles is shrunk from; one with exact values that are not doubles (a root on a condition) is only
+  // compared with what the simplest points give.
+  std::optional<refutation> known;
+  bool const doubles = std::all_of(c.inputs.begin(), c.inputs.end(), [](const input_value& v) { return v.exact.empty(); });
+  if (doubles) {
+    point const p = parse_replay(id, c.replay);
+    exact_result e = exact_at(id, p);
+    if (e.defined && e.on_condition && !e.zero) known = refutation{p, std::move(e)};
   }
+  std::optional<refutation> const best = smallest_refutation(id, equations_of(id), known);
+  if (!best || (!doubles && !(size_of(best->at) < size_of(c.inputs)))) return c;
+  counterexample out = counterexample_at(id, best->at, best->at, best->value);
+  out.first_found = c.first_found;
+  return out;
+}
+
+numeric_evidence gather(const identity& id, const run_options& options) {
+  if (options.replay) return replayed(id, *options.replay);
+  numeric_evidence out;
   trial_outcome const trials = run_trials(id, options.trials, identity_seed(options.seed, id));
   out.trials = trials.record;
-  std::vector<GiNaC::ex> const condition = trials.failures.empty() ? std::vector<GiNaC::ex>{} : equations_of(id);
+  if (trials.failures.empty()) return out;
+  // The first failure that refutes exactly is made small (proofs/gather/shrink.hpp); where none does but one
+  // could not be computed exactly, the simplest points may still refute. `condition` empty with a `given`: none
+  // could be taken, or every equation is 0 (then it holds everywhere, and exact_at checks each point is on it).
+  std::vector<GiNaC::ex> const condition = equations_of(id);
+  std::optional<refutation> start;
+  bool unknown = false;
+  const point* found = nullptr;
   for (const point& p : trials.failures) {
-    if ((out.counter = checked(id, p, true, condition))) break;
-    ++out.trials.false_alarms;
+    found = &p;
+    bool uncomputed = false;
+    if ((start = checked(id, p, condition, uncomputed))) break;
+    if (uncomputed) unknown = true;
+    else ++out.trials.false_alarms;
   }
+  if (!start && !unknown) return out;
+  if (std::optional<refutation> const best = smallest_refutation(id, condition, start))
+    out.counter = counterexample_at(id, best->at, *found, best->value);
   return out;
 }
 

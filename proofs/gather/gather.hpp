@@ -23,4 +23,8 @@ struct numeric_evidence {
 /// inputs only.
 numeric_evidence gather(const identity& id, const run_options& options);
 
+/// `c` (an exact counterexample the proof or exact random points found) made as small as gather() makes the
+/// trials' (proofs/gather/shrink.hpp); `c` itself where nothing smaller refutes.
+counterexample smallest_counterexample(const identity& id, const counterexample& c);
+
 }  // namespace mathc::proofs

@@ -369,6 +369,37 @@ std::vector<point_check> check_points(const identity& id, const std::vector<poin
   return check_batch(id, lanes_of(input_bindings(id), points), static_cast<Eigen::Index>(points.size()));
 }
 
+std::vector<bool> on_condition_in_doubles(const identity& id, const std::vector<point>& points) {
+  std::vector<const binding*> const inputs = input_bindings(id);
+  lanes const batch = lanes_of(inputs, points);
+  auto at = [&](Eigen::Index first, Eigen::Index count) {
+    numeric_backend backend(count);
+    auto const s = *evaluate_condition(backend, id, [&](const binding& b, std::size_t k) {
+      return num::numeric_input(backend, b.kind, batch[k].middleCols(first, count));
+    });
+    std::vector<bool> out;
+    for (Eigen::Index t = 0; t < count; ++t) out.push_back(lane_difference(s.first, s.second, t) == 0);
+    return out;
+  };
+  auto const n = static_cast<Eigen::Index>(points.size());
+  if (!id.given_lhs || n == 0) return std::vector<bool>(points.size(), !id.given_lhs);
+  try {
+    return at(0, n);
+  } catch (const error& e) {
+    if (e.kind() != error_kind::domain) throw;
+  }
+  std::vector<bool> out;
+  for (Eigen::Index t = 0; t < n; ++t) {
+    try {
+      out.push_back(at(t, 1)[0]);
+    } catch (const error& e) {
+      if (e.kind() != error_kind::domain) throw;
+      out.push_back(false);
+    }
+  }
+  return out;
+}
+
 trial_outcome run_trials(const identity& id, std::size_t count, std::uint64_t seed) {
   // A batch's values are allocated and freed as a whole, each batch: glibc would hand the memory back to the
   // kernel after every one (brk, and a TLB flush) and fault it in again for the next. Kept instead.

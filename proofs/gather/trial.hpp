@@ -39,6 +39,10 @@ point_check check_at(const identity& id, const point& p);
 /// The same at each of `points`, evaluated as one batch.
 std::vector<point_check> check_points(const identity& id, const std::vector<point>& points);
 
+/// Whether `id`'s `given` condition holds at each of `points` in doubles, its sides equal to the last bit (at
+/// small integers, doubles are exact): a pre-screen, for exact_at to decide. All true without a condition.
+std::vector<bool> on_condition_in_doubles(const identity& id, const std::vector<point>& points);
+
 struct trial_outcome {
   trial_record record;          ///< what a verdict reports of them
   std::vector<point> failures;  ///< the first few points where it failed, in the order found

@@ -12,20 +12,12 @@ void collect_names(const lang::expr& e, std::set<std::string>& out) {
 
 }  // namespace
 
-std::set<std::string> bindings_of_condition(const identity& id) {
+std::set<std::string> names_used(const identity& id, bool with_sides) {
   std::set<std::string> names;
-  if (!id.given_lhs) return names;
-  collect_names(*id.given_lhs, names);
-  collect_names(*id.given_rhs, names);
-  for (auto it = id.scope.rbegin(); it != id.scope.rend(); ++it)
-    if ((*it)->value && names.count((*it)->name)) collect_names(*(*it)->value, names);
-  return names;
-}
-
-std::vector<std::string> used_inputs(const identity& id) {
-  std::set<std::string> names;
-  collect_names(*id.lhs, names);
-  collect_names(*id.rhs, names);
+  if (with_sides) {
+    collect_names(*id.lhs, names);
+    collect_names(*id.rhs, names);
+  }
   if (id.given_lhs) {
     collect_names(*id.given_lhs, names);
     collect_names(*id.given_rhs, names);
@@ -33,6 +25,11 @@ std::vector<std::string> used_inputs(const identity& id) {
   // A binding's value may use earlier bindings: walk them from the last back.
   for (auto it = id.scope.rbegin(); it != id.scope.rend(); ++it)
     if ((*it)->value && names.count((*it)->name)) collect_names(*(*it)->value, names);
+  return names;
+}
+
+std::vector<std::string> used_inputs(const identity& id) {
+  std::set<std::string> const names = names_used(id, true);
   std::vector<std::string> out;
   for (const auto& b : id.scope)
     if (b->from == binding::source::input && names.count(b->name)) out.push_back(b->name);

@@ -29,8 +29,9 @@ void same_shape(const Value& a, const Value& b, const char* what, const lang::ex
                 merge(p.span, q.span));
 }
 
-/// The names of the `let` bindings of `id` that the condition uses, directly or through other bindings.
-std::set<std::string> bindings_of_condition(const identity& id);
+/// The names that `id`'s condition uses (with `with_sides`, its two sides too), directly or through the bindings
+/// they use: the `let`s worth evaluating. One that is not used can neither fail nor cost anything.
+std::set<std::string> names_used(const identity& id, bool with_sides);
 
 /// Binds `id`'s scope in `env`: every input, by `input(b, k)` for the k-th input binding `b`, and each `let`
 /// that `wanted` accepts (by name), evaluated by `eval` in declaration order.
@@ -55,21 +56,23 @@ std::optional<std::pair<typename Backend::value, typename Backend::value>> evalu
   env.mode = id.mode;
   env.functions = id.functions;
   lang::evaluator<Backend> eval(backend, env);
-  std::set<std::string> const used = bindings_of_condition(id);
+  std::set<std::string> const used = names_used(id, false);
   bind_scope(id, eval, env, input, [&](const std::string& name) { return used.count(name) != 0; });
   auto out = std::pair{eval.evaluate(*id.given_lhs), eval.evaluate(*id.given_rhs)};
   same_shape(out.first, out.second, "the condition's sides", *id.given_lhs, *id.given_rhs);
   return out;
 }
 
-/// Evaluates `id` with `backend`; `input(b, k)` gives the value of the k-th input binding `b`.
+/// Evaluates `id` with `backend`, and only the `let`s it uses; `input(b, k)` gives the value of the k-th input
+/// binding `b`.
 template <class Backend, class Input>
 sides<Backend> evaluate_sides(Backend& backend, const identity& id, Input input) {
   lang::scope<typename Backend::value> env;
   env.mode = id.mode;
   env.functions = id.functions;
   lang::evaluator<Backend> eval(backend, env);
-  bind_scope(id, eval, env, input, [](const std::string&) { return true; });
+  std::set<std::string> const used = names_used(id, true);
+  bind_scope(id, eval, env, input, [&](const std::string& name) { return used.count(name) != 0; });
   sides<Backend> out{eval.evaluate(*id.lhs), eval.evaluate(*id.rhs), std::nullopt, std::nullopt};
   if (id.given_lhs) {
     out.given_lhs = eval.evaluate(*id.given_lhs);

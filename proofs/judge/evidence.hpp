@@ -60,6 +60,7 @@ struct trial_record {
   bool condition_unsolvable = false;  ///< the condition could be solved for no input component: none drawn
   double max_error = 0;               ///< the largest relative difference where it held
   std::size_t false_alarms = 0;       ///< failures that the exact check showed to be rounding
+  std::string replayed;               ///< with --replay, the inputs evaluated (those the identity uses), as its token
 
   friend bool operator==(const trial_record&, const trial_record&) = default;
 };

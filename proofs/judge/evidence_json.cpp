@@ -115,7 +115,8 @@ void to_json(json& j, const trial_record& t) {
            {"unsatisfiable", t.unsatisfiable},
            {"condition_unsolvable", t.condition_unsolvable},
            {"max_error", number_json(t.max_error)},
-           {"false_alarms", t.false_alarms}};
+           {"false_alarms", t.false_alarms},
+           {"replayed", t.replayed.empty() ? json(nullptr) : json(t.replayed)}};
 }
 
 void from_json(const json& j, trial_record& t) {
@@ -126,6 +127,7 @@ void from_json(const json& j, trial_record& t) {
   t.condition_unsolvable = j.at("condition_unsolvable").get<bool>();
   t.max_error = number_from_json(j.at("max_error"));
   t.false_alarms = j.at("false_alarms").get<std::size_t>();
+  t.replayed = j.at("replayed").is_null() ? std::string() : j.at("replayed").get<std::string>();
 }
 
 void to_json(json& j, const exact_points& e) {

@@ -51,6 +51,13 @@ double seconds_since(clock_type::time_point start) {
   return std::chrono::duration<double>(clock_type::now() - start).count();
 }
 
+/// `r` with its counterexample made small, where it came from the proof or exact points rather than from the
+/// trials, whose gather() made small already.
+result with_smallest_counterexample(const identity& id, result r, const std::optional<std::string>& gathered) {
+  if (r.counter && r.counter->exact && r.counter->replay != gathered) r.counter = smallest_counterexample(id, *r.counter);
+  return r;
+}
+
 /// The verdict of `id`. With `provisional`, what the trials say is sent first, before the proof: the verdict if
 /// the proof does not finish. A worker runs it so; decide() runs it here. Exact random points, the second opinion
 /// where no proof finished, are drawn only then: after the proof, or in a new worker (stages::without_proof), so
@@ -61,14 +68,16 @@ result decide_stages(const identity& id, const run_options& options, stages whic
   try {
     numeric_evidence ev = gather(id, options);
     if (options.replay) return judge(id, options, std::move(ev), std::nullopt, std::nullopt, seconds_since(start));
+    std::optional<std::string> const gathered = ev.counter ? std::optional(ev.counter->replay) : std::nullopt;
     if (which == stages::without_proof) {
       auto const points = draw_exact_points(id, options, ev, std::nullopt);
-      return judge(id, options, std::move(ev), std::nullopt, points, seconds_since(start));
+      return with_smallest_counterexample(id, judge(id, options, std::move(ev), std::nullopt, points, seconds_since(start)),
+                                          gathered);
     }
     if (provisional) provisional(judge(id, options, ev, std::nullopt, std::nullopt, seconds_since(start)));
     std::optional<proof> const pr = prove(id, options.max_terms);
     auto const points = draw_exact_points(id, options, ev, pr);
-    return judge(id, options, std::move(ev), pr, points, seconds_since(start));
+    return with_smallest_counterexample(id, judge(id, options, std::move(ev), pr, points, seconds_since(start)), gathered);
   } catch (const std::bad_alloc&) {
     throw;  // the worker reports it as the memory limit
   } catch (const error& e) {

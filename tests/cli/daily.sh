@@ -37,7 +37,7 @@ failure_summary)
   expected_names=$(printf '%s\n' "$summary" | sed -n 's/^  \([a-z.]*\)  .*/\1/p' | tr '\n' ' ')
   [ "$expected_names" = "t.comm t.shape t.never " ] || fail "the summary names [$expected_names]: $out"
   case $summary in
-  *"  t.comm  refuted (expected holds): U=[0 0 0 -1] V=[0 0 1 0] gives lhs - rhs = [0 2 0 0]"*) ;;
+  *"  t.comm  refuted (expected holds): U=[0 1 0 0] V=[0 0 1 0] gives lhs - rhs = [0 0 0 2]"*) ;;
   *) fail "the refutation's line: $summary" ;;
   esac
   case $summary in *"  t.never  proved (expected fails)"*) ;; *) fail "the unexpected proof's line: $summary" ;; esac

@@ -8,10 +8,11 @@ mathc_add_test(mathc_proofs_tests proofs
 target_compile_definitions(mathc_proofs_tests PRIVATE MATHC_CLASSIFY_SUITE="${PROJECT_SOURCE_DIR}/proofs/suites/classify.mcv"
                                                    MATHC_SUITES_DIR="${PROJECT_SOURCE_DIR}/proofs/suites")
 
-# Mutants of every true identity of proofs/suites/: none may be proved falsely (tests/proofs/mutants.hpp).
+# Mutants of every true identity of proofs/suites/ (tests/proofs/mutants.hpp): none may be proved falsely, and
+# the counterexamples of the false ones are small.
 mathc_add_test(mathc_mutation_tests proofs
   LIBRARIES mathc::proofs
-  SOURCES mutation_test.cpp mutants.cpp)
+  SOURCES mutation_test.cpp shrink_quality_test.cpp mutants.cpp)
 target_compile_definitions(mathc_mutation_tests PRIVATE MATHC_SUITES_DIR="${PROJECT_SOURCE_DIR}/proofs/suites")
 
 

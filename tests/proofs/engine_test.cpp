@@ -63,14 +63,17 @@ TEST_CASE("a false identity is refuted with a shrunk, exactly checked counterexa
   CHECK_FALSE(r.condition);
 }
 
-TEST_CASE("the shrinker keeps the failure and reaches small integers", "[proofs][shrink]") {
+TEST_CASE("the smallest refutation is a small integer point that refutes exactly", "[proofs][shrink]") {
   suite const s = make_suite("suite t\nvars U : quat\nfails one_sign: U*x0 == U\n");
   const identity& id = s.identities[0];
   point const found{{"U", false, quat(0.37, -2.5, 13.25, -0.015), {}}};
-  REQUIRE(check_at(id, found).outcome == check::fails);
-  point const small = shrink(id, found);
-  CHECK(small[0].components == quat(0, 0, 0, -1));
-  CHECK(check_at(id, small).outcome == check::fails);
+  exact_result const e = exact_at(id, found);
+  REQUIRE_FALSE(e.zero);
+  std::optional<refutation> const small = smallest_refutation(id, {}, refutation{found, e});
+  REQUIRE(small);
+  // U*x0 flips the sign of U3 alone: the simplest point with U3 != 0, positive before negative.
+  CHECK(small->at[0].components == quat(0, 0, 0, 1));
+  CHECK_FALSE(exact_at(id, small->at).zero);
 }
 
 TEST_CASE("a condition is the factor whose vanishing makes it hold", "[proofs][engine][condition]") {
