@@ -13,6 +13,7 @@
 
 #include <Eigen/LU>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -26,13 +27,35 @@ using num::complex;
 num::cquat lane_of(const numeric_backend::quat4& q, Eigen::Index t) { return num::cquat(q[0](t), q[1](t), q[2](t), q[3](t)); }
 num::quat real_lane_of(const numeric_backend::quat4& q, Eigen::Index t) { return lane_of(q, t).real(); }
 
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+/// Notes in `marks` that lane `t` is undefined for `why`, unless an earlier operation did.
+void mark(std::vector<std::string>& marks, Eigen::Index t, const std::string& why) {
+  std::string& m = marks[static_cast<std::size_t>(t)];
+  if (m.empty()) m = why;
+}
+
+/// `f(t)`; with `marks`, a domain error there is NaN (`undefined`), and the lane marked.
+template <class T, class F>
+T guarded(std::vector<std::string>* marks, Eigen::Index t, const T& undefined, F& f) {
+  if (!marks) return f(t);
+  try {
+    return f(t);
+  } catch (const error& e) {
+    if (e.kind() != error_kind::domain) throw;
+    mark(*marks, t, e.what());
+    return undefined;
+  }
+}
+
 /// Applies `f(t) -> cquat` to every lane.
 template <class F>
-numeric_backend::quat4 per_lane(Eigen::Index lanes, F f) {
+numeric_backend::quat4 per_lane(Eigen::Index lanes, std::vector<std::string>* marks, F f) {
   numeric_backend::quat4 out;
   for (auto& e : out) e.resize(lanes);
+  num::cquat const undefined = num::cquat::Constant(complex(nan, nan));
   for (Eigen::Index t = 0; t < lanes; ++t) {
-    num::cquat const r = f(t);
+    num::cquat const r = guarded(marks, t, undefined, f);
     for (int k = 0; k < 4; ++k) out[k](t) = r[k];
   }
   return out;
@@ -40,9 +63,9 @@ numeric_backend::quat4 per_lane(Eigen::Index lanes, F f) {
 
 /// Applies `f(t) -> complex` to every lane.
 template <class F>
-numeric_backend::element per_lane_scalar(Eigen::Index lanes, F f) {
+numeric_backend::element per_lane_scalar(Eigen::Index lanes, std::vector<std::string>* marks, F f) {
   numeric_backend::element out(lanes);
-  for (Eigen::Index t = 0; t < lanes; ++t) out(t) = f(t);
+  for (Eigen::Index t = 0; t < lanes; ++t) out(t) = guarded(marks, t, complex(nan, nan), f);
   return out;
 }
 
@@ -62,8 +85,9 @@ std::vector<double> packed(const std::array<numeric_backend::element, 4>& q, Eig
 
 /// The external operator `name` on the lanes of `a` (and `b`), its results `result_width` doubles a lane;
 /// nullopt where none of that name is set. A lane it says is undefined is a domain error, as core/'s are.
-std::optional<std::vector<double>> external_call(const char* name, quat_mode mode, Eigen::Index lanes, int width,
-                                                 int result_width, const numeric_backend::quat4& a,
+std::optional<std::vector<double>> external_call(const char* name, quat_mode mode, Eigen::Index lanes,
+                                                 std::vector<std::string>* marks, int width, int result_width,
+                                                 const numeric_backend::quat4& a,
                                                  const numeric_backend::quat4* b = nullptr) {
   const external_operators* ops = external();
   if (!ops || !ops->provides(name)) return std::nullopt;
@@ -71,8 +95,13 @@ std::optional<std::vector<double>> external_call(const char* name, quat_mode mod
   std::vector<double> r(static_cast<std::size_t>(lanes * result_width));
   std::vector<int> status(static_cast<std::size_t>(lanes), 0);
   ops->evaluate(name, mode, static_cast<std::size_t>(lanes), x.data(), b ? y.data() : nullptr, r.data(), status.data());
-  for (int s : status)
-    if (s != 0) throw error(std::string(name) + ": undefined here, says the implementation", error_kind::domain);
+  std::string const why = std::string(name) + ": undefined here, says the implementation";
+  for (Eigen::Index t = 0; t < lanes; ++t) {
+    if (status[static_cast<std::size_t>(t)] == 0) continue;
+    if (!marks) throw error(why, error_kind::domain);
+    mark(*marks, t, why);
+    std::fill_n(r.begin() + t * result_width, result_width, nan);
+  }
   return r;
 }
 
@@ -89,12 +118,13 @@ numeric_backend::quat4 unpacked(const std::vector<double>& r, Eigen::Index lanes
 /// quaternions, `complex_name` for complex ones (null: none).
 std::optional<numeric_backend::quat4> external_product(const char* real_name, const char* complex_name,
                                                        bool complex_kind, quat_mode mode, Eigen::Index lanes,
+                                                       std::vector<std::string>* marks,
                                                        const numeric_backend::quat4& a,
                                                        const numeric_backend::quat4* b) {
   const char* name = complex_kind ? complex_name : real_name;
   if (!name) return std::nullopt;
   int const width = complex_kind ? 8 : 4;
-  auto const r = external_call(name, mode, lanes, width, width, a, b);
+  auto const r = external_call(name, mode, lanes, marks, width, width, a, b);
   if (!r) return std::nullopt;
   return unpacked(*r, lanes, width);
 }
@@ -113,12 +143,16 @@ std::optional<double> numeric_backend::as_integer(const element& e) const {
 }
 
 numeric_backend::element numeric_backend::divide(const element& a, const element& b) const {
-  if ((b == complex(0)).any()) throw error("division by zero", error_kind::domain);
-  return a / b;
+  if (!(b == complex(0)).any()) return a / b;
+  if (!marks()) throw error("division by zero", error_kind::domain);
+  element out = a / b;
+  for (Eigen::Index t = 0; t < lanes_; ++t)
+    if (b(t) == complex(0)) mark(*marks(), t, "division by zero"), out(t) = complex(nan, nan);
+  return out;
 }
 
 numeric_backend::element numeric_backend::power(const element& a, const element& b, bool complex_kind) const {
-  return per_lane_scalar(lanes_, [&](Eigen::Index t) -> complex {
+  return per_lane_scalar(lanes_, marks(), [&](Eigen::Index t) -> complex {
     complex const x = a(t), y = b(t);
     if (complex_kind) return std::pow(x, y);
     double const base = x.real(), exponent = y.real();
@@ -133,7 +167,7 @@ numeric_backend::element numeric_backend::power(const element& a, const element&
 
 numeric_backend::element numeric_backend::sqrt(const element& a, bool complex_kind) const {
   if (complex_kind) return a.sqrt();
-  return per_lane_scalar(lanes_, [&](Eigen::Index t) -> complex {
+  return per_lane_scalar(lanes_, marks(), [&](Eigen::Index t) -> complex {
     double const x = a(t).real();
     if (x < 0)
       throw error("sqrt: " + num::format_number(x) + " is negative (a complex argument gives the complex root)",
@@ -144,46 +178,46 @@ numeric_backend::element numeric_backend::sqrt(const element& a, bool complex_ki
 
 numeric_backend::quat4 numeric_backend::hamilton(const quat4& a, const quat4& b, bool complex_kind,
                                                  quat_mode mode) const {
-  if (auto r = external_product("hamilton", "chamilton", complex_kind, mode, lanes_, a, &b)) return *r;
-  return per_lane(lanes_, [&](Eigen::Index t) {
+  if (auto r = external_product("hamilton", "chamilton", complex_kind, mode, lanes_, marks(), a, &b)) return *r;
+  return per_lane(lanes_, marks(), [&](Eigen::Index t) {
     if (complex_kind) return num::hamilton(lane_of(a, t), lane_of(b, t), mode);
     return complexified(num::hamilton(real_lane_of(a, t), real_lane_of(b, t)));
   });
 }
 
 numeric_backend::quat4 numeric_backend::cb(const quat4& a, const quat4& b, bool complex_kind, quat_mode mode) const {
-  if (auto r = external_product("cb", "ccb", complex_kind, mode, lanes_, a, &b)) return *r;
-  return per_lane(lanes_, [&](Eigen::Index t) {
+  if (auto r = external_product("cb", "ccb", complex_kind, mode, lanes_, marks(), a, &b)) return *r;
+  return per_lane(lanes_, marks(), [&](Eigen::Index t) {
     if (complex_kind) return num::cb(lane_of(a, t), lane_of(b, t), mode);
     return complexified(num::cb(real_lane_of(a, t), real_lane_of(b, t)));
   });
 }
 
 numeric_backend::quat4 numeric_backend::conj(const quat4& a, bool complex_kind) const {
-  if (auto r = external_product("conj", nullptr, complex_kind, quat_mode::standard, lanes_, a, nullptr)) return *r;
-  return per_lane(lanes_, [&](Eigen::Index t) {
+  if (auto r = external_product("conj", nullptr, complex_kind, quat_mode::standard, lanes_, marks(), a, nullptr)) return *r;
+  return per_lane(lanes_, marks(), [&](Eigen::Index t) {
     if (complex_kind) return num::conj(lane_of(a, t));
     return complexified(num::conj(real_lane_of(a, t)));
   });
 }
 
 numeric_backend::quat4 numeric_backend::qinv(const quat4& a, bool complex_kind, quat_mode mode) const {
-  if (auto r = external_product("qinv", "cqinv", complex_kind, mode, lanes_, a, nullptr)) return *r;
-  return per_lane(lanes_, [&](Eigen::Index t) {
+  if (auto r = external_product("qinv", "cqinv", complex_kind, mode, lanes_, marks(), a, nullptr)) return *r;
+  return per_lane(lanes_, marks(), [&](Eigen::Index t) {
     if (complex_kind) return num::qinv(lane_of(a, t), mode);
     return complexified(num::qinv(real_lane_of(a, t)));
   });
 }
 
 numeric_backend::quat4 numeric_backend::cinv(const quat4& a, bool, quat_mode) const {
-  if (auto r = external_product("cinv", nullptr, false, quat_mode::standard, lanes_, a, nullptr)) return *r;
-  return per_lane(lanes_, [&](Eigen::Index t) { return complexified(num::cinv(real_lane_of(a, t))); });
+  if (auto r = external_product("cinv", nullptr, false, quat_mode::standard, lanes_, marks(), a, nullptr)) return *r;
+  return per_lane(lanes_, marks(), [&](Eigen::Index t) { return complexified(num::cinv(real_lane_of(a, t))); });
 }
 
 numeric_backend::quat4 numeric_backend::det(const quat4& a, bool complex_kind, quat_mode) const {
   if (complex_kind)
-    if (auto r = external_call("det", quat_mode::standard, lanes_, 8, 4, a)) return unpacked(*r, lanes_, 4);
-  return per_lane(lanes_, [&](Eigen::Index t) {
+    if (auto r = external_call("det", quat_mode::standard, lanes_, marks(), 8, 4, a)) return unpacked(*r, lanes_, 4);
+  return per_lane(lanes_, marks(), [&](Eigen::Index t) {
     num::cquat q = lane_of(a, t);
     if (!complex_kind) q = q.real().cast<complex>();
     return complexified(num::det(q));
@@ -191,8 +225,8 @@ numeric_backend::quat4 numeric_backend::det(const quat4& a, bool complex_kind, q
 }
 
 numeric_backend::quat4 numeric_backend::unit_v(const quat4& a, bool complex_kind, quat_mode) const {
-  if (auto r = external_product("unitV", nullptr, complex_kind, quat_mode::standard, lanes_, a, nullptr)) return *r;
-  return per_lane(lanes_, [&](Eigen::Index t) {
+  if (auto r = external_product("unitV", nullptr, complex_kind, quat_mode::standard, lanes_, marks(), a, nullptr)) return *r;
+  return per_lane(lanes_, marks(), [&](Eigen::Index t) {
     if (complex_kind) return num::unit_v(lane_of(a, t));
     return complexified(num::unit_v(real_lane_of(a, t)));
   });
@@ -200,7 +234,7 @@ numeric_backend::quat4 numeric_backend::unit_v(const quat4& a, bool complex_kind
 
 numeric_backend::element numeric_backend::sumsq(const value& v) const {
   if (v.is_quat() && !v.complex)
-    if (auto r = external_call("sumsq", quat_mode::standard, lanes_, 4, 1, {v.elements[0], v.elements[1], v.elements[2], v.elements[3]}))
+    if (auto r = external_call("sumsq", quat_mode::standard, lanes_, marks(), 4, 1, {v.elements[0], v.elements[1], v.elements[2], v.elements[3]}))
       return Eigen::Map<const Eigen::ArrayXd>(r->data(), lanes_).cast<complex>();
   Eigen::ArrayXd sum = Eigen::ArrayXd::Zero(lanes_);
   for (const auto& e : v.elements) sum += e.abs2();
@@ -211,7 +245,7 @@ numeric_backend::element numeric_backend::dot(const value& a, const value& b) co
   if (a.is_quat() && b.is_quat() && !a.complex && !b.complex) {
     quat4 const u{a.elements[0], a.elements[1], a.elements[2], a.elements[3]};
     quat4 const v{b.elements[0], b.elements[1], b.elements[2], b.elements[3]};
-    if (auto r = external_call("dot", quat_mode::standard, lanes_, 4, 1, u, &v))
+    if (auto r = external_call("dot", quat_mode::standard, lanes_, marks(), 4, 1, u, &v))
       return Eigen::Map<const Eigen::ArrayXd>(r->data(), lanes_).cast<complex>();
   }
   element sum = constant(0);
@@ -221,14 +255,14 @@ numeric_backend::element numeric_backend::dot(const value& a, const value& b) co
 }
 
 numeric_backend::element numeric_backend::unit_v(const element& x, bool complex_kind) const {
-  return per_lane_scalar(lanes_, [&](Eigen::Index t) -> complex {
+  return per_lane_scalar(lanes_, marks(), [&](Eigen::Index t) -> complex {
     return complex_kind ? num::unit_v(x(t)) : complex(num::unit_v(x(t).real()));
   });
 }
 
 numeric_backend::element numeric_backend::heronf(const element& a, const element& b, const element& c,
                                                  bool) const {
-  return per_lane_scalar(lanes_, [&](Eigen::Index t) -> complex {
+  return per_lane_scalar(lanes_, marks(), [&](Eigen::Index t) -> complex {
     return num::heronf(a(t).real(), b(t).real(), c(t).real());
   });
 }
@@ -237,8 +271,13 @@ std::vector<numeric_backend::element> numeric_backend::inv(const value& square) 
   std::vector<element> out(square.size(), element(lanes_));
   for (Eigen::Index t = 0; t < lanes_; ++t) {
     Eigen::FullPivLU<Eigen::MatrixXcd> const lu(lane(square, t));
-    if (!lu.isInvertible())
-      throw error("inv: the " + lang::shape_of(square) + " matrix is singular", error_kind::domain);
+    if (!lu.isInvertible()) {
+      std::string const why = "inv: the " + lang::shape_of(square) + " matrix is singular";
+      if (!marks()) throw error(why, error_kind::domain);
+      mark(*marks(), t, why);
+      for (auto& e : out) e(t) = complex(nan, nan);
+      continue;
+    }
     Eigen::MatrixXcd const m = lu.inverse();
     for (Eigen::Index k = 0; k < m.size(); ++k) out[k](t) = m.data()[k];
   }
@@ -254,7 +293,7 @@ void numeric_backend::check_result(const value& v) const {
 }
 
 numeric_backend::element numeric_backend::det(const value& square) const {
-  return per_lane_scalar(lanes_, [&](Eigen::Index t) { return lane(square, t).determinant(); });
+  return per_lane_scalar(lanes_, marks(), [&](Eigen::Index t) { return lane(square, t).determinant(); });
 }
 
 Eigen::MatrixXcd numeric_backend::lane(const value& v, Eigen::Index t) const {

@@ -15,6 +15,7 @@
 #include <complex>
 #include <cmath>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace mathc::num {
@@ -77,14 +78,28 @@ class numeric_backend {
   void set_finite_only(bool on) { finite_only_ = on; }
   void check_result(const value& v) const;
 
+  /// With mark_undefined(true), a lane where an operation is undefined (what is otherwise a domain error: a
+  /// quaternion that is not invertible, a negative radicand) is NaN from there on and marked, and the other lanes
+  /// go on: one undefined trial does not make its whole batch be evaluated trial by trial. undefined(t) is the
+  /// reason at the first such operation of lane t, or null.
+  void mark_undefined(bool on) { undefined_.assign(on ? static_cast<std::size_t>(lanes_) : 0, {}); }
+  const std::string* undefined(Eigen::Index t) const {
+    if (undefined_.empty() || undefined_[static_cast<std::size_t>(t)].empty()) return nullptr;
+    return &undefined_[static_cast<std::size_t>(t)];
+  }
+
   /// Lane `t` of a value as a matrix, for printing and for the verdict engine.
   Eigen::MatrixXcd lane(const value& v, Eigen::Index t) const;
   /// A value whose every lane is `m`.
   value broadcast(const Eigen::MatrixXcd& m, bool complex) const;
 
  private:
+  /// Where lanes are marked (mark_undefined), the reasons, one per lane; else null.
+  std::vector<std::string>* marks() const { return undefined_.empty() ? nullptr : &undefined_; }
+
   Eigen::Index lanes_;
   bool finite_only_ = false;
+  mutable std::vector<std::string> undefined_;
 };
 
 }  // namespace mathc::num

@@ -34,6 +34,21 @@ std::optional<refutation> checked(const identity& id, const point& found, const 
   return std::nullopt;
 }
 
+/// The simplest points where the doubles fail (on the condition, with `given`), as Hypothesis tries simple
+/// examples first: a claim false only at zeros and units is caught whatever the trials drew.
+std::vector<point> simplest_failures(const identity& id) {
+  std::vector<point> const simplest = simplest_points(id, 256);
+  std::vector<bool> const on = on_condition_in_doubles(id, simplest);
+  std::vector<point> candidates;
+  for (std::size_t k = 0; k < simplest.size(); ++k)
+    if (on[k]) candidates.push_back(simplest[k]);
+  std::vector<point_check> const checks = check_points(id, candidates);
+  std::vector<point> out;
+  for (std::size_t k = 0; k < candidates.size() && out.size() < 8; ++k)
+    if (checks[k].outcome == check::fails) out.push_back(candidates[k]);
+  return out;
+}
+
 /// The replayed inputs alone, exactly: the point as given, never moved onto a `given` condition. One off it is an
 /// error that says so.
 numeric_evidence replayed(const identity& id, const std::string& token) {
@@ -89,7 +104,8 @@ numeric_evidence gather(const identity& id, const run_options& options) {
   numeric_evidence out;
   trial_outcome const trials = run_trials(id, options.trials, identity_seed(options.seed, id));
   out.trials = trials.record;
-  if (trials.failures.empty()) return out;
+  std::vector<point> const failures = trials.failures.empty() && options.trials > 0 ? simplest_failures(id) : trials.failures;
+  if (failures.empty()) return out;
   // The first failure that refutes exactly is made small (proofs/gather/shrink.hpp); where none does but one
   // could not be computed exactly, the simplest points may still refute. `condition` empty with a `given`: none
   // could be taken, or every equation is 0 (then it holds everywhere, and exact_at checks each point is on it).
@@ -97,7 +113,7 @@ numeric_evidence gather(const identity& id, const run_options& options) {
   std::optional<refutation> start;
   bool unknown = false;
   const point* found = nullptr;
-  for (const point& p : trials.failures) {
+  for (const point& p : failures) {
     found = &p;
     bool uncomputed = false;
     if ((start = checked(id, p, condition, uncomputed))) break;

@@ -89,23 +89,10 @@ std::optional<refutation> refuting(const identity& id, const point& p) {
 /// Whether doubles show LHS and RHS apart at a point, so that it is worth the exact check.
 bool visible(const point_check& c) { return c.outcome != check::undefined && c.error > visible_error; }
 
-/// The doubles' verdict at each of `points`, in batches small enough that a point where the identity is
-/// undefined, which makes its batch be checked point by point, costs little.
-std::vector<point_check> prescreen(const identity& id, const std::vector<point>& points) {
-  std::vector<point_check> out;
-  for (std::size_t first = 0; first < points.size(); first += 256) {
-    std::vector<point> const batch(points.begin() + static_cast<std::ptrdiff_t>(first),
-                                   points.begin() + static_cast<std::ptrdiff_t>(std::min(points.size(), first + 256)));
-    std::vector<point_check> const c = check_points(id, batch);
-    out.insert(out.end(), c.begin(), c.end());
-  }
-  return out;
-}
-
 /// The first of `points` (smallest first) that refutes. Those where the doubles are undefined are not checked
 /// exactly, and with `screened` neither are those they do not show apart.
 std::optional<refutation> first_refuting(const identity& id, const std::vector<point>& points, bool screened) {
-  std::vector<point_check> const checks = prescreen(id, points);
+  std::vector<point_check> const checks = check_points(id, points);
   std::size_t checked = 0;
   for (std::size_t k = 0; k < points.size() && checked < exact_checks; ++k) {
     if (checks[k].outcome == check::undefined || (screened && !visible(checks[k]))) continue;

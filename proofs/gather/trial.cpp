@@ -312,8 +312,8 @@ point point_at(const std::vector<const binding*>& inputs, const lanes& batch, Ei
 
 /// The sides at every trial of `batch` (columns `first` to `first + count - 1`), in one walk; a domain error in
 /// one lane is thrown for the batch.
-sides<numeric_backend> evaluate_batch(const identity& id, const lanes& batch, Eigen::Index first, Eigen::Index count) {
-  numeric_backend backend(count);
+sides<numeric_backend> evaluate_batch(numeric_backend& backend, const identity& id, const lanes& batch,
+                                      Eigen::Index first, Eigen::Index count) {
   return evaluate_sides(backend, id, [&](const binding& b, std::size_t k) {
     return num::numeric_input(backend, b.kind, batch[k].middleCols(first, count));
   });
@@ -327,21 +327,28 @@ point_check classify(const sides<numeric_backend>& s, Eigen::Index t, double tol
   return {error > tolerance ? check::fails : check::holds, error, "", d};
 }
 
-/// Each trial of `batch` checked, the batch at once; a batch with a domain error is split into single trials.
+/// Each trial of `batch` checked, the batch at once, a trial where the identity is undefined marked as such
+/// (numeric_backend::mark_undefined). A batch with another error is split into single trials, each evaluated as
+/// it would be alone: what it throws is the identity's error, or its trial's domain error.
 std::vector<point_check> check_batch(const identity& id, const lanes& batch, Eigen::Index count) {
   double const tolerance = id.given_lhs ? given_tolerance : trial_tolerance;
   try {
-    auto const s = evaluate_batch(id, batch, 0, count);
+    numeric_backend backend(count);
+    backend.mark_undefined(true);
+    auto const s = evaluate_batch(backend, id, batch, 0, count);
     std::vector<point_check> out;
-    for (Eigen::Index t = 0; t < count; ++t) out.push_back(classify(s, t, tolerance));
+    for (Eigen::Index t = 0; t < count; ++t) {
+      if (const std::string* why = backend.undefined(t)) out.push_back({check::undefined, 0, *why, 0});
+      else out.push_back(classify(s, t, tolerance));
+    }
     return out;
-  } catch (const error& e) {
-    if (e.kind() != error_kind::domain) throw;
+  } catch (const error&) {
   }
   std::vector<point_check> out;
   for (Eigen::Index t = 0; t < count; ++t) {
     try {
-      out.push_back(classify(evaluate_batch(id, batch, t, 1), 0, tolerance));
+      numeric_backend backend(1);
+      out.push_back(classify(evaluate_batch(backend, id, batch, t, 1), 0, tolerance));
     } catch (const error& e) {
       if (e.kind() != error_kind::domain) throw;
       out.push_back({check::undefined, 0, e.what(), 0});
@@ -374,11 +381,13 @@ std::vector<bool> on_condition_in_doubles(const identity& id, const std::vector<
   lanes const batch = lanes_of(inputs, points);
   auto at = [&](Eigen::Index first, Eigen::Index count) {
     numeric_backend backend(count);
+    backend.mark_undefined(true);
     auto const s = *evaluate_condition(backend, id, [&](const binding& b, std::size_t k) {
       return num::numeric_input(backend, b.kind, batch[k].middleCols(first, count));
     });
     std::vector<bool> out;
-    for (Eigen::Index t = 0; t < count; ++t) out.push_back(lane_difference(s.first, s.second, t) == 0);
+    for (Eigen::Index t = 0; t < count; ++t)
+      out.push_back(!backend.undefined(t) && lane_difference(s.first, s.second, t) == 0);
     return out;
   };
   auto const n = static_cast<Eigen::Index>(points.size());
