@@ -168,6 +168,86 @@ TEST_CASE("a replay token goes straight to its inputs", "[proofs][engine][replay
   CHECK(decide(s.identities[0], options).got == verdict::error);
 }
 
+TEST_CASE("a replay is exact, names its inputs and is never moved onto the condition", "[proofs][engine][replay]") {
+  suite const s = make_suite("suite t\nvars U V : quat\nlet bad = U/(0.1*3 - 0.3)\n"
+                             "fails comm: U^V == V^U\nfails unit: U(2) == 0 given sumsq(U) == 1\n");
+  run_options options;
+  // Where it holds: the inputs evaluated are named, and the `let` it does not use, singular exactly (0.1*3 is
+  // 3/10) but finite in doubles, is not evaluated.
+  options.replay = "U=1,0,0,0;V=0,0,1,0";
+  result const holds = decide(s.identities[0], options);
+  CHECK(holds.got == verdict::numeric);
+  CHECK(holds.trials.run == 1);
+  CHECK(holds.trials.skipped == 0);
+  CHECK(holds.trials.replayed == "U=1,0,0,0;V=0,0,1,0");
+  // Off the condition: said, not moved onto it.
+  options.replay = "U=0,0,2,0";
+  result const off = decide(s.identities[1], options);
+  CHECK(off.got == verdict::error);
+  REQUIRE(off.failure);
+  CHECK_THAT(off.failure->detail, Catch::Contains("U=0,0,2,0 are not on the condition `sumsq(U) == 1`"));
+  options.replay = "U=0,0,1,0";
+  result const on = decide(s.identities[1], options);
+  CHECK(on.got == verdict::refuted);
+  REQUIRE(on.counter);
+  CHECK(on.counter->inputs[0].components == quat(0, 0, 1, 0));
+}
+
+TEST_CASE("counterexamples are the simplest points that refute, whatever the kind of identity", "[proofs][engine][shrink]") {
+  auto counter = [](const std::string& body) {
+    result const r = decide_one(body);
+    INFO(body);
+    REQUIRE(r.counter);
+    CHECK(r.counter->exact);
+    return r.counter->inputs;
+  };
+  SECTION("near-miss constants, which doubles barely see") {
+    CHECK(counter("vars U : quat\nholds factor: U*1.000001 == U\n")[0].components == quat(1, 0, 0, 0));
+    CHECK(counter("vars U : quat\nholds offset: sumsq(U) + 1e-12 == sumsq(U)\n")[0].components == quat(0, 0, 0, 0));
+    // 1e-20 is below what doubles see: the simplest points are checked exactly.
+    CHECK(counter("vars U : quat\nholds offset: U(1) + 1e-20 == U(1)\n")[0].components == quat(0, 0, 0, 0));
+  }
+  SECTION("on a given condition: its simplest points, not the trial's moved onto it") {
+    CHECK(counter("vars U : quat\nholds unit: U(2) == 0 given sumsq(U) == 1\n")[0].components == quat(0, 0, 1, 0));
+    auto const line = counter("vars U V : quat\nholds comm: U^V == V^U given U(1) == V(2)\n");
+    REQUIRE(line.size() == 2);
+    CHECK(line[0].components[1] == line[1].components[2]);
+    for (const auto& v : line)
+      for (auto z : v.components) CHECK((z == 0.0 || std::abs(z) == 1.0));
+  }
+  SECTION("a singular let that the identity does not use") {
+    auto const c = counter("vars U V : quat\nlet bad = U/(0.1*3 - 0.3)\nholds comm: U^V == V^U\n");
+    CHECK(c[0].components == quat(0, 1, 0, 0));
+    CHECK(c[1].components == quat(0, 0, 1, 0));
+  }
+  SECTION("complex quaternions in both modes") {
+    auto const c = counter("vars A : cquat\nmode dual\nholds inv: A^qinv(A) == x0 + 1e-12*x0\n");
+    CHECK(c[0].components == std::vector<std::complex<double>>{1, 0, 0, 0});
+  }
+}
+
+TEST_CASE("a batch of trials marks the undefined ones and agrees with each trial alone", "[proofs][engine]") {
+  suite const s = make_suite("suite t\nvars U : quat\nvars k : real\nholds h: qinv(U)^U + sqrt(k)*x0 == x0 + sqrt(k)*x0\n");
+  const identity& id = s.identities[0];
+  std::vector<point> points;
+  for (double u : {0.0, 1.0, -2.0})
+    for (double k : {4.0, -1.0, 0.0}) points.push_back({{"U", false, quat(u, 0, u / 2, 0), {}}, {"k", false, {k}, {}}});
+  std::vector<point_check> const batch = check_points(id, points);
+  REQUIRE(batch.size() == points.size());
+  for (std::size_t t = 0; t < points.size(); ++t) {
+    point_check const alone = check_at(id, points[t]);
+    INFO("point " << t);
+    CHECK(batch[t].outcome == alone.outcome);
+    CHECK(batch[t].reason == alone.reason);
+    CHECK(batch[t].error == alone.error);
+  }
+  CHECK(batch[0].outcome == check::undefined);  // U = 0: not invertible
+  CHECK_THAT(batch[0].reason, Catch::Contains("is not invertible"));
+  CHECK(batch[3].outcome == check::holds);      // U = [1 0 0.5 0], k = 4
+  CHECK(batch[4].outcome == check::undefined);  // k = -1
+  CHECK_THAT(batch[4].reason, Catch::Contains("sqrt: -1 is negative"));
+}
+
 TEST_CASE("errors that do not depend on the inputs", "[proofs][engine]") {
   result const shape = decide_one("vars U : quat\nholds shapes: U == [1 2 3]\n");
   CHECK(shape.got == verdict::error);

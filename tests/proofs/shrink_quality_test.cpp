@@ -13,6 +13,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <cstdlib>
 #include <deque>
 #include <filesystem>
 #include <fstream>
@@ -180,41 +181,50 @@ TEST_CASE("counterexamples are small integers, minimal, short and the same under
   }
   const std::vector<result>& results = by_seed[0];
 
-  std::size_t refuted = 0, integer = 0, minimal = 0, stable = 0, longest = 0, given = 0, given_integer = 0;
+  // The figures of the mutants, and of the extra set, apart.
+  struct tally {
+    std::size_t refuted = 0, integer = 0, minimal = 0, stable = 0, longest = 0;
+    double percent(std::size_t part) const { return refuted ? 100.0 * part / refuted : 100.0; }
+  } mutants, extra;
+  bool const verbose = std::getenv("MATHC_SHRINK_VERBOSE") != nullptr;
   for (std::size_t k = 0; k < results.size(); ++k) {
     const result& r = results[k];
     if (!r.counter || !r.counter->exact) continue;
-    ++refuted;
+    tally& t = ids[k]->suite == "extra" ? extra : mutants;
+    ++t.refuted;
     bool const whole = integer_inputs(*r.counter);
-    integer += whole;
-    if (ids[k]->given_lhs) ++given, given_integer += whole;
+    t.integer += whole;
     std::optional<std::string> const smaller = smaller_refutation(*ids[k], *r.counter);
-    minimal += !smaller;
+    t.minimal += !smaller;
     std::size_t const length = evidence_length(*r.counter);
-    longest = std::max(longest, length);
+    t.longest = std::max(t.longest, length);
     point_size const size = size_of(as_point_of(*ids[k], *r.counter));
     bool same = true;
     for (std::size_t s = 1; s < by_seed.size(); ++s) {
       const result& other = by_seed[s][k];
       same = same && other.counter && size_of(as_point_of(*ids[k], *other.counter)) == size;
     }
-    stable += same;
+    t.stable += same;
     std::string const what = qualified_name(*ids[k]) + ": " + ids[k]->statement() + " at " + r.counter->replay;
     INFO(what);
-    if (smaller) WARN(what << ": not minimal, " << *smaller << " also refutes");
-    if (!whole) WARN(what << ": not integers");
-    if (length > 400) WARN(what << ": evidence of " << length << " characters");
-    if (!same) WARN(what << ": another seed gives a counterexample of another size");
+    if (verbose) {
+      if (smaller) std::cout << what << ": not minimal, " << *smaller << " also refutes\n";
+      if (!whole) std::cout << what << ": not integers\n";
+      if (!same) std::cout << what << ": another seed gives a counterexample of another size\n";
+    }
     // A small counterexample's evidence is short, where one exists: long only where the identity's values are.
     if ((whole && size.magnitude <= 12) || smaller) CHECK(length <= 400);
   }
-  auto percent = [](std::size_t part, std::size_t whole) { return whole ? 100.0 * part / whole : 100.0; };
-  std::cout << "counterexamples: " << refuted << " (" << given << " with given); integer inputs "
-            << percent(integer, refuted) << "% (with given " << percent(given_integer, given) << "%), minimal "
-            << percent(minimal, refuted) << "%, the same size under 3 seeds " << percent(stable, refuted)
-            << "%, longest evidence " << longest << " characters\n";
-  REQUIRE(refuted >= 250);
-  CHECK(percent(integer, refuted) >= 98);
-  CHECK(percent(minimal, refuted) >= 95);
-  CHECK(percent(stable, refuted) >= 90);
+  for (const auto& [name, t] : {std::pair{"mutants of proofs/suites/", mutants}, std::pair{"the extra set", extra}})
+    std::cout << name << ": " << t.refuted << " counterexamples, integer inputs " << t.percent(t.integer)
+              << "%, minimal " << t.percent(t.minimal) << "%, the same size under 3 seeds " << t.percent(t.stable)
+              << "%, longest evidence " << t.longest << " characters\n";
+  REQUIRE(mutants.refuted >= 250);
+  CHECK(mutants.percent(mutants.integer) >= 98);
+  CHECK(mutants.percent(mutants.minimal) >= 95);
+  CHECK(mutants.percent(mutants.stable) >= 90);
+  // The extra set: each kind's counterexample is integer but k = sqrt(2) on k^2 == 2, and minimal.
+  REQUIRE(extra.refuted >= 15);
+  CHECK(extra.integer + 1 >= extra.refuted);
+  CHECK(extra.minimal == extra.refuted);
 }
