@@ -2,7 +2,9 @@
 #include "tests/proofs/mutants.hpp"
 
 #include <algorithm>
+#include <fstream>
 #include <map>
+#include <sstream>
 
 namespace mathc::test {
 namespace {
@@ -93,6 +95,13 @@ std::string spare_factor(const identity& id) {
 }
 
 }  // namespace
+
+std::shared_ptr<lang::source_file> read_suite_file(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return std::make_shared<lang::source_file>(lang::source_file{path.string(), text.str()});
+}
 
 std::vector<mutant> mutants_of(const proofs::suite& s, std::size_t per_identity) {
   std::vector<mutant> out;

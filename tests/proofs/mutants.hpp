@@ -7,6 +7,8 @@
 
 #include "proofs/identity/suite.hpp"
 
+#include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -17,6 +19,9 @@ struct mutant {
   std::string kind;       ///< `sign`, `product`, `conjugate+`, `conjugate-`, `index`, `swap`, `shift`, `ungiven`, `weaken`
   std::string statement;  ///< the mutated `LHS == RHS [given P == Q]`
 };
+
+/// The suite file at `path`, as parse_suite takes it.
+std::shared_ptr<lang::source_file> read_suite_file(const std::filesystem::path& path);
 
 /// Up to `per_identity` mutants of each `holds` identity of `s`, in a fixed order.
 std::vector<mutant> mutants_of(const proofs::suite& s, std::size_t per_identity);

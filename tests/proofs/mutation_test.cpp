@@ -22,13 +22,6 @@ using namespace mathc::proofs;
 
 namespace {
 
-std::shared_ptr<lang::source_file> read(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return std::make_shared<lang::source_file>(lang::source_file{path.string(), text.str()});
-}
-
 /// A point where the identity is defined (and on its condition) and LHS - RHS is not 0, from many draws.
 std::optional<std::string> exact_counterexample(const identity& id) {
   for (const auto& s : samples_on(id, condition_equations(id), 0xfa15e, 4, 60))
@@ -49,7 +42,7 @@ TEST_CASE("no mutant of a true identity is falsely proved", "[proofs][mutation]"
   std::size_t unparsable = 0;
   for (const auto& entry : std::filesystem::directory_iterator(MATHC_SUITES_DIR)) {
     if (entry.path().extension() != ".mcv") continue;
-    auto const file = read(entry.path());
+    auto const file = test::read_suite_file(entry.path());
     suite const original = parse_suite(file);
     for (const auto& m : test::mutants_of(original, 3)) {
       auto const mutated = std::make_shared<lang::source_file>(lang::source_file{file->name, test::suite_with(original, {m})});

@@ -26,13 +26,6 @@ using namespace mathc::proofs;
 
 namespace {
 
-std::shared_ptr<lang::source_file> read(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return std::make_shared<lang::source_file>(lang::source_file{path.string(), text.str()});
-}
-
 /// False identities of the kinds the mutants have few of.
 constexpr const char* extra_suite = R"(suite extra
 vars U V : quat
@@ -159,7 +152,7 @@ TEST_CASE("counterexamples are small integers, minimal, short and the same under
   std::vector<const identity*> ids;
   for (const auto& entry : std::filesystem::directory_iterator(MATHC_SUITES_DIR)) {
     if (entry.path().extension() != ".mcv") continue;
-    auto const file = read(entry.path());
+    auto const file = test::read_suite_file(entry.path());
     suite const original = parse_suite(file);
     std::vector<test::mutant> const made = test::mutants_of(original, 3);
     auto const mutated = std::make_shared<lang::source_file>(lang::source_file{file->name, test::suite_with(original, made)});
