@@ -7,7 +7,7 @@ endif()
 
 add_library(mathc_cli cli.cpp command.cpp cmd_eval.cpp cmd_doctest.cpp doctest.cpp cmd_run.cpp cmd_prove.cpp cmd_list.cpp
   cmd_expand.cpp cmd_matrix.cpp cmd_classify.cpp cmd_diff.cpp json_output.cpp evidence_text.cpp report.cpp report_html.cpp classify_report.cpp suggest.cpp console_doctest.cpp cmd_repl.cpp repl.cpp line_editor.cpp last_failed.cpp
-  cmd_conform.cpp conform_report.cpp)
+  cmd_conform.cpp conform_report.cpp cmd_merge.cpp)
 add_library(mathc::cli ALIAS mathc_cli)
 target_link_libraries(mathc_cli PUBLIC mathc::core mathc::proofs PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
 # --version names the commit: the file that says it is written at every build, and changes only with it.

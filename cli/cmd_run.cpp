@@ -37,7 +37,7 @@ struct run_settings : engine_settings {
   std::optional<std::size_t> durations;  ///< `--durations N`; 0 lists every identity
   std::string keywords;                  ///< `-k EXPR`
   std::string variant;
-  std::string shard = "1/1";
+  std::string shard;  ///< `--shard I/N`; empty: the test runner's environment, else all
   std::string format = "text";
   std::string baseline, write_baseline;
   bool last_failed = false;
@@ -69,7 +69,14 @@ int run_command(const run_settings& s) {
   if (!s.replay.empty()) options.replay = s.replay;
   options.exit_first = s.exit_first;
   options.strict = s.strict;
-  proofs::shard const part = proofs::parse_shard(s.shard);
+  // --shard, else the part a GoogleTest or Bazel runner asks for; Bazel is told that sharding is understood.
+  proofs::shard part;
+  if (!s.shard.empty()) {
+    part = proofs::parse_shard(s.shard);
+  } else if (auto asked = proofs::shard_from_environment([](const char* name) { return std::getenv(name); })) {
+    part = *asked;
+    if (const char* status = std::getenv("TEST_SHARD_STATUS_FILE"); status && *status) lang::replace_file(status, "");
+  }
   auto const format = *cli::parse_report_format(s.format);  // CLI11 checked it
 
   std::shared_ptr<const lang::definitions> variant;
@@ -125,6 +132,8 @@ int run_command(const run_settings& s) {
   cli::progress_meter meter(err, cli::progress_style_for_terminals());
   cli::report rep;
   rep.seed = options.seed;
+  rep.shard_index = part.index;
+  rep.shard_count = part.count;
   if (s.quiet) rep.detail = cli::report::verbosity::quiet;
   if (s.verbose) rep.detail = cli::report::verbosity::verbose;
   rep.started = std::chrono::system_clock::now();
@@ -185,7 +194,7 @@ int run_command(const run_settings& s) {
           << " suite file" << (loaded.errors.size() == 1 ? "" : "s") << " did not parse\n";
       return exit_bad_input;
     }
-    proofs::write_baseline(s.write_baseline, rep.results, rep.seed);
+    proofs::write_baseline(s.write_baseline, rep.results, rep.seed, part.index, part.count);
   }
 
   if (!loaded.errors.empty()) return exit_bad_input;
@@ -301,9 +310,11 @@ action add_run_command(CLI::App& app) {
                   "a plugin (LIB.so), a shipped adapter (eigen, boost, sympy) or a program's command line, as "
                   "`conform --suites` does (docs/conform.md)")
       ->type_name("IMPL");
-  cmd->add_option("--shard", s->shard, "Decide the I-th of N stable parts of the selected identities (1-based)")
-      ->type_name("I/N")
-      ->capture_default_str();
+  cmd->add_option("--shard", s->shard,
+                  "Decide the I-th of N stable parts of the selected identities (1-based); without it, the part that\n"
+                  "GTEST_TOTAL_SHARDS/GTEST_SHARD_INDEX or TEST_TOTAL_SHARDS/TEST_SHARD_INDEX ask for, else all.\n"
+                  "`mathc-verify merge` joins the parts' reports (docs/scale.md)")
+      ->type_name("I/N");
   cmd->add_option("--format", s->format, "Report format")
       ->check(CLI::IsMember({"text", "json", "junit", "html"}))
       ->capture_default_str();

@@ -16,7 +16,7 @@ const std::vector<command>& commands() {
       {"eval", add_eval_command},       {"doctest", add_doctest_command}, {"run", add_run_command},
       {"prove", add_prove_command},     {"list", add_list_command},       {"diff", add_diff_command},
       {"expand", add_expand_command},   {"matrix", add_matrix_command},   {"classify", add_classify_command},
-      {"conform", add_conform_command}, {"repl", add_repl_command},
+      {"conform", add_conform_command}, {"repl", add_repl_command},     {"merge", add_merge_command},
   };
   return table;
 }

@@ -44,6 +44,7 @@ action add_matrix_command(CLI::App& app);    // cli/cmd_matrix.cpp
 action add_classify_command(CLI::App& app);  // cli/cmd_classify.cpp
 action add_repl_command(CLI::App& app);      // cli/cmd_repl.cpp
 action add_conform_command(CLI::App& app);   // cli/cmd_conform.cpp
+action add_merge_command(CLI::App& app);     // cli/cmd_merge.cpp
 
 /// `run --impl IMPL FILES`, which is `conform --suites FILES` under IMPL: a plugin (a path ending in .so), an
 /// adapter's name, or else a program's command line (cli/cmd_conform.cpp).

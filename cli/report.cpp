@@ -427,6 +427,7 @@ void write_json(std::ostream& out, const report& rep) {
   doc["summary"] = json{{"total", s.total}, {"ok", s.ok}, {"unexpected", s.unexpected}, {"errors", s.errors},
                         {"unproved", s.unproved}};
   doc["seed"] = rep.seed;
+  doc["shard"] = json{{"index", rep.shard_index}, {"count", rep.shard_count}};
   json files = json::array();
   for (const auto& f : rep.file_errors)
     files.push_back(json{{"file", f.file}, {"message", f.diagnostic.message}, {"location", location_json(f.diagnostic)},
@@ -471,7 +472,10 @@ void write_junit(std::ostream& out, const report& rep) {
     out << "  <testsuite name=\"" << xml_escape(name, true) << "\" package=\"" << xml_escape(name, true) << "\" id=\""
         << id++ << "\" tests=\"" << tests << "\" failures=\"" << failures << "\" errors=\"" << errors << "\" time=\""
         << seconds_attr(seconds) << "\" timestamp=\"" << stamp << "\" hostname=\"" << host << "\">\n"
-        << "    <properties>\n      <property name=\"seed\" value=\"" << rep.seed << "\"/>\n    </properties>\n";
+        << "    <properties>\n      <property name=\"seed\" value=\"" << rep.seed << "\"/>\n";
+    if (rep.shard_count > 1)
+      out << "      <property name=\"shard\" value=\"" << rep.shard_index << "/" << rep.shard_count << "\"/>\n";
+    out << "    </properties>\n";
   };
   auto close_suite = [&](const std::string& system_out) {
     out << "    <system-out>" << xml_escape(system_out) << "</system-out>\n    <system-err></system-err>\n"

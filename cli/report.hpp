@@ -37,6 +37,9 @@ using input_point = std::vector<proofs::input_value>;
 struct report {
   std::vector<result> results;
   std::uint64_t seed = 0;  ///< printed in every format, so the run can be reproduced
+  /// Which part of the selection `run --shard I/N` decided: JSON's `shard`, JUnit's `shard` property (when N > 1),
+  /// so that `mathc-verify merge` puts the parts back in the order of one run.
+  std::size_t shard_index = 1, shard_count = 1;
   std::vector<file_error> file_errors;
   std::optional<baseline_comparison> baseline;  ///< set with `--baseline`
   /// The command that replays a counterexample, given its result; default_replay_command when empty.

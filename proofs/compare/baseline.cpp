@@ -216,7 +216,8 @@ std::string baseline_change::describe() const {
 }
 
 
-void write_baseline(const std::string& path, const std::vector<result>& results, std::uint64_t seed) {
+void write_baseline(const std::string& path, const std::vector<result>& results, std::uint64_t seed,
+                    std::size_t index, std::size_t count) {
   json identities = json::object();
   for (const auto& r : results) {
     identities[qualified_name(r)] = json{{"expected", to_string(r.expected)},
@@ -225,7 +226,9 @@ void write_baseline(const std::string& path, const std::vector<result>& results,
                                          {"condition", r.condition ? json(*r.condition) : json(nullptr)},
                                          {"limit", r.limit ? json(*r.limit) : json(nullptr)}};
   }
-  json const doc{{"format", format_tag}, {"version", format_version}, {"seed", seed}, {"identities", identities}};
+  json doc{{"format", format_tag}, {"version", format_version}, {"seed", seed}};
+  if (count > 1) doc["shard"] = json{{"index", index}, {"count", count}};
+  doc["identities"] = identities;
   std::string const text = doc.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
 
   try {

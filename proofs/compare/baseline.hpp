@@ -72,8 +72,9 @@ bool same_condition(const std::optional<std::string>& a, const std::optional<std
 
 /// Writes every result's verdict and condition to `path` by lang::replace_file, so a reader sees the old file or
 /// the whole new one, and a link, FIFO or device at `path` is refused. Throws a mathc::error saying why not; the CLI
-/// exits 2 on it.
-void write_baseline(const std::string& path, const std::vector<result>& results, std::uint64_t seed = 0);
+/// exits 2 on it. A shard's baseline (`run --shard I/N`, `count` > 1) says which it is, for `mathc-verify merge`.
+void write_baseline(const std::string& path, const std::vector<result>& results, std::uint64_t seed = 0,
+                    std::size_t index = 1, std::size_t count = 1);
 
 /// Reads a baseline file. Throws a mathc::error, which the CLI exits 2 on, when it is missing, unreadable, not
 /// JSON or not a baseline.

@@ -58,6 +58,22 @@ shard parse_shard(std::string_view text) {
   return shard{static_cast<std::size_t>(index), static_cast<std::size_t>(count)};
 }
 
+std::optional<shard> shard_from_environment(const std::function<const char*(const char*)>& getenv) {
+  for (auto [total_name, index_name] : {std::pair{"GTEST_TOTAL_SHARDS", "GTEST_SHARD_INDEX"},
+                                        std::pair{"TEST_TOTAL_SHARDS", "TEST_SHARD_INDEX"}}) {
+    const char* total = getenv(total_name);
+    const char* index = getenv(index_name);
+    if (!total && !index) continue;
+    std::uint64_t count = 0, at = 0;
+    if (!total || !index || !parse_unsigned(total, 10, count) || !parse_unsigned(index, 10, at) || count == 0 ||
+        at >= count)
+      throw error(std::string(total_name) + "=" + (total ? total : "(unset)") + " and " + index_name + "=" +
+                  (index ? index : "(unset)") + ": expected a count N >= 1 and an index from 0 to N-1");
+    return shard{static_cast<std::size_t>(at) + 1, static_cast<std::size_t>(count)};
+  }
+  return std::nullopt;
+}
+
 std::uint64_t random_seed() {
   auto const now = static_cast<std::uint64_t>(std::chrono::system_clock::now().time_since_epoch().count());
   std::random_device device;

@@ -11,6 +11,8 @@
 #include "proofs/identity/suite.hpp"
 
 #include <cstdint>
+#include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -34,6 +36,11 @@ struct shard {
 
 /// `I/N` with 1 <= I <= N; anything else is a mathc::error saying what is wrong (the CLI exits 2 on it).
 shard parse_shard(std::string_view text);
+
+/// The shard a test runner asks for through the environment (`getenv` reads it), as GoogleTest's and Bazel's
+/// runners set it: GTEST_TOTAL_SHARDS and GTEST_SHARD_INDEX, else TEST_TOTAL_SHARDS and TEST_SHARD_INDEX, the
+/// index 0-based. Nullopt when neither pair is set; a pair that is not two such numbers is a mathc::error.
+std::optional<shard> shard_from_environment(const std::function<const char*(const char*)>& getenv);
 
 /// A decimal (or 0x hexadecimal) 64-bit seed, or `random` for one taken from the clock.
 std::uint64_t parse_seed(std::string_view text);

@@ -151,7 +151,7 @@ mathc_cli_test("a pole of the condition at a drawn input is no solution there" 0
   run ${CMAKE_CURRENT_SOURCE_DIR}/inputs/condition_pole.mcv)
 
 # The failures named again after a report of several identities, each on one line of at most 100 columns; -q, -v.
-foreach(case failure_summary strict selection verbosity errors doctest repl_load)
+foreach(case failure_summary strict selection verbosity errors doctest repl_load shards)
   add_test(NAME "mathc-verify: daily use: ${case}"
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/daily.sh $<TARGET_FILE:mathc-verify> ${case})
 endforeach()

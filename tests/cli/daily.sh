@@ -14,6 +14,9 @@
 #                    and --update writes what the command prints; the >>> transcripts still count
 #   repl_load        repl --load FILE and the `load FILE` command bring a file's functions into the session; a file
 #                    that cannot be read is an error, and the session goes on (exit 2 not at a terminal)
+#   shards           4 shards merged (`merge`) give the report of one run, timings aside: JSON, JUnit, baseline and
+#                    failure cache; GoogleTest's and Bazel's sharding environment picks the shard; a missing shard,
+#                    files of two kinds or a bad environment exit 2
 #   errors           every error of a suite file at once, each with "did you mean" where a word is near; CLI11's
 #                    errors under the command's own prefix; prove's errors placed in the user's own argument
 set -u
@@ -164,6 +167,56 @@ repl_load)
   case $out in "ans = 8"*"missing.m: error: cannot read the file"*"ans = 10") ;; *) fail "load FILE: $out" ;; esac
   out=$("$bin" repl --load missing.m </dev/null 2>&1)
   [ $? = 2 ] || fail "repl --load of a missing file does not exit 2: $out"
+  ;;
+shards)
+  printf 'suite a\nvars U V : quat\nholds t1: U^V^U == U^(V^U)\nfails t2: U^V == V^U\nholds t3: U*V == V*U\n'\
+'holds t4: qinv(U)^U == x0\nfails t5: U^U° == x0\nholds t6: (U^V)° == V°^U°\n' >a.mcv
+  printf 'suite b\nvars k : real\nholds u1: abs(k) == sqrt(k^2)\nholds u2: (k+1)^2 == k^2 + 2*k + 1\nfails u3: k == k + 1e-12\n'\
+'holds u4: k*k == k^2\nholds u5: [k 1] == [k 2]\n' >b.mcv
+  printf 'suite c\nvars U : quat\nholds w: U == \n' >c.mcv
+  suites="a.mcv b.mcv c.mcv"
+  "$bin" run $suites --format json >one.json
+  "$bin" run $suites --format junit >one.xml
+  "$bin" run a.mcv b.mcv --write-baseline one.base >/dev/null  # a suite that does not parse writes none
+  for i in 1 2 3 4; do
+    mkdir s$i
+    (cd s$i && "$bin" run ../a.mcv ../b.mcv ../c.mcv --shard $i/4 --format json >r.json
+     "$bin" run ../a.mcv ../b.mcv ../c.mcv --shard $i/4 --format junit >r.xml
+     "$bin" run ../a.mcv ../b.mcv --shard $i/4 --write-baseline b.base >/dev/null)
+  done
+  "$bin" merge s1/r.json s3/r.json s2/r.json s4/r.json >m.json || fail "merge of JSON reports: $?"
+  "$bin" merge s*/r.xml -o m.xml || fail "merge of JUnit reports: $?"
+  "$bin" merge s*/b.base >m.base || fail "merge of baselines: $?"
+  "$bin" merge s*/b.base.lastfailed >m.cache || fail "merge of failure caches: $?"
+  # The shards name their suites from another folder, ../a.mcv where one run says a.mcv.
+  python3 - <<'PYEOF' || fail "the merged reports differ from one run's"
+import json, re
+def report(path):
+    d = json.loads(open(path).read().replace('../', ''))
+    for r in d['results']:
+        r['seconds'] = None
+    return d
+one, merged = report('one.json'), report('m.json')
+assert len(one['results']) == 11 and one['summary'] == merged['summary'], (one['summary'], merged['summary'])
+assert one == merged, [k for k in one if one[k] != merged[k]]
+junit = lambda p: re.sub(r'(time|timestamp)="[^"]*"', '', open(p).read()).replace('../', '')
+assert junit('one.xml') == junit('m.xml')
+assert open('one.base').read() == open('m.base').read()
+assert open('one.base.lastfailed').read() == open('m.cache').read() != ''
+PYEOF
+  # A test runner's shard: GoogleTest's (0-based), Bazel's with its status file.
+  GTEST_TOTAL_SHARDS=4 GTEST_SHARD_INDEX=1 "$bin" run $suites --format json >env.json
+  "$bin" run $suites --shard 2/4 --format json >flag.json
+  python3 -c "import json,sys; a,b=(json.load(open(f)) for f in sys.argv[1:]); assert a['shard']==b['shard']=={'index':2,'count':4} and [r['name'] for r in a['results']]==[r['name'] for r in b['results']]" env.json flag.json ||
+    fail "GTEST_SHARD_INDEX=1 of 4 is not --shard 2/4"
+  TEST_TOTAL_SHARDS=2 TEST_SHARD_INDEX=0 TEST_SHARD_STATUS_FILE=$PWD/status "$bin" run $suites -q >/dev/null
+  [ -f status ] || fail "TEST_SHARD_STATUS_FILE was not touched"
+  out=$(GTEST_TOTAL_SHARDS=4 GTEST_SHARD_INDEX=4 "$bin" run $suites 2>&1)
+  [ $? = 2 ] || fail "a shard index past the count: $out"
+  out=$("$bin" merge s1/r.json s2/r.json s4/r.json 2>&1)
+  [ $? = 2 ] && [[ $out == *"shard 3/4 is missing"* ]] || fail "a missing shard: $out"
+  out=$("$bin" merge s1/r.json s2/r.xml 2>&1)
+  [ $? = 2 ] && [[ $out == *"merge files of one kind"* ]] || fail "files of two kinds: $out"
   ;;
 *)
   fail "no case $case"
