@@ -107,6 +107,13 @@ if(NOT MATHC_NUMERIC_ONLY)
   add_subdirectory(symbolic)
   add_subdirectory(proofs)
   add_subdirectory(cli)
+  # What the README's main job (.ci/main) runs, and `cmake --install` after it: the program, the adapters its
+  # docs' transcripts use, the man page; not the tests, which .ci/run builds.
+  add_custom_target(main-job)
+  add_dependencies(main-job mathc-verify mathc-adapters)
+  if(TARGET mathc_man)
+    add_dependencies(main-job mathc_man)
+  endif()
 endif()
 
 # Installed: the program, the libraries with their headers (under include/mathc, as core/quat.hpp, and the façade

@@ -3,9 +3,11 @@
 # proofs/conform/mathc_conform.h) and programs of the line protocol. They go to lib/mathc-verify/adapters, in the
 # build tree and installed alike, where the program looks for them beside itself (cli/cmd_conform.cpp).
 set(adapter_dir ${PROJECT_BINARY_DIR}/lib/mathc-verify/adapters)
+add_custom_target(mathc-adapters)  # every adapter built here
 
 function(mathc_adapter name)
   add_library(mathc-adapter-${name} MODULE ${ARGN})
+  add_dependencies(mathc-adapters mathc-adapter-${name})
   target_include_directories(mathc-adapter-${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_options(mathc-adapter-${name} PRIVATE -Wall -Wextra $<$<BOOL:${MATHC_WERROR}>:-Werror>)
   set_target_properties(mathc-adapter-${name} PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${adapter_dir})
