@@ -27,6 +27,8 @@ constexpr double visible_error = 1e-14;
 
 /// The simplest points tried (in doubles, as one batch), and at most how many of them are checked exactly.
 constexpr std::size_t simplest_count = 8192;
+/// Tried in rounds of growing size, since most refutations are among the first few hundred.
+constexpr std::size_t simplest_rounds[] = {256, 2048, simplest_count};
 constexpr std::size_t exact_checks = 48;
 /// Simple points moved onto a `given` condition, each by solving for one component per equation.
 constexpr std::size_t projections = 48;
@@ -267,8 +269,8 @@ point_size size_of(const point& p) {
       }
       // An exact text (`1/3`, `sqrt(2)/2`, `1+3i/4`): a letter other than i is a root or a constant.
       std::string const& text = v.exact[c];
-      bool const root = std::any_of(text.begin(), text.end(), [](char ch) { return std::isalpha(static_cast<unsigned char>(ch)) && ch != 'i'; }) ||
-                        text.find("sqrt") != std::string::npos;
+      bool const root = std::any_of(text.begin(), text.end(),
+                                    [](char ch) { return std::isalpha(static_cast<unsigned char>(ch)) && ch != 'i'; });
       if (root) ++out.irrational;
       else if (text.find('/') != std::string::npos) ++out.fractional;
     }
@@ -323,16 +325,23 @@ std::vector<point> simplest_points(const identity& id, std::size_t count) {
 
 std::optional<refutation> smallest_refutation(const identity& id, const std::vector<GiNaC::ex>& condition,
                                               const std::optional<refutation>& known) {
-  std::vector<point> const simplest = simplest_points(id, simplest_count);
   // Doubles choose the points worth an exact check, unless they cannot see the known refutation at all (an
   // offset of 1e-20): then the simplest where they are defined are checked exactly.
   bool const screened = !known || visible(check_at(id, known->at));
   std::optional<refutation> best;
   if (id.given_lhs && !condition.empty()) {
-    best = smallest_on_condition(id, condition, simplest, screened);
+    best = smallest_on_condition(id, condition, simplest_points(id, simplest_count), screened);
   } else {
-    best = first_refuting(id, simplest, screened);
-    if (!best && known && known->at.size() == simplest.front().size() &&
+    // Each round's new points after the last round's: the same points in the same order as all at once.
+    std::size_t done = 0;
+    for (std::size_t round : simplest_rounds) {
+      std::vector<point> simplest = simplest_points(id, round);
+      if (simplest.size() <= done) break;
+      simplest.erase(simplest.begin(), simplest.begin() + static_cast<std::ptrdiff_t>(done));
+      done += simplest.size();
+      if ((best = first_refuting(id, simplest, screened))) break;
+    }
+    if (!best && known && known->at.size() == zero_point(id).size() &&
         std::all_of(known->at.begin(), known->at.end(), [](const input_value& v) { return v.exact.empty(); }))
       best = shrink(id, *known, screened);
   }

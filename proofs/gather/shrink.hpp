@@ -45,8 +45,8 @@ std::vector<point> simplest_points(const identity& id, std::size_t count);
 /// all components but one per equation of `condition` simple and those solved for exactly); then, if `known`
 /// is given (it must refute, and be made of doubles) and nothing smaller was found, `known` shrunk: whole inputs
 /// to 0, pairs of components to 0, each component to 0, to small integers, rounded, to a simple fraction, halved,
-/// its sign flipped, each change kept only if the point still refutes exactly and is smaller. Nullopt when
-/// nothing refutes, or only `known` (then it is the answer as it is).
+/// its sign flipped, each change kept only if the point still refutes exactly and is smaller. `known` itself
+/// where nothing smaller refutes; nullopt when neither it nor a simple point does.
 std::optional<refutation> smallest_refutation(const identity& id, const std::vector<GiNaC::ex>& condition,
                                               const std::optional<refutation>& known);
 

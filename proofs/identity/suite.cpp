@@ -15,6 +15,8 @@
 #include <cctype>
 #include <filesystem>
 #include <set>
+#include <unordered_map>
+#include <unordered_set>
 
 namespace mathc::proofs {
 namespace {
@@ -145,30 +147,31 @@ std::vector<std::string> symbol_names(const std::string& name, lang::input_kind 
   return {};
 }
 
-/// The bindings of `scope` that an identity made of `sides` needs: every input and constant, and each `let`
-/// whose name the sides use, directly or through the lets they use. Later bindings shadow earlier ones.
-bindings used_bindings(const bindings& scope, std::initializer_list<const lang::expr*> sides) {
-  std::set<std::string> needed;
-  auto need_names_of = [&](const lang::expr& e) {
-    for_each_name(e, [&](const std::string& n, lang::source_span, bool) { needed.insert(n); });
-  };
-  for (const lang::expr* e : sides)
-    if (e) need_names_of(*e);
-  std::vector<bool> keep(scope.size(), false);
-  for (std::size_t k = scope.size(); k-- > 0;) {
-    const binding& b = *scope[k];
-    if (b.from != binding::source::derived) {
-      keep[k] = true;
-      needed.erase(b.name);
-      if (b.value) need_names_of(*b.value);
-    } else if (needed.erase(b.name)) {
-      keep[k] = true;
-      need_names_of(*b.value);
-    }
+/// The bindings of `scope` that an identity made of `sides` needs: every input and constant (`inputs`, their
+/// indices), and each `let` whose name the sides use, directly or through the lets they use; `index` finds a
+/// binding by its name (a suite declares each name once). What it costs follows what the identity uses, not the
+/// size of the scope: 10,000 lets cost nothing per identity.
+bindings used_bindings(const bindings& scope, const std::unordered_map<std::string, std::size_t>& index,
+                       const std::vector<std::size_t>& inputs, std::initializer_list<const lang::expr*> sides) {
+  std::vector<std::size_t> kept = inputs;
+  std::unordered_set<std::size_t> taken(inputs.begin(), inputs.end());
+  std::vector<const lang::expr*> pending(sides);
+  for (std::size_t k : inputs)
+    if (scope[k]->value) pending.push_back(scope[k]->value.get());
+  while (!pending.empty()) {
+    const lang::expr* e = pending.back();
+    pending.pop_back();
+    if (!e) continue;
+    for_each_name(*e, [&](const std::string& n, lang::source_span, bool) {
+      auto const found = index.find(n);
+      if (found == index.end() || !taken.insert(found->second).second) return;
+      kept.push_back(found->second);
+      pending.push_back(scope[found->second]->value.get());
+    });
   }
+  std::sort(kept.begin(), kept.end());
   bindings out;
-  for (std::size_t k = 0; k < scope.size(); ++k)
-    if (keep[k]) out.push_back(scope[k]);
+  for (std::size_t k : kept) out.push_back(scope[k]);
   return out;
 }
 
@@ -189,9 +192,11 @@ class suite_parser {
     // A line that does not parse is reported, and the next one read, so that one run shows every error of a
     // file; the first error is thrown with the others after it (error::also()).
     std::vector<error> errors;
+    line_number_ = 0;
     for (std::size_t begin = 0; begin <= text.size();) {
       std::size_t end = text.find('\n', begin);
       if (end == std::string::npos) end = text.size();
+      ++line_number_;
       try {
         line(out, begin, end);
       } catch (const error& e) {
@@ -335,8 +340,8 @@ class suite_parser {
     lang::source_span const name_at = in.here();
     id.name = in.dotted_word();
     if (id.name.empty()) in.fail("the identity's name");
-    for (const auto& other : out.identities)
-      if (other.name == id.name) throw error("a second identity named '" + id.name + "'", name_at, error_kind::syntax);
+    if (identity_names_.count(id.name))
+      throw error("a second identity named '" + id.name + "'", name_at, error_kind::syntax);
     if (!in.consume(':')) in.fail("':' after the identity's name");
     std::tie(id.lhs, id.rhs) = equation(in, "an identity 'LHS == RHS'");
     lang::source_span const given_at = in.here();
@@ -360,9 +365,11 @@ class suite_parser {
     }
     if (!in.at_end()) in.fail(id.given_lhs ? "'and' or end of line" : "'given' or end of line");
     id.mode = mode_;
-    id.scope = used_bindings(scope_, {id.lhs.get(), id.rhs.get(), id.given_lhs.get(), id.given_rhs.get()});
+    id.scope = used_bindings(scope_, index_, inputs_, {id.lhs.get(), id.rhs.get(), id.given_lhs.get(), id.given_rhs.get()});
     id.file = file_;
     id.span = {at.offset, end - at.offset};
+    id.line = line_number_;
+    identity_names_.insert(id.name);
     out.identities.push_back(std::move(id));
   }
 
@@ -407,11 +414,17 @@ class suite_parser {
     }
     taken_.insert(b->name);
     for (const auto& s : symbols) taken_.insert(s);
+    index_[b->name] = scope_.size();
+    if (b->from != binding::source::derived) inputs_.push_back(scope_.size());
     scope_.push_back(std::move(b));
   }
 
   std::shared_ptr<const lang::source_file> file_;
   bindings scope_;
+  std::unordered_map<std::string, std::size_t> index_;  ///< each binding of scope_ by name
+  std::vector<std::size_t> inputs_;                     ///< the inputs and constants of scope_
+  std::unordered_set<std::string> identity_names_;  ///< of the identities parsed so far
+  std::size_t line_number_ = 0;                     ///< of the line being parsed, 1-based
   std::set<std::string> taken_;
   quat_mode mode_ = quat_mode::standard;
   std::shared_ptr<const lang::definitions> functions_;
@@ -496,9 +509,11 @@ void for_each_name(const lang::expr& e, const std::function<void(const std::stri
 namespace {
 
 /// Throws a syntax error at the first name in `e` that nothing defines: not a binding of `id`, a constant, a
-/// built-in or one of its functions. A built-in named without arguments is one too.
-void check_names_in(const identity& id, const lang::expr& e) {
+/// built-in or one of its functions. A built-in named without arguments is one too. `names`, when given, holds the
+/// names of id.scope, for a scope too long to search each time.
+void check_names_in(const identity& id, const lang::expr& e, const std::unordered_set<std::string>* names = nullptr) {
   auto const bound = [&](const std::string& n) {
+    if (names) return names->count(n) != 0;
     return std::any_of(id.scope.begin(), id.scope.end(), [&](const auto& b) { return b->name == n; });
   };
   auto const user = [&](const std::string& n) { return id.functions && id.functions->functions.count(n) > 0; };
@@ -557,9 +572,11 @@ void check_names(const suite& s) {
   // identity sees.
   identity context;
   if (!s.identities.empty()) context.functions = s.identities.back().functions;
+  std::unordered_set<std::string> names;
   for (const auto& b : s.scope) {
-    if (b->value) checked([&] { check_names_in(context, *b->value); });
+    if (b->value) checked([&] { check_names_in(context, *b->value, &names); });
     context.scope.push_back(b);
+    names.insert(b->name);
   }
   if (!errors.empty()) {
     error first = errors.front();

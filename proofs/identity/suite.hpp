@@ -53,6 +53,7 @@ struct identity {
   std::shared_ptr<const lang::definitions> functions;
   std::shared_ptr<const lang::source_file> file;
   lang::source_span span;  ///< the whole line
+  std::size_t line = 0;    ///< its line in `file`, 1-based
   std::string statement() const;  ///< `LHS == RHS [given P == Q]` as written
 };
 

@@ -16,7 +16,7 @@ result started(const identity& id, double seconds) {
   r.statement = id.statement();
   if (id.file) {
     r.file = id.file->name;
-    r.line = lang::locate(id.file->text, id.span.offset).line;
+    r.line = id.line;
   }
   r.expected = id.expected;
   r.seconds = seconds;

@@ -44,7 +44,7 @@ def measure(binary, n):
 
 
 def main():
-    binary = sys.argv[1]
+    binary = os.path.abspath(sys.argv[1])
     sizes = [int(a) for a in sys.argv[2:]] or [1000, 3000, 10000]
     rows = [measure(binary, n) for n in sizes]
     for r in rows:

@@ -139,7 +139,8 @@ isolation)
   expect 0 "^  agrees$" conform --plugin "$plugins/conform-crash.so" --op qinv --at '1 2 3 4'
   ;;
 table)
-  MATHC_PROGRESS=none bash "$src/tests/cli/doc_commands.sh" "$bin" "$src" "$src/docs/conform.md" || fail "docs/conform.md"
+  # In the page's folder, as `mathc-verify doctest` runs it.
+  MATHC_PROGRESS=none bash "$src/tests/cli/doc_commands.sh" "$bin" "$src/docs" "$src/docs/conform.md" || fail "docs/conform.md"
   ;;
 *)
   fail "no case $case"
