@@ -228,10 +228,12 @@ std::string merge_junit(const std::vector<part>& parts) {
       bool const regular = !testcases.empty() && attribute(testcases[0].substr(0, testcases[0].find('>')), "name") != "parse" &&
                            name != "baseline";
       if (!regular) {
-        // Every shard reports it, under its own id and shard: once here, numbered below.
+        // Every shard reports it, under its own id, time and shard: once here, numbered and timed below.
         std::string whole(suite);
-        std::string const id = " id=\"" + attribute(head, "id") + "\"";
-        whole.replace(whole.find(id), id.size(), " id=\"@\"");
+        for (const char* key : {"id", "timestamp"}) {
+          std::string const old = std::string(" ") + key + "=\"" + attribute(head, key) + "\"";
+          whole.replace(whole.find(old), old.size(), std::string(" ") + key + "=\"@\"");
+        }
         if (auto const at = whole.find("      <property name=\"shard\""); at != std::string::npos)
           whole.erase(at, whole.find('\n', at) + 1 - at);
         if (std::find(others.begin(), others.end(), whole) == others.end()) others.push_back(whole);
@@ -300,6 +302,7 @@ std::string merge_junit(const std::vector<part>& parts) {
   for (const auto& o : others) {
     std::string numbered = o;
     numbered.replace(numbered.find(" id=\"@\""), 7, " id=\"" + std::to_string(id++) + "\"");
+    numbered.replace(numbered.find(" timestamp=\"@\""), 14, " timestamp=\"" + stamp + "\"");
     out << "  " << numbered << "\n";
   }
   out << "</testsuites>\n";

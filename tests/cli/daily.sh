@@ -190,7 +190,7 @@ shards)
   "$bin" merge s*/b.base.lastfailed >m.cache || fail "merge of failure caches: $?"
   # The shards name their suites from another folder, ../a.mcv where one run says a.mcv.
   python3 - <<'PYEOF' || fail "the merged reports differ from one run's"
-import json, re
+import difflib, json, re
 def report(path):
     d = json.loads(open(path).read().replace('../', ''))
     for r in d['results']:
@@ -200,9 +200,9 @@ one, merged = report('one.json'), report('m.json')
 assert len(one['results']) == 11 and one['summary'] == merged['summary'], (one['summary'], merged['summary'])
 assert one == merged, [k for k in one if one[k] != merged[k]]
 junit = lambda p: re.sub(r'(time|timestamp)="[^"]*"', '', open(p).read()).replace('../', '')
-assert junit('one.xml') == junit('m.xml')
-assert open('one.base').read() == open('m.base').read()
-assert open('one.base.lastfailed').read() == open('m.cache').read() != ''
+assert junit('one.xml') == junit('m.xml'), ''.join(difflib.unified_diff(junit('one.xml').splitlines(True), junit('m.xml').splitlines(True)))
+assert open('one.base').read() == open('m.base').read(), 'baseline'
+assert open('one.base.lastfailed').read() == open('m.cache').read() != '', 'failure cache'
 PYEOF
   # A test runner's shard: GoogleTest's (0-based), Bazel's with its status file.
   GTEST_TOTAL_SHARDS=4 GTEST_SHARD_INDEX=1 "$bin" run $suites --format json >env.json
