@@ -4,8 +4,8 @@
 # the same run: trials against a hand-written Eigen loop (mathc_bench), the plugin interface of `conform`
 # against a C loop (mathc_bench), proofs against SymPy
 # (sympy_bench.py), random dual-mode identities with a time limit and against SymPy (dual_bench.py), the
-# re-bracketing family by method (rebracketing.py), and `run --jobs 2` against `--jobs 1`. The JSON of each goes
-# to BUILD/bench/.
+# re-bracketing family by method (rebracketing.py), `run --jobs 2` against `--jobs 1`, and the cost per identity of
+# generated suites of 1,000 to 30,000 identities (scale.py). The JSON of each goes to BUILD/bench/.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/../.."
 build=${1:-build}
@@ -45,3 +45,5 @@ def seconds(jobs):
 one, two = seconds(1), seconds(2)
 print(f"run: the default suites in {one:.2f} s with --jobs 1, {two:.2f} s with --jobs 2: {one / two:.2f}x")
 PY
+$python tests/bench/scale.py "$bin" 1000 10000 30000 >"$out/scale.txt"
+head -3 "$out/scale.txt"
