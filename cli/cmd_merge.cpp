@@ -204,7 +204,7 @@ struct junit_case {
 
 std::string merge_junit(const std::vector<part>& parts) {
   std::vector<std::vector<junit_case>> cases(parts.size());
-  std::vector<std::size_t> shard_index(parts.size(), 1);
+  std::vector<std::size_t> shard_index(parts.size(), 0);  // 0: the file says not (a shard with no testsuite)
   std::size_t count = 1;
   std::vector<std::string> others;  // file errors and baseline suites, whole, once each
   std::string seed, stamp, host;
@@ -260,6 +260,14 @@ std::string merge_junit(const std::vector<part>& parts) {
       }
     }
   }
+  // A shard that decided nothing (more shards than identities) has no testsuite to say which it is: it takes a
+  // number no other file has; one run's report is shard 1 of 1.
+  std::vector<bool> numbered(count + 1, false);
+  for (std::size_t i : shard_index)
+    if (i <= count) numbered[i] = true;
+  for (auto& i : shard_index)
+    for (std::size_t free = 1; i == 0 && free <= count; ++free)
+      if (!numbered[free]) i = free, numbered[free] = true;
   std::vector<junit_case> const all = interleaved(cases, [&](std::size_t p) { return shard_index[p]; }, count, parts);
 
   std::vector<std::string> suites;

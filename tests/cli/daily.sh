@@ -204,6 +204,12 @@ assert junit('one.xml') == junit('m.xml'), ''.join(difflib.unified_diff(junit('o
 assert open('one.base').read() == open('m.base').read(), 'baseline'
 assert open('one.base.lastfailed').read() == open('m.cache').read() != '', 'failure cache'
 PYEOF
+  # More shards than identities: the empty ones merge too.
+  "$bin" run a.mcv --filter 'a.t[12]' --format junit >two.xml
+  for i in 1 2 3; do "$bin" run a.mcv --filter 'a.t[12]' --shard $i/3 --format junit >few$i.xml; done
+  "$bin" merge few3.xml few1.xml few2.xml >few.xml || fail "merge with an empty shard: $?"
+  [ "$(sed 's/ time="[^"]*"//g; s/ timestamp="[^"]*"//' two.xml)" = "$(sed 's/ time="[^"]*"//g; s/ timestamp="[^"]*"//' few.xml)" ] ||
+    fail "an empty shard: $(diff two.xml few.xml)"
   # A test runner's shard: GoogleTest's (0-based), Bazel's with its status file.
   GTEST_TOTAL_SHARDS=4 GTEST_SHARD_INDEX=1 "$bin" run $suites --format json >env.json
   "$bin" run $suites --shard 2/4 --format json >flag.json
