@@ -335,10 +335,18 @@ int merge_command(const merge_settings& s) {
   std::string const kind = kind_of(parts[0]);
   for (const auto& p : parts)
     if (kind_of(p) != kind) throw error(p.file + " is not a " + kind + " file as " + parts[0].file + " is: merge files of one kind");
-  std::string const merged = kind == "json"       ? merge_json_reports(parts)
-                             : kind == "baseline" ? merge_baselines(parts)
-                             : kind == "junit"    ? merge_junit(parts)
-                                                  : merge_failure_caches(parts);
+  std::string merged;
+  try {
+    merged = kind == "json"       ? merge_json_reports(parts)
+             : kind == "baseline" ? merge_baselines(parts)
+             : kind == "junit"    ? merge_junit(parts)
+                                  : merge_failure_caches(parts);
+  } catch (const error&) {
+    throw;
+  } catch (const std::exception& e) {
+    // A field missing or malformed: a file written by hand, or by a version of mathc-verify before shards.
+    throw error("the " + kind + " files are not the shards' reports that mathc-verify run writes (" + e.what() + ")");
+  }
   if (s.output.empty()) std::cout << merged << std::flush;
   else lang::replace_file(s.output, merged);
   return exit_ok;
