@@ -372,8 +372,17 @@ std::uint64_t identity_seed(std::uint64_t run_seed, const identity& id) {
 point_check check_at(const identity& id, const point& p) { return check_points(id, {p})[0]; }
 
 std::vector<point_check> check_points(const identity& id, const std::vector<point>& points) {
-  if (points.empty()) return {};
-  return check_batch(id, lanes_of(input_bindings(id), points), static_cast<Eigen::Index>(points.size()));
+  // In batches of the trials' size: a batch's values, every node's, are alive at once.
+  std::vector<const binding*> const inputs = input_bindings(id);
+  std::vector<point_check> out;
+  for (std::size_t first = 0; first < points.size(); first += batch_lanes) {
+    std::size_t const n = std::min<std::size_t>(batch_lanes, points.size() - first);
+    auto const from = points.begin() + static_cast<std::ptrdiff_t>(first);
+    std::vector<point_check> const c =
+        check_batch(id, lanes_of(inputs, {from, from + static_cast<std::ptrdiff_t>(n)}), static_cast<Eigen::Index>(n));
+    out.insert(out.end(), c.begin(), c.end());
+  }
+  return out;
 }
 
 std::vector<bool> on_condition_in_doubles(const identity& id, const std::vector<point>& points) {
@@ -392,18 +401,24 @@ std::vector<bool> on_condition_in_doubles(const identity& id, const std::vector<
   };
   auto const n = static_cast<Eigen::Index>(points.size());
   if (!id.given_lhs || n == 0) return std::vector<bool>(points.size(), !id.given_lhs);
-  try {
-    return at(0, n);
-  } catch (const error& e) {
-    if (e.kind() != error_kind::domain) throw;
-  }
+  // In batches of the trials' size, as check_points; a domain error the backend does not mark splits its batch.
   std::vector<bool> out;
-  for (Eigen::Index t = 0; t < n; ++t) {
+  for (Eigen::Index first = 0; first < n; first += batch_lanes) {
+    Eigen::Index const count = std::min<Eigen::Index>(batch_lanes, n - first);
     try {
-      out.push_back(at(t, 1)[0]);
+      std::vector<bool> const part = at(first, count);
+      out.insert(out.end(), part.begin(), part.end());
+      continue;
     } catch (const error& e) {
       if (e.kind() != error_kind::domain) throw;
-      out.push_back(false);
+    }
+    for (Eigen::Index t = first; t < first + count; ++t) {
+      try {
+        out.push_back(at(t, 1)[0]);
+      } catch (const error& e) {
+        if (e.kind() != error_kind::domain) throw;
+        out.push_back(false);
+      }
     }
   }
   return out;
