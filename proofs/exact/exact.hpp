@@ -22,6 +22,9 @@ struct exact_result {
   std::vector<std::string> difference;  ///< LHS - RHS, each element printed exactly (`-2`, `1/3`, `3i/4`)
   std::string reason;                   ///< why it is undefined
   sides_at sides;                       ///< where defined: each side, and the decimals
+
+  /// The point refutes the identity: defined, on the condition, and LHS - RHS not 0.
+  bool refutes() const { return defined && on_condition && !zero; }
 };
 
 /// LHS - RHS at `p`, exactly. Square roots of rationals stay exact (GiNaC's sqrt(2)); whether a difference is 0

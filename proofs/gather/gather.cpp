@@ -23,11 +23,11 @@ std::optional<refutation> checked(const identity& id, const point& found, const 
       std::optional<GiNaC::exmap> const on = project(id, condition, found);
       if (!on) return std::nullopt;
       exact_result e = exact_at(id, *on);
-      if (e.defined && e.on_condition && !e.zero) return refutation{as_point(id, *on), std::move(e)};
+      if (e.refutes()) return refutation{as_point(id, *on), std::move(e)};
       return std::nullopt;
     }
     exact_result e = exact_at(id, found);
-    if (e.defined && e.on_condition && !e.zero) return refutation{found, std::move(e)};
+    if (e.refutes()) return refutation{found, std::move(e)};
   } catch (const error&) {
     uncomputed = true;
   }
@@ -90,7 +90,7 @@ counterexample smallest_counterexample(const identity& id, const counterexample&
   if (doubles) {
     point const p = parse_replay(id, c.replay);
     exact_result e = exact_at(id, p);
-    if (e.defined && e.on_condition && !e.zero) known = refutation{p, std::move(e)};
+    if (e.refutes()) known = refutation{p, std::move(e)};
   }
   std::optional<refutation> const best = smallest_refutation(id, equations_of(id), known);
   if (!best || (!doubles && !(size_of(best->at) < size_of(c.inputs)))) return c;

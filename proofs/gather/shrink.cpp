@@ -74,14 +74,12 @@ point zero_point(const identity& id) {
   return out;
 }
 
-bool refutes(const exact_result& e) { return e.defined && e.on_condition && !e.zero; }
-
 /// The exact value at `p` if it refutes there. A candidate whose exact value cannot be computed (a power of more
 /// bits than the limit) is not one: the search goes on without it.
 std::optional<refutation> refuting(const identity& id, const point& p) {
   try {
     exact_result e = exact_at(id, p);
-    if (!refutes(e)) return std::nullopt;
+    if (!e.refutes()) return std::nullopt;
     return refutation{p, std::move(e)};
   } catch (const error&) {
     return std::nullopt;
@@ -148,7 +146,7 @@ std::optional<refutation> smallest_on_condition(const identity& id, const std::v
       if (!moved) continue;
       try {
         exact_result e = exact_at(id, *moved);
-        if (refutes(e)) consider(refutation{as_point(id, *moved), std::move(e)});
+        if (e.refutes()) consider(refutation{as_point(id, *moved), std::move(e)});
       } catch (const error&) {  // as in refuting()
       }
     }
