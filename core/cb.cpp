@@ -6,10 +6,8 @@
 namespace mathc::num {
 
 quat cb(const quat& u, const quat& v) {
-  return quat(u[0] * v[0] + u[1] * v[1] + u[2] * v[2] + u[3] * v[3],
-              u[1] * v[0] - u[0] * v[1] + u[3] * v[2] - u[2] * v[3],
-              u[2] * v[0] - u[0] * v[2] + u[1] * v[3] - u[3] * v[1],
-              u[0] * v[3] - u[3] * v[0] - u[2] * v[1] + u[1] * v[2]);
+  auto const c = cb_components<double>(u, v);
+  return quat(c[0], c[1], c[2], c[3]);
 }
 
 cquat cb(const cquat& a, const cquat& b, quat_mode mode) {

@@ -6,17 +6,31 @@
 #include "core/lang/mode.hpp"
 #include "core/quat.hpp"
 
+#include <utility>
+
 namespace mathc::num {
 
-/// C = A (x) B for a real bilinear product `p`, with A = Ar + i*Ai and B = Br + i*Bi:
+/// (Cr, Ci) of C = A (x) B for a real bilinear product `p`, with A = Ar + i*Ai and B = Br + i*Bi:
 ///   standard mode  Cr = p(Ar,Br) - p(Ai,Bi),  Ci = p(Ai,Br) + p(Ar,Bi)
 ///   dual mode      Cr = p(Ar,Br),             Ci = p(Ai,Br) + p(Ar,Bi)
+/// for any real quaternion `Q` of four entries p gives: a `quat`, or four columns of lanes.
+template <class RealProduct, class Q>
+auto complexify_parts(RealProduct p, const Q& ar, const Q& ai, const Q& br, const Q& bi, quat_mode mode) {
+  auto re = p(ar, br), im = p(ai, br);
+  auto const cross = p(ar, bi);
+  for (int k = 0; k < 4; ++k) im[k] += cross[k];
+  if (mode == quat_mode::standard) {
+    auto const imaginary_squared = p(ai, bi);
+    for (int k = 0; k < 4; ++k) re[k] -= imaginary_squared[k];
+  }
+  return std::pair{std::move(re), std::move(im)};
+}
+
+/// `A (x) B` of complex quaternions by complexify_parts.
 template <class RealProduct>
 cquat complexify(RealProduct p, const cquat& a, const cquat& b, quat_mode mode) {
-  quat const ar = a.real(), ai = a.imag(), br = b.real(), bi = b.imag();
-  quat re = p(ar, br);
-  if (mode == quat_mode::standard) re -= p(ai, bi);
-  return make_cquat(re, p(ai, br) + p(ar, bi));
+  auto const [re, im] = complexify_parts(p, quat(a.real()), quat(a.imag()), quat(b.real()), quat(b.imag()), mode);
+  return make_cquat(re, im);
 }
 
 }  // namespace mathc::num

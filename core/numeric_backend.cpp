@@ -2,6 +2,7 @@
 #include "core/numeric_backend.hpp"
 
 #include "core/cb.hpp"
+#include "core/complexify.hpp"
 #include "core/det.hpp"
 #include "core/external.hpp"
 #include "core/lang/backend.hpp"
@@ -48,28 +49,70 @@ T guarded(std::vector<std::string>* marks, Eigen::Index t, const T& undefined, F
   }
 }
 
+/// What an undefined lane holds: NaN, and a NaN imaginary part only in the complex kind, so that undefined lanes
+/// leave real ones real.
+complex undefined_value(bool complex_kind) { return {nan, complex_kind ? nan : 0.0}; }
+
 /// Applies `f(t) -> cquat` to every lane.
 template <class F>
-numeric_backend::quat4 per_lane(Eigen::Index lanes, std::vector<std::string>* marks, F f) {
+numeric_backend::quat4 per_lane(Eigen::Index lanes, std::vector<std::string>* marks, bool complex_kind, F f) {
   numeric_backend::quat4 out;
-  for (auto& e : out) e.resize(lanes);
-  num::cquat const undefined = num::cquat::Constant(complex(nan, nan));
+  for (auto& e : out) e = lane_column(lanes);
+  num::cquat const undefined = num::cquat::Constant(undefined_value(complex_kind));
   for (Eigen::Index t = 0; t < lanes; ++t) {
     num::cquat const r = guarded(marks, t, undefined, f);
-    for (int k = 0; k < 4; ++k) out[k](t) = r[k];
+    for (int k = 0; k < 4; ++k) out[k].set(t, r[k]);
   }
   return out;
 }
 
 /// Applies `f(t) -> complex` to every lane.
 template <class F>
-numeric_backend::element per_lane_scalar(Eigen::Index lanes, std::vector<std::string>* marks, F f) {
+numeric_backend::element per_lane_scalar(Eigen::Index lanes, std::vector<std::string>* marks, bool complex_kind,
+                                         F f) {
   numeric_backend::element out(lanes);
-  for (Eigen::Index t = 0; t < lanes; ++t) out(t) = guarded(marks, t, complex(nan, nan), f);
+  for (Eigen::Index t = 0; t < lanes; ++t) out.set(t, guarded(marks, t, undefined_value(complex_kind), f));
   return out;
 }
 
+/// `f` of each lane's complex value, for the functions whose complex rounding is the standard library's.
+template <class F>
+numeric_backend::element each_complex(const numeric_backend::element& a, F f) {
+  return lane_column::of(a.to_complex().unaryExpr(f));
+}
+
 num::cquat complexified(const num::quat& q) { return q.cast<complex>(); }
+
+/// A quaternion of lanes as four columns of real parts, and of imaginary parts (zeros where real).
+using real4 = std::array<Eigen::ArrayXd, 4>;
+real4 real_parts(const numeric_backend::quat4& q) { return {q[0].re(), q[1].re(), q[2].re(), q[3].re()}; }
+real4 imaginary_parts(const numeric_backend::quat4& q) {
+  return {q[0].im_or_zero(), q[1].im_or_zero(), q[2].im_or_zero(), q[3].im_or_zero()};
+}
+bool is_real(const numeric_backend::quat4& q) {
+  return std::all_of(q.begin(), q.end(), [](const lane_column& e) { return e.is_real(); });
+}
+numeric_backend::quat4 as_quat4(real4 re) {
+  return {lane_column(std::move(re[0])), lane_column(std::move(re[1])), lane_column(std::move(re[2])),
+          lane_column(std::move(re[3]))};
+}
+numeric_backend::quat4 as_quat4(real4 re, real4 im) {
+  numeric_backend::quat4 out;
+  for (int k = 0; k < 4; ++k) out[k] = lane_column(std::move(re[k]), std::move(im[k]));
+  return out;
+}
+
+/// A bilinear product of quaternions (`components`: core's hamilton_components or cb_components) over whole
+/// columns of lanes: of the real parts in the real kind, by the mode's rule (core/complexify.hpp) in the complex
+/// kind. Real lanes stay real.
+template <class Components>
+numeric_backend::quat4 bilinear(Components components, const numeric_backend::quat4& a,
+                                const numeric_backend::quat4& b, bool complex_kind, quat_mode mode) {
+  if (!complex_kind || (is_real(a) && is_real(b))) return as_quat4(components(real_parts(a), real_parts(b)));
+  auto [re, im] =
+      complexify_parts(components, real_parts(a), imaginary_parts(a), real_parts(b), imaginary_parts(b), mode);
+  return as_quat4(std::move(re), std::move(im));
+}
 
 /// The lanes of four elements as the external operators take them: 4 real parts a lane, or 8 (the real parts,
 /// then the imaginary parts).
@@ -77,7 +120,7 @@ std::vector<double> packed(const std::array<numeric_backend::element, 4>& q, Eig
   std::vector<double> x(static_cast<std::size_t>(lanes * width));
   for (Eigen::Index t = 0; t < lanes; ++t)
     for (int k = 0; k < 4; ++k) {
-      x[t * width + k] = q[k](t).real();
+      x[t * width + k] = q[k].re()(t);
       if (width == 8) x[t * width + 4 + k] = q[k](t).imag();
     }
   return x;
@@ -108,9 +151,9 @@ std::optional<std::vector<double>> external_call(const char* name, quat_mode mod
 /// Results of width 4 or 8 as four elements.
 numeric_backend::quat4 unpacked(const std::vector<double>& r, Eigen::Index lanes, int width) {
   numeric_backend::quat4 out;
-  for (auto& e : out) e.resize(lanes);
+  for (auto& e : out) e = lane_column(lanes);
   for (Eigen::Index t = 0; t < lanes; ++t)
-    for (int k = 0; k < 4; ++k) out[k](t) = complex(r[t * width + k], width == 8 ? r[t * width + 4 + k] : 0.0);
+    for (int k = 0; k < 4; ++k) out[k].set(t, complex(r[t * width + k], width == 8 ? r[t * width + 4 + k] : 0.0));
   return out;
 }
 
@@ -132,7 +175,8 @@ std::optional<numeric_backend::quat4> external_product(const char* real_name, co
 }  // namespace
 
 std::optional<double> numeric_backend::as_integer(const element& e) const {
-  if (e.size() == 0 || !(e == e(0)).all()) return std::nullopt;
+  if (e.size() == 0 || !(e.re() == e.re()(0)).all() || (!e.is_real() && !(e.im() == e.im()(0)).all()))
+    return std::nullopt;
   complex const k = e(0);
   // Within 4 units in the last place of an integer, the value is taken for it: the rounding of a constant that is
   // one exactly, (0.1 + 0.2)*10 or sqrt(3)^2. The exact evaluation, which verdicts rest on, decides for itself.
@@ -143,16 +187,16 @@ std::optional<double> numeric_backend::as_integer(const element& e) const {
 }
 
 numeric_backend::element numeric_backend::divide(const element& a, const element& b) const {
-  if (!(b == complex(0)).any()) return a / b;
-  if (!marks()) throw error("division by zero", error_kind::domain);
-  element out = a / b;
+  Eigen::Array<bool, Eigen::Dynamic, 1> const zero = b.is_real() ? (b.re() == 0).eval() : (b.re() == 0 && b.im() == 0).eval();
+  if (zero.any() && !marks()) throw error("division by zero", error_kind::domain);
+  element out = a.is_real() && b.is_real() ? element(a.re() / b.re()) : element::of(a.to_complex() / b.to_complex());
   for (Eigen::Index t = 0; t < lanes_; ++t)
-    if (b(t) == complex(0)) mark(*marks(), t, "division by zero"), out(t) = complex(nan, nan);
+    if (zero(t)) mark(*marks(), t, "division by zero"), out.set(t, undefined_value(!out.is_real()));
   return out;
 }
 
 numeric_backend::element numeric_backend::power(const element& a, const element& b, bool complex_kind) const {
-  return per_lane_scalar(lanes_, marks(), [&](Eigen::Index t) -> complex {
+  return per_lane_scalar(lanes_, marks(), complex_kind, [&](Eigen::Index t) -> complex {
     complex const x = a(t), y = b(t);
     if (complex_kind) return std::pow(x, y);
     double const base = x.real(), exponent = y.real();
@@ -166,9 +210,9 @@ numeric_backend::element numeric_backend::power(const element& a, const element&
 }
 
 numeric_backend::element numeric_backend::sqrt(const element& a, bool complex_kind) const {
-  if (complex_kind) return a.sqrt();
-  return per_lane_scalar(lanes_, marks(), [&](Eigen::Index t) -> complex {
-    double const x = a(t).real();
+  if (complex_kind) return each_complex(a, [](complex z) { return std::sqrt(z); });
+  return per_lane_scalar(lanes_, marks(), false, [&](Eigen::Index t) -> complex {
+    double const x = a.re()(t);
     if (x < 0)
       throw error("sqrt: " + num::format_number(x) + " is negative (a complex argument gives the complex root)",
                   error_kind::domain);
@@ -179,31 +223,27 @@ numeric_backend::element numeric_backend::sqrt(const element& a, bool complex_ki
 numeric_backend::quat4 numeric_backend::hamilton(const quat4& a, const quat4& b, bool complex_kind,
                                                  quat_mode mode) const {
   if (auto r = external_product("hamilton", "chamilton", complex_kind, mode, lanes_, marks(), a, &b)) return *r;
-  return per_lane(lanes_, marks(), [&](Eigen::Index t) {
-    if (complex_kind) return num::hamilton(lane_of(a, t), lane_of(b, t), mode);
-    return complexified(num::hamilton(real_lane_of(a, t), real_lane_of(b, t)));
-  });
+  return bilinear([](const real4& u, const real4& v) { return hamilton_components<Eigen::ArrayXd>(u, v); }, a, b,
+                  complex_kind, mode);
 }
 
 numeric_backend::quat4 numeric_backend::cb(const quat4& a, const quat4& b, bool complex_kind, quat_mode mode) const {
   if (auto r = external_product("cb", "ccb", complex_kind, mode, lanes_, marks(), a, &b)) return *r;
-  return per_lane(lanes_, marks(), [&](Eigen::Index t) {
-    if (complex_kind) return num::cb(lane_of(a, t), lane_of(b, t), mode);
-    return complexified(num::cb(real_lane_of(a, t), real_lane_of(b, t)));
-  });
+  return bilinear([](const real4& u, const real4& v) { return cb_components<Eigen::ArrayXd>(u, v); }, a, b,
+                  complex_kind, mode);
 }
 
 numeric_backend::quat4 numeric_backend::conj(const quat4& a, bool complex_kind) const {
   if (auto r = external_product("conj", nullptr, complex_kind, quat_mode::standard, lanes_, marks(), a, nullptr)) return *r;
-  return per_lane(lanes_, marks(), [&](Eigen::Index t) {
-    if (complex_kind) return num::conj(lane_of(a, t));
-    return complexified(num::conj(real_lane_of(a, t)));
-  });
+  // Linear: the conjugate of the real parts, and in the complex kind of the imaginary parts.
+  real4 re = conj_components<Eigen::ArrayXd>(real_parts(a));
+  if (!complex_kind || is_real(a)) return as_quat4(std::move(re));
+  return as_quat4(std::move(re), conj_components<Eigen::ArrayXd>(imaginary_parts(a)));
 }
 
 numeric_backend::quat4 numeric_backend::qinv(const quat4& a, bool complex_kind, quat_mode mode) const {
   if (auto r = external_product("qinv", "cqinv", complex_kind, mode, lanes_, marks(), a, nullptr)) return *r;
-  return per_lane(lanes_, marks(), [&](Eigen::Index t) {
+  return per_lane(lanes_, marks(), complex_kind, [&](Eigen::Index t) {
     if (complex_kind) return num::qinv(lane_of(a, t), mode);
     return complexified(num::qinv(real_lane_of(a, t)));
   });
@@ -211,13 +251,14 @@ numeric_backend::quat4 numeric_backend::qinv(const quat4& a, bool complex_kind, 
 
 numeric_backend::quat4 numeric_backend::cinv(const quat4& a, bool, quat_mode) const {
   if (auto r = external_product("cinv", nullptr, false, quat_mode::standard, lanes_, marks(), a, nullptr)) return *r;
-  return per_lane(lanes_, marks(), [&](Eigen::Index t) { return complexified(num::cinv(real_lane_of(a, t))); });
+  return per_lane(lanes_, marks(), false,
+                  [&](Eigen::Index t) { return complexified(num::cinv(real_lane_of(a, t))); });
 }
 
 numeric_backend::quat4 numeric_backend::det(const quat4& a, bool complex_kind, quat_mode) const {
   if (complex_kind)
     if (auto r = external_call("det", quat_mode::standard, lanes_, marks(), 8, 4, a)) return unpacked(*r, lanes_, 4);
-  return per_lane(lanes_, marks(), [&](Eigen::Index t) {
+  return per_lane(lanes_, marks(), false, [&](Eigen::Index t) {
     num::cquat q = lane_of(a, t);
     if (!complex_kind) q = q.real().cast<complex>();
     return complexified(num::det(q));
@@ -226,7 +267,7 @@ numeric_backend::quat4 numeric_backend::det(const quat4& a, bool complex_kind, q
 
 numeric_backend::quat4 numeric_backend::unit_v(const quat4& a, bool complex_kind, quat_mode) const {
   if (auto r = external_product("unitV", nullptr, complex_kind, quat_mode::standard, lanes_, marks(), a, nullptr)) return *r;
-  return per_lane(lanes_, marks(), [&](Eigen::Index t) {
+  return per_lane(lanes_, marks(), complex_kind, [&](Eigen::Index t) {
     if (complex_kind) return num::unit_v(lane_of(a, t));
     return complexified(num::unit_v(real_lane_of(a, t)));
   });
@@ -235,10 +276,10 @@ numeric_backend::quat4 numeric_backend::unit_v(const quat4& a, bool complex_kind
 numeric_backend::element numeric_backend::sumsq(const value& v) const {
   if (v.is_quat() && !v.complex)
     if (auto r = external_call("sumsq", quat_mode::standard, lanes_, marks(), 4, 1, {v.elements[0], v.elements[1], v.elements[2], v.elements[3]}))
-      return Eigen::Map<const Eigen::ArrayXd>(r->data(), lanes_).cast<complex>();
+      return element(Eigen::Map<const Eigen::ArrayXd>(r->data(), lanes_));
   Eigen::ArrayXd sum = Eigen::ArrayXd::Zero(lanes_);
-  for (const auto& e : v.elements) sum += e.abs2();
-  return sum.cast<complex>();
+  for (const auto& e : v.elements) sum += abs2(e);
+  return element(std::move(sum));
 }
 
 numeric_backend::element numeric_backend::dot(const value& a, const value& b) const {
@@ -246,24 +287,40 @@ numeric_backend::element numeric_backend::dot(const value& a, const value& b) co
     quat4 const u{a.elements[0], a.elements[1], a.elements[2], a.elements[3]};
     quat4 const v{b.elements[0], b.elements[1], b.elements[2], b.elements[3]};
     if (auto r = external_call("dot", quat_mode::standard, lanes_, marks(), 4, 1, u, &v))
-      return Eigen::Map<const Eigen::ArrayXd>(r->data(), lanes_).cast<complex>();
+      return element(Eigen::Map<const Eigen::ArrayXd>(r->data(), lanes_));
   }
   element sum = constant(0);
   for (std::size_t k = 0; k < a.size(); ++k)
-    sum += a.elements[k].conjugate() * b.elements[k];  // Octave conjugates the left side
+    sum = sum + conjugate(a.elements[k]) * b.elements[k];  // Octave conjugates the left side
   return sum;
 }
 
+numeric_backend::element numeric_backend::abs(const element& a, bool) const {
+  if (a.is_real()) return element(a.re().abs());
+  return element(Eigen::ArrayXd(a.to_complex().abs()));
+}
+
+// std::cos and std::sin lane by lane, as the complex lanes had them, not Eigen's vectorized approximations.
+numeric_backend::element numeric_backend::cos(const element& a, bool) const {
+  if (a.is_real()) return element(a.re().unaryExpr([](double x) { return std::cos(x); }));
+  return each_complex(a, [](complex z) { return std::cos(z); });
+}
+
+numeric_backend::element numeric_backend::sin(const element& a, bool) const {
+  if (a.is_real()) return element(a.re().unaryExpr([](double x) { return std::sin(x); }));
+  return each_complex(a, [](complex z) { return std::sin(z); });
+}
+
 numeric_backend::element numeric_backend::unit_v(const element& x, bool complex_kind) const {
-  return per_lane_scalar(lanes_, marks(), [&](Eigen::Index t) -> complex {
-    return complex_kind ? num::unit_v(x(t)) : complex(num::unit_v(x(t).real()));
+  return per_lane_scalar(lanes_, marks(), complex_kind, [&](Eigen::Index t) -> complex {
+    return complex_kind ? num::unit_v(x(t)) : complex(num::unit_v(x.re()(t)));
   });
 }
 
 numeric_backend::element numeric_backend::heronf(const element& a, const element& b, const element& c,
                                                  bool) const {
-  return per_lane_scalar(lanes_, marks(), [&](Eigen::Index t) -> complex {
-    return num::heronf(a(t).real(), b(t).real(), c(t).real());
+  return per_lane_scalar(lanes_, marks(), false, [&](Eigen::Index t) -> complex {
+    return num::heronf(a.re()(t), b.re()(t), c.re()(t));
   });
 }
 
@@ -275,11 +332,11 @@ std::vector<numeric_backend::element> numeric_backend::inv(const value& square) 
       std::string const why = "inv: the " + lang::shape_of(square) + " matrix is singular";
       if (!marks()) throw error(why, error_kind::domain);
       mark(*marks(), t, why);
-      for (auto& e : out) e(t) = complex(nan, nan);
+      for (auto& e : out) e.set(t, undefined_value(!square.elements[0].is_real()));
       continue;
     }
     Eigen::MatrixXcd const m = lu.inverse();
-    for (Eigen::Index k = 0; k < m.size(); ++k) out[k](t) = m.data()[k];
+    for (Eigen::Index k = 0; k < m.size(); ++k) out[k].set(t, m.data()[k]);
   }
   return out;
 }
@@ -287,13 +344,12 @@ std::vector<numeric_backend::element> numeric_backend::inv(const value& square) 
 void numeric_backend::check_result(const value& v) const {
   if (!finite_only_) return;
   for (const auto& e : v.elements)
-    for (Eigen::Index t = 0; t < e.size(); ++t)
-      if (!std::isfinite(e(t).real()) || !std::isfinite(e(t).imag()))
-        throw error("overflow: a value beyond the range of double (about 1.8e308)");
+    if (!e.re().isFinite().all() || (!e.is_real() && !e.im().isFinite().all()))
+      throw error("overflow: a value beyond the range of double (about 1.8e308)");
 }
 
 numeric_backend::element numeric_backend::det(const value& square) const {
-  return per_lane_scalar(lanes_, marks(), [&](Eigen::Index t) { return lane(square, t).determinant(); });
+  return per_lane_scalar(lanes_, marks(), true, [&](Eigen::Index t) { return lane(square, t).determinant(); });
 }
 
 Eigen::MatrixXcd numeric_backend::lane(const value& v, Eigen::Index t) const {

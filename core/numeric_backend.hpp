@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// core/numeric_backend.hpp: the evaluator's numeric backend. An element holds one complex number per trial
-// (lane) of a batch, so one walk of the tree evaluates a whole batch; the algebra is core/'s, lane by lane.
+// core/numeric_backend.hpp: the evaluator's numeric backend. An element holds one number per trial (lane) of a
+// batch (core/lane_column.hpp: real until some lane is complex), so one walk of the tree evaluates a whole batch; the
+// algebra is core/'s, over whole columns of lanes for the products and conjugates, lane by lane for the rest.
 // Twin: symbolic/symbolic_backend.hpp.
 #pragma once
 
 #include "core/lang/ast.hpp"
 #include "core/lang/value.hpp"
 #include "core/lang/mode.hpp"
+#include "core/lane_column.hpp"
 #include "core/quat.hpp"
 
 #include <Eigen/Core>
@@ -22,14 +24,14 @@ namespace mathc::num {
 
 class numeric_backend {
  public:
-  using element = Eigen::ArrayXcd;  ///< one entry per lane
+  using element = lane_column;  ///< one entry per lane
   using value = lang::basic_value<element>;
   using quat4 = std::array<element, 4>;
 
   explicit numeric_backend(Eigen::Index lanes = 1) : lanes_(lanes) {}
   Eigen::Index lanes() const { return lanes_; }
 
-  element constant(std::complex<double> c) const { return element::Constant(lanes_, c); }
+  element constant(std::complex<double> c) const { return element::constant(lanes_, c); }
   /// A literal is its nearest double: Math-c's own semantics, which the exact backends check (docs/verdicts.md).
   element literal(const lang::number& n) const {
     return constant(n.imaginary ? std::complex<double>(0, n.value) : n.value);
@@ -50,14 +52,14 @@ class numeric_backend {
   quat4 conj(const quat4& a, bool complex) const;
 
   // The built-ins (core/lang/builtins.inc), lane by lane, with the arguments lang::computes gives them.
-  element cconj(const element& a, bool) const { return a.conjugate(); }
-  element real(const element& a, bool) const { return a.real().cast<std::complex<double>>(); }
-  element imag(const element& a, bool) const { return a.imag().cast<std::complex<double>>(); }
-  element abs(const element& a, bool) const { return a.abs().cast<std::complex<double>>(); }
+  element cconj(const element& a, bool) const { return conjugate(a); }
+  element real(const element& a, bool) const { return element(a.re()); }
+  element imag(const element& a, bool) const { return element(a.is_real() ? Eigen::ArrayXd::Zero(lanes_) : a.im()); }
+  element abs(const element& a, bool) const;
   /// Real kind: a negative lane is a domain error.
   element sqrt(const element& a, bool complex) const;
-  element cos(const element& a, bool) const { return a.cos(); }
-  element sin(const element& a, bool) const { return a.sin(); }
+  element cos(const element& a, bool) const;
+  element sin(const element& a, bool) const;
   element unit_v(const element& x, bool complex) const;
   element heronf(const element& a, const element& b, const element& c, bool) const;
 

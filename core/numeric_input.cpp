@@ -20,9 +20,8 @@ numeric_backend::value numeric_input(const numeric_backend& b, lang::input_kind 
   v.cols = static_cast<std::size_t>(n);
   v.complex = lang::is_complex(kind);
   for (Eigen::Index k = 0; k < n; ++k) {
-    numeric_backend::element e = lanes_by_component.row(k).transpose().array();
-    if (!v.complex) e = e.real().cast<std::complex<double>>();
-    v.elements.push_back(std::move(e));
+    auto const row = lanes_by_component.row(k).transpose().array();
+    v.elements.push_back(v.complex ? lane_column(row.real(), row.imag()) : lane_column(row.real()));
   }
   return v;
 }

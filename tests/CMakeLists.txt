@@ -20,7 +20,7 @@ endfunction()
 
 mathc_add_test(mathc_core_tests core
   LIBRARIES mathc::core
-  SOURCES core/algebra_test.cpp core/examples_test.cpp core/errors_test.cpp)
+  SOURCES core/algebra_test.cpp core/examples_test.cpp core/errors_test.cpp core/lanes_test.cpp)
 
 mathc_add_test(mathc_lang_tests lang
   LIBRARIES mathc::core

@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // proofs/gather/random.hpp: the random bit generator of the trials, xoshiro256** (Blackman and Vigna), seeded by
 // splitmix64: a few cycles a number where std::mt19937_64 spends tens, and the same stream for the same seed on
-// every platform. It models std::uniform_random_bit_generator, so the standard distributions take it.
+// every platform. It models std::uniform_random_bit_generator, so the standard distributions take it. And the
+// trials' normal deviates, drawn from it by a method of its own, for the same reason.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <limits>
 
@@ -44,6 +46,34 @@ class xoshiro256 {
  private:
   static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
   std::uint64_t state_[4];
+};
+
+/// Standard normal deviates by Marsaglia's polar method, as libstdc++'s std::normal_distribution draws them, but
+/// from xoshiro256::uniform(): the same numbers on every platform (the standard leaves the method to the library),
+/// and a third of the cost, since libstdc++ makes each uniform through generate_canonical. A pair costs one
+/// logarithm; the second is kept for the next call.
+class normal_deviates {
+ public:
+  double operator()(xoshiro256& rng) {
+    if (saved_) {
+      saved_ = false;
+      return second_;
+    }
+    double x, y, r2;
+    do {
+      x = 2 * rng.uniform() - 1;
+      y = 2 * rng.uniform() - 1;
+      r2 = x * x + y * y;
+    } while (r2 > 1 || r2 == 0);
+    double const scale = std::sqrt(-2 * std::log(r2) / r2);
+    second_ = x * scale;
+    saved_ = true;
+    return y * scale;
+  }
+
+ private:
+  double second_ = 0;
+  bool saved_ = false;
 };
 
 }  // namespace mathc::proofs

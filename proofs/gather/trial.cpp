@@ -94,7 +94,7 @@ class input_generator {
   }
 
   xoshiro256 rng_;
-  std::normal_distribution<double> normal_;
+  normal_deviates normal_;
 };
 
 /// One component of one input: where a `given` condition's solution goes.
@@ -274,17 +274,18 @@ class condition_solver {
   mutable bool flip_ = false;  ///< which root of a quadratic the next solution takes
 };
 
-/// `|d|` over every element of lane t.
-double lane_norm(const numeric_backend::value& v, Eigen::Index t) {
-  double s = 0;
-  for (const auto& e : v.elements) s += std::norm(e(t));
-  return std::sqrt(s);
+/// `|a|^2` over every element, every lane at once.
+Eigen::ArrayXd squared_norms(const numeric_backend::value& a) {
+  Eigen::ArrayXd s = Eigen::ArrayXd::Zero(a.elements.empty() ? 0 : a.elements[0].size());
+  for (const auto& e : a.elements) s += abs2(e);
+  return s;
 }
 
-double lane_difference(const numeric_backend::value& a, const numeric_backend::value& b, Eigen::Index t) {
-  double s = 0;
-  for (std::size_t k = 0; k < a.size(); ++k) s += std::norm(a.elements[k](t) - b.elements[k](t));
-  return std::sqrt(s);
+/// `|a - b|^2` over every element, every lane at once.
+Eigen::ArrayXd squared_differences(const numeric_backend::value& a, const numeric_backend::value& b) {
+  Eigen::ArrayXd s = Eigen::ArrayXd::Zero(a.elements.empty() ? 0 : a.elements[0].size());
+  for (std::size_t k = 0; k < a.size(); ++k) s += abs2(a.elements[k] - b.elements[k]);
+  return s;
 }
 
 /// A batch of inputs: for each input binding, its components (rows) at each trial (columns).
@@ -319,12 +320,23 @@ sides<numeric_backend> evaluate_batch(numeric_backend& backend, const identity& 
   });
 }
 
-point_check classify(const sides<numeric_backend>& s, Eigen::Index t, double tolerance) {
-  double const a = lane_norm(s.lhs, t), b = lane_norm(s.rhs, t), d = lane_difference(s.lhs, s.rhs, t);
-  if (!std::isfinite(a) || !std::isfinite(b)) return {check::undefined, 0, "a side is not finite (overflow)", 0};
-  double const scale = std::max(a, b);
-  double const error = scale > 0 ? d / scale : 0;
-  return {error > tolerance ? check::fails : check::holds, error, "", d};
+/// Each lane of `s` held to `tolerance`: the relative error |lhs - rhs| / max(|lhs|, |rhs|), the norms of every
+/// lane computed at once.
+std::vector<point_check> classify(const sides<numeric_backend>& s, double tolerance) {
+  Eigen::ArrayXd const a = squared_norms(s.lhs).sqrt(), b = squared_norms(s.rhs).sqrt(),
+                       d = squared_differences(s.lhs, s.rhs).sqrt();
+  std::vector<point_check> out;
+  out.reserve(static_cast<std::size_t>(a.size()));
+  for (Eigen::Index t = 0; t < a.size(); ++t) {
+    if (!std::isfinite(a(t)) || !std::isfinite(b(t))) {
+      out.push_back({check::undefined, 0, "a side is not finite (overflow)", 0});
+      continue;
+    }
+    double const scale = std::max(a(t), b(t));
+    double const error = scale > 0 ? d(t) / scale : 0;
+    out.push_back({error > tolerance ? check::fails : check::holds, error, "", d(t)});
+  }
+  return out;
 }
 
 /// Each trial of `batch` checked, the batch at once, a trial where the identity is undefined marked as such
@@ -335,12 +347,9 @@ std::vector<point_check> check_batch(const identity& id, const lanes& batch, Eig
   try {
     numeric_backend backend(count);
     backend.mark_undefined(true);
-    auto const s = evaluate_batch(backend, id, batch, 0, count);
-    std::vector<point_check> out;
-    for (Eigen::Index t = 0; t < count; ++t) {
-      if (const std::string* why = backend.undefined(t)) out.push_back({check::undefined, 0, *why, 0});
-      else out.push_back(classify(s, t, tolerance));
-    }
+    std::vector<point_check> out = classify(evaluate_batch(backend, id, batch, 0, count), tolerance);
+    for (Eigen::Index t = 0; t < count; ++t)
+      if (const std::string* why = backend.undefined(t)) out[static_cast<std::size_t>(t)] = {check::undefined, 0, *why, 0};
     return out;
   } catch (const error&) {
   }
@@ -348,7 +357,7 @@ std::vector<point_check> check_batch(const identity& id, const lanes& batch, Eig
   for (Eigen::Index t = 0; t < count; ++t) {
     try {
       numeric_backend backend(1);
-      out.push_back(classify(evaluate_batch(backend, id, batch, t, 1), 0, tolerance));
+      out.push_back(classify(evaluate_batch(backend, id, batch, t, 1), tolerance)[0]);
     } catch (const error& e) {
       if (e.kind() != error_kind::domain) throw;
       out.push_back({check::undefined, 0, e.what(), 0});
@@ -394,9 +403,9 @@ std::vector<bool> on_condition_in_doubles(const identity& id, const std::vector<
     auto const s = *evaluate_condition(backend, id, [&](const binding& b, std::size_t k) {
       return num::numeric_input(backend, b.kind, batch[k].middleCols(first, count));
     });
+    Eigen::ArrayXd const d = squared_differences(s.first, s.second);
     std::vector<bool> out;
-    for (Eigen::Index t = 0; t < count; ++t)
-      out.push_back(!backend.undefined(t) && lane_difference(s.first, s.second, t) == 0);
+    for (Eigen::Index t = 0; t < count; ++t) out.push_back(!backend.undefined(t) && d(t) == 0);
     return out;
   };
   auto const n = static_cast<Eigen::Index>(points.size());

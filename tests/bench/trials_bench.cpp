@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // tests/bench/trials_bench.cpp: random trials of `U*V == (x0*V)^(U*x0)` through the suite evaluator
 // (proofs::run_trials: drawing, one walk per batch, checking), against a hand-written Eigen loop that draws from
-// the same distribution and evaluates the same two sides written out, in the same run. The counter to read is
-// `ratio`: the evaluator's time over the loop's, per trial; `ratio_to_normals` is against the same loop drawing
-// plain normals, the cheapest draw.
+// the same distribution and evaluates the same two sides written out, in the same run. The counters to read are
+// `ratio`, the evaluator's time over the loop's, per trial, and `ratio_to_native`, over the same loop in plain
+// arrays built at -O3 -march=native (trials_peer.cpp); `ratio_to_normals` is against the Eigen loop drawing plain
+// normals, the cheapest draw.
 #include "proofs/gather/random.hpp"
 #include "proofs/identity/suite.hpp"
 #include "proofs/gather/trial.hpp"
+#include "tests/bench/trial_draw.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -15,6 +17,9 @@
 #include <chrono>
 #include <memory>
 #include <random>
+
+/// The peer built at -O3 -march=native (trials_peer.cpp); the worst relative error, as eigen_loop.
+double native_loop(std::uint64_t seed, std::size_t trials);
 
 namespace {
 
@@ -52,38 +57,18 @@ Eigen::Array4Xd times_x0(Eigen::Array4Xd u) {
   return u;
 }
 
-/// The trials' distribution of a quaternion, written out again: a normal or small integer in each component, and
-/// now and then a zero component, a single non-zero one, all zero, or a power of ten as a scale.
-void draw_quaternion(mathc::proofs::xoshiro256& rng, std::normal_distribution<double>& normal, double* x) {
-  double const shape = rng.uniform();
-  for (int k = 0; k < 4; ++k) x[k] = shape < 0.25 ? std::uniform_int_distribution<int>(-3, 3)(rng) : normal(rng);
-  if (shape >= 0.45 && shape < 0.65) {
-    x[std::uniform_int_distribution<int>(0, 3)(rng)] = 0;
-  } else if (shape >= 0.65 && shape < 0.75) {
-    int const keep = std::uniform_int_distribution<int>(0, 3)(rng);
-    for (int k = 0; k < 4; ++k)
-      if (k != keep) x[k] = 0;
-  } else if (shape >= 0.75 && shape < 0.77) {
-    for (int k = 0; k < 4; ++k) x[k] = 0;
-  } else if (shape >= 0.77) {
-    static constexpr double powers_of_ten[] = {1e-6, 1e-5, 1e-4, 1e-3, 1e-2, 1e-1, 1, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6};
-    double const scale = powers_of_ten[std::uniform_int_distribution<int>(0, 12)(rng)];
-    for (int k = 0; k < 4; ++k) x[k] *= scale;
-  }
-}
-
 /// The peer: inputs drawn by the trials' generator, both sides over a batch of 250 lanes, the relative error
 /// checked. `same_distribution`: the trials' mixture of normals, integers, zeros and scales; otherwise plain
 /// normals, the cheapest draw.
 double eigen_loop(std::uint64_t seed, bool same_distribution) {
   mathc::proofs::xoshiro256 rng(seed);
-  std::normal_distribution<double> normal;
+  mathc::proofs::normal_deviates normal;
   double worst = 0;
   Eigen::Array4Xd u(4, 250), v(4, 250);
   for (std::size_t done = 0; done < trials; done += 250) {
     if (same_distribution) {
-      for (Eigen::Index c = 0; c < u.cols(); ++c) draw_quaternion(rng, normal, u.col(c).data());
-      for (Eigen::Index c = 0; c < v.cols(); ++c) draw_quaternion(rng, normal, v.col(c).data());
+      for (Eigen::Index c = 0; c < u.cols(); ++c) mathc::bench::draw_quaternion(rng, normal, u.col(c).data());
+      for (Eigen::Index c = 0; c < v.cols(); ++c) mathc::bench::draw_quaternion(rng, normal, v.col(c).data());
     } else {
       for (Eigen::Index k = 0; k < u.size(); ++k) u.data()[k] = normal(rng);
       for (Eigen::Index k = 0; k < v.size(); ++k) v.data()[k] = normal(rng);
@@ -100,7 +85,7 @@ void trials_against_eigen_loop(benchmark::State& state) {
   auto const file = std::make_shared<mathc::lang::source_file>(mathc::lang::source_file{
       "bench.mcv", "suite bench\nvars U V : quat\nholds cb: U*V == (x0*V)^(U*x0)\n"});
   mathc::proofs::suite const s = mathc::proofs::parse_suite(file);
-  double loop_seconds = 0, normals_seconds = 0, suite_seconds = 0;
+  double loop_seconds = 0, normals_seconds = 0, suite_seconds = 0, native_seconds = 0;
   std::uint64_t seed = 1;
   for (auto _ : state) {
     auto const t0 = clock_type::now();
@@ -110,6 +95,9 @@ void trials_against_eigen_loop(benchmark::State& state) {
     auto const t2 = clock_type::now();
     benchmark::DoNotOptimize(mathc::proofs::run_trials(s.identities[0], trials, seed));
     auto const t3 = clock_type::now();
+    benchmark::DoNotOptimize(native_loop(seed, trials));
+    auto const t4 = clock_type::now();
+    native_seconds += std::chrono::duration<double>(t4 - t3).count();
     loop_seconds += std::chrono::duration<double>(t1 - t0).count();
     normals_seconds += std::chrono::duration<double>(t2 - t1).count();
     suite_seconds += std::chrono::duration<double>(t3 - t2).count();
@@ -119,7 +107,9 @@ void trials_against_eigen_loop(benchmark::State& state) {
   state.counters["loop_ns_per_trial"] = loop_seconds / n * 1e9;
   state.counters["normals_loop_ns_per_trial"] = normals_seconds / n * 1e9;
   state.counters["suite_ns_per_trial"] = suite_seconds / n * 1e9;
+  state.counters["native_loop_ns_per_trial"] = native_seconds / n * 1e9;
   state.counters["ratio"] = suite_seconds / loop_seconds;
+  state.counters["ratio_to_native"] = suite_seconds / native_seconds;
   state.counters["ratio_to_normals"] = suite_seconds / normals_seconds;
 }
 

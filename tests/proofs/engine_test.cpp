@@ -6,6 +6,7 @@
 #include "proofs/prove/prove.hpp"
 #include "proofs/run/runner.hpp"
 #include "proofs/gather/shrink.hpp"
+#include "proofs/gather/random.hpp"
 #include "proofs/gather/trial.hpp"
 
 #include <catch2/catch.hpp>
@@ -362,4 +363,29 @@ TEST_CASE("suite syntax errors carry their place", "[proofs][suite]") {
         "bad.mcv:1:1: error: expected 'suite NAME' first, got 'vars'\nvars U : quat\n^~~~\n");
   CHECK(rendered("suite t\nholds a: 1 + 1\n") ==
         "bad.mcv:2:10: error: expected an identity 'LHS == RHS', got no '=='\nholds a: 1 + 1\n         ^~~~~\n");
+}
+
+TEST_CASE("normal deviates: the polar method from the generator's own uniforms", "[proofs][random]") {
+  xoshiro256 rng(7), replay(7);
+  normal_deviates normal;
+  // By hand: the first pair of uniforms inside the unit disc, scaled by sqrt(-2 ln r2 / r2); y's deviate first.
+  double x, y, r2;
+  do {
+    x = 2 * replay.uniform() - 1;
+    y = 2 * replay.uniform() - 1;
+    r2 = x * x + y * y;
+  } while (r2 > 1 || r2 == 0);
+  double const scale = std::sqrt(-2 * std::log(r2) / r2);
+  CHECK(normal(rng) == y * scale);
+  CHECK(normal(rng) == x * scale);  // the pair's second, kept: no uniform drawn
+  CHECK(rng() == replay());
+  double sum = 0, squares = 0;
+  int const n = 200000;
+  for (int i = 0; i < n; ++i) {
+    double const z = normal(rng);
+    sum += z;
+    squares += z * z;
+  }
+  CHECK(std::abs(sum / n) < 0.01);  // the standard error of the mean is 0.0022
+  CHECK(std::abs(squares / n - 1) < 0.02);
 }
