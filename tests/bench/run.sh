@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-2.0-or-later
 # tests/bench/run.sh [BUILD]: every benchmark of docs/performance.md, each a ratio against its peer measured in
-# the same run: trials against a hand-written Eigen loop (mathc_bench), the plugin interface of `conform`
-# against a C loop (mathc_bench), proofs against SymPy
-# (sympy_bench.py), random dual-mode identities with a time limit and against SymPy (dual_bench.py), the
-# re-bracketing family by method (rebracketing.py), `run --jobs 2` against `--jobs 1`, and the cost per identity of
-# generated suites of 1,000 to 30,000 identities (scale.py). The JSON of each goes to BUILD/bench/.
+# the same run: trials against a hand-written Eigen loop and a plain loop built at -O3 -march=native (mathc_bench),
+# the plugin interface of `conform` against a C loop (mathc_bench), proofs against SymPy (sympy_bench.py), random
+# dual-mode identities with a time limit and against SymPy (dual_bench.py), the re-bracketing family by method
+# (rebracketing.py), `run --jobs 2` against `--jobs 1`, and the cost per identity of generated suites of 1,000 to
+# 30,000 identities (scale.py). The JSON of each goes to BUILD/bench/.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/../.."
 build=${1:-build}
@@ -19,7 +19,8 @@ $python - "$out/trials.json" <<'PY'
 import json, sys
 b = json.load(open(sys.argv[1]))["benchmarks"][0]
 print(f'trials: {b["suite_ns_per_trial"]:.0f} ns a trial through the suite evaluator, {b["loop_ns_per_trial"]:.0f} ns '
-      f'in the Eigen loop drawing from the same distribution: {b["ratio"]:.2f}x '
+      f'in the Eigen loop drawing from the same distribution: {b["ratio"]:.2f}x; '
+      f'{b["native_loop_ns_per_trial"]:.0f} ns in plain arrays at -O3 -march=native: {b["ratio_to_native"]:.2f}x '
       f'({b["ratio_to_normals"]:.2f}x a loop drawing plain normals, {b["normals_loop_ns_per_trial"]:.0f} ns)')
 PY
 
