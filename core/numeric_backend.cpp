@@ -83,22 +83,29 @@ numeric_backend::element each_complex(const numeric_backend::element& a, F f) {
 
 num::cquat complexified(const num::quat& q) { return q.cast<complex>(); }
 
-/// A quaternion of lanes as four columns of real parts, and of imaginary parts (zeros where real).
-using real4 = std::array<Eigen::ArrayXd, 4>;
-real4 real_parts(const numeric_backend::quat4& q) { return {q[0].re(), q[1].re(), q[2].re(), q[3].re()}; }
-real4 imaginary_parts(const numeric_backend::quat4& q) {
-  return {q[0].im_or_zero(), q[1].im_or_zero(), q[2].im_or_zero(), q[3].im_or_zero()};
+/// Four columns of lanes read in place, one per component: what core's component formulas take as a quaternion.
+struct columns {
+  std::array<const Eigen::ArrayXd*, 4> part;
+  const Eigen::ArrayXd& operator[](int k) const { return *part[static_cast<std::size_t>(k)]; }
+};
+columns real_parts(const numeric_backend::quat4& q) { return {{&q[0].re(), &q[1].re(), &q[2].re(), &q[3].re()}}; }
+/// The imaginary parts, `zeros` for a component whose lanes are real.
+columns imaginary_parts(const numeric_backend::quat4& q, const Eigen::ArrayXd& zeros) {
+  columns c;
+  for (std::size_t k = 0; k < 4; ++k) c.part[k] = q[k].is_real() ? &zeros : &q[k].im();
+  return c;
 }
 bool is_real(const numeric_backend::quat4& q) {
   return std::all_of(q.begin(), q.end(), [](const lane_column& e) { return e.is_real(); });
 }
+using real4 = std::array<Eigen::ArrayXd, 4>;
 numeric_backend::quat4 as_quat4(real4 re) {
   return {lane_column(std::move(re[0])), lane_column(std::move(re[1])), lane_column(std::move(re[2])),
           lane_column(std::move(re[3]))};
 }
 numeric_backend::quat4 as_quat4(real4 re, real4 im) {
   numeric_backend::quat4 out;
-  for (int k = 0; k < 4; ++k) out[k] = lane_column(std::move(re[k]), std::move(im[k]));
+  for (std::size_t k = 0; k < 4; ++k) out[k] = lane_column(std::move(re[k]), std::move(im[k]));
   return out;
 }
 
@@ -109,8 +116,9 @@ template <class Components>
 numeric_backend::quat4 bilinear(Components components, const numeric_backend::quat4& a,
                                 const numeric_backend::quat4& b, bool complex_kind, quat_mode mode) {
   if (!complex_kind || (is_real(a) && is_real(b))) return as_quat4(components(real_parts(a), real_parts(b)));
-  auto [re, im] =
-      complexify_parts(components, real_parts(a), imaginary_parts(a), real_parts(b), imaginary_parts(b), mode);
+  Eigen::ArrayXd const zeros = Eigen::ArrayXd::Zero(a[0].size());
+  auto [re, im] = complexify_parts(components, real_parts(a), imaginary_parts(a, zeros), real_parts(b),
+                                   imaginary_parts(b, zeros), mode);
   return as_quat4(std::move(re), std::move(im));
 }
 
@@ -223,22 +231,23 @@ numeric_backend::element numeric_backend::sqrt(const element& a, bool complex_ki
 numeric_backend::quat4 numeric_backend::hamilton(const quat4& a, const quat4& b, bool complex_kind,
                                                  quat_mode mode) const {
   if (auto r = external_product("hamilton", "chamilton", complex_kind, mode, lanes_, marks(), a, &b)) return *r;
-  return bilinear([](const real4& u, const real4& v) { return hamilton_components<Eigen::ArrayXd>(u, v); }, a, b,
-                  complex_kind, mode);
+  return bilinear([](const columns& u, const columns& v) { return hamilton_components<Eigen::ArrayXd>(u, v); }, a,
+                  b, complex_kind, mode);
 }
 
 numeric_backend::quat4 numeric_backend::cb(const quat4& a, const quat4& b, bool complex_kind, quat_mode mode) const {
   if (auto r = external_product("cb", "ccb", complex_kind, mode, lanes_, marks(), a, &b)) return *r;
-  return bilinear([](const real4& u, const real4& v) { return cb_components<Eigen::ArrayXd>(u, v); }, a, b,
+  return bilinear([](const columns& u, const columns& v) { return cb_components<Eigen::ArrayXd>(u, v); }, a, b,
                   complex_kind, mode);
 }
 
 numeric_backend::quat4 numeric_backend::conj(const quat4& a, bool complex_kind) const {
   if (auto r = external_product("conj", nullptr, complex_kind, quat_mode::standard, lanes_, marks(), a, nullptr)) return *r;
-  // Linear: the conjugate of the real parts, and in the complex kind of the imaginary parts.
-  real4 re = conj_components<Eigen::ArrayXd>(real_parts(a));
-  if (!complex_kind || is_real(a)) return as_quat4(std::move(re));
-  return as_quat4(std::move(re), conj_components<Eigen::ArrayXd>(imaginary_parts(a)));
+  // Linear, so core's formula applies to whole columns: the scalar part is shared, the others negated. The real
+  // kind takes the real parts.
+  if (complex_kind || is_real(a)) return conj_components<lane_column>(a);
+  return conj_components<lane_column>(
+      numeric_backend::quat4{lane_column(a[0].re()), lane_column(a[1].re()), lane_column(a[2].re()), lane_column(a[3].re())});
 }
 
 numeric_backend::quat4 numeric_backend::qinv(const quat4& a, bool complex_kind, quat_mode mode) const {

@@ -26,6 +26,7 @@
 #include <complex>
 #include <cstdio>
 #include <initializer_list>
+#include <iterator>
 #include <map>
 #include <memory>
 #include <optional>
@@ -737,7 +738,7 @@ class evaluator {
   value with_quat(const value& like, quat4 q) const { return with_quat(like, std::move(q), like.complex); }
   value with_quat(const value& like, quat4 q, bool complex) const {
     value v = shaped(like.rows, like.cols, complex);
-    v.elements.assign(q.begin(), q.end());
+    v.elements.assign(std::make_move_iterator(q.begin()), std::make_move_iterator(q.end()));
     return v;
   }
 
