@@ -195,7 +195,8 @@ std::optional<double> numeric_backend::as_integer(const element& e) const {
 }
 
 numeric_backend::element numeric_backend::divide(const element& a, const element& b) const {
-  Eigen::Array<bool, Eigen::Dynamic, 1> const zero = b.is_real() ? (b.re() == 0).eval() : (b.re() == 0 && b.im() == 0).eval();
+  Eigen::Array<bool, Eigen::Dynamic, 1> const zero =
+      b.is_real() ? (b.re() == 0).eval() : (b.re() == 0 && b.im() == 0).eval();
   if (zero.any() && !marks()) throw error("division by zero", error_kind::domain);
   element out = a.is_real() && b.is_real() ? element(a.re() / b.re()) : element::of(a.to_complex() / b.to_complex());
   for (Eigen::Index t = 0; t < lanes_; ++t)
@@ -246,8 +247,8 @@ numeric_backend::quat4 numeric_backend::conj(const quat4& a, bool complex_kind) 
   // Linear, so core's formula applies to whole columns: the scalar part is shared, the others negated. The real
   // kind takes the real parts.
   if (complex_kind || is_real(a)) return conj_components<lane_column>(a);
-  return conj_components<lane_column>(
-      numeric_backend::quat4{lane_column(a[0].re()), lane_column(a[1].re()), lane_column(a[2].re()), lane_column(a[3].re())});
+  return conj_components<lane_column>(numeric_backend::quat4{lane_column(a[0].re()), lane_column(a[1].re()),
+                                                             lane_column(a[2].re()), lane_column(a[3].re())});
 }
 
 numeric_backend::quat4 numeric_backend::qinv(const quat4& a, bool complex_kind, quat_mode mode) const {

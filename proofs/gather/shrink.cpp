@@ -260,7 +260,10 @@ point_size size_of(const point& p) {
   };
   for (const auto& v : p)
     for (std::size_t c = 0; c < v.components.size(); ++c) {
-      bool const integer = real_part(v.components[c].real()) & real_part(v.components[c].imag());
+      // Both parts counted, so not `&&`.
+      bool const real_integer = real_part(v.components[c].real());
+      bool const imaginary_integer = real_part(v.components[c].imag());
+      bool const integer = real_integer && imaginary_integer;
       if (v.exact.empty()) {
         out.fractional += !integer;
         continue;

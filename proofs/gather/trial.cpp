@@ -274,18 +274,23 @@ class condition_solver {
   mutable bool flip_ = false;  ///< which root of a quadratic the next solution takes
 };
 
-/// `|a|^2` over every element, every lane at once.
-Eigen::ArrayXd squared_norms(const numeric_backend::value& a) {
-  Eigen::ArrayXd s = Eigen::ArrayXd::Zero(a.elements.empty() ? 0 : a.elements[0].size());
-  for (const auto& e : a.elements) s += abs2(e);
-  return s;
-}
-
-/// `|a - b|^2` over every element, every lane at once.
-Eigen::ArrayXd squared_differences(const numeric_backend::value& a, const numeric_backend::value& b) {
-  Eigen::ArrayXd s = Eigen::ArrayXd::Zero(a.elements.empty() ? 0 : a.elements[0].size());
-  for (std::size_t k = 0; k < a.size(); ++k) s += abs2(a.elements[k] - b.elements[k]);
-  return s;
+/// `|a - b|^2` over every element, every lane at once; with `norms`, `|a|^2` and `|b|^2` too, in the same pass.
+Eigen::ArrayXd squared_differences(const numeric_backend::value& a, const numeric_backend::value& b,
+                                   std::pair<Eigen::ArrayXd, Eigen::ArrayXd>* norms = nullptr) {
+  Eigen::Index const n = a.elements.empty() ? 0 : a.elements[0].size();
+  Eigen::ArrayXd d = Eigen::ArrayXd::Zero(n);
+  if (norms) *norms = {Eigen::ArrayXd::Zero(n), Eigen::ArrayXd::Zero(n)};
+  auto add = [&](const Eigen::ArrayXd& x, const Eigen::ArrayXd& y) {
+    d += (x - y).square();
+    if (norms) norms->first += x.square(), norms->second += y.square();
+  };
+  Eigen::ArrayXd const zeros = Eigen::ArrayXd::Zero(n);
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    const num::lane_column &x = a.elements[k], &y = b.elements[k];
+    add(x.re(), y.re());
+    if (!x.is_real() || !y.is_real()) add(x.is_real() ? zeros : x.im(), y.is_real() ? zeros : y.im());
+  }
+  return d;
 }
 
 /// A batch of inputs: for each input binding, its components (rows) at each trial (columns).
@@ -323,18 +328,20 @@ sides<numeric_backend> evaluate_batch(numeric_backend& backend, const identity& 
 /// Each lane of `s` held to `tolerance`: the relative error |lhs - rhs| / max(|lhs|, |rhs|), the norms of every
 /// lane computed at once.
 std::vector<point_check> classify(const sides<numeric_backend>& s, double tolerance) {
-  Eigen::ArrayXd const a = squared_norms(s.lhs).sqrt(), b = squared_norms(s.rhs).sqrt(),
-                       d = squared_differences(s.lhs, s.rhs).sqrt();
-  std::vector<point_check> out;
-  out.reserve(static_cast<std::size_t>(a.size()));
-  for (Eigen::Index t = 0; t < a.size(); ++t) {
+  std::pair<Eigen::ArrayXd, Eigen::ArrayXd> norms;
+  Eigen::ArrayXd const d = squared_differences(s.lhs, s.rhs, &norms).sqrt();
+  Eigen::ArrayXd const a = norms.first.sqrt(), b = norms.second.sqrt(), scale = a.max(b);
+  Eigen::ArrayXd const error = (scale > 0).select(d / scale, 0.0);
+  std::vector<point_check> out(static_cast<std::size_t>(d.size()));
+  for (Eigen::Index t = 0; t < d.size(); ++t) {
+    point_check& c = out[static_cast<std::size_t>(t)];
     if (!std::isfinite(a(t)) || !std::isfinite(b(t))) {
-      out.push_back({check::undefined, 0, "a side is not finite (overflow)", 0});
+      c.reason = "a side is not finite (overflow)";
       continue;
     }
-    double const scale = std::max(a(t), b(t));
-    double const error = scale > 0 ? d(t) / scale : 0;
-    out.push_back({error > tolerance ? check::fails : check::holds, error, "", d(t)});
+    c.outcome = error(t) > tolerance ? check::fails : check::holds;
+    c.error = error(t);
+    c.difference = d(t);
   }
   return out;
 }
@@ -349,7 +356,8 @@ std::vector<point_check> check_batch(const identity& id, const lanes& batch, Eig
     backend.mark_undefined(true);
     std::vector<point_check> out = classify(evaluate_batch(backend, id, batch, 0, count), tolerance);
     for (Eigen::Index t = 0; t < count; ++t)
-      if (const std::string* why = backend.undefined(t)) out[static_cast<std::size_t>(t)] = {check::undefined, 0, *why, 0};
+      if (const std::string* why = backend.undefined(t))
+        out[static_cast<std::size_t>(t)] = {check::undefined, 0, *why, 0};
     return out;
   } catch (const error&) {
   }

@@ -55,7 +55,8 @@ TEST_CASE("lanes: the backend's products over columns are core's lane by lane", 
       CHECK(h[0].is_real() == !complex_kind);
       for (Eigen::Index t = 0; t < n; ++t) {
         cquat const a(u[0](t), u[1](t), u[2](t), u[3](t)), b(v[0](t), v[1](t), v[2](t), v[3](t));
-        cquat const want_h = complex_kind ? hamilton(a, b, mode) : hamilton(quat(a.real()), quat(b.real())).cast<complex>();
+        cquat const want_h =
+            complex_kind ? hamilton(a, b, mode) : hamilton(quat(a.real()), quat(b.real())).cast<complex>();
         cquat const want_p = complex_kind ? cb(a, b, mode) : cb(quat(a.real()), quat(b.real())).cast<complex>();
         cquat const want_c = complex_kind ? conj(a) : conj(quat(a.real())).cast<complex>();
         for (int k = 0; k < 4; ++k) {
