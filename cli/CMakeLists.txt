@@ -25,6 +25,8 @@ pkg_check_modules(LIBEDIT REQUIRED IMPORTED_TARGET libedit)
 target_link_libraries(mathc_cli PRIVATE PkgConfig::LIBEDIT)
 mathc_setup_target(mathc_cli)
 mathc_precompile(mathc_cli <ginac/ginac.h> <Eigen/Core> <CLI/CLI.hpp>)
+# In batches: every command includes CLI11, whose header alone compiles 1800 inline functions (4 to 6 s a file).
+set_target_properties(mathc_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 7)
 
 add_executable(mathc-verify main.cpp)
 target_link_libraries(mathc-verify PRIVATE mathc::cli)

@@ -2,6 +2,7 @@
 // cli/classify_report.cpp: the classification table as text, Markdown and JSON.
 #include "cli/classify_report.hpp"
 
+#include "cli/columns.hpp"
 #include "cli/evidence_text.hpp"
 #include "cli/json_output.hpp"
 #include "proofs/identity/select.hpp"
@@ -19,14 +20,6 @@ using proofs::classification;
 using proofs::result;
 using proofs::summarize;
 using proofs::summary;
-
-/// The width of `s` on a terminal: its UTF-8 code points (`°` is one).
-std::size_t width(const std::string& s) {
-  return static_cast<std::size_t>(std::count_if(s.begin(), s.end(), [](char c) { return (c & 0xC0) != 0x80; }));
-}
-
-std::string pad(const std::string& s, std::size_t w) { return s + std::string(w - std::min(w, width(s)), ' '); }
-
 
 /// `|` escaped and `*`, `^`, `_` kept from becoming emphasis: a title in Markdown.
 std::string markdown(const std::string& s) {
@@ -164,7 +157,7 @@ void write_classification(std::ostream& out, const classification& c, classify_f
 
   std::vector<std::size_t> widths(grid[0].size(), 0);
   for (const auto& row : grid)
-    for (std::size_t j = 0; j < row.size(); ++j) widths[j] = std::max(widths[j], width(row[j]));
+    for (std::size_t j = 0; j < row.size(); ++j) widths[j] = std::max(widths[j], display_width(row[j]));
   for (const auto& row : grid) {
     std::string line;
     for (std::size_t j = 0; j < row.size(); ++j) line += (j ? "  " : "") + pad(row[j], widths[j]);

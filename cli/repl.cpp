@@ -2,6 +2,7 @@
 #include "cli/repl.hpp"
 
 #include "cli/cli.hpp"
+#include "cli/columns.hpp"
 #include "cli/line_editor.hpp"
 #include "core/lang/builtins.hpp"
 #include "core/lang/deadline.hpp"
@@ -70,12 +71,6 @@ bool is_command(const std::vector<std::string>& words) {
                    [&](const auto& c) { return c.name == words[0]; }))
     return false;
   return words.size() == 1 || (words[1][0] != '=' && words[1][0] != '(');
-}
-
-std::string pad(std::string_view s, std::size_t width) {
-  std::string out(s);
-  if (out.size() < width) out.append(width - out.size(), ' ');
-  return out;
 }
 
 }  // namespace

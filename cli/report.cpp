@@ -2,6 +2,7 @@
 // cli/report.cpp: the text, JSON and JUnit reports, and the choice of format.
 #include "cli/report.hpp"
 
+#include "cli/columns.hpp"
 #include "cli/evidence_text.hpp"
 #include "cli/json_output.hpp"
 #include "cli/report_html.hpp"
@@ -23,7 +24,6 @@
 namespace mathc::cli {
 
 using namespace proofs;  // the report shows the engine's values throughout
-
 
 std::optional<report_format> parse_report_format(std::string_view name) {
   if (name == "text") return report_format::text;
@@ -135,11 +135,6 @@ std::string indented(const std::string& text, const std::string& prefix) {
     at = stop + 1;
   }
   return out;
-}
-
-std::string pad(std::string text, std::size_t width) {
-  if (text.size() < width) text.append(width - text.size(), ' ');
-  return text;
 }
 
 const char* verdict_colour(const result& r) {
