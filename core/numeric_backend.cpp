@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <optional>
 #include <vector>
@@ -32,7 +33,9 @@ constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
 /// Notes in `marks` that lane `t` is undefined for `why`, unless an earlier operation did.
 void mark(std::vector<std::string>& marks, Eigen::Index t, const std::string& why) {
-  std::string& m = marks[static_cast<std::size_t>(t)];
+  auto const lane = static_cast<std::size_t>(t);
+  if (marks.size() <= lane) marks.resize(lane + 1);  // grown at a mark: most batches have none
+  std::string& m = marks[lane];
   if (m.empty()) m = why;
 }
 
@@ -181,6 +184,16 @@ std::optional<numeric_backend::quat4> external_product(const char* real_name, co
 }
 
 }  // namespace
+
+numeric_backend::element numeric_backend::constant(std::complex<double> c) const {
+  // The same bits, not the same value: -0.0 is kept apart from 0.0 (1/x tells them apart), and NaN is found.
+  auto const same = [&](const std::complex<double>& k) { return std::memcmp(&k, &c, sizeof c) == 0; };
+  for (const auto& [k, column] : constants_)
+    if (same(k)) return column;
+  if (constants_.size() >= 16) constants_.clear();  // a few are used again and again (x0's 1 and 0); not every broadcast
+  constants_.emplace_back(c, element::constant(lanes_, c));
+  return constants_.back().second;
+}
 
 std::optional<double> numeric_backend::as_integer(const element& e) const {
   if (e.size() == 0 || !(e.re() == e.re()(0)).all() || (!e.is_real() && !(e.im() == e.im()(0)).all()))

@@ -18,6 +18,7 @@
 #include <cmath>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace mathc::num {
@@ -31,7 +32,9 @@ class numeric_backend {
   explicit numeric_backend(Eigen::Index lanes = 1) : lanes_(lanes) {}
   Eigen::Index lanes() const { return lanes_; }
 
-  element constant(std::complex<double> c) const { return element::constant(lanes_, c); }
+  /// `c` in every lane. The columns are kept and shared (a constant is made at each evaluation of `x0` or a
+  /// literal, and a copy is a count), as no column is written once shared (lane_column::set copies first).
+  element constant(std::complex<double> c) const;
   /// A literal is its nearest double: Math-c's own semantics, which the exact backends check (docs/verdicts.md).
   element literal(const lang::number& n) const {
     return constant(n.imaginary ? std::complex<double>(0, n.value) : n.value);
@@ -84,10 +87,14 @@ class numeric_backend {
   /// quaternion that is not invertible, a negative radicand) is NaN from there on and marked, and the other lanes
   /// go on: one undefined trial does not make its whole batch be evaluated trial by trial. undefined(t) is the
   /// reason at the first such operation of lane t, or null.
-  void mark_undefined(bool on) { undefined_.assign(on ? static_cast<std::size_t>(lanes_) : 0, {}); }
+  void mark_undefined(bool on) {
+    marking_ = on;
+    undefined_.clear();
+  }
   const std::string* undefined(Eigen::Index t) const {
-    if (undefined_.empty() || undefined_[static_cast<std::size_t>(t)].empty()) return nullptr;
-    return &undefined_[static_cast<std::size_t>(t)];
+    auto const lane = static_cast<std::size_t>(t);
+    if (lane >= undefined_.size() || undefined_[lane].empty()) return nullptr;
+    return &undefined_[lane];
   }
 
   /// Lane `t` of a value as a matrix, for printing and for the verdict engine.
@@ -97,11 +104,13 @@ class numeric_backend {
 
  private:
   /// Where lanes are marked (mark_undefined), the reasons, one per lane; else null.
-  std::vector<std::string>* marks() const { return undefined_.empty() ? nullptr : &undefined_; }
+  std::vector<std::string>* marks() const { return marking_ ? &undefined_ : nullptr; }
 
   Eigen::Index lanes_;
   bool finite_only_ = false;
-  mutable std::vector<std::string> undefined_;
+  bool marking_ = false;
+  mutable std::vector<std::string> undefined_;  ///< up to the last lane marked
+  mutable std::vector<std::pair<std::complex<double>, element>> constants_;  ///< made by constant(), in order
 };
 
 }  // namespace mathc::num

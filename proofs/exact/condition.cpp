@@ -40,8 +40,11 @@ std::vector<ex> condition_equations(const identity& id) {
   return out;
 }
 
-std::vector<exact_sample> samples_on(const identity& id, const std::vector<ex>& given, std::uint64_t seed,
-                                     std::size_t count, int attempts) {
+namespace {
+
+/// samples_on(), and with `off_condition` samples(): the points need not be on the identity's `given` condition.
+std::vector<exact_sample> sample(const identity& id, const std::vector<ex>& given, std::uint64_t seed,
+                                 std::size_t count, int attempts, bool off_condition) {
   // An equation with an input outside its roots in which it is linear or quadratic is solved as it is (U = V/|V|);
   // one without is solved with its roots squared away, a weaker equation, and exact_at keeps the points that are
   // on the given one.
@@ -92,7 +95,7 @@ std::vector<exact_sample> samples_on(const identity& id, const std::vector<ex>& 
       bool const is_rational = is_rational_point(*p);
       if (!is_rational && other.size() >= count) continue;
       exact_result const value = exact_at(id, *p);
-      if (!value.defined || !value.on_condition) continue;
+      if (!value.defined || (!value.on_condition && !off_condition)) continue;
       (is_rational ? rational : other).push_back({*p, value});
     }
     rational.insert(rational.end(), other.begin(), other.end());  // rational ones first
@@ -102,8 +105,15 @@ std::vector<exact_sample> samples_on(const identity& id, const std::vector<ex>& 
   return out;
 }
 
+}  // namespace
+
+std::vector<exact_sample> samples_on(const identity& id, const std::vector<ex>& given, std::uint64_t seed,
+                                     std::size_t count, int attempts) {
+  return sample(id, given, seed, count, attempts, false);
+}
+
 std::vector<exact_sample> samples(const identity& id, std::uint64_t seed, std::size_t count, int attempts) {
-  return samples_on(id, {}, seed, count, attempts);
+  return sample(id, {}, seed, count, attempts, true);
 }
 
 std::optional<GiNaC::exmap> project(const identity& id, const std::vector<ex>& equations, const point& p) {

@@ -31,7 +31,8 @@ struct exact_sample {
 std::vector<exact_sample> samples_on(const identity& id, const std::vector<GiNaC::ex>& equations, std::uint64_t seed,
                                      std::size_t count, int attempts);
 
-/// Exact points where the identity is defined, all inputs random integers (`equations` empty), as above.
+/// Exact points where the identity is defined, all inputs random integers, as above, on its `given` condition or
+/// not: for a proof that did not use the condition.
 std::vector<exact_sample> samples(const identity& id, std::uint64_t seed, std::size_t count, int attempts);
 
 /// The trial point `p`, moved exactly onto `equations`: each component kept as the rational its double is, but

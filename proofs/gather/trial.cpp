@@ -25,7 +25,10 @@ namespace {
 using num::numeric_backend;
 using complex = std::complex<double>;
 
-constexpr Eigen::Index batch_lanes = 250;
+/// A batch's cost beyond its lanes' arithmetic (a column allocated for each node's result, the constants, the
+/// checks) is paid once a batch: at 250 lanes it was a sixth of a trial of a short identity, at 500 a twelfth.
+/// Every node's values of a batch are alive at once, 4 KB a column.
+constexpr Eigen::Index batch_lanes = 500;
 
 std::vector<const binding*> input_bindings(const identity& id) {
   std::vector<const binding*> out;
@@ -284,11 +287,16 @@ Eigen::ArrayXd squared_differences(const numeric_backend::value& a, const numeri
     d += (x - y).square();
     if (norms) norms->first += x.square(), norms->second += y.square();
   };
-  Eigen::ArrayXd const zeros = Eigen::ArrayXd::Zero(n);
   for (std::size_t k = 0; k < a.size(); ++k) {
     const num::lane_column &x = a.elements[k], &y = b.elements[k];
     add(x.re(), y.re());
-    if (!x.is_real() || !y.is_real()) add(x.is_real() ? zeros : x.im(), y.is_real() ? zeros : y.im());
+    if (!x.is_real() && !y.is_real()) {
+      add(x.im(), y.im());
+    } else if (x.is_real() != y.is_real()) {  // (0 - y)^2 is y^2, to the bit
+      const Eigen::ArrayXd& im = x.is_real() ? y.im() : x.im();
+      d += im.square();
+      if (norms) (x.is_real() ? norms->second : norms->first) += im.square();
+    }
   }
   return d;
 }
@@ -329,9 +337,12 @@ sides<numeric_backend> evaluate_batch(numeric_backend& backend, const identity& 
 /// lane computed at once.
 std::vector<point_check> classify(const sides<numeric_backend>& s, double tolerance) {
   std::pair<Eigen::ArrayXd, Eigen::ArrayXd> norms;
-  Eigen::ArrayXd const d = squared_differences(s.lhs, s.rhs, &norms).sqrt();
-  Eigen::ArrayXd const a = norms.first.sqrt(), b = norms.second.sqrt(), scale = a.max(b);
-  Eigen::ArrayXd const error = (scale > 0).select(d / scale, 0.0);
+  Eigen::ArrayXd d = squared_differences(s.lhs, s.rhs, &norms);
+  d = d.sqrt();  // in place: no column more than the three the sums are in
+  Eigen::ArrayXd &a = norms.first, &b = norms.second;
+  a = a.sqrt();
+  b = b.sqrt();
+  Eigen::ArrayXd const error = (a.max(b) > 0).select(d / a.max(b), 0.0);
   std::vector<point_check> out(static_cast<std::size_t>(d.size()));
   for (Eigen::Index t = 0; t < d.size(); ++t) {
     point_check& c = out[static_cast<std::size_t>(t)];
@@ -349,10 +360,11 @@ std::vector<point_check> classify(const sides<numeric_backend>& s, double tolera
 /// Each trial of `batch` checked, the batch at once, a trial where the identity is undefined marked as such
 /// (numeric_backend::mark_undefined). A batch with another error is split into single trials, each evaluated as
 /// it would be alone: what it throws is the identity's error, or its trial's domain error.
-std::vector<point_check> check_batch(const identity& id, const lanes& batch, Eigen::Index count) {
+/// `backend` has `count` lanes, and is kept from batch to batch for the constants it keeps.
+std::vector<point_check> check_batch(numeric_backend& backend, const identity& id, const lanes& batch,
+                                     Eigen::Index count) {
   double const tolerance = id.given_lhs ? given_tolerance : trial_tolerance;
   try {
-    numeric_backend backend(count);
     backend.mark_undefined(true);
     std::vector<point_check> out = classify(evaluate_batch(backend, id, batch, 0, count), tolerance);
     for (Eigen::Index t = 0; t < count; ++t)
@@ -364,8 +376,8 @@ std::vector<point_check> check_batch(const identity& id, const lanes& batch, Eig
   std::vector<point_check> out;
   for (Eigen::Index t = 0; t < count; ++t) {
     try {
-      numeric_backend backend(1);
-      out.push_back(classify(evaluate_batch(backend, id, batch, t, 1), tolerance)[0]);
+      numeric_backend single(1);
+      out.push_back(classify(evaluate_batch(single, id, batch, t, 1), tolerance)[0]);
     } catch (const error& e) {
       if (e.kind() != error_kind::domain) throw;
       out.push_back({check::undefined, 0, e.what(), 0});
@@ -395,8 +407,9 @@ std::vector<point_check> check_points(const identity& id, const std::vector<poin
   for (std::size_t first = 0; first < points.size(); first += batch_lanes) {
     std::size_t const n = std::min<std::size_t>(batch_lanes, points.size() - first);
     auto const from = points.begin() + static_cast<std::ptrdiff_t>(first);
-    std::vector<point_check> const c =
-        check_batch(id, lanes_of(inputs, {from, from + static_cast<std::ptrdiff_t>(n)}), static_cast<Eigen::Index>(n));
+    numeric_backend backend(static_cast<Eigen::Index>(n));
+    std::vector<point_check> const c = check_batch(
+        backend, id, lanes_of(inputs, {from, from + static_cast<std::ptrdiff_t>(n)}), static_cast<Eigen::Index>(n));
     out.insert(out.end(), c.begin(), c.end());
   }
   return out;
@@ -459,6 +472,7 @@ trial_outcome run_trials(const identity& id, std::size_t count, std::uint64_t se
   std::vector<const binding*> const inputs = input_bindings(id);
   std::size_t unsatisfiable = 0;
   lanes batch(inputs.size());  // reused from batch to batch
+  std::optional<numeric_backend> backend;  // as well, while the batches have the same number of lanes
   for (std::size_t done = 0; done < count;) {
     std::size_t const n = std::min<std::size_t>(batch_lanes, count - done);
     Eigen::Index drawn = 0;
@@ -481,7 +495,8 @@ trial_outcome run_trials(const identity& id, std::size_t count, std::uint64_t se
     }
     done += n;
     if (drawn == 0) continue;
-    std::vector<point_check> const checks = check_batch(id, batch, drawn);
+    if (!backend || backend->lanes() != drawn) backend.emplace(drawn);
+    std::vector<point_check> const checks = check_batch(*backend, id, batch, drawn);
     for (Eigen::Index t = 0; t < drawn; ++t) {
       const point_check& c = checks[static_cast<std::size_t>(t)];
       if (c.outcome == check::undefined) {

@@ -292,4 +292,28 @@ TEST_CASE("the second check finds what a false proof would hide", "[proofs][soun
   exact_check const g = check_exactly(off_branch.identities[0], true);
   REQUIRE(g.counter);  // on the branch U2 = 0 that a solved U3 = 0/U2 misses
   CHECK(input_of(*g.counter, "U")[2] == 0.0);
+  // A proof that did not use its condition is checked off it: at random integer points, almost none on U(3) == 0.
+  suite const unused = identity_of("vars U : quat\nholds u: U + U == 2*U given U(3) == 0\n");
+  exact_check const anywhere = check_exactly(unused.identities[0], false);
+  CHECK(anywhere.points == 3);
+  CHECK_FALSE(anywhere.counter);
+  suite const false_off = identity_of("vars U : quat\nholds w: U*x0 == U given U(3) == 0\n");
+  exact_check const w = check_exactly(false_off.identities[0], false);
+  REQUIRE(w.counter);  // the condition is what makes it true: a proof without it would be unsound
+  CHECK(input_of(*w.counter, "U")[3] != 0.0);
+}
+
+TEST_CASE("a proof that holds without its condition is checked without it", "[proofs][soundness][check]") {
+  // cinv(cinv(V)) == cos(cinv(U)): its exact points are cosines of algebraic numbers, which took seconds to certify.
+  result const r = decide_one("vars U V : quat\nmode dual\nholds t: V == V given cinv(cinv(V)) == cos(cinv(U))\n");
+  CHECK(r.got == verdict::proved);
+  const auto* check = r.find_step<step::checked>();
+  REQUIRE(check);
+  CHECK(check->points == 3);
+  CHECK_FALSE(check->on_condition);
+  // One that needs its condition is still checked on it.
+  result const on = decide_one("vars U : quat\nholds p: U*x0 == U given U(3) == 0\n");
+  CHECK(on.got == verdict::proved);
+  REQUIRE(on.find_step<step::checked>());
+  CHECK(on.find_step<step::checked>()->on_condition);
 }
