@@ -110,13 +110,13 @@ class prover {
   proof run() {
     forget_factors();  // what an identity uses does not depend on those a worker decided before it
     if (!estimated() || !take_sides() || !reduce_components() || !take_condition()) return std::move(out_);
-    bool const everywhere =
-        std::all_of(numerators_.begin(), numerators_.end(), [&](const ex& n) { return roots_.vanishes(n); });
-    bool const on_condition = !everywhere && !conditions_.empty() &&
-                              std::all_of(numerators_.begin(), numerators_.end(), [&](const ex& n) {
-                                return vanishes_on(n, conditions_, denominators_, roots_);
-                              });
-    if (everywhere || on_condition) check_proof(on_condition);
+    // Only a residual that is 0 as it stands is taken to vanish without the condition: deciding it with the roots'
+    // rules (roots_.vanishes) for a residual that vanishes only on the condition can cost a factorization a part.
+    bool const zero = std::all_of(numerators_.begin(), numerators_.end(), [](const ex& n) { return n.is_zero(); });
+    bool const vanishes = zero || std::all_of(numerators_.begin(), numerators_.end(), [&](const ex& n) {
+      return conditions_.empty() ? roots_.vanishes(n) : vanishes_on(n, conditions_, denominators_, roots_);
+    });
+    if (vanishes) check_proof(!zero && !conditions_.empty());
     else if (sides_.given_lhs) refute_on_condition();
     else find_conditions();
     return std::move(out_);
@@ -293,8 +293,8 @@ class prover {
   }
 
   /// The second check applied to a proof: an unsound step is an error; a `given` without a real point where the
-  /// identity is defined proves nothing. A residual that vanishes without the condition is checked at points
-  /// anywhere (`on_condition` false), as the proof did not use the condition: exact points on one can cost seconds
+  /// identity is defined proves nothing. A residual that is 0 without the condition is checked at points anywhere
+  /// (`on_condition` false), as the proof did not use the condition: exact points on one can cost seconds
   /// to find and certify (cinv(cinv(V)) == cos(cinv(U)), whose solutions are cosines of algebraic numbers).
   void check_proof(bool on_condition) {
     out_.outcome = proof::status::zero;
