@@ -119,7 +119,10 @@ template <class Components>
 numeric_backend::quat4 bilinear(Components components, const numeric_backend::quat4& a,
                                 const numeric_backend::quat4& b, bool complex_kind, quat_mode mode) {
   if (!complex_kind || (is_real(a) && is_real(b))) return as_quat4(components(real_parts(a), real_parts(b)));
-  Eigen::ArrayXd const zeros = Eigen::ArrayXd::Zero(a[0].size());
+  // Zeros stand in for the imaginary parts of real components; none are made where every component is complex.
+  bool const mixed = std::any_of(a.begin(), a.end(), [](const lane_column& e) { return e.is_real(); }) ||
+                     std::any_of(b.begin(), b.end(), [](const lane_column& e) { return e.is_real(); });
+  Eigen::ArrayXd const zeros = mixed ? Eigen::ArrayXd::Zero(a[0].size()) : Eigen::ArrayXd();
   auto [re, im] = complexify_parts(components, real_parts(a), imaginary_parts(a, zeros), real_parts(b),
                                    imaginary_parts(b, zeros), mode);
   return as_quat4(std::move(re), std::move(im));

@@ -57,7 +57,7 @@ class numeric_backend {
   // The built-ins (core/lang/builtins.inc), lane by lane, with the arguments lang::computes gives them.
   element cconj(const element& a, bool) const { return conjugate(a); }
   element real(const element& a, bool) const { return element(a.re()); }
-  element imag(const element& a, bool) const { return element(a.is_real() ? Eigen::ArrayXd::Zero(lanes_) : a.im()); }
+  element imag(const element& a, bool) const { return element(a.im_or_zero()); }
   element abs(const element& a, bool) const;
   /// Real kind: a negative lane is a domain error.
   element sqrt(const element& a, bool complex) const;

@@ -79,7 +79,9 @@ def compare(binary, suites, timeout=60, limit=SYMPY_LIMIT, first=None):
     run = subprocess.run([binary, "run", *suites, "--trials", "0", "--timeout", str(timeout), "--format", "json"],
                          capture_output=True, text=True)
     ours = {f'{r["suite"]}.{r["name"]}': r for r in json.loads(run.stdout)["results"]}
-    listed = subprocess.run([binary, "list", *suites, "--format", "json", "--expand"], capture_output=True, text=True)
+    # --timeout bounds the whole listing: the 386 expansions of dual_bench.py take about 14 s, past the default 10.
+    listed = subprocess.run([binary, "list", *suites, "--format", "json", "--expand", "--timeout", "3600"],
+                            capture_output=True, text=True, check=True)
     rows = []
     for entry in json.loads(listed.stdout)["identities"]:
         name = f'{entry["suite"]}.{entry["name"]}'

@@ -107,13 +107,16 @@ endif()
 # run --last-failed and its cache.
 add_test(NAME "mathc-verify: run --last-failed decides what failed last time"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/last_failed.sh $<TARGET_FILE:mathc-verify>)
-# The .deb packages from cpack, checked by lintian, and a numeric-only build that needs Eigen alone (a build of its own: not again under the
-# sanitizers).
+# The .deb packages from cpack, checked by lintian, and a numeric-only build that needs Eigen alone (builds of their
+# own: not again under the sanitizers).
 if(MATHC_INSTALL AND NOT MATHC_SANITIZE)
-  add_test(NAME "mathc-verify: cpack makes a .deb; a numeric-only build needs Eigen alone"
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+  add_test(NAME "mathc-verify: cpack makes a .deb"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} deb)
   # cpack first brings the build up to date (its preinstall step): not while other tests run the program.
-  set_tests_properties("mathc-verify: cpack makes a .deb; a numeric-only build needs Eigen alone" PROPERTIES RUN_SERIAL TRUE)
+  set_tests_properties("mathc-verify: cpack makes a .deb" PROPERTIES RUN_SERIAL TRUE)
+  # In a tree of its own, beside the other tests (a PROCESSORS 2 would make it wait for every other test to end).
+  add_test(NAME "mathc-verify: a numeric-only build needs Eigen alone"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} numeric)
 endif()
 
 # The REPL at a real terminal, a tmux pane (Debian: tmux); piped, through mathc_cli_test below.

@@ -1,21 +1,24 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-2.0-or-later
-# tests/cli/package.sh SOURCE BUILD: the two other ways the project ships.
-#  - cpack in BUILD makes the .deb packages of cmake/debian.cmake: mathc-verify (the program, stripped, its man
+# tests/cli/package.sh SOURCE BUILD deb|numeric: the two other ways the project ships, one a test (the .deb needs
+# BUILD to itself; the numeric-only build is a tree of its own, and runs beside other tests).
+#  - deb: cpack in BUILD makes the .deb packages of cmake/debian.cmake: mathc-verify (the program, stripped, its man
 #    page, completions, suites and variants, docs and examples, a copyright file; its dependencies the Debian
 #    packages of the libraries it links), mathc-verify-dev and mathc-verify-dbgsym; lintian, where installed,
 #    reports no error on them;
-#  - a numeric-only build (-DMATHC_NUMERIC_ONLY=ON) configures without GiNaC or CLN, installs mathc::core whose
+#  - numeric: a numeric-only build (-DMATHC_NUMERIC_ONLY=ON) configures without GiNaC or CLN, installs mathc::core whose
 #    package needs only Eigen, and a program built on it with find_package(mathc) runs.
 set -euo pipefail
 source=$(cd "$1" && pwd)
 build=$(cd "$2" && pwd)
+part=$3
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail() { echo "FAILED: $*"; exit 1; }
 source "$source/tests/cmake/core_consumer/check_core_consumer.sh"
 
-if command -v dpkg-shlibdeps >/dev/null; then
+if [ "$part" = deb ]; then
+  command -v dpkg-shlibdeps >/dev/null || { echo "skipped: no dpkg-shlibdeps (Debian: dpkg-dev)"; exit 0; }
   (cd "$work" && cpack --config "$build/CPackConfig.cmake" -B "$work/deb" >"$work/cpack.log" 2>&1) ||
     fail "cpack: $(tail -20 "$work/cpack.log")"
   # The -dbgsym package is a .ddeb, as Debian names them.
@@ -66,7 +69,10 @@ if command -v dpkg-shlibdeps >/dev/null; then
     if grep '^E: ' "$work/lintian.txt"; then fail "lintian reports errors (above); all it said: $(cat "$work/lintian.txt")"; fi
     echo "lintian: $(grep -c '^W: ' "$work/lintian.txt") warnings, no error"
   fi
+  echo "packaged: the program, -dev and -dbgsym packages"
+  exit 0
 fi
+[ "$part" = numeric ] || fail "usage: package.sh SOURCE BUILD deb|numeric"
 
 cmake -S "$source" -B "$work/numeric" -DMATHC_NUMERIC_ONLY=ON -DMATHC_BUILD_TESTS=OFF >"$work/configure.log" 2>&1 ||
   fail "the numeric-only configure: $(tail -20 "$work/configure.log")"
@@ -74,4 +80,4 @@ cmake --build "$work/numeric" -j2 >"$work/build.log" 2>&1 || fail "the numeric-o
 cmake --install "$work/numeric" --prefix "$work/prefix" >/dev/null
 [ ! -e "$work/prefix/bin/mathc-verify" ] || fail "a numeric-only build installed the program"
 check_core_consumer "$source" "$work" "$work/prefix"
-echo "packaged: the program, -dev and -dbgsym packages, and a numeric-only build that needs Eigen alone"
+echo "built: a numeric-only build that needs Eigen alone"
