@@ -208,6 +208,17 @@ class prover {
     return polynomial;
   }
 
+  /// A residual part as a person reads it: over one denominator, which print_fraction finds by GiNaC's normal().
+  /// That has no limit, and with roots in a large part it took longer than the proof (57,548 nodes with nested
+  /// unitV: 25 s, tests/fuzz/engine-findings/residual_normal_slow), so a large part is printed as it stands.
+  std::string residual_text(const ex& shown) const {
+    constexpr std::size_t largest_normalized = 5000;  // nodes
+    std::size_t nodes = 0;
+    for (auto it = shown.preorder_begin(); it != shown.preorder_end() && nodes <= largest_normalized; ++it) ++nodes;
+    if (nodes <= largest_normalized) return sym::print_fraction(shown, inputs_);
+    return sym::print(shown, sym::print_style::text, inputs_);
+  }
+
   /// A constant part, decided by certified arithmetic (symbolic/certified.hpp), not by the methods for polynomials
   /// and roots, which would take its roots for unknowns of unknown sign. False when that is undecided.
   bool take_constant(std::size_t k, const ex& re, const ex& im, const std::string& label) {
@@ -259,8 +270,8 @@ class prover {
       if (!n_im.is_zero()) numerators_.push_back(n_im);
       if (n_re.is_zero() && n_im.is_zero()) continue;
       std::string text = label;
-      if (!n_re.is_zero()) text += sym::print_fraction(shown_re, inputs_);
-      if (!n_im.is_zero()) text += (n_re.is_zero() ? "" : " + ") + std::string("i*(") + sym::print_fraction(shown_, inputs_) + ")";
+      if (!n_re.is_zero()) text += residual_text(shown_re);
+      if (!n_im.is_zero()) text += (n_re.is_zero() ? "" : " + ") + std::string("i*(") + residual_text(shown_) + ")";
       out_.residual.push_back(text);
     }
     return true;
