@@ -209,8 +209,9 @@ class prover {
   }
 
   /// A residual part as a person reads it: over one denominator, which print_fraction finds by GiNaC's normal().
-  /// That has no limit, and with roots in a large part it took longer than the proof (57,548 nodes with nested
-  /// unitV: 25 s, tests/fuzz/engine-findings/residual_normal_slow), so a large part is printed as it stands.
+  /// That has no limit, and with roots in a large part it took as long as the proof (57,548 nodes with nested
+  /// unitV: 12 s of 25 s, tests/fuzz/engine-findings/case_split_factor_slow), so a large part is printed as it
+  /// stands.
   std::string residual_text(const ex& shown) const {
     constexpr std::size_t largest_normalized = 5000;  // nodes
     std::size_t nodes = 0;
