@@ -360,9 +360,9 @@ std::vector<point_check> classify(const sides<numeric_backend>& s, double tolera
 /// Each trial of `batch` checked, the batch at once, a trial where the identity is undefined marked as such
 /// (numeric_backend::mark_undefined). A batch with another error is split into single trials, each evaluated as
 /// it would be alone: what it throws is the identity's error, or its trial's domain error.
-/// `backend` has `count` lanes, and is kept from batch to batch for the constants it keeps.
-std::vector<point_check> check_batch(numeric_backend& backend, const identity& id, const lanes& batch,
-                                     Eigen::Index count) {
+/// A trial a lane of `backend`, which is kept from batch to batch for the constants it keeps.
+std::vector<point_check> check_batch(numeric_backend& backend, const identity& id, const lanes& batch) {
+  Eigen::Index const count = backend.lanes();
   double const tolerance = id.given_lhs ? given_tolerance : trial_tolerance;
   try {
     backend.mark_undefined(true);
@@ -408,8 +408,8 @@ std::vector<point_check> check_points(const identity& id, const std::vector<poin
     std::size_t const n = std::min<std::size_t>(batch_lanes, points.size() - first);
     auto const from = points.begin() + static_cast<std::ptrdiff_t>(first);
     numeric_backend backend(static_cast<Eigen::Index>(n));
-    std::vector<point_check> const c = check_batch(
-        backend, id, lanes_of(inputs, {from, from + static_cast<std::ptrdiff_t>(n)}), static_cast<Eigen::Index>(n));
+    std::vector<point_check> const c =
+        check_batch(backend, id, lanes_of(inputs, {from, from + static_cast<std::ptrdiff_t>(n)}));
     out.insert(out.end(), c.begin(), c.end());
   }
   return out;
@@ -496,7 +496,7 @@ trial_outcome run_trials(const identity& id, std::size_t count, std::uint64_t se
     done += n;
     if (drawn == 0) continue;
     if (!backend || backend->lanes() != drawn) backend.emplace(drawn);
-    std::vector<point_check> const checks = check_batch(*backend, id, batch, drawn);
+    std::vector<point_check> const checks = check_batch(*backend, id, batch);
     for (Eigen::Index t = 0; t < drawn; ++t) {
       const point_check& c = checks[static_cast<std::size_t>(t)];
       if (c.outcome == check::undefined) {

@@ -14,6 +14,7 @@
 #include "proofs/prove/variety.hpp"
 #include "symbolic/certified.hpp"
 #include "symbolic/print.hpp"
+#include "symbolic/size.hpp"
 #include "symbolic/symbolic_backend.hpp"
 
 #include <ginac/ginac.h>
@@ -214,9 +215,7 @@ class prover {
   /// stands.
   std::string residual_text(const ex& shown) const {
     constexpr std::size_t largest_normalized = 5000;  // nodes
-    std::size_t nodes = 0;
-    for (auto it = shown.preorder_begin(); it != shown.preorder_end() && nodes <= largest_normalized; ++it) ++nodes;
-    if (nodes <= largest_normalized) return sym::print_fraction(shown, inputs_);
+    if (sym::nodes_up_to(shown, largest_normalized) <= largest_normalized) return sym::print_fraction(shown, inputs_);
     return sym::print(shown, sym::print_style::text, inputs_);
   }
 

@@ -7,6 +7,7 @@
 #include "proofs/prove/polynomial.hpp"
 #include "symbolic/print.hpp"
 #include "symbolic/residual.hpp"
+#include "symbolic/size.hpp"
 
 #include <algorithm>
 #include <ginac/hash_map.h>
@@ -260,13 +261,6 @@ namespace {
 /// The size past which point_on() does not normal() a substituted condition: 50,000 nodes, about 0.15 s.
 constexpr std::size_t max_normal_nodes = 50000;
 
-/// The number of nodes of `e`, counted only as far as n + 1.
-std::size_t nodes_of(const ex& e, std::size_t n) {
-  std::size_t count = 0;
-  for (auto it = e.preorder_begin(); it != e.preorder_end() && count <= n; ++it) ++count;
-  return count;
-}
-
 /// numer(normal(e)), remembered for the last few `e`: samples_on() tries many points of one condition, and each
 /// attempt that makes the same choice of symbols substitutes the same solutions again (one condition of the fuzzer
 /// took 120 normal()s, 9 s, for 15 distinct results).
@@ -303,7 +297,7 @@ std::optional<GiNaC::exmap> point_on(const std::vector<ex>& conditions, const st
     // its size (98,000 nodes took 0.3 s, and a condition of three such choices 9 s in all), and another
     // attempt chooses again.
     if (!e.info(GiNaC::info_flags::rational_polynomial)) {
-      std::size_t const size = nodes_of(e, max_normal_nodes);
+      std::size_t const size = sym::nodes_up_to(e, max_normal_nodes);
       if (size > max_normal_nodes) return std::nullopt;
       if (budget) {
         if (*budget < size) {

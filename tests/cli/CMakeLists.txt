@@ -88,6 +88,7 @@ foreach(case aborts options signals limits numerics reproducible static)
   add_test(NAME "mathc-verify: hardening: ${case}"
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hardening.sh $<TARGET_FILE:mathc-verify> ${case} ${memory_limit})
 endforeach()
+set_tests_properties("mathc-verify: hardening: limits" PROPERTIES COST 27)  # seconds: started among the first
 
 # What a suite, baseline, cache or output someone else prepared can make the binary do (security.sh).
 foreach(case writes reads baselines output reports)
@@ -112,11 +113,14 @@ add_test(NAME "mathc-verify: run --last-failed decides what failed last time"
 if(MATHC_INSTALL AND NOT MATHC_SANITIZE)
   add_test(NAME "mathc-verify: cpack makes a .deb"
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} deb)
-  # cpack first brings the build up to date (its preinstall step): not while other tests run the program.
-  set_tests_properties("mathc-verify: cpack makes a .deb" PROPERTIES RUN_SERIAL TRUE)
   # In a tree of its own, beside the other tests (a PROCESSORS 2 would make it wait for every other test to end).
   add_test(NAME "mathc-verify: a numeric-only build needs Eigen alone"
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} numeric)
+  # cpack's first step brings the build up to date, which in the built tree that CTest runs on checks and makes
+  # nothing (1.7 s), so it runs beside the other tests. COST: the two take a minute each, and start first, so
+  # that neither is left to run alone at the end.
+  set_tests_properties("mathc-verify: cpack makes a .deb" PROPERTIES COST 65)
+  set_tests_properties("mathc-verify: a numeric-only build needs Eigen alone" PROPERTIES COST 56)
 endif()
 
 # The REPL at a real terminal, a tmux pane (Debian: tmux); piped, through mathc_cli_test below.

@@ -12,3 +12,6 @@ add_test(NAME "second opinion: SymPy agrees with every verdict of proofs/suites/
          COMMAND ${MATHC_PYTHON3} ${script} $<TARGET_FILE:mathc-verify> ${suites})
 add_test(NAME "second opinion: SymPy catches every verdict of proofs/suites/ flipped"
          COMMAND ${MATHC_PYTHON3} ${script} --flip $<TARGET_FILE:mathc-verify> ${suites})
+# COST, in seconds: among the longest tests, so they start first.
+set_tests_properties("second opinion: SymPy agrees with every verdict of proofs/suites/" PROPERTIES COST 48)
+set_tests_properties("second opinion: SymPy catches every verdict of proofs/suites/ flipped" PROPERTIES COST 31)

@@ -11,4 +11,5 @@ add_test(NAME redteam.truth COMMAND ${MATHC_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}
 set_tests_properties(redteam.truth PROPERTIES LABELS redteam TIMEOUT 600)
 add_test(NAME redteam.verdicts
          COMMAND ${MATHC_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/redteam.py $<TARGET_FILE:mathc-verify> -j 2)
-set_tests_properties(redteam.verdicts PROPERTIES LABELS redteam TIMEOUT 3600)
+# COST: the longest test (22 s, 99 s under the sanitizers) starts first, so that it ends with the rest, not after.
+set_tests_properties(redteam.verdicts PROPERTIES LABELS redteam TIMEOUT 3600 COST 100)
