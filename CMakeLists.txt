@@ -34,8 +34,9 @@ if(MATHC_MASTER_PROJECT AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYP
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type." FORCE)
 endif()
 # RelWithDebInfo's debug information without GCC's tracking of variables' locations and its statement
-# frontiers: the line tables, types, functions and so backtraces stay, and what costs is gone (.ci/main's
-# build: 221 s, 185 s with these; without -g at all, two thirds of that gain). A Debug build has it all.
+# frontiers: the line tables, types, functions and so backtraces stay, and most of what -g costs is gone
+# (proofs/prove/prove.cpp: 10.3 s with them, 8.3 s without, 7.2 s with no -g; .ci/main's build 221 s, 185 s).
+# A Debug build has it all.
 set(lean_debug -fno-var-tracking -gno-statement-frontiers)
 add_compile_options("$<$<AND:$<CONFIG:RelWithDebInfo>,$<COMPILE_LANG_AND_ID:CXX,GNU>>:${lean_debug}>"
                     "$<$<AND:$<CONFIG:RelWithDebInfo>,$<COMPILE_LANG_AND_ID:C,GNU>>:${lean_debug}>")

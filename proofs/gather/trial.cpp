@@ -360,7 +360,7 @@ std::vector<point_check> classify(const sides<numeric_backend>& s, double tolera
 /// Each trial of `batch` checked, the batch at once, a trial where the identity is undefined marked as such
 /// (numeric_backend::mark_undefined). A batch with another error is split into single trials, each evaluated as
 /// it would be alone: what it throws is the identity's error, or its trial's domain error.
-/// A trial a lane of `backend`, which is kept from batch to batch for the constants it keeps.
+/// Each lane of `backend` is one trial; the backend is kept from batch to batch for the constants it keeps.
 std::vector<point_check> check_batch(numeric_backend& backend, const identity& id, const lanes& batch) {
   Eigen::Index const count = backend.lanes();
   double const tolerance = id.given_lhs ? given_tolerance : trial_tolerance;
