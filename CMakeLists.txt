@@ -37,9 +37,8 @@ endif()
 # frontiers: the line tables, types, functions and so backtraces stay, and most of what -g costs is gone
 # (proofs/prove/prove.cpp: 10.3 s with them, 8.3 s without, 7.2 s with no -g; .ci/main's build 221 s, 185 s).
 # A Debug build has it all.
-set(lean_debug -fno-var-tracking -gno-statement-frontiers)
-add_compile_options("$<$<AND:$<CONFIG:RelWithDebInfo>,$<COMPILE_LANG_AND_ID:CXX,GNU>>:${lean_debug}>"
-                    "$<$<AND:$<CONFIG:RelWithDebInfo>,$<COMPILE_LANG_AND_ID:C,GNU>>:${lean_debug}>")
+set(gnu_source "$<OR:$<COMPILE_LANG_AND_ID:CXX,GNU>,$<COMPILE_LANG_AND_ID:C,GNU>>")
+add_compile_options("$<$<AND:$<CONFIG:RelWithDebInfo>,${gnu_source}>:-fno-var-tracking;-gno-statement-frontiers>")
 
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-2.0-or-later
-# tests/cli/package.sh SOURCE BUILD deb|numeric: the two other ways the project ships, one a test (the .deb needs
-# BUILD to itself; the numeric-only build is a tree of its own, and runs beside other tests).
+# tests/cli/package.sh SOURCE BUILD deb|numeric: the two other ways the project ships, one a test. The .deb is
+# made from BUILD as CTest left it, built (cpack's first step then makes nothing); the numeric-only build is a
+# tree of its own. Both run beside other tests.
 #  - deb: cpack in BUILD makes the .deb packages of cmake/debian.cmake: mathc-verify (the program, stripped, its man
 #    page, completions, suites and variants, docs and examples, a copyright file; its dependencies the Debian
 #    packages of the libraries it links), mathc-verify-dev and mathc-verify-dbgsym; lintian, where installed,
