@@ -99,11 +99,20 @@ function(mathc_setup_target target)
     set(sanitizers -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all)
     target_compile_options(${target} PRIVATE ${sanitizers} -fno-omit-frame-pointer)
     target_link_options(${target} PUBLIC ${sanitizers})
+    get_target_property(type ${target} TYPE)
+    if(type STREQUAL "EXECUTABLE")
+      target_link_libraries(${target} PRIVATE mathc_lsan_static_init)
+    endif()
   endif()
   if(MATHC_FUZZ)
     target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
   endif()
 endfunction()
+
+if(MATHC_SANITIZE)
+  # What the shared libraries allocate before main is not a leak of ours (tests/sanitize/static_init.cpp).
+  add_library(mathc_lsan_static_init OBJECT tests/sanitize/static_init.cpp)
+endif()
 
 # Two install components, a package each: `program` (the default: the program, its data, docs, man page,
 # completions and adapters) and `dev` (headers, libraries, the CMake package, the .pc files).

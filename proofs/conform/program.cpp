@@ -164,14 +164,7 @@ class program final : public implementation {
   }
 
   nlohmann::json ask(const nlohmann::ordered_json& message) {
-    std::string const line = message.dump() + "\n";
-    for (std::size_t sent = 0; sent < line.size();) {
-      ssize_t const n = ::write(in_, line.data() + sent, line.size() - sent);
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) throw error("the program " + command_ + " stopped reading its input (it exited?)");
-      sent += static_cast<std::size_t>(n);
-    }
-    std::string const reply = read_line();
+    std::string const reply = read_line(send(message.dump() + "\n"));
     try {
       return nlohmann::json::parse(with_non_finite_quoted(reply));
     } catch (const nlohmann::json::exception&) {
@@ -179,7 +172,21 @@ class program final : public implementation {
     }
   }
 
-  std::string read_line() {
+  /// Writes LINE to the program's input; false when it has closed its input (EPIPE). That alone is no error: a
+  /// program may answer, then exit, before the request is written (`echo '{"operators": []}'`). Its answer is
+  /// still read, and only a missing answer is reported.
+  bool send(const std::string& line) {
+    for (std::size_t sent = 0; sent < line.size();) {
+      ssize_t const n = ::write(in_, line.data() + sent, line.size() - sent);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) return false;
+      sent += static_cast<std::size_t>(n);
+    }
+    return true;
+  }
+
+  /// The program's next line, within the timeout. SENT: whether the request it answers was written.
+  std::string read_line(bool sent) {
     auto const until = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_);
     for (;;) {
       std::size_t const end = buffer_.find('\n');
@@ -191,7 +198,8 @@ class program final : public implementation {
       if (buffer_.size() > max_line) throw error("the program " + command_ + " wrote a line over 1 MiB");
       auto const left = std::chrono::duration_cast<std::chrono::milliseconds>(until - std::chrono::steady_clock::now());
       if (left.count() <= 0)
-        throw error("the program " + command_ + " did not answer within " + seconds(timeout_) + " s");
+        throw error("the program " + command_ + (sent ? "" : " stopped reading its input and") +
+                    " did not answer within " + seconds(timeout_) + " s");
       pollfd p{out_, POLLIN, 0};
       int const ready = ::poll(&p, 1, static_cast<int>(left.count()));
       if (ready < 0 && errno == EINTR) continue;

@@ -173,6 +173,11 @@ TEST_CASE("a program that breaks the protocol is an error, never a verdict or a 
   CHECK_THROWS_WITH(cf::start_program("echo '{\"operators\": [\"nope\"]}'", 5),
                     Catch::Contains("names an operator conform does not know"));
   CHECK_THROWS_WITH(cf::start_program("true", 5), Catch::Contains("exited before it answered"));
+  // A program that closes its input, answers and exits: what it wrote is its answer, whether the request was
+  // written before it closed its input or found it closed (EPIPE).
+  auto const closed = cf::start_program("exec 0<&-; echo '{\"operators\": [\"hamilton\"]}'", 5);
+  CHECK(closed->provides(cf::op::hamilton));
+  CHECK_THROWS_WITH(closed->evaluate({c}), Catch::Contains("exited before it answered"));
 }
 
 TEST_CASE("the shrinker keeps the smallest value that still fails", "[conform]") {
