@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: GPL-2.0-or-later
 # cmake/debian.cmake: `cpack` in the build folder makes three .deb files, as Debian splits a program:
 #   mathc-verify         the program, its suites, docs and examples, man page, completions and adapters
-#   mathc-verify-dev     the headers, static libraries, CMake package and .pc files, for a program of your own
+#   mathc-verify-dev     the headers, static libraries (without debug information), CMake package and .pc files,
+#                        for a program of your own
 #   mathc-verify-dbgsym  the program's debug symbols, /usr/lib/debug/.build-id/*.debug (the program is stripped)
 # The program's dependencies are the Debian packages of the shared libraries it links (dpkg-shlibdeps, from
 # dpkg-dev). tests/cli/package.sh builds them and holds them against lintian.
@@ -36,6 +37,9 @@ set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 # The program stripped, its symbols kept in a -dbgsym package (a .ddeb) by build id: CPackDeb strips what it
 # extracts the symbols from, so CPACK_STRIP_FILES stays off.
 set(CPACK_DEBIAN_DEBUGINFO_PACKAGE ON)
+# The static libraries of the -dev package without their debug information, as Debian ships them.
+set(CPACK_MATHC_STRIP "${CMAKE_STRIP}")
+set(CPACK_PRE_BUILD_SCRIPTS ${PROJECT_SOURCE_DIR}/cmake/debian_static.cmake)
 # CPackDeb's -dbgsym package lacks what Debian requires of every package; mended after packaging.
 set(CPACK_POST_BUILD_SCRIPTS ${PROJECT_SOURCE_DIR}/cmake/debian_dbgsym.cmake)
 

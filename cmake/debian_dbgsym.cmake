@@ -25,7 +25,10 @@ foreach(ddeb IN LISTS ddebs)
   if(failed)
     message(FATAL_ERROR "md5sum over ${root} failed")
   endif()
-  execute_process(COMMAND dpkg-deb --root-owner-group -b "${root}" "${ddeb}" OUTPUT_QUIET RESULT_VARIABLE failed)
+  # xz at its fastest preset: 69 MB of symbols in 1.7 s and 17 MB, where dpkg-deb's default (xz -6) took 12 s
+  # for 14.6 MB, the longest step of cpack.
+  execute_process(COMMAND dpkg-deb --root-owner-group -Zxz -z1 -b "${root}" "${ddeb}" OUTPUT_QUIET
+                  RESULT_VARIABLE failed)
   if(failed)
     message(FATAL_ERROR "dpkg-deb -b ${root} failed")
   endif()

@@ -9,9 +9,10 @@ function(mathc_add_test name prefix)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE Catch2::Catch2WithMain ${ARG_LIBRARIES})
   mathc_setup_target(${name})
-  # The tests' own code at -O1: what they exercise is the libraries, built at -O2, and their files (Catch2's
-  # cases, each a long function of assertions) compile in a fifth less time (report_test.cpp: 14.1 s, 10.8 s).
-  target_compile_options(${name} PRIVATE $<$<CONFIG:RelWithDebInfo>:-O1>)
+  # The tests' own code optimised less than the libraries it exercises: their files (Catch2's cases, each a long
+  # function of assertions) compile in a fifth less time at -O1 than at -O2 (report_test.cpp: 14.1 s, 10.8 s).
+  # A Debug build (the sanitizer tree's libraries are at -O1) has them at -O0: half the time under the sanitizers.
+  target_compile_options(${name} PRIVATE $<$<CONFIG:RelWithDebInfo>:-O1> $<$<CONFIG:Debug>:-O0>)
   # GiNaC's header only where GiNaC is linked: it has static initialisers.
   if(ARG_LIBRARIES STREQUAL "mathc::core")
     mathc_precompile(${name} <catch2/catch.hpp> <Eigen/Core>)

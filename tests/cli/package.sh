@@ -53,6 +53,13 @@ if [ "$part" = deb ]; then
               ./usr/lib/libmathc_proofs.a ./usr/share/doc/mathc-verify-dev/copyright; do
     [[ $dev_contents == *"$path"* ]] || fail "the mathc-verify-dev package has no $path"
   done
+  # Its static libraries without debug information, as Debian ships them; their symbols kept, for linking.
+  dpkg-deb -x "$dev" "$work/dev"
+  for archive in "$work"/dev/usr/lib/libmathc_*.a; do
+    sections=$(readelf -S "$archive") symbols=$(nm "$archive")
+    [[ $sections != *.debug_info* ]] || fail "${archive##*/} in the -dev package has debug information"
+    [[ $symbols == *" T "* ]] || fail "${archive##*/} in the -dev package has no symbols"
+  done
   [[ $(dpkg-deb -c "$dbgsym") =~ \./usr/lib/debug/\.build-id/[0-9a-f]{2}/[0-9a-f]+\.debug ]] ||
     fail "the dbgsym package has no .build-id/*.debug: $(dpkg-deb -c "$dbgsym")"
   # Every suite and variant, as install.sh checks an install.
