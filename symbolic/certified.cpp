@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <deque>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -308,6 +309,28 @@ std::optional<int> exact_sign(const ex& x) {
 /// The first precision tried: enough for most constants that are not 0 to show their sign at once.
 slong const first_precision = 128;
 
+/// The answers already found in this thread, by constant. The same constant comes back at every exact point of
+/// a proof (an index, an exponent, a coefficient), and deciding it again cost as much each time: Calcium factors
+/// the integers under a root (U((sqrt(1e300 + 1) - 1e150)*2e150): 85 ms, 89 times before its timeout). An
+/// answer is a function of the constant alone, so a remembered one is the same answer. Emptied when full.
+template <class Answer>
+class remembered {
+ public:
+  template <class Decide>
+  Answer operator()(const ex& x, Decide decide) {
+    auto const found = answers_.find(x);
+    if (found != answers_.end()) return found->second;
+    Answer const answer = decide();
+    if (answers_.size() >= capacity) answers_.clear();
+    answers_.emplace(x, answer);
+    return answer;
+  }
+
+ private:
+  static constexpr std::size_t capacity = 4096;
+  std::map<ex, Answer, GiNaC::ex_is_less> answers_;
+};
+
 }  // namespace
 
 bool is_constant(const GiNaC::ex& x) { return !has_symbol(x); }
@@ -315,17 +338,20 @@ bool is_constant(const GiNaC::ex& x) { return !has_symbol(x); }
 std::optional<int> sign_of(const GiNaC::ex& x) {
   if (const GiNaC::numeric* q = rational(x)) return q->is_zero() ? 0 : q->is_negative() ? -1 : 1;
   if (GiNaC::is_a<GiNaC::numeric>(x) || has_symbol(x)) return std::nullopt;
-  reading how;
-  if (std::optional<int> const s = ball_sign(x, first_precision, how)) return s;
-  if (how == reading::imprecise) {
-    // A ball around 0 at 128 bits: most often the constant is 0, which only the exact reading shows.
-    if (std::optional<bool> const zero = exact_is_zero(x)) {
-      if (*zero) return 0;
+  thread_local remembered<std::optional<int>> signs;
+  return signs(x, [&]() -> std::optional<int> {
+    reading how;
+    if (std::optional<int> const s = ball_sign(x, first_precision, how)) return s;
+    if (how == reading::imprecise) {
+      // A ball around 0 at 128 bits: most often the constant is 0, which only the exact reading shows.
+      if (std::optional<bool> const zero = exact_is_zero(x)) {
+        if (*zero) return 0;
+      }
+      return ball_sign_rising(x, 2 * first_precision, how);
     }
-    return ball_sign_rising(x, 2 * first_precision, how);
-  }
-  if (how == reading::not_real) return exact_sign(x);
-  return std::nullopt;
+    if (how == reading::not_real) return exact_sign(x);
+    return std::nullopt;
+  });
 }
 
 std::optional<bool> is_zero_constant(const GiNaC::ex& x) {
@@ -335,13 +361,16 @@ std::optional<bool> is_zero_constant(const GiNaC::ex& x) {
     return std::nullopt;
   }
   if (has_symbol(x)) return std::nullopt;
-  reading how;
-  if (std::optional<int> const s = ball_sign(x, first_precision, how)) return *s == 0;
-  if (std::optional<bool> const zero = exact_is_zero(x)) return zero;
-  if (how == reading::imprecise) {
-    if (std::optional<int> const s = ball_sign_rising(x, 2 * first_precision, how)) return *s == 0;
-  }
-  return std::nullopt;
+  thread_local remembered<std::optional<bool>> zeros;
+  return zeros(x, [&]() -> std::optional<bool> {
+    reading how;
+    if (std::optional<int> const s = ball_sign(x, first_precision, how)) return *s == 0;
+    if (std::optional<bool> const zero = exact_is_zero(x)) return zero;
+    if (how == reading::imprecise) {
+      if (std::optional<int> const s = ball_sign_rising(x, 2 * first_precision, how)) return *s == 0;
+    }
+    return std::nullopt;
+  });
 }
 
 namespace {
@@ -391,11 +420,11 @@ GiNaC::ex without_zero_coefficients(const GiNaC::ex& p) {
   return out.expand();
 }
 
-integer_decision decide_integer(const GiNaC::ex& x) {
+namespace {
+
+/// decide_integer of a constant that is not a number: balls at rising precision, then Calcium.
+integer_decision decide_integer_by_balls(const GiNaC::ex& x) {
   using kind = integer_decision::kind;
-  if (const GiNaC::numeric* q = rational(x)) return q->is_integer() ? integer_decision{kind::integer, *q}
-                                                                     : integer_decision{kind::not_integer, 0};
-  if (GiNaC::is_a<GiNaC::numeric>(x) || has_symbol(x)) return {};
   for (slong prec = first_precision; prec <= max_precision_bits; prec *= 2) {
     ball b;
     reading const r = to_ball(b.get(), x, prec);
@@ -425,6 +454,17 @@ integer_decision decide_integer(const GiNaC::ex& x) {
     return *zero ? integer_decision{kind::integer, candidate} : integer_decision{kind::not_integer, 0};
   }
   return {};
+}
+
+}  // namespace
+
+integer_decision decide_integer(const GiNaC::ex& x) {
+  using kind = integer_decision::kind;
+  if (const GiNaC::numeric* q = rational(x)) return q->is_integer() ? integer_decision{kind::integer, *q}
+                                                                     : integer_decision{kind::not_integer, 0};
+  if (GiNaC::is_a<GiNaC::numeric>(x) || has_symbol(x)) return {};
+  thread_local remembered<integer_decision> integers;
+  return integers(x, [&] { return decide_integer_by_balls(x); });
 }
 
 namespace {

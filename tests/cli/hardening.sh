@@ -252,6 +252,10 @@ numerics)
   check 2 "<eval>:1:1: error: overflow" "$bin" eval '2^100000'
   check 2 "<eval>:1:1: error: number below the range of double, so it would be 0 '1e-400'" "$bin" eval '1e-400'
   check 0 "^ans = 1e-310$" "$bin" eval '1e-310'
+  # An index of 1 - 2.5e-301, 1 in doubles, whose root Calcium reads in 85 ms: read once and refused, within the
+  # timeout. Every trial read it again until the timeout ended them, and "timed out" was the error.
+  check 1 "an index must be an integer constant: .* is not an integer \(about 1.00000\)" \
+    "$bin" prove 'U((sqrt(1e300 + 1) - 1e150)*2e150) == U(1)' --vars 'U : quat'
   refute "nan|inf" "$bin" eval '[1 2 3 4]*(1e308*10)'
   # `matrix` takes only what is linear in --wrt, checked by structure (a polynomial of degree 1, 0 at V = 0): abs(W)
   # is sqrt(W0^2), whose derivative is constant wherever W0 != 0, and was once printed as a matrix.

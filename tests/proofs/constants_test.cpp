@@ -68,6 +68,11 @@ TEST_CASE("an index is an integer exactly, or a located error", "[proofs][consta
   REQUIRE(near.diagnostic);
   CHECK(near.diagnostic->where().line == 3);
   CHECK(near.diagnostic->where().column == 13);  // after `holds it: U(`
+  // 1 - 2.5e-301, 0 in doubles, whose root Calcium reads in 85 ms (hardening.sh's numerics hold the program to
+  // reading it once: it read it at each trial until the timeout, and "timed out" was its error).
+  result const far = decide_one("U : quat", "U((sqrt(1e300 + 1) - 1e150)*2e150) == U(1)");
+  CHECK(far.got == verdict::error);
+  CHECK(evaluation_failed(far, "is not an integer (about 1.00000)"));
 }
 
 TEST_CASE("a degree bound follows the exact value of an exponent", "[proofs][constants]") {

@@ -75,6 +75,25 @@ TEST_CASE("decide_integer: an index is an integer exactly or not at all", "[symb
   CHECK(sym::decide_integer(GiNaC::Euler).what == kind::undecided);
 }
 
+TEST_CASE("decisions remembered: each constant keeps its own answer, asked again and among others", "[symbolic][certified]") {
+  using kind = sym::integer_decision::kind;
+  // Constants alike in shape and close in value, each asked three times over, interleaved: an answer remembered
+  // for the wrong constant (a hash, a rounded value as the key) shows as a wrong sign, zero or integer.
+  ex const zero = sqrt(ex(8)) / 2 - sqrt(two), above = zero + pow(ex(10), -400), below = zero - pow(ex(10), -400);
+  ex const near_one = (sqrt(pow(ex(10), 300) + 1) - pow(ex(10), 150)) * 2 * pow(ex(10), 150);  // 1 - 2.5e-301
+  ex const four = sqrt(two) * sqrt(ex(8));
+  for (int round = 0; round < 3; ++round) {
+    CHECK(sym::sign_of(zero) == 0);
+    CHECK(sym::sign_of(above) == 1);
+    CHECK(sym::sign_of(below) == -1);
+    CHECK(sym::is_zero_constant(zero) == true);
+    CHECK(sym::is_zero_constant(above) == false);
+    CHECK(sym::decide_integer(near_one).what == kind::not_integer);
+    CHECK(sym::decide_integer(four).value == 4);
+    CHECK(sym::decide_integer(four + pow(ex(10), -400)).what == kind::not_integer);
+  }
+}
+
 TEST_CASE("to_double and approximate: from a ball, never from evalf()", "[symbolic][certified]") {
   REQUIRE(sym::to_double(big_power));
   CHECK(*sym::to_double(big_power) == Approx(4.1132503787829275).epsilon(1e-15));
