@@ -24,10 +24,10 @@ expect() {
   local sizes
   sizes=$(printf '%s\n' "$output" | sed -n 's/^Direct leak of \([0-9]*\) byte.*/\1/p' | sort -u | tr '\n' ' ')
   if [ "$size" = none ]; then
-    [ "$status" = 0 ] && [ -z "$sizes" ] || fail "leaky_program $mode: status $status, leaks: $sizes" "$output"
+    [ "$status" = 0 ] && [ -z "$sizes" ]
   else
-    [ "$status" != 0 ] && [ "$sizes" = "$size " ] || fail "leaky_program $mode: status $status, leaks: $sizes" "$output"
-  fi
+    [ "$status" != 0 ] && [ "$sizes" = "$size " ]
+  fi || fail "leaky_program $mode: status $status, leaks: $sizes" "$output"
 }
 expect none none
 expect main 1234
